@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(Furrow VERSION 0.1.0
+        DESCRIPTION "Tillage path planning for tractors: headlands, passes and turns"
+        HOMEPAGE_URL "https://example.org/furrow"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FURROW_BUILD_GUI "Build the desktop application and its tests" ON)
+option(FURROW_BUILD_TESTS "Build the test suite" ON)
+option(FURROW_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PROJ 9 REQUIRED CONFIG)
+
+set(FURROW_QT_COMPONENTS Core)
+if(FURROW_BUILD_GUI)
+    list(APPEND FURROW_QT_COMPONENTS Gui Widgets Charts Svg LinguistTools)
+endif()
+if(FURROW_BUILD_TESTS)
+    list(APPEND FURROW_QT_COMPONENTS Test)
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS ${FURROW_QT_COMPONENTS})
+qt_standard_project_setup()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(resources)
+add_subdirectory(app)
+add_subdirectory(translations)
+
+if(FURROW_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+add_subdirectory(packaging)

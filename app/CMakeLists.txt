@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_subdirectory(cli)
+if(FURROW_BUILD_GUI)
+    add_subdirectory(gui)
+endif()

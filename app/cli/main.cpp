@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// furrow-cli: Furrow without a display. Argument parsing and output only; every
+// computation is a call into core/.
+#include "cli_common.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace {
+
+QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
+
+void printHelp()
+{
+    const QString help = tr(
+        "Usage: furrow-cli COMMAND [OPTIONS]\n"
+        "\n"
+        "Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).\n"
+        "\n"
+        "Commands:\n"
+        "  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every\n"
+        "                     problem and exits 2 if any file has an error\n"
+        "  turns              CSV of every headland turn over a range of headland angles\n"
+        "                     (furrow-cli turns --help)\n"
+        "  plan               plan the path over a field (furrow-cli plan --help)\n"
+        "\n"
+        "Options:\n"
+        "  --help             show this help\n"
+        "  --version          show the version\n"
+        "\n"
+        "Exit status: 0 success, 2 invalid input, 1 other failure.\n");
+    std::fputs(help.toUtf8().constData(), stdout);
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("furrow-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(FURROW_VERSION));
+
+    std::vector<std::string> args;
+    for (int i = 1; i < argc; ++i)
+        args.emplace_back(argv[i]);
+    if (args.empty()) {
+        printHelp();
+        return furrow::cli::kExitBadInput;
+    }
+    const std::string command = args.front();
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    try {
+        if (command == "--help" || command == "-h" || command == "help") {
+            printHelp();
+            return furrow::cli::kExitOk;
+        }
+        if (command == "--version") {
+            std::printf("furrow-cli %s\n", FURROW_VERSION);
+            return furrow::cli::kExitOk;
+        }
+        if (command == "validate")
+            return furrow::cli::runValidate(rest);
+        if (command == "turns")
+            return furrow::cli::runTurns(rest);
+        if (command == "plan")
+            return furrow::cli::runPlan(rest);
+        throw furrow::cli::UsageError {
+            tr("unknown command “%1”; try furrow-cli --help").arg(QString::fromStdString(command)).toUtf8().toStdString()};
+    } catch (const furrow::cli::UsageError &error) {
+        std::fprintf(stderr, "furrow-cli: %s\n", error.message.c_str());
+        return furrow::cli::kExitBadInput;
+    } catch (const std::exception &error) {
+        std::fprintf(stderr, "furrow-cli: %s\n", error.what());
+        return furrow::cli::kExitFailure;
+    }
+}

@@ -1,0 +1,4 @@
+target_sources(furrow_core PRIVATE
+    vec2.h
+    path_piece.h path_piece.cpp
+)

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "model/field.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace furrow {
+
+namespace {
+
+// Relative tolerance on the sine of a turning angle: below it three vertices are collinear.
+constexpr double kCollinearSine = 1e-9;
+
+double signedAreaOf(const std::vector<Vec2> &points)
+{
+    double twice = 0.0;
+    for (std::size_t i = 0, n = points.size(); i < n; ++i)
+        twice += cross(points[i], points[(i + 1) % n]);
+    return 0.5 * twice;
+}
+
+int orientationSign(double value, double scale)
+{
+    if (value > kCollinearSine * scale)
+        return 1;
+    if (value < -kCollinearSine * scale)
+        return -1;
+    return 0;
+}
+
+// Whether segments ab and cd share a point.
+bool segmentsTouch(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
+{
+    const double scale = std::max({(b - a).squaredNorm(), (d - c).squaredNorm(), 1e-12});
+    const int o1 = orientationSign(cross(b - a, c - a), scale);
+    const int o2 = orientationSign(cross(b - a, d - a), scale);
+    const int o3 = orientationSign(cross(d - c, a - c), scale);
+    const int o4 = orientationSign(cross(d - c, b - c), scale);
+    if (o1 * o2 < 0 && o3 * o4 < 0)
+        return true;
+    auto onSegment = [](const Vec2 &p, const Vec2 &q, const Vec2 &r) {
+        // r collinear with pq: is it within the segment's box?
+        return r.x() <= std::max(p.x(), q.x()) + kVertexTolerance && r.x() >= std::min(p.x(), q.x()) - kVertexTolerance
+            && r.y() <= std::max(p.y(), q.y()) + kVertexTolerance && r.y() >= std::min(p.y(), q.y()) - kVertexTolerance;
+    };
+    return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d))
+        || (o3 == 0 && onSegment(c, d, a)) || (o4 == 0 && onSegment(c, d, b));
+}
+
+Problem problem(ProblemCode code, int index = -1, int otherIndex = -1, std::vector<double> values = {})
+{
+    Problem p {code};
+    p.subject = "boundary";
+    p.index = index;
+    p.otherIndex = otherIndex;
+    p.values = std::move(values);
+    return p;
+}
+
+} // namespace
+
+double Field::signedArea() const { return signedAreaOf(boundary); }
+
+double Field::area() const { return std::abs(signedArea()); }
+
+Orientation Field::orientation() const
+{
+    const double a = signedArea();
+    if (a > 0.0)
+        return Orientation::CounterClockwise;
+    if (a < 0.0)
+        return Orientation::Clockwise;
+    return Orientation::Degenerate;
+}
+
+double Field::extent() const
+{
+    double best = 0.0;
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+        for (std::size_t j = i + 1; j < boundary.size(); ++j)
+            best = std::max(best, (boundary[i] - boundary[j]).norm());
+    return best;
+}
+
+Problems validate(const Field &field)
+{
+    Problems problems;
+    const std::vector<Vec2> &input = field.boundary;
+
+    bool finite = true;
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        if (!std::isfinite(input[i].x()) || !std::isfinite(input[i].y())) {
+            problems.push_back(problem(ProblemCode::FieldCoordinateNotFinite, int(i)));
+            finite = false;
+        }
+    }
+    if (!finite)
+        return problems;
+
+    // Distinct vertices, remembering where each came from in the input.
+    std::vector<Vec2> points;
+    std::vector<int> origin;
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        if (!points.empty() && (input[i] - points.back()).norm() < kVertexTolerance) {
+            problems.push_back(problem(ProblemCode::FieldRepeatedVertex, int(i), origin.back()));
+            continue;
+        }
+        points.push_back(input[i]);
+        origin.push_back(int(i));
+    }
+    if (points.size() > 1 && (points.back() - points.front()).norm() < kVertexTolerance) {
+        problems.push_back(problem(ProblemCode::FieldRepeatedVertex, origin.back(), origin.front()));
+        points.pop_back();
+        origin.pop_back();
+    }
+    if (points.size() < 3) {
+        problems.push_back(problem(ProblemCode::FieldTooFewVertices, -1, -1, {double(points.size())}));
+        return problems;
+    }
+
+    const double extent = Field {std::string(), points, std::nullopt}.extent();
+    if (extent > kMaximumFieldExtent)
+        problems.push_back(problem(ProblemCode::FieldTooLarge, -1, -1, {extent, kMaximumFieldExtent}));
+
+    const std::size_t n = points.size();
+    bool simple = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 &a = points[i];
+        const Vec2 &b = points[(i + 1) % n];
+        // An edge that folds straight back over the one before it.
+        const Vec2 &before = points[(i + n - 1) % n];
+        const Vec2 e0 = a - before;
+        const Vec2 e1 = b - a;
+        if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) == 0 && e0.dot(e1) < 0.0) {
+            problems.push_back(problem(ProblemCode::FieldSelfIntersection, origin[(i + n - 1) % n], origin[i]));
+            simple = false;
+        }
+        for (std::size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1)
+                continue; // adjacent through the closing vertex
+            if (segmentsTouch(a, b, points[j], points[(j + 1) % n])) {
+                problems.push_back(problem(ProblemCode::FieldSelfIntersection, origin[i], origin[j]));
+                simple = false;
+            }
+        }
+    }
+    if (!simple)
+        return problems;
+
+    const double area = std::abs(signedAreaOf(points));
+    // Near zero: below an absolute floor, or a sliver whose area is negligible for its size.
+    if (area < kMinimumFieldArea || area < 1e-6 * extent * extent) {
+        problems.push_back(problem(ProblemCode::FieldZeroArea, -1, -1, {area}));
+        return problems;
+    }
+
+    const int sense = signedAreaOf(points) > 0.0 ? 1 : -1;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 e0 = points[i] - points[(i + n - 1) % n];
+        const Vec2 e1 = points[(i + 1) % n] - points[i];
+        if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) * sense < 0)
+            problems.push_back(problem(ProblemCode::FieldNotConvex, origin[i]));
+    }
+    return problems;
+}
+
+Field shiehHexagonField()
+{
+    Field field;
+    field.name = "Shieh 1993, Table 1 hexagon";
+    // Shieh (1993), Table 1, in mm: (175000,75000) (90000,130000) (25000,75000)
+    // (25000,25000) (95000,10000) (175000,25000).
+    field.boundary = {{175.0, 75.0}, {90.0, 130.0}, {25.0, 75.0}, {25.0, 25.0}, {95.0, 10.0}, {175.0, 25.0}};
+    return field;
+}
+
+} // namespace furrow

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "model/problem.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace furrow {
+
+struct Field;
+
+/// Shieh (1993): 1 continuous-plowing based, 2 return-plowing based.
+enum class Method { Continuous, Return };
+
+/// How one zone of return plowing is worked (Shieh 1993).
+enum class ZoneMethod {
+    Gathering,  ///< 內轉: from the zone's centre outwards
+    Casting,    ///< 外轉: from the outside towards the centre
+    Sequencing, ///< 單向: from one side to the other
+};
+
+/// Turn restriction of the continuous method (Fig. 10: 0 none, 1 L, 2 delta, 3 alpha).
+enum class ContinuousTurns { Any, L, Delta, Alpha };
+
+/// Turn restriction of the return method (Fig. 10: 0 none, 1 U, 2 reverse, 3 figure-8, 4 omega),
+/// extended with the trailed turns of Trendafilov (2018).
+enum class ReturnTurns { Any, U, Reverse, Figure8, Omega, OblongPear, ShortenedPear, Eight };
+
+/// `paper`: Shieh's rules; `fastest`: the quickest turn that fits at every pass end.
+enum class TurnPolicy { Paper, Fastest };
+
+/// Where the working passes point.
+struct DrivingDirection {
+    enum class Mode { GuidingEdge, Angle, Auto };
+    Mode mode {Mode::GuidingEdge};
+    double angle {0.0}; // [rad] from the local +x axis, counter-clockwise, when mode is Angle
+};
+
+struct PlanSettings {
+    Method method {Method::Continuous};
+    /// Return method: headland width [m]; nullopt is `auto` (the least kB every turn fits).
+    std::optional<double> headlandWidth;
+    /// Continuous method: width of the band of loops between the boundary and a central
+    /// return-plowed region [m]; nullopt is `auto`: loops all the way in (rule 6).
+    std::optional<double> bandWidth;
+    /// Zones of the return-plowed part, parallel to the guiding edge, numbered from it.
+    std::vector<ZoneMethod> zones {ZoneMethod::Sequencing};
+    int startNode {1};  ///< 1-based vertex where the rotation starts (Table 1's "rotation")
+    ContinuousTurns continuousTurns {ContinuousTurns::Any};
+    ReturnTurns returnTurns {ReturnTurns::Any};
+    TurnPolicy policy {TurnPolicy::Paper};
+    DrivingDirection direction;
+};
+
+/// Problems with the settings on their own and, when given, against the field.
+Problems validate(const PlanSettings &settings, const Field *field = nullptr);
+
+} // namespace furrow

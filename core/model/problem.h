@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace furrow {
+
+/// What is wrong. Core reports codes with the numbers needed to word them; ui/text words
+/// them for people (translated). Keep the list grouped by what the problem concerns.
+enum class ProblemCode {
+    // Field boundary
+    FieldTooFewVertices,      ///< values[0]: distinct vertices found
+    FieldCoordinateNotFinite, ///< index: vertex
+    FieldRepeatedVertex,      ///< index: vertex that repeats otherIndex (the one before it)
+    FieldSelfIntersection,    ///< index, otherIndex: the two edges (edge i runs from vertex i to i+1)
+    FieldZeroArea,            ///< values[0]: area [m2]
+    FieldNotConvex,           ///< index: the vertex where the boundary turns the wrong way
+    FieldTooLarge,            ///< values[0]: extent [m], values[1]: the limit [m]
+
+    // Machine and plan parameters; subject names the parameter as in files ("implement_width_m")
+    ParameterNotFinite,
+    ParameterNotPositive,
+    ParameterNegative,
+    ParameterTooLarge,        ///< values[0]: value, values[1]: limit (in the parameter's SI unit)
+    SpacingWiderThanImplement,///< values[0]: spacing [m], values[1]: implement width [m]
+    TrailedWithoutKinematicLength,
+    ZonesEmpty,
+    StartNodeOutOfRange,      ///< values[0]: start node (1-based), values[1]: vertex count
+
+    // Files
+    FileUnreadable,           ///< detail: the system's reason
+    FileWriteFailed,          ///< detail: the system's reason
+    FileEmpty,
+    FileTooLarge,             ///< values[0]: size [bytes], values[1]: limit
+    FileFormatUnknown,        ///< detail: the extension
+    JsonSyntax,               ///< detail: what was expected
+    JsonWrongType,            ///< detail: the expected type
+    JsonMissingKey,           ///< subject: the key
+    JsonUnknownValue,         ///< detail: the value; subject: the allowed values, comma-separated
+    SchemaVersionMissing,
+    SchemaVersionUnsupported, ///< values[0]: found, values[1]: newest supported
+    CsvBadNumber,             ///< detail: the text that is not a number
+    CsvWrongColumnCount,      ///< values[0]: columns found
+    CsvNoVertices,
+    GeoJsonUnsupportedType,   ///< detail: the type found
+    GeoJsonCoordinateOutOfRange, ///< values[0]: longitude, values[1]: latitude
+    GeoJsonHolesIgnored,      ///< warning: interior rings dropped
+    GeoJsonSeveralPolygons,   ///< warning: only the first polygon was taken; values[0]: count
+    ProjectionFailed,         ///< detail: PROJ's reason
+};
+
+enum class Severity { Error, Warning };
+
+/// One problem found in a field, a machine, plan settings or a file, with where it is.
+struct Problem {
+    ProblemCode code;
+    Severity severity {Severity::Error};
+    std::string subject;      ///< parameter name, key or JSON path the problem concerns
+    int index {-1};           ///< vertex or edge (0-based), -1 if none
+    int otherIndex {-1};      ///< a second vertex or edge, -1 if none
+    std::vector<double> values; ///< numbers for the message (see the code's comment)
+    std::string detail;       ///< text for the message (see the code's comment)
+
+    // Where: any of these may be empty or 0.
+    std::string file;
+    int line {0};             ///< 1-based
+    int column {0};           ///< 1-based
+    std::string jsonPath;     ///< e.g. "/field/boundary/3/0"
+
+    bool isError() const { return severity == Severity::Error; }
+};
+
+using Problems = std::vector<Problem>;
+
+inline bool hasErrors(const Problems &problems)
+{
+    for (const Problem &p : problems)
+        if (p.isError())
+            return true;
+    return false;
+}
+
+} // namespace furrow

@@ -1,0 +1,1 @@
+# sources of core/stats are added here

@@ -1,0 +1,1 @@
+# sources of core/turns are added here

@@ -1,0 +1,1 @@
+target_sources(furrow_core PRIVATE expected.h)

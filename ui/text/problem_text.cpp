@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "text/problem_text.h"
+
+#include "model/machine.h"
+
+#include <QLocale>
+
+namespace furrow {
+
+namespace {
+
+bool endsWith(const std::string &text, const char *suffix)
+{
+    const std::string s(suffix);
+    return text.size() >= s.size() && text.compare(text.size() - s.size(), s.size(), s) == 0;
+}
+
+// A parameter's value in the unit people use for it, with that unit.
+QString valueWithUnit(const std::string &subject, double value)
+{
+    const QLocale locale;
+    if (endsWith(subject, "_kmh"))
+        return ProblemText::tr("%1 km/h").arg(locale.toString(toKmh(value), 'g', 6));
+    if (endsWith(subject, "_s"))
+        return ProblemText::tr("%1 s").arg(locale.toString(value, 'g', 6));
+    if (endsWith(subject, "_deg"))
+        return ProblemText::tr("%1°").arg(locale.toString(value, 'g', 6));
+    if (endsWith(subject, "_m"))
+        return ProblemText::tr("%1 m").arg(locale.toString(value, 'g', 6));
+    return locale.toString(value, 'g', 6);
+}
+
+double valueAt(const Problem &p, std::size_t i) { return i < p.values.size() ? p.values[i] : 0.0; }
+
+QString vertex(int index) { return QString::number(index + 1); }
+
+} // namespace
+
+QString ProblemText::parameterLabel(const std::string &subject)
+{
+    struct Label { const char *key; const char *text; };
+    static const Label labels[] = {
+        {"tractor_length_m", QT_TR_NOOP("tractor length")},
+        {"tractor_width_m", QT_TR_NOOP("tractor width")},
+        {"forward_speed_kmh", QT_TR_NOOP("forward (working) speed")},
+        {"reverse_speed_kmh", QT_TR_NOOP("reverse speed")},
+        {"turning_speed_kmh", QT_TR_NOOP("turning speed")},
+        {"gear_shift_time_s", QT_TR_NOOP("gear-shift time")},
+        {"turning_radius_m", QT_TR_NOOP("turning radius")},
+        {"implement_width_m", QT_TR_NOOP("implement width")},
+        {"pass_spacing_m", QT_TR_NOOP("pass spacing")},
+        {"implement_offset_m", QT_TR_NOOP("implement-to-tractor distance")},
+        {"kinematic_length_m", QT_TR_NOOP("kinematic length")},
+        {"curve_speed_kmh", QT_TR_NOOP("speed on the curved parts of a turn")},
+        {"straight_speed_kmh", QT_TR_NOOP("speed on the straight parts of a turn")},
+        {"headland_width_m", QT_TR_NOOP("headland width")},
+        {"band_width_m", QT_TR_NOOP("band width")},
+        {"direction_deg", QT_TR_NOOP("driving direction")},
+        {"start_node", QT_TR_NOOP("start node")},
+        {"zones", QT_TR_NOOP("zones")},
+        {"alpha_deg", QT_TR_NOOP("headland angle α")},
+    };
+    for (const Label &label : labels)
+        if (subject == label.key)
+            return tr(label.text);
+    return QString::fromStdString(subject);
+}
+
+QString ProblemText::message(const Problem &p)
+{
+    const QLocale locale;
+    const QString what = parameterLabel(p.subject);
+    const QString detail = QString::fromStdString(p.detail);
+    switch (p.code) {
+    case ProblemCode::FieldTooFewVertices:
+        return tr("The field boundary needs at least 3 different corners; it has %n.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::FieldCoordinateNotFinite:
+        return tr("Corner %1 of the field has a coordinate that is not a number.").arg(vertex(p.index));
+    case ProblemCode::FieldRepeatedVertex:
+        return tr("Corner %1 of the field is the same point as corner %2; remove one of them.")
+            .arg(vertex(p.index), vertex(p.otherIndex));
+    case ProblemCode::FieldSelfIntersection:
+        return tr("The field boundary crosses itself: the edge from corner %1 meets the edge from corner %2.")
+            .arg(vertex(p.index), vertex(p.otherIndex));
+    case ProblemCode::FieldZeroArea:
+        return tr("The field has no area to work (%1 m²): its corners lie on one line or too close together.")
+            .arg(locale.toString(valueAt(p, 0), 'g', 3));
+    case ProblemCode::FieldNotConvex:
+        return tr("The field is not convex: the boundary turns the wrong way at corner %1. "
+                  "Only convex fields can be planned for now.").arg(vertex(p.index));
+    case ProblemCode::FieldTooLarge:
+        return tr("The field is %1 km across, more than the %2 km a field can be; are the coordinates in metres?")
+            .arg(locale.toString(valueAt(p, 0) / 1000.0, 'f', 1), locale.toString(valueAt(p, 1) / 1000.0, 'f', 0));
+    case ProblemCode::ParameterNotFinite:
+        return tr("The %1 is not a number.").arg(what);
+    case ProblemCode::ParameterNotPositive:
+        return tr("The %1 must be greater than zero; it is %2.").arg(what, valueWithUnit(p.subject, valueAt(p, 0)));
+    case ProblemCode::ParameterNegative:
+        return tr("The %1 cannot be negative; it is %2.").arg(what, valueWithUnit(p.subject, valueAt(p, 0)));
+    case ProblemCode::ParameterTooLarge:
+        return tr("The %1 of %2 is more than the largest sensible value, %3.")
+            .arg(what, valueWithUnit(p.subject, valueAt(p, 0)), valueWithUnit(p.subject, valueAt(p, 1)));
+    case ProblemCode::SpacingWiderThanImplement:
+        return tr("The pass spacing (%1) is wider than the implement (%2): strips between the passes would stay unworked.")
+            .arg(valueWithUnit("_m", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
+    case ProblemCode::TrailedWithoutKinematicLength:
+        return tr("A trailed implement needs a kinematic length greater than zero.");
+    case ProblemCode::ZonesEmpty:
+        return tr("The plan needs at least one zone.");
+    case ProblemCode::StartNodeOutOfRange:
+        if (valueAt(p, 1) < 0)
+            return tr("The start node must be 1 or more; it is %1.").arg(int(valueAt(p, 0)));
+        return tr("The start node is %1, but the field has only %2 corners.").arg(int(valueAt(p, 0))).arg(int(valueAt(p, 1)));
+    case ProblemCode::FileUnreadable:
+        return tr("The file cannot be read: %1.").arg(detail);
+    case ProblemCode::FileWriteFailed:
+        return tr("The file cannot be written: %1.").arg(detail);
+    case ProblemCode::FileEmpty:
+        return tr("The file is empty.");
+    case ProblemCode::FileTooLarge:
+        return tr("The file is %1 MB, more than the %2 MB a field or project file can be.")
+            .arg(locale.toString(valueAt(p, 0) / 1e6, 'f', 1), locale.toString(valueAt(p, 1) / 1e6, 'f', 0));
+    case ProblemCode::FileFormatUnknown:
+        return tr("Furrow does not know files of type “%1”; use .furrow, .csv or .geojson.").arg(detail);
+    case ProblemCode::JsonSyntax:
+        return tr("This is not valid JSON: %1.").arg(detail);
+    case ProblemCode::JsonWrongType:
+        return tr("Expected %1 here.").arg(detail);
+    case ProblemCode::JsonMissingKey:
+        return tr("The key “%1” is missing.").arg(QString::fromStdString(p.subject));
+    case ProblemCode::JsonUnknownValue:
+        return tr("“%1” is not allowed here; use one of: %2.").arg(detail, QString::fromStdString(p.subject));
+    case ProblemCode::SchemaVersionMissing:
+        return tr("The file does not say which version of the Furrow format it uses (key “schema_version”).");
+    case ProblemCode::SchemaVersionUnsupported:
+        return tr("The file uses version %1 of the Furrow format; this Furrow reads up to version %2. "
+                  "Open it with a newer Furrow.").arg(locale.toString(valueAt(p, 0), 'g', 6)).arg(int(valueAt(p, 1)));
+    case ProblemCode::CsvBadNumber:
+        return tr("“%1” is not a number; expected x and y in metres.").arg(detail);
+    case ProblemCode::CsvWrongColumnCount:
+        return tr("Expected 2 values (x,y in metres); found %n.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::CsvNoVertices:
+        return tr("The file holds no corners; expected lines of x,y in metres.");
+    case ProblemCode::GeoJsonUnsupportedType:
+        return tr("GeoJSON type “%1” cannot be a field; expected a Polygon, a Feature or a FeatureCollection.").arg(detail);
+    case ProblemCode::GeoJsonCoordinateOutOfRange:
+        return tr("Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.")
+            .arg(locale.toString(valueAt(p, 0), 'g', 10), locale.toString(valueAt(p, 1), 'g', 10));
+    case ProblemCode::GeoJsonHolesIgnored:
+        return tr("The polygon has holes; Furrow plans the outer boundary only, for now.");
+    case ProblemCode::GeoJsonSeveralPolygons:
+        return tr("The file holds %n polygons; the first one was taken as the field.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::ProjectionFailed:
+        return tr("The coordinates could not be projected to a local plane: %1.").arg(detail);
+    }
+    return tr("Unknown problem.");
+}
+
+QString ProblemText::location(const Problem &p)
+{
+    QString where = QString::fromStdString(p.file);
+    if (p.line > 0) {
+        where += QLatin1Char(':') + QString::number(p.line);
+        if (p.column > 0)
+            where += QLatin1Char(':') + QString::number(p.column);
+    }
+    if (!p.jsonPath.empty()) {
+        const QString path = QString::fromStdString(p.jsonPath);
+        where = where.isEmpty() ? path : tr("%1 at %2").arg(where, path);
+    }
+    return where;
+}
+
+QString ProblemText::line(const Problem &p)
+{
+    const QString severity = p.isError() ? tr("error") : tr("warning");
+    const QString where = location(p);
+    if (where.isEmpty())
+        return tr("%1: %2").arg(severity, message(p));
+    return tr("%1: %2: %3").arg(where, severity, message(p));
+}
+
+} // namespace furrow
