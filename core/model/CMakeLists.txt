@@ -6,4 +6,5 @@ target_sources(furrow_core PRIVATE
     names.h names.cpp
     presets.h presets.cpp
     project.h
+    timing.h timing.cpp
 )

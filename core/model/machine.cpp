@@ -39,9 +39,9 @@ Problems validate(const Machine &m)
     Problems problems;
     check(problems, "tractor_length_m", m.tractorLength, Rule::Positive, kMaximumMachineDimension);
     check(problems, "tractor_width_m", m.tractorWidth, Rule::Positive, kMaximumMachineDimension);
-    check(problems, "forward_speed_kmh", m.forwardSpeed, Rule::Positive, kMaximumSpeed);
-    check(problems, "reverse_speed_kmh", m.reverseSpeed, Rule::Positive, kMaximumSpeed);
-    check(problems, "turning_speed_kmh", m.turningSpeed, Rule::Positive, kMaximumSpeed);
+    check(problems, "forward_speed_mps", m.forwardSpeed, Rule::Positive, kMaximumSpeed);
+    check(problems, "reverse_speed_mps", m.reverseSpeed, Rule::Positive, kMaximumSpeed);
+    check(problems, "turning_speed_mps", m.turningSpeed, Rule::Positive, kMaximumSpeed);
     check(problems, "gear_shift_time_s", m.gearShiftTime, Rule::NonNegative, kMaximumGearShiftTime);
     check(problems, "turning_radius_m", m.turningRadius, Rule::Positive, kMaximumMachineDimension);
     const bool widthOk = check(problems, "implement_width_m", m.implementWidth, Rule::Positive, kMaximumMachineDimension);
@@ -49,9 +49,9 @@ Problems validate(const Machine &m)
     check(problems, "implement_offset_m", m.implementOffset, Rule::NonNegative, kMaximumMachineDimension);
     const bool kinematicOk = check(problems, "kinematic_length_m", m.kinematicLength, Rule::NonNegative, kMaximumMachineDimension);
     if (m.curveSpeed)
-        check(problems, "curve_speed_kmh", *m.curveSpeed, Rule::Positive, kMaximumSpeed);
+        check(problems, "curve_speed_mps", *m.curveSpeed, Rule::Positive, kMaximumSpeed);
     if (m.straightSpeed)
-        check(problems, "straight_speed_kmh", *m.straightSpeed, Rule::Positive, kMaximumSpeed);
+        check(problems, "straight_speed_mps", *m.straightSpeed, Rule::Positive, kMaximumSpeed);
 
     // Shieh (1993), rule 1: a spacing wider than the implement leaves unworked strips.
     if (widthOk && spacingOk && m.passSpacing > m.implementWidth + 1e-9) {

@@ -1,1 +1,3 @@
-# tests of cli
+add_subdirectory(validate)
+add_subdirectory(turns)
+add_subdirectory(plan)

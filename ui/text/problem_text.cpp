@@ -19,7 +19,8 @@ bool endsWith(const std::string &text, const char *suffix)
 QString valueWithUnit(const std::string &subject, double value)
 {
     const QLocale locale;
-    if (endsWith(subject, "_kmh"))
+    // Speeds are m/s inside and in files; people read km/h.
+    if (endsWith(subject, "_mps"))
         return ProblemText::tr("%1 km/h").arg(locale.toString(toKmh(value), 'g', 6));
     if (endsWith(subject, "_s"))
         return ProblemText::tr("%1 s").arg(locale.toString(value, 'g', 6));
@@ -42,17 +43,17 @@ QString ProblemText::parameterLabel(const std::string &subject)
     static const Label labels[] = {
         {"tractor_length_m", QT_TR_NOOP("tractor length")},
         {"tractor_width_m", QT_TR_NOOP("tractor width")},
-        {"forward_speed_kmh", QT_TR_NOOP("forward (working) speed")},
-        {"reverse_speed_kmh", QT_TR_NOOP("reverse speed")},
-        {"turning_speed_kmh", QT_TR_NOOP("turning speed")},
+        {"forward_speed_mps", QT_TR_NOOP("forward (working) speed")},
+        {"reverse_speed_mps", QT_TR_NOOP("reverse speed")},
+        {"turning_speed_mps", QT_TR_NOOP("turning speed")},
         {"gear_shift_time_s", QT_TR_NOOP("gear-shift time")},
         {"turning_radius_m", QT_TR_NOOP("turning radius")},
         {"implement_width_m", QT_TR_NOOP("implement width")},
         {"pass_spacing_m", QT_TR_NOOP("pass spacing")},
         {"implement_offset_m", QT_TR_NOOP("implement-to-tractor distance")},
         {"kinematic_length_m", QT_TR_NOOP("kinematic length")},
-        {"curve_speed_kmh", QT_TR_NOOP("speed on the curved parts of a turn")},
-        {"straight_speed_kmh", QT_TR_NOOP("speed on the straight parts of a turn")},
+        {"curve_speed_mps", QT_TR_NOOP("speed on the curved parts of a turn")},
+        {"straight_speed_mps", QT_TR_NOOP("speed on the straight parts of a turn")},
         {"headland_width_m", QT_TR_NOOP("headland width")},
         {"band_width_m", QT_TR_NOOP("band width")},
         {"direction_deg", QT_TR_NOOP("driving direction")},

@@ -1,0 +1,1 @@
+# tests of furrow-cli validate
