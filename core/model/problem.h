@@ -48,6 +48,15 @@ enum class ProblemCode {
     GeoJsonHolesIgnored,      ///< warning: interior rings dropped
     GeoJsonSeveralPolygons,   ///< warning: only the first polygon was taken; values[0]: count
     ProjectionFailed,         ///< detail: PROJ's reason
+    JsonDuplicateKey,         ///< subject: the key that appears a second time
+    JsonUnknownKey,           ///< warning: subject: the key, ignored
+    JsonNumberOutOfRange,     ///< detail: the number as written
+    JsonTooDeep,              ///< values[0]: the nesting limit
+    JsonTooManyValues,        ///< values[0]: the limit on values in one file
+    SchemaVersionUnknown,     ///< values[0]: the version found (not a version that ever existed)
+    TooManyVertices,          ///< values[0]: vertices found, values[1]: the limit
+    TooManyProblems,          ///< values[0]: problems reported before reading stopped
+    GeoJsonNoPolygon,         ///< the file holds no Polygon or MultiPolygon
 };
 
 enum class Severity { Error, Warning };

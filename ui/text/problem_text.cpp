@@ -153,6 +153,28 @@ QString ProblemText::message(const Problem &p)
         return tr("The file holds %n polygons; the first one was taken as the field.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::ProjectionFailed:
         return tr("The coordinates could not be projected to a local plane: %1.").arg(detail);
+    case ProblemCode::JsonDuplicateKey:
+        return tr("The key “%1” appears twice; keep one of them.").arg(QString::fromStdString(p.subject));
+    case ProblemCode::JsonUnknownKey:
+        return tr("The key “%1” is not known here and was ignored; check its spelling.")
+            .arg(QString::fromStdString(p.subject));
+    case ProblemCode::JsonNumberOutOfRange:
+        return tr("The number %1 is too large or too small to use.").arg(detail);
+    case ProblemCode::JsonTooDeep:
+        return tr("The file nests deeper than %1 levels; it is not a field or project file.").arg(int(valueAt(p, 0)));
+    case ProblemCode::JsonTooManyValues:
+        return tr("The file holds more than %1 values; it is too large to be a field or project file.")
+            .arg(locale.toString(valueAt(p, 0), 'f', 0));
+    case ProblemCode::SchemaVersionUnknown:
+        return tr("The file says it uses version %1 of the Furrow format, which does not exist; "
+                  "expected a whole number from 1.").arg(locale.toString(valueAt(p, 0), 'g', 6));
+    case ProblemCode::TooManyVertices:
+        return tr("The field has %1 corners, more than the %2 Furrow can plan; simplify the boundary.")
+            .arg(locale.toString(valueAt(p, 0), 'f', 0), locale.toString(valueAt(p, 1), 'f', 0));
+    case ProblemCode::TooManyProblems:
+        return tr("Reading stopped after %n problems.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::GeoJsonNoPolygon:
+        return tr("The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.");
     }
     return tr("Unknown problem.");
 }
