@@ -1,1 +1,1 @@
-# tests of geometry
+furrow_add_test(test_geometry SOURCES test_geometry.cpp)
