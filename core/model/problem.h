@@ -57,6 +57,14 @@ enum class ProblemCode {
     TooManyVertices,          ///< values[0]: vertices found, values[1]: the limit
     TooManyProblems,          ///< values[0]: problems reported before reading stopped
     GeoJsonNoPolygon,         ///< the file holds no Polygon or MultiPolygon
+
+    // Turns (core/turns); detail names the turn as in files ("u", "oblong_pear")
+    TurnNeedsWiderSpacing,    ///< values[0]: pass spacing [m], values[1]: the least the turn needs [m]
+    TurnNeedsNarrowerSpacing, ///< values[0]: pass spacing [m], values[1]: the most the turn allows [m]
+    TurnKinematicLengthTooLong, ///< values[0]: kinematic length [m], values[1]: the longest the turn allows [m], values[2]: alpha [deg]
+    TurnRadiusBelowKinematicLength, ///< values[0]: turning radius [m], values[1]: kinematic length [m]
+    TurnWrongFamily,          ///< a builder was asked for a turn it does not build; subject: its family ("corner")
+    AngleOutOfRange,          ///< subject: the angle ("alpha_deg"); values[0]: angle [deg], values[1]: largest size [deg], values[2]: 1 if that size is allowed
 };
 
 enum class Severity { Error, Warning };

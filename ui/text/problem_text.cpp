@@ -35,6 +35,29 @@ double valueAt(const Problem &p, std::size_t i) { return i < p.values.size() ? p
 
 QString vertex(int index) { return QString::number(index + 1); }
 
+// A turn named as in files ("oblong_pear"), as people call it.
+QString turnLabel(const std::string &key)
+{
+    struct Label { const char *key; const char *text; };
+    static const Label labels[] = {
+        {"u", QT_TRANSLATE_NOOP("ProblemText", "U turn")},
+        {"reverse", QT_TRANSLATE_NOOP("ProblemText", "reverse (▽) turn")},
+        {"figure8", QT_TRANSLATE_NOOP("ProblemText", "figure-8 turn")},
+        {"omega", QT_TRANSLATE_NOOP("ProblemText", "Ω turn")},
+        {"l", QT_TRANSLATE_NOOP("ProblemText", "L turn")},
+        {"delta", QT_TRANSLATE_NOOP("ProblemText", "Δ turn")},
+        {"alpha", QT_TRANSLATE_NOOP("ProblemText", "α turn")},
+        {"outer_corner", QT_TRANSLATE_NOOP("ProblemText", "outer-corner turn")},
+        {"oblong_pear", QT_TRANSLATE_NOOP("ProblemText", "oblong pear-shaped turn")},
+        {"shortened_pear", QT_TRANSLATE_NOOP("ProblemText", "shortened pear-shaped turn")},
+        {"eight", QT_TRANSLATE_NOOP("ProblemText", "eight-shaped turn")},
+    };
+    for (const Label &label : labels)
+        if (key == label.key)
+            return ProblemText::tr(label.text);
+    return ProblemText::tr("“%1” turn").arg(QString::fromStdString(key));
+}
+
 } // namespace
 
 QString ProblemText::parameterLabel(const std::string &subject)
@@ -60,6 +83,8 @@ QString ProblemText::parameterLabel(const std::string &subject)
         {"start_node", QT_TR_NOOP("start node")},
         {"zones", QT_TR_NOOP("zones")},
         {"alpha_deg", QT_TR_NOOP("headland angle α")},
+        {"exterior_angle_deg", QT_TR_NOOP("exterior angle of the corner")},
+        {"turn_offset_m", QT_TR_NOOP("offset between the pass ends")},
     };
     for (const Label &label : labels)
         if (subject == label.key)
@@ -175,6 +200,27 @@ QString ProblemText::message(const Problem &p)
         return tr("Reading stopped after %n problems.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::GeoJsonNoPolygon:
         return tr("The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.");
+    case ProblemCode::TurnNeedsWiderSpacing:
+        return tr("The %1 needs a pass spacing of at least %2; it is %3.")
+            .arg(turnLabel(p.detail), valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::TurnNeedsNarrowerSpacing:
+        return tr("The %1 works only with a pass spacing of at most %2; it is %3.")
+            .arg(turnLabel(p.detail), valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::TurnKinematicLengthTooLong:
+        return tr("At a headland angle of %1 the %2 works only with a kinematic length of at most %3; it is %4.")
+            .arg(valueWithUnit("_deg", valueAt(p, 2)), turnLabel(p.detail), valueWithUnit("_m", valueAt(p, 1)),
+                 valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::TurnRadiusBelowKinematicLength:
+        return tr("The %1 needs a turning radius of at least the kinematic length, %2; the radius is %3.")
+            .arg(turnLabel(p.detail), valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::TurnWrongFamily:
+        return tr("The %1 is not built by the %2 turn builder.").arg(turnLabel(p.detail), QString::fromStdString(p.subject));
+    case ProblemCode::AngleOutOfRange:
+        if (valueAt(p, 2) != 0.0)
+            return tr("The %1 is %2; its size must be more than 0° and at most %3.")
+                .arg(what, valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_deg", valueAt(p, 1)));
+        return tr("The %1 is %2; its size must be more than 0° and less than %3.")
+            .arg(what, valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_deg", valueAt(p, 1)));
     }
     return tr("Unknown problem.");
 }
