@@ -1,1 +1,12 @@
-# widgets library: see ui/widgets
+# SPDX-License-Identifier: GPL-3.0-or-later
+# furrow_ui: the desktop application's widgets, the project document and the field painting.
+qt_add_library(furrow_ui STATIC
+    project_document.h project_document.cpp
+    view_transform.h view_transform.cpp
+    field_painter.h field_painter.cpp
+    field_view.h field_view.cpp
+    main_window.h main_window.cpp
+)
+# Includes read "widgets/field_view.h", like "text/problem_text.h".
+target_include_directories(furrow_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(furrow_ui PUBLIC furrow_core furrow_text Qt6::Widgets)

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// furrow: the desktop application. Application setup only; the window does the rest.
+#include "widgets/main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QIcon>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTimer>
+#include <QTranslator>
+
+namespace {
+
+// Furrow's own strings (bundled) and Qt's (from the system), in the user's language.
+void installTranslators(QApplication &app)
+{
+    const QLocale locale;
+    auto *qt = new QTranslator(&app);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QApplication::installTranslator(qt);
+    auto *furrow = new QTranslator(&app);
+    if (furrow->load(locale, QStringLiteral("furrow"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(furrow);
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Furrow"));
+    QApplication::setApplicationName(QStringLiteral("furrow"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Furrow"));
+    QApplication::setApplicationVersion(QStringLiteral(FURROW_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("furrow"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/furrow.svg")));
+    installTranslators(app);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Furrow plans the tillage path of a tractor in a field."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QApplication::translate("main", "A project (.furrow) or a field (.csv, .geojson) to open."),
+                                 QStringLiteral("[file]"));
+    // For looking at the window without a screen: saves a picture of it and quits.
+    QCommandLineOption screenshot(QStringLiteral("screenshot"), QString(), QStringLiteral("png"));
+    screenshot.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    furrow::MainWindow window;
+    window.show();
+    const QStringList files = parser.positionalArguments();
+    if (files.isEmpty())
+        window.openExample();
+    else
+        window.openFile(files.first());
+
+    if (parser.isSet(screenshot)) {
+        const QString path = parser.value(screenshot);
+        QTimer::singleShot(0, &window, [&window, path] {
+            const bool saved = window.grab().save(path);
+            QApplication::exit(saved ? 0 : 1);
+        });
+    }
+    return QApplication::exec();
+}

@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// FieldView: the field to scale and whole in the window, its corners numbered in input
+// order, the guiding edge marked; wheel zoom around the cursor, drag to pan, double click
+// to fit; bad fields drawn without crashing.
+#include "model/field.h"
+#include "widgets/field_view.h"
+#include "widgets/project_document.h"
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QMouseEvent>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <limits>
+
+Q_DECLARE_METATYPE(std::vector<furrow::Vec2>)
+
+using namespace furrow;
+
+namespace {
+
+constexpr double kScaleTolerance = 1e-9;
+constexpr double kAnchorTolerance = 0.5; // [px]
+
+double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+// x and y pixel lengths of one metre, measured through the view's own mapping.
+std::pair<double, double> measuredScales(const ViewTransform &view)
+{
+    const QPointF o = view.toScreen({0.0, 0.0});
+    return {distance(view.toScreen({1.0, 0.0}), o), distance(view.toScreen({0.0, 1.0}), o)};
+}
+
+void sendWheel(QWidget *widget, QPointF at, int angleDelta)
+{
+    QWheelEvent event(at, widget->mapToGlobal(at), QPoint(), QPoint(0, angleDelta), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(widget, &event);
+}
+
+Field field(std::vector<Vec2> boundary)
+{
+    Field f;
+    f.name = "test field";
+    f.boundary = std::move(boundary);
+    return f;
+}
+
+} // namespace
+
+class FieldViewTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init();
+    void cleanup();
+
+    void drawsHexagonToScaleAndWhole();
+    void keepsFittingWhenResized();
+    void wheelZoomsAroundCursor_data();
+    void wheelZoomsAroundCursor();
+    void dragPans();
+    void doubleClickFits();
+    void reportsCursorInMetres();
+    void editedFieldStaysZoomed();
+    void drawsBadFieldsWithoutCrashing_data();
+    void drawsBadFieldsWithoutCrashing();
+
+private:
+    std::unique_ptr<ProjectDocument> document_;
+    std::unique_ptr<FieldView> view_;
+};
+
+void FieldViewTest::init()
+{
+    document_ = std::make_unique<ProjectDocument>();
+    Project project;
+    project.field = shiehHexagonField();
+    document_->setProject(project, QString());
+    view_ = std::make_unique<FieldView>(document_.get());
+    view_->resize(900, 640);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    view_->repaint();
+}
+
+void FieldViewTest::cleanup()
+{
+    view_.reset();
+    document_.reset();
+}
+
+void FieldViewTest::drawsHexagonToScaleAndWhole()
+{
+    const FieldPicture &picture = view_->picture();
+    const auto [sx, sy] = measuredScales(view_->viewTransform());
+    QVERIFY2(std::abs(sx - sy) <= kScaleTolerance * sx, qPrintable(QStringLiteral("%1 vs %2 px/m").arg(sx).arg(sy)));
+
+    // All six corners numbered 1..6 in input order, drawn where the mapping puts them.
+    QCOMPARE(picture.nodeNumbers, (QList<int> {1, 2, 3, 4, 5, 6}));
+    const Field &hexagon = document_->field();
+    for (int i = 0; i < 6; ++i) {
+        const QPointF expected = view_->viewTransform().toScreen({hexagon.boundary[i].x(), hexagon.boundary[i].y()});
+        QVERIFY(distance(picture.nodes[i], expected) <= 1e-9);
+        QVERIFY(QRectF(view_->rect()).contains(picture.nodes[i]));
+        QVERIFY2(QRectF(view_->rect()).contains(picture.nodeLabels[i]), qPrintable(QString::number(i + 1)));
+    }
+    QCOMPARE(picture.boundary.size(), 6);
+    QVERIFY(QRectF(view_->rect()).contains(picture.boundary.boundingRect()));
+    // Fitted: the field fills the field area along one axis.
+    const QRectF area = view_->fieldArea();
+    const QRectF drawn = picture.boundary.boundingRect();
+    QVERIFY(std::abs(drawn.width() - area.width()) < 1e-6 || std::abs(drawn.height() - area.height()) < 1e-6);
+    // y up: node 2 (90,130) is the highest corner, node 5 (95,10) the lowest.
+    QVERIFY(picture.nodes[1].y() < picture.nodes[0].y());
+    QVERIFY(picture.nodes[4].y() > picture.nodes[3].y());
+
+    QVERIFY(picture.guidingEdgeDrawn);
+    // The scale bar is 1, 2 or 5 x 10^k metres long and as long on screen as the mapping says.
+    QVERIFY(picture.scaleBarLength > 0.0);
+    const double mantissa = picture.scaleBarLength / std::pow(10.0, std::floor(std::log10(picture.scaleBarLength)));
+    QVERIFY(std::abs(mantissa - 1.0) < 1e-9 || std::abs(mantissa - 2.0) < 1e-9 || std::abs(mantissa - 5.0) < 1e-9);
+    QVERIFY(std::abs(picture.scaleBar.width() - picture.scaleBarLength * sx) < 1e-9);
+}
+
+void FieldViewTest::keepsFittingWhenResized()
+{
+    for (const QSize size : {QSize(400, 900), QSize(1500, 300), QSize(300, 240)}) {
+        view_->resize(size);
+        view_->repaint();
+        const FieldPicture &picture = view_->picture();
+        const auto [sx, sy] = measuredScales(view_->viewTransform());
+        QVERIFY(std::abs(sx - sy) <= kScaleTolerance * sx);
+        QVERIFY2(QRectF(view_->rect()).contains(picture.boundary.boundingRect()),
+                 qPrintable(QStringLiteral("%1x%2").arg(size.width()).arg(size.height())));
+        QCOMPARE(picture.nodeNumbers.size(), 6);
+    }
+}
+
+void FieldViewTest::wheelZoomsAroundCursor_data()
+{
+    QTest::addColumn<QPointF>("cursor");
+    QTest::addColumn<int>("angleDelta");
+    QTest::newRow("in at node 1") << QPointF(-1, -1) << 120;
+    QTest::newRow("in twice off the field") << QPointF(40.5, 600.25) << 240;
+    QTest::newRow("out at the centre") << QPointF(450, 320) << -120;
+    QTest::newRow("half a notch (touchpad)") << QPointF(700, 100) << 60;
+}
+
+void FieldViewTest::wheelZoomsAroundCursor()
+{
+    QFETCH(QPointF, cursor);
+    QFETCH(int, angleDelta);
+    if (cursor == QPointF(-1, -1)) // at node 1
+        cursor = view_->picture().nodes.first();
+    const ViewTransform before = view_->viewTransform();
+    const QPointF anchor = before.toWorld(cursor);
+
+    QSignalSpy changed(view_.get(), &FieldView::viewTransformChanged);
+    sendWheel(view_.get(), cursor, angleDelta);
+    QCOMPARE(changed.count(), 1);
+
+    const ViewTransform after = view_->viewTransform();
+    const double expectedFactor = std::pow(FieldView::kZoomPerNotch, angleDelta / 120.0);
+    QVERIFY(std::abs(after.scale() / before.scale() - expectedFactor) < 1e-9);
+    QVERIFY2(distance(after.toScreen(anchor), cursor) <= kAnchorTolerance,
+             qPrintable(QStringLiteral("moved %1 px").arg(distance(after.toScreen(anchor), cursor))));
+    QVERIFY(!view_->isFitted());
+
+    // What is drawn follows: the corners are where the new mapping puts them.
+    view_->repaint();
+    const Field &hexagon = document_->field();
+    const FieldPicture &picture = view_->picture();
+    for (qsizetype i = 0; i < picture.nodes.size(); ++i) {
+        const Vec2 &p = hexagon.boundary[std::size_t(picture.nodeNumbers[i] - 1)];
+        QVERIFY(distance(picture.nodes[i], after.toScreen({p.x(), p.y()})) < 1e-9);
+    }
+}
+
+void FieldViewTest::dragPans()
+{
+    const QPoint from(300, 300);
+    const QPoint to(420, 250);
+    const QPointF anchor = view_->viewTransform().toWorld(QPointF(from));
+    const double scale = view_->viewTransform().scale();
+    QTest::mousePress(view_.get(), Qt::LeftButton, Qt::NoModifier, from);
+    QTest::mouseMove(view_.get(), (from + to) / 2);
+    QTest::mouseMove(view_.get(), to);
+    QTest::mouseRelease(view_.get(), Qt::LeftButton, Qt::NoModifier, to);
+    QVERIFY(distance(view_->viewTransform().toScreen(anchor), QPointF(to)) < 1e-9);
+    QCOMPARE(view_->viewTransform().scale(), scale);
+    QVERIFY(!view_->isFitted());
+}
+
+void FieldViewTest::doubleClickFits()
+{
+    const ViewTransform fitted = view_->viewTransform();
+    sendWheel(view_.get(), QPointF(100, 100), 480);
+    QVERIFY(view_->viewTransform().scale() > fitted.scale() * 2.0);
+    QTest::mouseDClick(view_.get(), Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
+    QVERIFY(view_->isFitted());
+    QVERIFY(std::abs(view_->viewTransform().scale() - fitted.scale()) < 1e-9 * fitted.scale());
+    QVERIFY(distance(view_->viewTransform().origin(), fitted.origin()) < 1e-6);
+}
+
+void FieldViewTest::reportsCursorInMetres()
+{
+    QSignalSpy moved(view_.get(), &FieldView::cursorMoved);
+    // Over node 3, (25, 75) m.
+    const QPointF node3 = view_->picture().nodes[2];
+    QMouseEvent move(QEvent::MouseMove, node3, view_->mapToGlobal(node3), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view_.get(), &move);
+    QCOMPARE(moved.count(), 1);
+    const QPointF metres = moved.last().first().toPointF();
+    QVERIFY2(std::abs(metres.x() - 25.0) <= 1e-9 && std::abs(metres.y() - 75.0) <= 1e-9,
+             qPrintable(QStringLiteral("(%1, %2)").arg(metres.x()).arg(metres.y())));
+}
+
+void FieldViewTest::editedFieldStaysZoomed()
+{
+    sendWheel(view_.get(), QPointF(450, 320), 120);
+    const ViewTransform zoomed = view_->viewTransform();
+    Field edited = document_->field();
+    edited.boundary[1] = Vec2(90.0, 135.0);
+    document_->setField(edited);
+    QCOMPARE(view_->viewTransform().scale(), zoomed.scale());
+    // A new project is fitted again.
+    Project other;
+    other.field = field({{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 400.0}, {0.0, 400.0}});
+    document_->setProject(other, QString());
+    QVERIFY(view_->isFitted());
+    view_->repaint();
+    QVERIFY(QRectF(view_->rect()).contains(view_->picture().boundary.boundingRect()));
+    QCOMPARE(view_->picture().nodeNumbers.size(), 4);
+}
+
+void FieldViewTest::drawsBadFieldsWithoutCrashing_data()
+{
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    QTest::addColumn<std::vector<Vec2>>("boundary");
+    QTest::addColumn<int>("finiteNodes");
+    QTest::addColumn<QList<int>>("numbers");
+    QTest::newRow("empty") << std::vector<Vec2> {} << 0 << QList<int> {};
+    QTest::newRow("one point") << std::vector<Vec2> {{5.0, 5.0}} << 1 << QList<int> {1};
+    QTest::newRow("two points") << std::vector<Vec2> {{0.0, 0.0}, {50.0, 0.0}} << 2 << QList<int> {1, 2};
+    // The numbers stay the input's: the corner after the bad one is still 3.
+    QTest::newRow("NaN corner") << std::vector<Vec2> {{0.0, 0.0}, {nan, 10.0}, {10.0, 10.0}, {10.0, 0.0}} << 3
+                                << QList<int> {1, 3, 4};
+    QTest::newRow("all infinite") << std::vector<Vec2> {{inf, 0.0}, {0.0, -inf}, {inf, inf}} << 0 << QList<int> {};
+    // Three corners on one point: one marker place, number 1 wins it.
+    QTest::newRow("repeated corners") << std::vector<Vec2> {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}} << 3 << QList<int> {1};
+    QTest::newRow("self-intersecting") << std::vector<Vec2> {{0.0, 0.0}, {10.0, 10.0}, {10.0, 0.0}, {0.0, 10.0}} << 4
+                                       << QList<int> {1, 2, 3, 4};
+    QTest::newRow("100 km across") << std::vector<Vec2> {{0.0, 0.0}, {100000.0, 0.0}, {100000.0, 60000.0}} << 3
+                                   << QList<int> {1, 2, 3};
+    QTest::newRow("1 mm triangle") << std::vector<Vec2> {{0.0, 0.0}, {0.001, 0.0}, {0.0, 0.001}} << 3
+                                   << QList<int> {1, 2, 3};
+}
+
+void FieldViewTest::drawsBadFieldsWithoutCrashing()
+{
+    QFETCH(std::vector<Vec2>, boundary);
+    QFETCH(int, finiteNodes);
+    QFETCH(QList<int>, numbers);
+    Project project;
+    project.field = field(boundary);
+    document_->setProject(project, QString());
+    view_->repaint();
+    QCOMPARE(view_->picture().boundary.size(), finiteNodes);
+    QCOMPARE(view_->picture().nodeNumbers, numbers);
+    // Zoomed all the way in and out, it still draws.
+    for (int i = 0; i < 60; ++i)
+        sendWheel(view_.get(), QPointF(450, 320), 1200);
+    view_->repaint();
+    QVERIFY(view_->viewTransform().scale() <= ViewTransform::kMaximumScale);
+    for (int i = 0; i < 60; ++i)
+        sendWheel(view_.get(), QPointF(450, 320), -1200);
+    view_->repaint();
+    QVERIFY(std::isfinite(view_->viewTransform().scale()));
+}
+
+QTEST_MAIN(FieldViewTest)
+#include "field_view_test.moc"

@@ -1,0 +1,428 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/field_painter.h"
+
+#include <QFontMetricsF>
+#include <QLocale>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace furrow {
+
+namespace {
+
+constexpr double kSquareMetresPerHectare = 10'000.0;
+constexpr double kMetresPerKilometre = 1000.0;
+// The scale bar is at most this long, and the grid lines at least this far apart. [px]
+constexpr double kScaleBarMaximumLength = 160.0;
+constexpr double kGridMinimumStep = 48.0;
+constexpr double kScaleBarHeight = 6.0;  // [px]
+constexpr double kLabelPadding = 3.0;    // [px] around a node number
+constexpr double kLabelGap = 3.0;        // [px] between a node and its number
+constexpr double kArrowLength = 12.0;    // [px] of the guiding edge's arrowhead
+// Beyond this many pixels outside the picture, geometry is clipped before drawing, so that
+// deep zoom never hands the rasteriser coordinates it cannot hold.
+constexpr double kClipSlack = 256.0;
+constexpr int kMaximumGridLines = 400;
+
+bool isFinite(const Vec2 &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+QPointF toQPointF(const Vec2 &p) { return {p.x(), p.y()}; }
+
+double length(QPointF v) { return std::hypot(v.x(), v.y()); }
+
+QPointF unit(QPointF v)
+{
+    const double l = length(v);
+    return l > 0.0 ? v / l : QPointF();
+}
+
+// Twice the signed area of a polygon in whatever frame its points are in.
+double twiceSignedArea(const QPolygonF &polygon)
+{
+    double sum = 0.0;
+    for (qsizetype i = 0, n = polygon.size(); i < n; ++i) {
+        const QPointF &a = polygon[i];
+        const QPointF &b = polygon[(i + 1) % n];
+        sum += a.x() * b.y() - b.x() * a.y();
+    }
+    return sum;
+}
+
+// The smallest 1, 2 or 5 x 10^k not shorter than `minimum`.
+double niceAtLeast(double minimum)
+{
+    const double below = FieldPainter::niceLength(minimum);
+    if (below >= minimum)
+        return below;
+    const double decade = std::pow(10.0, std::floor(std::log10(below) + 1e-9));
+    const double leading = std::round(below / decade);
+    return leading < 1.5 ? 2.0 * decade : leading < 3.5 ? 5.0 * decade : 10.0 * decade;
+}
+
+QPolygonF clippedToView(const QPolygonF &polygon, const QRectF &viewport)
+{
+    const QRectF limit = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+    if (limit.contains(polygon.boundingRect()))
+        return polygon;
+    return polygon.intersected(QPolygonF(limit));
+}
+
+// Liang-Barsky: shortens the segment from-to to the part inside `box`; false if none is.
+bool clipSegment(const QRectF &box, QPointF &from, QPointF &to)
+{
+    const QPointF d = to - from;
+    double t0 = 0.0, t1 = 1.0;
+    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+    const double q[4] = {from.x() - box.left(), box.right() - from.x(), from.y() - box.top(), box.bottom() - from.y()};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0)
+                return false;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0.0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+        if (t0 > t1)
+            return false;
+    }
+    const QPointF start = from;
+    from = start + d * t0;
+    to = start + d * t1;
+    return true;
+}
+
+} // namespace
+
+FieldPainter::FieldPainter(FieldStyle style) : style_(std::move(style)) {}
+
+FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const ViewTransform &view,
+                                 const QRectF &viewport) const
+{
+    FieldPicture picture;
+    paintBackground(painter, view, viewport, picture);
+    paintField(painter, field, view, viewport, picture);
+    paintNodes(painter, field, view, viewport, picture);
+    paintAnnotations(painter, field, view, viewport, picture);
+    return picture;
+}
+
+void FieldPainter::paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport,
+                                   FieldPicture &picture) const
+{
+    painter.save();
+    painter.fillRect(viewport, style_.background);
+    const double step = niceAtLeast(kGridMinimumStep / view.scale());
+    const QRectF world = view.toWorld(viewport);
+    const double firstX = std::ceil(world.left() / step) * step;
+    const double firstY = std::ceil(world.top() / step) * step;
+    if (std::isfinite(step) && world.width() / step < kMaximumGridLines && world.height() / step < kMaximumGridLines) {
+        picture.gridStep = step;
+        painter.setRenderHint(QPainter::Antialiasing, false);
+        painter.setPen(QPen(style_.grid, 0.0));
+        for (double x = firstX; x <= world.right(); x += step) {
+            const double px = std::round(view.toScreen({x, 0.0}).x());
+            painter.drawLine(QPointF(px, viewport.top()), QPointF(px, viewport.bottom()));
+        }
+        for (double y = firstY; y <= world.bottom(); y += step) {
+            const double py = std::round(view.toScreen({0.0, y}).y());
+            painter.drawLine(QPointF(viewport.left(), py), QPointF(viewport.right(), py));
+        }
+    }
+    painter.restore();
+}
+
+void FieldPainter::paintField(QPainter &painter, const Field &field, const ViewTransform &view,
+                              const QRectF &viewport, FieldPicture &picture) const
+{
+    QPolygonF screen;
+    for (const Vec2 &p : field.boundary)
+        if (isFinite(p))
+            screen << view.toScreen(toQPointF(p));
+    picture.boundary = screen;
+    if (screen.isEmpty())
+        return;
+
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    QPen outline(style_.boundary, style_.boundaryWidth);
+    outline.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(outline);
+    painter.setBrush(style_.fill);
+    if (screen.size() >= 3)
+        painter.drawPolygon(clippedToView(screen, viewport));
+    else if (screen.size() == 2)
+        painter.drawLine(screen[0], screen[1]);
+
+    // The guiding edge, node 1 -> node 2: the return passes run parallel to it and the
+    // loops start along it (Shieh 1993, rule 8).
+    if (field.boundary.size() >= 2 && isFinite(field.boundary[0]) && isFinite(field.boundary[1])) {
+        const QPointF a = view.toScreen(toQPointF(field.boundary[0]));
+        const QPointF b = view.toScreen(toQPointF(field.boundary[1]));
+        QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
+        edge.setCapStyle(Qt::RoundCap);
+        painter.setPen(edge);
+        QPointF from = a, to = b;
+        if (clipSegment(viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack), from, to)) {
+            painter.drawLine(from, to);
+            picture.guidingEdgeDrawn = true;
+            const QPointF direction = unit(b - a);
+            if (length(b - a) > 3.0 * kArrowLength) {
+                const QPointF tip = (a + b) / 2.0 + direction * (kArrowLength / 2.0);
+                const QPointF side(-direction.y(), direction.x());
+                const QPolygonF arrow {tip, tip - direction * kArrowLength + side * (kArrowLength * 0.55),
+                                       tip - direction * kArrowLength - side * (kArrowLength * 0.55)};
+                painter.setPen(QPen(style_.guidingEdge.darker(130), 1.0));
+                painter.setBrush(style_.guidingEdge);
+                painter.drawPolygon(arrow);
+            }
+        }
+    }
+    painter.restore();
+}
+
+void FieldPainter::paintNodes(QPainter &painter, const Field &field, const ViewTransform &view,
+                              const QRectF &viewport, FieldPicture &picture) const
+{
+    struct Node { int number; QPointF at; };
+    QList<Node> nodes;
+    for (std::size_t i = 0; i < field.boundary.size(); ++i)
+        if (isFinite(field.boundary[i]))
+            nodes.push_back({int(i) + 1, view.toScreen(toQPointF(field.boundary[i]))});
+    if (nodes.isEmpty())
+        return;
+
+    QPolygonF screen;
+    for (const Node &node : nodes)
+        screen << node.at;
+    // Positive: the interior lies to the left of each edge in screen coordinates.
+    const double sense = twiceSignedArea(screen) >= 0.0 ? 1.0 : -1.0;
+    const QRectF visible = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    const QFontMetricsF metrics(font);
+
+    const qsizetype n = nodes.size();
+    // Numbers 1 and 2 name the guiding edge: draw them first so they always win a place.
+    QList<qsizetype> order;
+    for (qsizetype i = 0; i < n; ++i)
+        order << i;
+    std::stable_sort(order.begin(), order.end(), [&](qsizetype l, qsizetype r) {
+        return (nodes[l].number <= 2) > (nodes[r].number <= 2);
+    });
+
+    QList<QRectF> taken;
+    for (const qsizetype i : order) {
+        const Node &node = nodes[i];
+        if (!visible.contains(node.at))
+            continue;
+        const QPointF before = nodes[(i + n - 1) % n].at;
+        const QPointF after = nodes[(i + 1) % n].at;
+        // Outward: the bisector of the two edges' outward normals.
+        const QPointF e0 = unit(node.at - before);
+        const QPointF e1 = unit(after - node.at);
+        QPointF outward = unit(QPointF(e0.y(), -e0.x()) * sense + QPointF(e1.y(), -e1.x()) * sense);
+        if (length(outward) == 0.0)
+            outward = n >= 2 ? unit(QPointF(e0.y(), -e0.x()) * sense) : QPointF(0.0, -1.0);
+        if (length(outward) == 0.0)
+            outward = QPointF(0.0, -1.0);
+
+        const QString text = QLocale().toString(node.number);
+        const QSizeF size(metrics.horizontalAdvance(text) + 2 * kLabelPadding, metrics.height() + kLabelPadding);
+        // Distance from the node to the box centre so the box just clears the marker.
+        const double reach = style_.nodeRadius + kLabelGap
+            + 0.5 * std::min(size.width() / std::max(std::abs(outward.x()), 1e-9),
+                             size.height() / std::max(std::abs(outward.y()), 1e-9));
+        QRectF box(QPointF(), size);
+        box.moveCenter(node.at + outward * reach);
+        const bool overlaps = std::any_of(taken.begin(), taken.end(), [&](const QRectF &r) { return r.intersects(box); });
+
+        const bool start = node.number == 1;
+        painter.setPen(QPen(style_.node, 1.5));
+        painter.setBrush(start ? style_.guidingEdge : QColor(Qt::white));
+        painter.drawEllipse(node.at, style_.nodeRadius, style_.nodeRadius);
+        if (overlaps)
+            continue;
+        taken << box;
+        QColor back(Qt::white);
+        back.setAlpha(225);
+        painter.setPen(QPen(start ? style_.guidingEdge : style_.node, 1.0));
+        painter.setBrush(back);
+        painter.drawRoundedRect(box, 3.0, 3.0);
+        painter.setPen(style_.text);
+        painter.drawText(box, Qt::AlignCenter, text);
+        picture.nodeNumbers << node.number;
+        picture.nodes << node.at;
+        picture.nodeLabels << box;
+    }
+    painter.restore();
+}
+
+void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const ViewTransform &view,
+                                    const QRectF &viewport, FieldPicture &picture) const
+{
+    if (field.boundary.empty())
+        return;
+    const QLocale locale;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const QFont baseFont = painter.font();
+    const QFontMetricsF baseMetrics(baseFont);
+    const double m = style_.margin;
+
+    // Title: the field's name, then its area and corner count.
+    QFont titleFont = baseFont;
+    titleFont.setBold(true);
+    titleFont.setPointSizeF(baseFont.pointSizeF() > 0 ? baseFont.pointSizeF() * 1.2 : 12.0);
+    const QFontMetricsF titleMetrics(titleFont);
+    const QString name = field.name.empty() ? tr("Unnamed field") : QString::fromStdString(field.name);
+    const double area = field.area();
+    const int corners = int(field.boundary.size());
+    const QString facts = std::isfinite(area)
+        ? tr("Area %1 · %n corner(s)", nullptr, corners).arg(areaText(area, locale))
+        : tr("%n corner(s)", nullptr, corners);
+    const double titleWidth = std::max(titleMetrics.horizontalAdvance(name), baseMetrics.horizontalAdvance(facts));
+    const QRectF titleBox(viewport.left() + m, viewport.top() + m, titleWidth + 2 * kLabelPadding * 2,
+                          titleMetrics.height() + baseMetrics.height() + 2 * kLabelPadding);
+    QColor back = style_.background;
+    back.setAlpha(220);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(back);
+    painter.drawRoundedRect(titleBox, 4.0, 4.0);
+    painter.setFont(titleFont);
+    painter.setPen(style_.text);
+    const QRectF inner = titleBox.adjusted(2 * kLabelPadding, kLabelPadding, 0, 0);
+    painter.drawText(QRectF(inner.topLeft(), QSizeF(inner.width(), titleMetrics.height())),
+                     Qt::AlignLeft | Qt::AlignVCenter, name);
+    painter.setFont(baseFont);
+    painter.setPen(style_.mutedText);
+    painter.drawText(QRectF(inner.left(), inner.top() + titleMetrics.height(), inner.width(), baseMetrics.height()),
+                     Qt::AlignLeft | Qt::AlignVCenter, facts);
+
+    // Scale bar, bottom left: two halves, black and white, as on a map.
+    const double barLength = niceLength(kScaleBarMaximumLength / view.scale());
+    const double barPixels = barLength * view.scale();
+    if (std::isfinite(barPixels) && barPixels >= 1.0) {
+        const QRectF bar(viewport.left() + m + 2 * kLabelPadding, viewport.bottom() - m - kScaleBarHeight,
+                         barPixels, kScaleBarHeight);
+        const QString label = lengthText(barLength, locale);
+        const QRectF labelBox(bar.left(), bar.top() - baseMetrics.height() - 2.0,
+                              std::max(bar.width(), baseMetrics.horizontalAdvance(label)), baseMetrics.height());
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(back);
+        painter.drawRoundedRect(labelBox.united(bar).adjusted(-2 * kLabelPadding, -kLabelPadding, 2 * kLabelPadding,
+                                                              kLabelPadding),
+                                4.0, 4.0);
+        painter.setRenderHint(QPainter::Antialiasing, false);
+        painter.setPen(QPen(style_.text, 1.0));
+        painter.setBrush(style_.text);
+        painter.drawRect(QRectF(bar.left(), bar.top(), bar.width() / 2.0, bar.height()));
+        painter.setBrush(Qt::white);
+        painter.drawRect(QRectF(bar.left() + bar.width() / 2.0, bar.top(), bar.width() / 2.0, bar.height()));
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        painter.drawText(labelBox, Qt::AlignLeft | Qt::AlignBottom, label);
+        picture.scaleBarLength = barLength;
+        picture.scaleBar = bar;
+    }
+
+    // Legend, bottom right: what the orange edge means.
+    if (picture.guidingEdgeDrawn) {
+        const QString legend = tr("guiding edge (corner 1 → 2)");
+        const double sample = 24.0;
+        const double width = sample + 6.0 + baseMetrics.horizontalAdvance(legend);
+        const QRectF box(viewport.right() - m - width - 4 * kLabelPadding, viewport.bottom() - m - baseMetrics.height(),
+                         width + 4 * kLabelPadding, baseMetrics.height());
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(back);
+        painter.drawRoundedRect(box.adjusted(0, -kLabelPadding, 0, kLabelPadding), 4.0, 4.0);
+        QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
+        edge.setCapStyle(Qt::RoundCap);
+        painter.setPen(edge);
+        const double y = box.center().y();
+        const double x0 = box.left() + 2 * kLabelPadding + style_.guidingEdgeWidth / 2.0;
+        painter.drawLine(QPointF(x0, y), QPointF(x0 + sample - style_.guidingEdgeWidth, y));
+        painter.setPen(style_.text);
+        painter.drawText(QRectF(x0 + sample + 6.0 - style_.guidingEdgeWidth / 2.0, box.top(), width, box.height()),
+                         Qt::AlignLeft | Qt::AlignVCenter, legend);
+    }
+    painter.restore();
+}
+
+QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font) const
+{
+    const QFontMetricsF metrics(font);
+    QFont titleFont = font;
+    titleFont.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 1.2 : 12.0);
+    // Room for a two-digit node number beside its marker.
+    const double labelRoom = style_.nodeRadius + kLabelGap + metrics.horizontalAdvance(QStringLiteral("00"))
+        + 2 * kLabelPadding;
+    const double top = style_.margin + QFontMetricsF(titleFont).height() + metrics.height() + 2 * kLabelPadding;
+    const double bottom = style_.margin + kScaleBarHeight + metrics.height() + 2 * kLabelPadding;
+    QRectF area = viewport.adjusted(style_.margin + labelRoom, top + labelRoom / 2.0,
+                                    -(style_.margin + labelRoom), -(bottom + labelRoom / 2.0));
+    if (area.width() < 1.0 || area.height() < 1.0) {
+        area = QRectF(QPointF(), QSizeF(std::max(area.width(), 1.0), std::max(area.height(), 1.0)));
+        area.moveCenter(viewport.center());
+    }
+    return area;
+}
+
+QRectF FieldPainter::bounds(const Field &field)
+{
+    bool any = false;
+    double minX = 0, minY = 0, maxX = 0, maxY = 0;
+    for (const Vec2 &p : field.boundary) {
+        if (!isFinite(p))
+            continue;
+        if (!any) {
+            minX = maxX = p.x();
+            minY = maxY = p.y();
+            any = true;
+        }
+        minX = std::min(minX, p.x());
+        maxX = std::max(maxX, p.x());
+        minY = std::min(minY, p.y());
+        maxY = std::max(maxY, p.y());
+    }
+    if (!any)
+        return {};
+    return QRectF(QPointF(minX, minY), QPointF(maxX, maxY));
+}
+
+double FieldPainter::niceLength(double maximum)
+{
+    if (!(maximum > 0.0) || !std::isfinite(maximum))
+        return 0.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(maximum)));
+    for (const double leading : {5.0, 2.0, 1.0})
+        if (leading * decade <= maximum * (1.0 + 1e-12))
+            return leading * decade;
+    return decade / 2.0;
+}
+
+QString FieldPainter::areaText(double squareMetres, const QLocale &locale)
+{
+    if (squareMetres >= kSquareMetresPerHectare)
+        return tr("%1 ha (%2 m²)")
+            .arg(locale.toString(squareMetres / kSquareMetresPerHectare, 'f', 2), locale.toString(squareMetres, 'f', 0));
+    return tr("%1 m²").arg(locale.toString(squareMetres, 'f', squareMetres < 10.0 ? 2 : 0));
+}
+
+QString FieldPainter::lengthText(double metres, const QLocale &locale)
+{
+    if (metres >= kMetresPerKilometre)
+        return tr("%1 km").arg(locale.toString(metres / kMetresPerKilometre, 'g', 6));
+    return tr("%1 m").arg(locale.toString(metres, 'g', 6));
+}
+
+} // namespace furrow

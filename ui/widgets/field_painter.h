@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "model/field.h"
+#include "widgets/view_transform.h"
+
+#include <QColor>
+#include <QCoreApplication>
+#include <QList>
+#include <QPointF>
+#include <QPolygonF>
+#include <QRectF>
+#include <QString>
+
+class QLocale;
+class QPainter;
+
+namespace furrow {
+
+/// Colours and sizes of a drawn field. Fixed "paper" colours, so that the screen and
+/// exported pictures look the same.
+struct FieldStyle {
+    QColor background {0xfb, 0xfa, 0xf5};
+    QColor grid {0xe4, 0xe2, 0xd8};
+    QColor fill {0xdc, 0xe9, 0xc6};
+    QColor boundary {0x3d, 0x5a, 0x25};
+    QColor guidingEdge {0xd3, 0x5f, 0x16};
+    QColor node {0x2b, 0x2b, 0x2b};
+    QColor text {0x22, 0x22, 0x22};
+    QColor mutedText {0x5c, 0x5c, 0x5c};
+    double boundaryWidth {2.0};    // [px]
+    double guidingEdgeWidth {5.0}; // [px]
+    double nodeRadius {4.5};       // [px]
+    double margin {12.0};          // [px] between the picture's edge and its annotations
+};
+
+/// What one paint drew, in pixels: for hit-testing (later the field editor) and for tests.
+struct FieldPicture {
+    QPolygonF boundary;            ///< the finite vertices on screen, in input order
+    QList<int> nodeNumbers;        ///< the 1-based number drawn at each node
+    QList<QPointF> nodes;          ///< where each numbered node was drawn
+    QList<QRectF> nodeLabels;      ///< the box of each number
+    bool guidingEdgeDrawn {false};
+    double scaleBarLength {0.0};   ///< [m] 0 when no scale bar was drawn
+    QRectF scaleBar;               ///< the bar itself, without its label
+    double gridStep {0.0};         ///< [m] 0 when no grid was drawn
+};
+
+/// Draws a field to scale through a ViewTransform: one routine for the screen and for
+/// exported pictures (after LabPlot's exportPaint). The layers are separate so that the
+/// path view can put the path between the field and its nodes.
+class FieldPainter {
+    Q_DECLARE_TR_FUNCTIONS(FieldPainter)
+
+public:
+    explicit FieldPainter(FieldStyle style = {});
+
+    const FieldStyle &style() const { return style_; }
+
+    /// Every layer in order; `viewport` is the whole picture in pixels.
+    FieldPicture paint(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport) const;
+
+    void paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const;
+    void paintField(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
+                    FieldPicture &picture) const;
+    void paintNodes(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
+                    FieldPicture &picture) const;
+    /// Title (name and area), scale bar and legend, in pixels on top of everything.
+    void paintAnnotations(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
+                          FieldPicture &picture) const;
+
+    /// The part of `viewport` the field itself should be fitted into: without the title band,
+    /// the scale bar band and room for the node numbers.
+    QRectF fieldArea(const QRectF &viewport, const QFont &font) const;
+
+    /// Bounding box of the finite vertices [m]; null when there are none.
+    static QRectF bounds(const Field &field);
+    /// The longest 1, 2 or 5 × 10^k metres not longer than `maximum` [m].
+    static double niceLength(double maximum);
+    /// "1.33 ha (13,300 m²)" or "870 m²".
+    static QString areaText(double squareMetres, const QLocale &locale);
+    /// "50 m" or "2 km".
+    static QString lengthText(double metres, const QLocale &locale);
+
+private:
+    FieldStyle style_;
+};
+
+} // namespace furrow

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/field_view.h"
+
+#include "widgets/project_document.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QResizeEvent>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace furrow {
+
+namespace {
+
+constexpr double kDegreesPerNotch = 15.0;
+constexpr double kEighthsOfDegree = 8.0; // QWheelEvent::angleDelta() is in 1/8 degree
+constexpr double kKeyPanFraction = 0.1;  // of the view's size per arrow key
+
+} // namespace
+
+FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(parent), document_(document)
+{
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setCursor(Qt::CrossCursor);
+    setAccessibleName(tr("Field view"));
+    connect(document_, &ProjectDocument::projectReplaced, this, &FieldView::onProjectReplaced);
+    connect(document_, &ProjectDocument::fieldChanged, this, &FieldView::onFieldChanged);
+    view_ = fittedTransform();
+}
+
+QRectF FieldView::fieldArea() const { return painter_.fieldArea(QRectF(rect()), font()); }
+
+QSize FieldView::sizeHint() const { return {800, 600}; }
+
+QSize FieldView::minimumSizeHint() const { return {240, 180}; }
+
+ViewTransform FieldView::fittedTransform() const
+{
+    return ViewTransform::fitting(FieldPainter::bounds(document_->field()), fieldArea());
+}
+
+void FieldView::setViewTransform(const ViewTransform &view)
+{
+    view_ = view;
+    update();
+    emit viewTransformChanged();
+}
+
+void FieldView::fitToField()
+{
+    fitted_ = true;
+    setViewTransform(fittedTransform());
+}
+
+void FieldView::zoomIn() { zoomAt(QRectF(rect()).center(), kZoomPerNotch); }
+
+void FieldView::zoomOut() { zoomAt(QRectF(rect()).center(), 1.0 / kZoomPerNotch); }
+
+void FieldView::zoomAt(QPointF pixel, double factor)
+{
+    if (!std::isfinite(factor) || factor <= 0.0)
+        return;
+    // Never so far out that the field is lost in the middle of the window.
+    const double smallest = fittedTransform().scale() / kMaximumZoomOut;
+    if (factor < 1.0 && view_.scale() * factor < smallest)
+        factor = std::min(1.0, smallest / view_.scale());
+    if (factor == 1.0)
+        return;
+    fitted_ = false;
+    setViewTransform(view_.zoomedAt(pixel, factor));
+}
+
+void FieldView::onProjectReplaced() { fitted_ = true; }
+
+void FieldView::onFieldChanged()
+{
+    if (fitted_)
+        view_ = fittedTransform();
+    update();
+    emit viewTransformChanged();
+}
+
+void FieldView::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    const QRectF viewport(rect());
+    const Field &field = document_->field();
+    picture_ = painter_.paint(painter, field, view_, viewport);
+    if (field.boundary.empty()) {
+        painter.setPen(painter_.style().mutedText);
+        painter.drawText(viewport, Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("No field yet.\nOpen a field (.csv, .geojson) or a project (.furrow) with File ▸ Open."));
+    }
+}
+
+void FieldView::resizeEvent(QResizeEvent *event)
+{
+    if (fitted_) {
+        view_ = fittedTransform();
+    } else if (event->oldSize().isValid()) {
+        // Keep what was in the middle in the middle.
+        const QSizeF grown = QSizeF(event->size() - event->oldSize()) / 2.0;
+        view_ = view_.panned({grown.width(), grown.height()});
+    }
+    emit viewTransformChanged();
+    QWidget::resizeEvent(event);
+}
+
+void FieldView::wheelEvent(QWheelEvent *event)
+{
+    const QPoint angle = event->angleDelta();
+    const double eighths = angle.y() != 0 ? angle.y() : angle.x();
+    if (eighths == 0.0) {
+        event->ignore();
+        return;
+    }
+    const double notches = eighths / kEighthsOfDegree / kDegreesPerNotch;
+    zoomAt(event->position(), std::pow(kZoomPerNotch, notches));
+    event->accept();
+}
+
+void FieldView::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
+        dragFrom_ = event->position();
+        setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QWidget::mousePressEvent(event);
+}
+
+void FieldView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (dragFrom_) {
+        const QPointF delta = event->position() - *dragFrom_;
+        dragFrom_ = event->position();
+        if (!delta.isNull()) {
+            fitted_ = false;
+            setViewTransform(view_.panned(delta));
+        }
+    }
+    emit cursorMoved(view_.toWorld(event->position()));
+}
+
+void FieldView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (dragFrom_ && (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton)) {
+        dragFrom_.reset();
+        setCursor(Qt::CrossCursor);
+        event->accept();
+        return;
+    }
+    QWidget::mouseReleaseEvent(event);
+}
+
+void FieldView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::LeftButton) {
+        dragFrom_.reset();
+        setCursor(Qt::CrossCursor);
+        fitToField();
+        event->accept();
+        return;
+    }
+    QWidget::mouseDoubleClickEvent(event);
+}
+
+void FieldView::leaveEvent(QEvent *event)
+{
+    emit cursorLeft();
+    QWidget::leaveEvent(event);
+}
+
+void FieldView::keyPressEvent(QKeyEvent *event)
+{
+    const QSizeF step = QSizeF(size()) * kKeyPanFraction;
+    switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        zoomIn();
+        break;
+    case Qt::Key_Minus:
+        zoomOut();
+        break;
+    case Qt::Key_Left:
+        fitted_ = false;
+        setViewTransform(view_.panned({step.width(), 0.0}));
+        break;
+    case Qt::Key_Right:
+        fitted_ = false;
+        setViewTransform(view_.panned({-step.width(), 0.0}));
+        break;
+    case Qt::Key_Up:
+        fitted_ = false;
+        setViewTransform(view_.panned({0.0, step.height()}));
+        break;
+    case Qt::Key_Down:
+        fitted_ = false;
+        setViewTransform(view_.panned({0.0, -step.height()}));
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+} // namespace furrow

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "widgets/field_painter.h"
+#include "widgets/view_transform.h"
+
+#include <QPointF>
+#include <QWidget>
+
+#include <optional>
+
+namespace furrow {
+
+class ProjectDocument;
+
+/// The field drawn to scale: numbered corners, the guiding edge, a scale bar, name and area.
+///
+/// Wheel zooms around the cursor, dragging pans, a double click fits the field again. The
+/// view only listens to the document. Its own paintEvent with a ViewTransform (rather than
+/// QGraphicsView) keeps one exact mapping that the path view, playback and the field editor
+/// will share, and one paint routine (FieldPainter) for the screen and for exports.
+class FieldView : public QWidget {
+    Q_OBJECT
+
+public:
+    /// Each wheel notch (15°) zooms by this factor.
+    static constexpr double kZoomPerNotch = 1.25;
+    /// Zooming out stops when the field is this many times smaller than fitted.
+    static constexpr double kMaximumZoomOut = 20.0;
+
+    explicit FieldView(ProjectDocument *document, QWidget *parent = nullptr);
+
+    const ViewTransform &viewTransform() const { return view_; }
+    /// Whether the view follows the window (fitted) or the user's zoom and pan.
+    bool isFitted() const { return fitted_; }
+    /// What the last paint drew (positions in widget pixels).
+    const FieldPicture &picture() const { return picture_; }
+    /// The part of the widget the field is fitted into.
+    QRectF fieldArea() const;
+
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+public slots:
+    void fitToField();
+    void zoomIn();
+    void zoomOut();
+    /// Zooms by `factor` keeping the world point under `pixel` in place.
+    void zoomAt(QPointF pixel, double factor);
+
+signals:
+    /// The cursor is over the view at this point of the local plane. [m]
+    void cursorMoved(QPointF metres);
+    void cursorLeft();
+    void viewTransformChanged();
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+
+private:
+    void onProjectReplaced();
+    void onFieldChanged();
+    void setViewTransform(const ViewTransform &view);
+    ViewTransform fittedTransform() const;
+
+    ProjectDocument *document_;
+    FieldPainter painter_;
+    ViewTransform view_;
+    bool fitted_ {true};
+    std::optional<QPointF> dragFrom_;
+    FieldPicture picture_;
+};
+
+} // namespace furrow
