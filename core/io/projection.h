@@ -5,6 +5,7 @@
 #include "io/loaded.h"
 #include "model/field.h"
 
+#include <string>
 #include <vector>
 
 namespace furrow {
@@ -19,5 +20,14 @@ Loaded<Projected> projectToLocal(const std::vector<Vec2> &longitudeLatitude);
 
 /// Back from the local plane to WGS 84 longitude/latitude (degrees), for exports.
 Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const GeoReference &reference);
+
+/// The PROJ definition of the local plane Furrow uses around a point: a transverse
+/// Mercator (conformal, so angles on the field are kept) with scale 1 on the meridian
+/// through the point and the point at (0,0), on the WGS 84 datum.
+std::string localPlaneDefinition(double originLongitude, double originLatitude);
+
+/// Problems with a reference read from a file: an origin that is not on the Earth, or a
+/// projection PROJ cannot use. Empty when exports can go back to WGS 84 through it.
+Problems checkGeoReference(const GeoReference &reference);
 
 } // namespace furrow
