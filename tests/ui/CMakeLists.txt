@@ -4,3 +4,4 @@
 furrow_add_test(view_transform_test SOURCES view_transform_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(project_document_test SOURCES project_document_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(field_view_test SOURCES field_view_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_ui)

@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: starts on the paper's example field drawn whole and to scale; a file that
+// cannot be opened is explained (the exact problem, where it is) and the current project
+// stays; the status bar shows the cursor in metres; the window remembers its size.
+#include "io/field_import.h"
+#include "model/field.h"
+#include "text/problem_text.h"
+#include "widgets/field_view.h"
+#include "widgets/main_window.h"
+#include "widgets/project_document.h"
+
+#include <QFile>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QWindow>
+
+#include <cmath>
+
+using namespace furrow;
+
+Q_DECLARE_METATYPE(furrow::ProblemCode)
+
+namespace {
+
+double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &content)
+{
+    const QString path = dir.filePath(name);
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(content) != content.size())
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
+}
+
+bool sameBoundary(const Field &a, const Field &b)
+{
+    if (a.boundary.size() != b.boundary.size())
+        return false;
+    for (std::size_t i = 0; i < a.boundary.size(); ++i)
+        if ((a.boundary[i] - b.boundary[i]).norm() > 1e-9)
+            return false;
+    return true;
+}
+
+QMessageBox *problemBox(QWidget *window) { return window->findChild<QMessageBox *>(QStringLiteral("problemMessageBox")); }
+
+} // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+
+    void showsExampleField();
+    void badFileIsExplainedAndProjectKept_data();
+    void badFileIsExplainedAndProjectKept();
+    void opensFieldFile();
+    void warningsAreShownButFileOpens();
+    void statusBarShowsCursorInMetres();
+    void remembersGeometry();
+    void menusHoldStandardActions();
+};
+
+void MainWindowTest::initTestCase()
+{
+    // Never the user's settings: own names, and Qt's test locations.
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("FurrowTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("furrow-main-window-test"));
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+}
+
+void MainWindowTest::init() { QSettings().clear(); }
+
+void MainWindowTest::showsExampleField()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    FieldView *view = window.fieldView();
+    view->repaint();
+
+    // The hexagon of Shieh (1993), Table 1, node 5 corrected to (95, 10) m.
+    QVERIFY(sameBoundary(window.document()->field(), shiehHexagonField()));
+    QVERIFY(window.document()->fileName().isEmpty()); // the bundled example is not a file to save over
+
+    const ViewTransform &mapping = view->viewTransform();
+    const QPointF o = mapping.toScreen({0.0, 0.0});
+    const double sx = distance(mapping.toScreen({1.0, 0.0}), o);
+    const double sy = distance(mapping.toScreen({0.0, 1.0}), o);
+    QVERIFY2(std::abs(sx - sy) <= 1e-9 * sx, qPrintable(QStringLiteral("%1 vs %2 px/m").arg(sx).arg(sy)));
+
+    const FieldPicture &picture = view->picture();
+    QCOMPARE(picture.nodeNumbers.size(), 6);
+    QCOMPARE(picture.nodeNumbers, (QList<int> {1, 2, 3, 4, 5, 6}));
+    const QRectF inside(view->rect());
+    QVERIFY(inside.contains(picture.boundary.boundingRect()));
+    for (const QRectF &label : picture.nodeLabels)
+        QVERIFY(inside.contains(label));
+    QVERIFY(picture.guidingEdgeDrawn);
+
+    const QString name = window.document()->displayName();
+    QVERIFY(!name.isEmpty() && name != QStringLiteral("Untitled"));
+    QCOMPARE(window.windowHandle()->title(), QStringLiteral("%1 — Furrow").arg(name));
+}
+
+void MainWindowTest::badFileIsExplainedAndProjectKept_data()
+{
+    QTest::addColumn<QString>("fileName");
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<ProblemCode>("code");
+    QTest::addColumn<int>("line");
+
+    QTest::newRow("CSV with a word for a number") << "words.csv" << QByteArray("x,y\n0,0\n100,abc\n100,100\n")
+                                                  << ProblemCode::CsvBadNumber << 3;
+    QTest::newRow("CSV with three columns") << "columns.csv" << QByteArray("0,0\n100,0,7\n100,100\n")
+                                            << ProblemCode::CsvWrongColumnCount << 2;
+    // Corner 4 (50,20) turns the wrong way; it is on line 4 of the file.
+    QTest::newRow("non-convex field") << "notch.csv" << QByteArray("0,0\n100,0\n100,100\n50,20\n0,100\n")
+                                      << ProblemCode::FieldNotConvex << 4;
+    QTest::newRow("empty file") << "empty.geojson" << QByteArray() << ProblemCode::FileEmpty << 0;
+    QTest::newRow("broken JSON") << "broken.furrow" << QByteArray("{\"schema_version\": 1,\n  \"field\": [\n")
+                                 << ProblemCode::JsonSyntax << 3;
+    QTest::newRow("newer project") << "future.furrow" << QByteArray("{\"schema_version\": 99}\n")
+                                   << ProblemCode::SchemaVersionUnsupported << 1;
+    QTest::newRow("unknown extension") << "field.txt" << QByteArray("0,0\n1,0\n0,1\n")
+                                       << ProblemCode::FileFormatUnknown << 0;
+    QTest::newRow("missing file") << "" << QByteArray() << ProblemCode::FileUnreadable << 0;
+}
+
+void MainWindowTest::badFileIsExplainedAndProjectKept()
+{
+    QFETCH(QString, fileName);
+    QFETCH(QByteArray, content);
+    QFETCH(ProblemCode, code);
+    QFETCH(int, line);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = fileName.isEmpty() ? dir.filePath(QStringLiteral("nowhere.csv")) : writeFile(dir, fileName, content);
+
+    // The exact problem core reports for this file.
+    const Loaded<Project> expected = furrow::openFile(QFile::encodeName(path).toStdString());
+    QVERIFY(!expected.ok());
+    QVERIFY(!expected.problems.empty());
+    const Problem &problem = expected.problems.front();
+    QCOMPARE(problem.code, code);
+    QCOMPARE(problem.line, line);
+
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString titleBefore = window.windowHandle()->title();
+    QVERIFY(!problemBox(&window));
+
+    QVERIFY(!window.openFile(path));
+
+    QMessageBox *box = problemBox(&window);
+    QVERIFY(box);
+    QVERIFY(box->isVisible());
+    QCOMPARE(box->icon(), QMessageBox::Critical);
+    const QString text = box->text();
+    const QString baseName = QFileInfo(path).fileName();
+    QVERIFY2(text.contains(ProblemText::message(problem)), qPrintable(text));
+    QVERIFY2(text.contains(baseName), qPrintable(text));
+    if (line > 0)
+        QVERIFY2(text.contains(QStringLiteral("%1:%2").arg(baseName).arg(line)), qPrintable(text));
+    QVERIFY(text.contains(QStringLiteral("The current project was kept.")));
+    QVERIFY(box->detailedText().contains(ProblemText::line(problem)));
+
+    // The example is still there, untouched.
+    QVERIFY(sameBoundary(window.document()->field(), shiehHexagonField()));
+    QVERIFY(window.document()->fileName().isEmpty());
+    QVERIFY(!window.document()->isModified());
+    QCOMPARE(window.windowHandle()->title(), titleBefore);
+    box->close();
+}
+
+void MainWindowTest::opensFieldFile()
+{
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("square.csv"), "x;y\n0;0\n100;0\n100;100\n0;100\n");
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openFile(path));
+    QVERIFY(!problemBox(&window));
+    QCOMPARE(window.document()->field().boundary.size(), std::size_t(4));
+    QCOMPARE(window.document()->fileName(), QFileInfo(path).absoluteFilePath());
+    QCOMPARE(window.windowHandle()->title(), QStringLiteral("%1 — Furrow").arg(window.document()->displayName()));
+    QCOMPARE(window.document()->displayName(), QStringLiteral("square"));
+    window.fieldView()->repaint();
+    QCOMPARE(window.fieldView()->picture().nodeNumbers, (QList<int> {1, 2, 3, 4}));
+    // A 100 m square stays square on screen.
+    const QRectF drawn = window.fieldView()->picture().boundary.boundingRect();
+    QVERIFY(std::abs(drawn.width() - drawn.height()) < 1e-9);
+}
+
+void MainWindowTest::warningsAreShownButFileOpens()
+{
+    // A 100 m square near 42.5 N 26.5 E with a hole: Furrow takes the outer ring and says so.
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("holed.geojson"), R"({
+  "type": "Polygon",
+  "coordinates": [
+    [[26.5, 42.5], [26.5012, 42.5], [26.5012, 42.5009], [26.5, 42.5009], [26.5, 42.5]],
+    [[26.5004, 42.5003], [26.5006, 42.5003], [26.5006, 42.5005], [26.5004, 42.5003]]
+  ]
+})");
+    const Loaded<Project> expected = furrow::openFile(QFile::encodeName(path).toStdString());
+    QVERIFY(expected.ok());
+    QCOMPARE(expected.problems.size(), std::size_t(1));
+    QCOMPARE(expected.problems.front().code, ProblemCode::GeoJsonHolesIgnored);
+
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openFile(path));
+    QCOMPARE(window.document()->field().boundary.size(), std::size_t(4));
+    QMessageBox *box = problemBox(&window);
+    QVERIFY(box);
+    QCOMPARE(box->icon(), QMessageBox::Warning);
+    QVERIFY(box->text().contains(ProblemText::message(expected.problems.front())));
+    QVERIFY(!box->text().contains(QStringLiteral("kept")));
+    box->close();
+}
+
+void MainWindowTest::statusBarShowsCursorInMetres()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    FieldView *view = window.fieldView();
+    view->repaint();
+    auto *label = window.findChild<QLabel *>(QStringLiteral("cursorPosition"));
+    QVERIFY(label);
+    QVERIFY(label->text().isEmpty());
+
+    // Node 3 lies at (25, 75) m.
+    const QPointF node3 = view->picture().nodes[2];
+    QMouseEvent move(QEvent::MouseMove, node3, view->mapToGlobal(node3), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    const QRegularExpression expected(QStringLiteral(R"(^x 25(\.0+)? m, y 75(\.0+)? m$)"));
+    QVERIFY2(expected.match(label->text()).hasMatch(), qPrintable(label->text()));
+
+    QEvent leave(QEvent::Leave);
+    QApplication::sendEvent(view, &leave);
+    QVERIFY(label->text().isEmpty());
+}
+
+void MainWindowTest::remembersGeometry()
+{
+    const QSize size(930, 610);
+    {
+        MainWindow first;
+        first.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&first));
+        first.resize(size);
+        QTRY_COMPARE(first.size(), size);
+        QVERIFY(first.close());
+    }
+    QVERIFY(QSettings().contains(QStringLiteral("mainWindow/geometry")));
+    MainWindow second;
+    QCOMPARE(second.size(), size);
+}
+
+void MainWindowTest::menusHoldStandardActions()
+{
+    MainWindow window;
+    const auto action = [&](const char *name) { return window.findChild<QAction *>(QLatin1String(name)); };
+    QVERIFY(action("actionOpen"));
+    QCOMPARE(action("actionOpen")->shortcut(), QKeySequence(QKeySequence::Open));
+    QCOMPARE(action("actionQuit")->shortcut(), QKeySequence(QKeySequence::Quit));
+    QVERIFY(action("actionFit"));
+    QVERIFY(action("actionAbout"));
+    // Each icon is there even without a desktop icon theme (the bundled fallback).
+    for (const char *name : {"actionOpen", "actionQuit", "actionFit", "actionZoomIn", "actionZoomOut", "actionAbout"})
+        QVERIFY2(!action(name)->icon().pixmap(QSize(16, 16)).isNull(), name);
+    QStringList menus;
+    for (QAction *menu : window.menuBar()->actions())
+        menus << menu->text();
+    QCOMPARE(menus, (QStringList {QStringLiteral("&File"), QStringLiteral("&View"), QStringLiteral("&Help")}));
+
+    // Fit returns to the whole field after zooming.
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const double fitted = window.fieldView()->viewTransform().scale();
+    action("actionZoomIn")->trigger();
+    QVERIFY(std::abs(window.fieldView()->viewTransform().scale() / fitted - FieldView::kZoomPerNotch) < 1e-9);
+    action("actionFit")->trigger();
+    QVERIFY(std::abs(window.fieldView()->viewTransform().scale() - fitted) < 1e-9 * fitted);
+}
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
