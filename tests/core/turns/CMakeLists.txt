@@ -1,1 +1,5 @@
-# tests of turns
+# SPDX-License-Identifier: GPL-3.0-or-later
+# tests of the turn library (core/turns)
+furrow_add_test(test_trailed_turns SOURCES test_trailed_turns.cpp turn_invariants.h)
+furrow_add_test(test_pass_end_turns SOURCES test_pass_end_turns.cpp turn_invariants.h)
+furrow_add_test(test_corner_turns SOURCES test_corner_turns.cpp turn_invariants.h)
