@@ -9,16 +9,16 @@
     </message>
     <message numerus="yes">
         <source>Area %1 · %n corner(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Area %1 · %n corner</numerusform>
+            <numerusform>Area %1 · %n corners</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n corner(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n corner</numerusform>
+            <numerusform>%n corners</numerusform>
         </translation>
     </message>
     <message>
@@ -138,9 +138,9 @@
     </message>
     <message numerus="yes">
         <source>The field boundary needs at least 3 different corners; it has %n.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>The field boundary needs at least 3 different corners; it has %n.</numerusform>
+            <numerusform>The field boundary needs at least 3 different corners; it has %n.</numerusform>
         </translation>
     </message>
     <message>
@@ -253,9 +253,9 @@
     </message>
     <message numerus="yes">
         <source>Expected 2 values (x,y in metres); found %n.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Expected 2 values (x,y in metres); found %n.</numerusform>
+            <numerusform>Expected 2 values (x,y in metres); found %n.</numerusform>
         </translation>
     </message>
     <message>
@@ -276,9 +276,9 @@
     </message>
     <message numerus="yes">
         <source>The file holds %n polygons; the first one was taken as the field.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>The file holds %n polygon; it was taken as the field.</numerusform>
+            <numerusform>The file holds %n polygons; the first one was taken as the field.</numerusform>
         </translation>
     </message>
     <message>
@@ -315,9 +315,9 @@
     </message>
     <message numerus="yes">
         <source>Reading stopped after %n problems.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Reading stopped after %n problem.</numerusform>
+            <numerusform>Reading stopped after %n problems.</numerusform>
         </translation>
     </message>
     <message>
@@ -346,6 +346,110 @@
     </message>
     <message>
         <source>%1: %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reverse (▽) turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>figure-8 turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ω turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Δ turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outer-corner turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>oblong pear-shaped turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shortened pear-shaped turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eight-shaped turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exterior angle of the corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offset between the pass ends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 needs a pass spacing of at least %2; it is %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 works only with a pass spacing of at most %2; it is %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At a headland angle of %1 the %2 works only with a kinematic length of at most %3; it is %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 needs a turning radius of at least the kinematic length, %2; the radius is %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 is not built by the %2 turn builder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 is %2; its size must be more than 0° and at most %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 is %2; its size must be more than 0° and less than %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A %1 of %2 leaves nothing of the field to work with passes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); make the headland wider.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A move between two parts of the plan leaves the field by %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -445,9 +549,9 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message numerus="yes">
         <source>… and %n more (see the details).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>… and %n more (see the details).</numerusform>
+            <numerusform>… and %n more (see the details).</numerusform>
         </translation>
     </message>
     <message>
@@ -504,6 +608,123 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>--hitch expects one of %1, not “%2”</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude) and projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validate needs at least one file; try furrow-cli validate --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: the step must be greater than 0; it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects one of %2, not “%3”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects metres or “auto”, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan takes one project file; got %1 files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs a field: give a project file or --field FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--summary expects json, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::cli::Arguments</name>
@@ -536,6 +757,52 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>A project (.furrow) or a field (.csv, .geojson) to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>std</name>
+    <message>
+        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
+
+Prints CSV with one row for every headland angle α and every turn of the turn
+library: its curved, straight and reverse parts, length, gear shifts, the minimum
+headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
+the real headland k·B and the time. A turn that cannot be built for the machine has
+feasible=0 and empty figures; the reason is printed to stderr once per turn.
+
+  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
+                        every angle must lie in [-90, 90] and not be 0. α is the angle
+                        between the headland boundary and the passes (90 for a
+                        rectangular field); negative α mirrors the turns.
+  --preset NAME         start from a preset (shieh1993, trendafilov2018);
+                        default trendafilov2018
+  --implement-width M   working width B
+  --kinematic-length M  kinematic length l_a of a trailed unit
+  --radius M            turning radius R
+  --spacing M           spacing s between neighbouring passes
+  --curve-speed KMH     speed on the arcs of a turn
+  --straight-speed KMH  speed on the forward straights of a turn
+  --reverse-speed KMH   reverse speed
+  --shift-time S        time of one gear shift between forward and reverse
+  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+        --implement-offset M, --hitch mounted|trailed
+  --help                show this help
+
+How each turn uses α:
+  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
+    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
+    extended by that straight (rule 5). At 90 they are the square turns.
+  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
+    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
+  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
+    directions (left and right); the others are mirror images and say &apos;any&apos;.
+
+Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
+
+Exit status: 0 success, 2 invalid option or machine.
+</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -12,7 +12,8 @@
 
 namespace {
 
-// Furrow's own strings (bundled) and Qt's (from the system), in the user's language.
+// Furrow's own strings (bundled) and Qt's (from the system), in the user's language. English
+// is the fallback: its translation holds the plural forms of the "%n ..." strings.
 void installTranslators(QApplication &app)
 {
     const QLocale locale;
@@ -21,7 +22,8 @@ void installTranslators(QApplication &app)
                  QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(qt);
     auto *furrow = new QTranslator(&app);
-    if (furrow->load(locale, QStringLiteral("furrow"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    if (furrow->load(locale, QStringLiteral("furrow"), QStringLiteral("_"), QStringLiteral(":/i18n"))
+        || furrow->load(QStringLiteral(":/i18n/furrow_en.qm")))
         QApplication::installTranslator(furrow);
 }
 

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The compiled translations: Bulgarian and Traditional Chinese reach the menus, the field
+// view's labels and the problem messages; English supplies the plural forms.
+#include "model/problem.h"
+#include "text/problem_text.h"
+#include "widgets/field_painter.h"
+#include "widgets/main_window.h"
+#include "widgets/project_document.h"
+
+#include <QMenu>
+#include <QMenuBar>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTranslator>
+
+using namespace furrow;
+
+namespace {
+
+QString qmFile(const QString &language) { return QStringLiteral(FURROW_QM_DIR "/furrow_%1.qm").arg(language); }
+
+// Every entry of every menu of the window, with the menu titles.
+QStringList menuTexts(const MainWindow &window)
+{
+    QStringList texts;
+    for (QAction *menuAction : window.menuBar()->actions()) {
+        texts << menuAction->text();
+        if (QMenu *menu = menuAction->menu())
+            for (QAction *action : menu->actions())
+                if (!action->isSeparator())
+                    texts << action->text();
+    }
+    return texts;
+}
+
+Problem notConvexAt(int index)
+{
+    Problem p {ProblemCode::FieldNotConvex};
+    p.index = index;
+    return p;
+}
+
+} // namespace
+
+class TranslationsTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void translatesWindowAndMessages_data();
+    void translatesWindowAndMessages();
+    void englishHasPluralForms();
+
+private:
+    QStringList englishMenus_;
+};
+
+void TranslationsTest::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("FurrowTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("furrow-translations-test"));
+    MainWindow window;
+    englishMenus_ = menuTexts(window);
+    QVERIFY(englishMenus_.size() >= 10);
+}
+
+void TranslationsTest::translatesWindowAndMessages_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QString>("fileMenu");
+    QTest::addColumn<QString>("notConvex");
+    QTest::addColumn<QString>("corners");
+    QTest::newRow("Bulgarian") << "bg" << "&Файл"
+                               << "Нивата не е изпъкнала: границата завива в обратна посока при ъгъл 4. "
+                                  "Засега могат да се планират само изпъкнали ниви."
+                               << "6 ъгъла";
+    QTest::newRow("Traditional Chinese") << "zh_TW" << "檔案(&F)"
+                                         << "田區不是凸多邊形：邊界在節點 4 處轉向錯誤。目前只能規劃凸多邊形田區。"
+                                         << "6 個節點";
+}
+
+void TranslationsTest::translatesWindowAndMessages()
+{
+    QFETCH(QString, language);
+    QFETCH(QString, fileMenu);
+    QFETCH(QString, notConvex);
+    QFETCH(QString, corners);
+    QTranslator translator;
+    QVERIFY2(translator.load(qmFile(language)), qPrintable(qmFile(language)));
+    QVERIFY(QCoreApplication::installTranslator(&translator));
+
+    MainWindow window;
+    const QStringList menus = menuTexts(window);
+    QCOMPARE(menus.first(), fileMenu);
+    // Every menu entry is translated: none is left in English.
+    QCOMPARE(menus.size(), englishMenus_.size());
+    for (qsizetype i = 0; i < menus.size(); ++i)
+        QVERIFY2(menus[i] != englishMenus_[i], qPrintable(englishMenus_[i]));
+
+    QCOMPARE(ProblemText::message(notConvexAt(3)), notConvex);
+    QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 6), corners);
+    QVERIFY(FieldPainter::tr("guiding edge (corner 1 → 2)") != QStringLiteral("guiding edge (corner 1 → 2)"));
+    QVERIFY(ProjectDocument::tr("Untitled") != QStringLiteral("Untitled"));
+    QVERIFY(QCoreApplication::removeTranslator(&translator));
+}
+
+void TranslationsTest::englishHasPluralForms()
+{
+    QTranslator translator;
+    QVERIFY(translator.load(qmFile(QStringLiteral("en"))));
+    QVERIFY(QCoreApplication::installTranslator(&translator));
+    QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 1), QStringLiteral("1 corner"));
+    QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 6), QStringLiteral("6 corners"));
+    QVERIFY(QCoreApplication::removeTranslator(&translator));
+}
+
+QTEST_MAIN(TranslationsTest)
+#include "translations_test.moc"
