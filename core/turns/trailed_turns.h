@@ -61,6 +61,17 @@ namespace furrow {
 /// l_a <= R sin(min(pi/2, a + asin(min(1, s/2R)))) / sin a (TurnKinematicLengthTooLong with
 /// that limit). Where a limit is passed Table 1's formula still yields a number, but no turn
 /// of that form exists: the formula is what is wrong there, not the geometry.
+///
+/// Geometry against the paper (tests/core/turns/test_trailed_turns.cpp): within the limits
+/// the pieces' curved and straight totals and deepest point equal Table 1's l_c, l_s and E
+/// to rounding. Where the paper disagrees with itself, its prose is wrong and the formulas
+/// (and so the geometry) right: eq. (5)'s text has 3 passes at small alpha and 4 at large,
+/// but E of the right shortened pear falls with alpha, so it is 4 below that angle and 3
+/// above; and "the shortened pear-shaped turn is the shortest at every alpha" fails below
+/// asin(s/2R) against the right eight (29.1 degrees for the paper's machine) and below
+/// 2 alpha R = 4 (R - l_a) against the left eight (21.7 degrees), by the paper's own Table 1.
+///
+/// TurnSide::Any builds the left turn.
 Expected<Turn, Problem> trailedTurn(TurnType type, const Machine &machine, double alpha, TurnSide side);
 
 } // namespace furrow
