@@ -169,9 +169,13 @@ QString ProblemText::message(const Problem &p)
         return tr("The file holds no corners; expected lines of x,y in metres.");
     case ProblemCode::GeoJsonUnsupportedType:
         return tr("GeoJSON type “%1” cannot be a field; expected a Polygon, a Feature or a FeatureCollection.").arg(detail);
-    case ProblemCode::GeoJsonCoordinateOutOfRange:
+    case ProblemCode::GeoJsonCoordinateOutOfRange: {
+        // No group separators: "360,175" would read as a decimal in half the world.
+        QLocale plain = locale;
+        plain.setNumberOptions(QLocale::OmitGroupSeparator);
         return tr("Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.")
-            .arg(locale.toString(valueAt(p, 0), 'g', 10), locale.toString(valueAt(p, 1), 'g', 10));
+            .arg(plain.toString(valueAt(p, 0), 'g', 10), plain.toString(valueAt(p, 1), 'g', 10));
+    }
     case ProblemCode::GeoJsonHolesIgnored:
         return tr("The polygon has holes; Furrow plans the outer boundary only, for now.");
     case ProblemCode::GeoJsonSeveralPolygons:

@@ -1,1 +1,12 @@
-# tests of io
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of core/io: JSON, project files, field import, projection, and the bad example files.
+set(FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
+
+furrow_add_test(test_json SOURCES test_json.cpp)
+furrow_add_test(test_project_file SOURCES test_project_file.cpp)
+furrow_add_test(test_field_import SOURCES test_field_import.cpp)
+furrow_add_test(test_projection SOURCES test_projection.cpp LIBRARIES PROJ::proj)
+furrow_add_test(test_file_problems SOURCES test_file_problems.cpp LIBRARIES furrow_text)
+foreach(test test_field_import test_file_problems)
+    target_compile_definitions(${test} PRIVATE FURROW_EXAMPLES_DIR="${FURROW_EXAMPLES_DIR}")
+endforeach()
