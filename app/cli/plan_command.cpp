@@ -1,14 +1,193 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// furrow-cli plan: plans a field and prints its figures or writes its path. Argument
+// parsing and output only; the plan comes from core/planning.
 #include "cli_common.h"
 
+#include "io/field_import.h"
+#include "io/plan_export.h"
+#include "io/project_file.h"
+#include "model/names.h"
+#include "model/presets.h"
+#include "planning/planner.h"
+#include "text/problem_text.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 namespace furrow::cli {
 
-int runPlan(const std::vector<std::string> &)
+namespace {
+
+QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
+
+std::string utf8(const QString &text) { return text.toUtf8().toStdString(); }
+
+void printHelp()
 {
-    std::fprintf(stderr, "furrow-cli: the plan command is being written in this session\n");
-    return kExitFailure;
+    const QString help = tr(
+        "Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]\n"
+        "\n"
+        "Plans the tractor's path over a convex field: headland loops, passes and every\n"
+        "turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end's own angle).\n"
+        "Without a project, the machine and plan come from --preset (default shieh1993).\n"
+        "\n"
+        "  --field FILE               the field (.csv x,y in metres, or .geojson)\n"
+        "  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings\n"
+        "  --method continuous|return\n"
+        "  --headland M|auto          return method: headland width; auto = the least k·B\n"
+        "                             every chosen turn fits; continuous: the band of loops\n"
+        "                             around a central return-plowed region (auto: loops only)\n"
+        "  --zones LIST               one method per zone: gathering,casting,sequencing\n"
+        "  --start-node N             the node where the rotation starts (1-based)\n"
+        "  --continuous-turns any|l|delta|alpha\n"
+        "  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight\n"
+        "  --policy paper|fastest     Shieh's rules, or the quickest turn that fits\n"
+        "  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle\n"
+        "  --summary json             print the plan's figures as one JSON object\n"
+        "  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece\n"
+        "  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,\n"
+        "    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,\n"
+        "    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,\n"
+        "    --implement-offset M, --hitch mounted|trailed\n"
+        "\n"
+        "Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.\n");
+    std::fputs(help.toUtf8().constData(), stdout);
+}
+
+template <typename T, typename Parse>
+T parseChoice(const std::string &option, const std::string &text, Parse parse, const std::string &allowed)
+{
+    if (const auto value = parse(text))
+        return *value;
+    throw UsageError {utf8(tr("%1 expects one of %2, not “%3”")
+                               .arg(QString::fromStdString(option), QString::fromStdString(allowed),
+                                    QString::fromStdString(text)))};
+}
+
+std::optional<double> widthOption(const Arguments &args, const std::string &option)
+{
+    const auto text = args.value(option);
+    if (!text || *text == "auto")
+        return std::nullopt;
+    if (const auto number = parseNumber(*text))
+        return number;
+    throw UsageError {utf8(tr("%1 expects metres or “auto”, not “%2”")
+                               .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
+}
+
+bool writeFile(const std::string &path, const std::string &text)
+{
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    return bool(out);
+}
+
+} // namespace
+
+int runPlan(const std::vector<std::string> &argv)
+{
+    std::set<std::string> options = machineOptions();
+    for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
+                          "--return-turns", "--policy", "--direction", "--summary", "--path-csv"})
+        options.insert(o);
+    const Arguments args(argv, options, {"--help"});
+    if (args.flag("--help")) {
+        printHelp();
+        return kExitOk;
+    }
+    if (args.positional().size() > 1)
+        throw UsageError {utf8(tr("plan takes one project file; got %1 files").arg(args.positional().size()))};
+
+    Project project;
+    const Preset fallback = findPreset(args.value("--preset").value_or("shieh1993")).value_or(shiehPreset());
+    project.machine = fallback.machine;
+    project.settings = fallback.settings;
+    project.field = shiehHexagonField();
+    bool haveField = false;
+    if (!args.positional().empty()) {
+        const std::string &file = args.positional().front();
+        Loaded<Project> loaded = loadProject(file);
+        if (printProblems(loaded.problems, file) || !loaded.ok())
+            return kExitBadInput;
+        project = *loaded.value;
+        haveField = true;
+        if (args.value("--preset")) {
+            project.machine = fallback.machine;
+            project.settings = fallback.settings;
+        }
+    }
+    if (const auto fieldFile = args.value("--field")) {
+        Loaded<Field> loaded = loadField(*fieldFile);
+        if (printProblems(loaded.problems, *fieldFile) || !loaded.ok())
+            return kExitBadInput;
+        project.field = *loaded.value;
+        haveField = true;
+    }
+    if (!haveField)
+        throw UsageError {utf8(tr("plan needs a field: give a project file or --field FILE"))};
+
+    project.machine = machineFromArguments(args, "shieh1993", &project.machine);
+    PlanSettings &s = project.settings;
+    if (const auto v = args.value("--method"))
+        s.method = parseChoice<Method>("--method", *v, parseMethod, allowedMethods());
+    if (args.value("--headland")) {
+        if (s.method == Method::Return)
+            s.headlandWidth = widthOption(args, "--headland");
+        else
+            s.bandWidth = widthOption(args, "--headland");
+    }
+    if (const auto v = args.value("--zones")) {
+        s.zones.clear();
+        std::stringstream list(*v);
+        std::string item;
+        while (std::getline(list, item, ','))
+            s.zones.push_back(parseChoice<ZoneMethod>("--zones", item, parseZoneMethod, allowedZoneMethods()));
+    }
+    if (const auto n = args.integer("--start-node"))
+        s.startNode = *n;
+    if (const auto v = args.value("--continuous-turns"))
+        s.continuousTurns = parseChoice<ContinuousTurns>("--continuous-turns", *v, parseContinuousTurns, allowedContinuousTurns());
+    if (const auto v = args.value("--return-turns"))
+        s.returnTurns = parseChoice<ReturnTurns>("--return-turns", *v, parseReturnTurns, allowedReturnTurns());
+    if (const auto v = args.value("--policy"))
+        s.policy = parseChoice<TurnPolicy>("--policy", *v, parseTurnPolicy, allowedTurnPolicies());
+    if (const auto v = args.value("--direction")) {
+        if (*v == "edge")
+            s.direction.mode = DrivingDirection::Mode::GuidingEdge;
+        else if (*v == "auto")
+            s.direction.mode = DrivingDirection::Mode::Auto;
+        else if (const auto degreesValue = parseNumber(*v)) {
+            s.direction.mode = DrivingDirection::Mode::Angle;
+            s.direction.angle = radians(*degreesValue);
+        } else {
+            throw UsageError {utf8(tr("--direction expects edge, auto or an angle in degrees, not “%1”")
+                                       .arg(QString::fromStdString(*v)))};
+        }
+    }
+    if (const auto v = args.value("--summary"); v && *v != "json")
+        throw UsageError {utf8(tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};
+
+    const auto plan = planField(project.field, project.machine, project.settings);
+    if (!plan.ok()) {
+        printProblems(plan.error());
+        return kExitBadInput;
+    }
+    printProblems(plan.value().warnings);
+    if (const auto file = args.value("--path-csv")) {
+        if (!writeFile(*file, pathCsv(plan.value()))) {
+            std::fprintf(stderr, "%s\n",
+                         utf8(tr("furrow-cli: cannot write %1").arg(QString::fromStdString(*file))).c_str());
+            return kExitFailure;
+        }
+    }
+    if (args.value("--summary") || !args.value("--path-csv"))
+        std::fputs(planSummaryJson(plan.value()).c_str(), stdout);
+    return kExitOk;
 }
 
 } // namespace furrow::cli

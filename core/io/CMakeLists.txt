@@ -9,4 +9,5 @@ target_sources(furrow_core PRIVATE
     projection.h projection.cpp
     project_file.h project_file.cpp
     field_import.h field_import.cpp
+    plan_export.h plan_export.cpp
 )

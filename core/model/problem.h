@@ -65,6 +65,12 @@ enum class ProblemCode {
     TurnRadiusBelowKinematicLength, ///< values[0]: turning radius [m], values[1]: kinematic length [m]
     TurnWrongFamily,          ///< a builder was asked for a turn it does not build; subject: its family ("corner")
     AngleOutOfRange,          ///< subject: the angle ("alpha_deg"); values[0]: angle [deg], values[1]: largest size [deg], values[2]: 1 if that size is allowed
+    // Planning (core/planning)
+    PlanHeadlandTooWide,      ///< subject: "headland_width_m" or "band_width_m"; values[0]: width [m]
+    PlanTurnDoesNotFit,       ///< index: pass (0-based); values[0]: headland [m]; detail: the turns tried
+    PlanRestrictedTurnReplaced, ///< warning; index: pass or corner; detail: "restricted,used"
+    PlanTransitionLeavesField,///< warning; values[0]: how far outside [m]
+    PlanNoAutoHeadland,       ///< values[0]: the widest headland tried [m]
 };
 
 enum class Severity { Error, Warning };

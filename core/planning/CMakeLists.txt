@@ -1,1 +1,6 @@
-# sources of core/planning are added here
+target_sources(furrow_core PRIVATE
+    plan.h
+    headland_loops.h headland_loops.cpp
+    zones.h zones.cpp
+    planner.h planner.cpp
+)

@@ -1,1 +1,4 @@
-# sources of core/stats are added here
+target_sources(furrow_core PRIVATE
+    statistics.h statistics.cpp
+    coverage.h coverage.cpp
+)

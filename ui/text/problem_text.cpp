@@ -225,6 +225,23 @@ QString ProblemText::message(const Problem &p)
                 .arg(what, valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_deg", valueAt(p, 1)));
         return tr("The %1 is %2; its size must be more than 0° and less than %3.")
             .arg(what, valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_deg", valueAt(p, 1)));
+    case ProblemCode::PlanHeadlandTooWide:
+        return tr("A %1 of %2 leaves nothing of the field to work with passes.")
+            .arg(what, valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::PlanTurnDoesNotFit:
+        return tr("No turn fits in the %1 headland at the end of pass %2 (tried: %3); make the headland wider.")
+            .arg(valueWithUnit("_m", valueAt(p, 0)))
+            .arg(p.index + 1)
+            .arg(detail);
+    case ProblemCode::PlanRestrictedTurnReplaced:
+        return tr("The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.")
+            .arg(turnLabel(p.detail.substr(0, p.detail.find(',')))).arg(p.index + 1)
+            .arg(turnLabel(p.detail.find(',') == std::string::npos ? std::string() : p.detail.substr(p.detail.find(',') + 1)));
+    case ProblemCode::PlanTransitionLeavesField:
+        return tr("A move between two parts of the plan leaves the field by %1.").arg(valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::PlanNoAutoHeadland:
+        return tr("No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.")
+            .arg(valueWithUnit("_m", valueAt(p, 0)));
     }
     return tr("Unknown problem.");
 }

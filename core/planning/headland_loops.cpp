@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/headland_loops.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace furrow {
+
+ConvexPolygon rotatedToStartEdge(const ConvexPolygon &polygon)
+{
+    if (polygon.empty())
+        return polygon;
+    const auto first = std::min_element(polygon.edgeSource.begin(), polygon.edgeSource.end());
+    const std::size_t shift = std::size_t(first - polygon.edgeSource.begin());
+    ConvexPolygon out;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        out.vertices.push_back(polygon.vertex(i + shift));
+        out.edgeSource.push_back(polygon.edgeSource[(i + shift) % polygon.size()]);
+    }
+    return out;
+}
+
+std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets)
+{
+    std::vector<LoopPolygon> loops;
+    for (double offset : offsets) {
+        ConvexPolygon polygon = offsetInward(field, offset);
+        if (polygon.empty())
+            break;
+        loops.push_back({rotatedToStartEdge(polygon), offset});
+    }
+    return loops;
+}
+
+std::vector<double> bandOffsets(double width, double implementWidth, double spacing)
+{
+    // Loop j runs at w/2 + j s and works out to w + j s from the boundary.
+    constexpr double kRounding = 1e-9;
+    const int count = std::max(1, int(std::ceil((width - implementWidth) / spacing - kRounding)) + 1);
+    std::vector<double> offsets;
+    for (int j = 0; j < count; ++j)
+        offsets.push_back(0.5 * implementWidth + j * spacing);
+    return offsets;
+}
+
+namespace {
+
+// Rule 6's sliver test: three edges, the vertex opposite the longest edge closer to it
+// than half the implement width.
+bool isSliver(const ConvexPolygon &polygon, double implementWidth)
+{
+    if (polygon.size() > 3)
+        return false;
+    std::size_t longest = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const double length = (polygon.vertex(i + 1) - polygon.vertex(i)).norm();
+        if (length > best) {
+            best = length;
+            longest = i;
+        }
+    }
+    return polygon.edgeDistance(longest, polygon.vertex(longest + 2)) < 0.5 * implementWidth;
+}
+
+} // namespace
+
+std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit)
+{
+    std::vector<LoopPolygon> loops;
+    for (int j = 0; j < limit; ++j) {
+        const double offset = 0.5 * implementWidth + j * spacing;
+        ConvexPolygon polygon = offsetInward(field, offset);
+        if (polygon.empty() || (j > 0 && isSliver(polygon, implementWidth)))
+            break;
+        loops.push_back({rotatedToStartEdge(polygon), offset});
+    }
+    return loops;
+}
+
+} // namespace furrow

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "stats/statistics.h"
+
+#include "model/timing.h"
+#include "stats/coverage.h"
+
+#include <cmath>
+#include <limits>
+
+namespace furrow {
+
+namespace {
+
+std::vector<PathPiece> workingPieces(const Plan &plan)
+{
+    std::vector<PathPiece> working;
+    for (const PathPiece &piece : plan.pieces)
+        if (piece.speed == SpeedClass::Working)
+            working.push_back(piece);
+    return working;
+}
+
+double trailOf(const Machine &m) { return m.hitch == Hitch::Trailed ? m.kinematicLength : 0.0; }
+
+bool contains(const std::vector<Vec2> &convex, const Vec2 &p)
+{
+    // Either orientation: p is inside when it is on the same side of every edge.
+    int sign = 0;
+    for (std::size_t i = 0; i < convex.size(); ++i) {
+        const double c = cross(convex[(i + 1) % convex.size()] - convex[i], p - convex[i]);
+        const int s = c > 1e-9 ? 1 : (c < -1e-9 ? -1 : 0);
+        if (s == 0)
+            continue;
+        if (sign != 0 && s != sign)
+            return false;
+        sign = s;
+    }
+    return convex.size() >= 3;
+}
+
+// The reason for a gap: a region the planner said it leaves (rule 7), or the corner turn
+// nearest to it when the gap lies within that corner's reach.
+UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea> &expected, const Gap &gap)
+{
+    Vec2 centre(0.0, 0.0);
+    for (const Vec2 &v : gap.polygon)
+        centre += v;
+    centre /= double(std::max<std::size_t>(1, gap.polygon.size()));
+    for (const UnworkedArea &area : expected)
+        if (contains(area.polygon, centre))
+            return area.reason;
+    const double w = plan.machine.implementWidth;
+    const double r = plan.machine.turningRadius;
+    const PlanTurn *nearest = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (const PlanTurn &turn : plan.turns) {
+        if (turn.loop < 0)
+            continue;
+        // The tip of a sharp field corner lies (w/2) / cos(phi/2) beyond the loop's corner.
+        const double reach = r + w + 0.5 * w / std::max(std::cos(0.5 * turn.angle), 1e-3);
+        const double distance = (turn.at - centre).norm();
+        if (distance < reach && distance < best) {
+            best = distance;
+            nearest = &turn;
+        }
+    }
+    if (!nearest)
+        return UnworkedArea::Reason::Unexplained;
+    switch (nearest->type) {
+    case TurnType::L: return UnworkedArea::Reason::LTurnCorner;
+    case TurnType::OuterCorner: return UnworkedArea::Reason::CornerTip;
+    default: return UnworkedArea::Reason::CornerSliver;
+    }
+}
+
+} // namespace
+
+void finishPlan(Plan &plan, bool coverage)
+{
+    plan.statistics = computeStatistics(plan, false);
+    const std::vector<UnworkedArea> expected = std::move(plan.unworked);
+    plan.unworked.clear();
+    if (!coverage)
+        return;
+    const Machine &m = plan.machine;
+    const Coverage c = computeCoverage(plan.field.boundary, workingPieces(plan), m.implementWidth, trailOf(m));
+    PlanStatistics &stats = plan.statistics;
+    stats.workedArea = c.workedArea;
+    stats.doubleWorkedArea = c.doubleWorkedArea;
+    stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
+    stats.unworkedArea = c.unworkedArea;
+    for (const Gap &gap : c.gaps) {
+        UnworkedArea area;
+        area.reason = reasonFor(plan, expected, gap);
+        area.polygon = gap.polygon;
+        area.area = gap.area;
+        if (area.reason != UnworkedArea::Reason::Unexplained)
+            stats.unworkedExplained += area.area;
+        plan.unworked.push_back(std::move(area));
+    }
+}
+
+PlanStatistics computeStatistics(const Plan &plan, bool coverage)
+{
+    PlanStatistics stats;
+    const Machine &m = plan.machine;
+    stats.fieldArea = plan.field.area();
+    stats.passes = int(plan.passes.size());
+    stats.loops = int(plan.loops.size());
+    std::vector<PathPiece> working;
+    for (const PathPiece &piece : plan.pieces) {
+        const double time = travelTime(piece, m);
+        if (piece.speed == SpeedClass::Working) {
+            stats.netLength += piece.length;
+            stats.netTime += time;
+            working.push_back(piece);
+        } else {
+            stats.turningLength += piece.length;
+            stats.turningTime += time;
+        }
+        if (piece.gear == Gear::Reverse)
+            stats.reverseLength += piece.length;
+    }
+    stats.gearShifts = gearChanges(plan.pieces);
+    stats.turningTime += stats.gearShifts * m.gearShiftTime;
+    stats.totalTime = stats.netTime + stats.turningTime;
+    stats.efficiency = stats.totalTime > 0.0 ? stats.netTime / stats.totalTime : 0.0;
+    for (const PlanTurn &turn : plan.turns)
+        ++stats.turns[name(turn.type)];
+    if (coverage) {
+        const Coverage c = computeCoverage(plan.field.boundary, working, m.implementWidth, trailOf(m));
+        stats.workedArea = c.workedArea;
+        stats.doubleWorkedArea = c.doubleWorkedArea;
+        stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
+        stats.unworkedArea = c.unworkedArea;
+    }
+    return stats;
+}
+
+} // namespace furrow

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "planning/plan.h"
+
+namespace furrow {
+
+/// The plan's figures, booked as Shieh (1993) books them: net is every piece driven at the
+/// working speed (the passes, the loops' edges and the alpha turn's overshoots); turning is
+/// every other piece with the gear-shift time of every change between forward and reverse.
+/// With `coverage`, also the worked area (the union of the implement's footprint while
+/// working), the coverage ratio and the double-worked area.
+PlanStatistics computeStatistics(const Plan &plan, bool coverage);
+
+/// Sets the plan's statistics and, with `coverage`, its unworked areas: every gap in the
+/// union of the footprints with the reason for it.
+void finishPlan(Plan &plan, bool coverage);
+
+} // namespace furrow
