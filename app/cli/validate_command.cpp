@@ -56,8 +56,9 @@ int runValidate(const std::vector<std::string> &args)
         if (error)
             continue;
         const Field &field = loaded.value->field;
+        const QString name = field.name.empty() ? tr("without a name") : QString::fromStdString(field.name);
         const QString line = tr("%1: OK (field %2, %3 corners, %4 ha)")
-                                 .arg(QString::fromStdString(path), QString::fromStdString(field.name))
+                                 .arg(QString::fromStdString(path), name)
                                  .arg(field.boundary.size())
                                  .arg(locale.toString(field.area() / kSquareMetresPerHectare, 'f', 2));
         std::printf("%s\n", line.toUtf8().constData());

@@ -311,6 +311,8 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName)
     std::vector<int> vertexLines;
     std::optional<char> separator;
     int lineNumber = 0;
+    std::size_t extraVertices = 0;
+    int firstExtraLine = 0;
     for (std::size_t start = 0; start < text.size() && !problems.full();) {
         // Lines end with \n, \r\n or a lone \r.
         std::size_t end = text.find_first_of("\r\n", start);
@@ -360,13 +362,20 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName)
         if (!x || !y)
             continue;
         if (field.boundary.size() == kMaximumFieldVertices) {
-            Problem p = at(ProblemCode::TooManyVertices, 1);
-            p.values = {double(kMaximumFieldVertices + 1), double(kMaximumFieldVertices)};
-            problems.add(std::move(p));
-            return finish(problems, std::nullopt);
+            // Count the rest without keeping it, so the message can say how many there are.
+            if (extraVertices++ == 0)
+                firstExtraLine = lineNumber;
+            continue;
         }
         field.boundary.emplace_back(*x, *y);
         vertexLines.push_back(lineNumber);
+    }
+    if (extraVertices > 0) {
+        Problem p {ProblemCode::TooManyVertices};
+        p.line = firstExtraLine;
+        p.column = 1;
+        p.values = {double(kMaximumFieldVertices + extraVertices), double(kMaximumFieldVertices)};
+        problems.add(std::move(p));
     }
     if (problems.hasErrors())
         return finish(problems, std::nullopt);

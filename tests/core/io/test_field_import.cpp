@@ -141,6 +141,7 @@ void TestFieldImport::csvRefusesTooManyCorners()
     QCOMPARE(loaded.problems.size(), std::size_t(1));
     QCOMPARE(loaded.problems[0].code, ProblemCode::TooManyVertices);
     QCOMPARE(loaded.problems[0].line, 10'001);
+    QCOMPARE(loaded.problems[0].values, (std::vector<double> {10'001, 10'000}));
     // The limit itself is fine (and validated).
     many.erase(many.rfind('\n', many.size() - 2) + 1);
     const Loaded<Field> atLimit = fieldFromCsv(many, "many.csv");
