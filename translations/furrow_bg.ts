@@ -591,6 +591,10 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>%1[*] — Furrow</source>
         <translation>%1[*] — Furrow</translation>
     </message>
+    <message>
+        <source>Wheel: zoom around the cursor · drag: pan · double-click: whole field</source>
+        <translation>Колелце: мащабиране около курсора · влачене: преместване · двукратно щракване: цялата нива</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
@@ -724,6 +728,10 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     </message>
     <message>
         <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without a name</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -584,6 +584,10 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>%1[*] — Furrow</source>
         <translation>%1[*] — Furrow</translation>
     </message>
+    <message>
+        <source>Wheel: zoom around the cursor · drag: pan · double-click: whole field</source>
+        <translation>滾輪：以游標為中心縮放 · 拖曳：平移 · 按兩下：顯示整個田區</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
@@ -717,6 +721,10 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     </message>
     <message>
         <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without a name</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -8,3 +8,21 @@ furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_u
 furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_ui)
 target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}")
 add_dependencies(translations_test furrow_lrelease)
+
+# What the package installs. desktop-file-validate comes from the Debian package
+# desktop-file-utils (.ci/install-deps installs it).
+find_program(FURROW_DESKTOP_FILE_VALIDATE desktop-file-validate)
+if(NOT FURROW_DESKTOP_FILE_VALIDATE)
+    message(WARNING "desktop-file-validate not found (Debian package desktop-file-utils): packaging_test will fail")
+    set(FURROW_DESKTOP_FILE_VALIDATE "")
+endif()
+furrow_add_test(packaging_test SOURCES packaging_test.cpp LIBRARIES Qt6::Gui Qt6::Svg)
+target_compile_definitions(packaging_test PRIVATE
+    FURROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FURROW_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    FURROW_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    FURROW_DESKTOP_FILE_VALIDATE="${FURROW_DESKTOP_FILE_VALIDATE}"
+    FURROW_GUI_NAME="$<TARGET_FILE_NAME:furrow>"
+)
+# `cmake --install` needs what it installs.
+add_dependencies(packaging_test furrow furrow-cli)

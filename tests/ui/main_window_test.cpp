@@ -63,6 +63,7 @@ private slots:
     void showsExampleField();
     void badFileIsExplainedAndProjectKept_data();
     void badFileIsExplainedAndProjectKept();
+    void badFileAtStartHasNoProjectToKeep();
     void opensFieldFile();
     void warningsAreShownButFileOpens();
     void statusBarShowsCursorInMetres();
@@ -183,6 +184,23 @@ void MainWindowTest::badFileIsExplainedAndProjectKept()
     QVERIFY(window.document()->fileName().isEmpty());
     QVERIFY(!window.document()->isModified());
     QCOMPARE(window.windowHandle()->title(), titleBefore);
+    box->close();
+}
+
+void MainWindowTest::badFileAtStartHasNoProjectToKeep()
+{
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("words.csv"), "0,0\nten,0\n");
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(!window.openFile(path));
+    QMessageBox *box = problemBox(&window);
+    QVERIFY(box);
+    QVERIFY(box->text().contains(QStringLiteral("words.csv:2:1")));
+    QVERIFY(!box->text().contains(QStringLiteral("kept")));
+    QVERIFY(window.document()->field().boundary.empty());
+    QCOMPARE(window.document()->displayName(), QStringLiteral("Untitled"));
     box->close();
 }
 

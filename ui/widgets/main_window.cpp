@@ -67,6 +67,7 @@ MainWindow::MainWindow(QWidget *parent)
 {
     setObjectName(QStringLiteral("mainWindow"));
     fieldView_->setObjectName(QStringLiteral("fieldView"));
+    fieldView_->setStatusTip(tr("Wheel: zoom around the cursor · drag: pan · double-click: whole field"));
     setCentralWidget(fieldView_);
     createActions();
     createMenus();
@@ -269,8 +270,11 @@ void MainWindow::showProblems(const QString &path, const Problems &problems, boo
         box->setWindowTitle(tr("Cannot Open File"));
         const QString headline = problems.empty() ? tr("“%1” cannot be opened.").arg(name)
                                                   : tr("“%1” cannot be opened:").arg(name);
-        box->setText(headline + QLatin1String("\n\n") + listed.join(QLatin1Char('\n'))
-                     + QLatin1String("\n\n") + tr("The current project was kept."));
+        QString text = headline + QLatin1String("\n\n") + listed.join(QLatin1Char('\n'));
+        // Said only when there is a project to keep (not when furrow starts on a bad file).
+        if (!document_->field().boundary.empty())
+            text += QLatin1String("\n\n") + tr("The current project was kept.");
+        box->setText(text);
     }
     if (!details.isEmpty())
         box->setDetailedText(details.join(QLatin1Char('\n')));
