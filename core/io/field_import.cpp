@@ -61,20 +61,35 @@ std::string_view trimmed(std::string_view text, std::size_t &offset)
     return text.substr(begin, end - begin);
 }
 
-std::vector<Cell> splitCells(std::string_view line, char separator)
+// The cells of a line: the first few kept, all of them counted. Columns are counted as the
+// line is walked, so a single line of 50 MB costs no more than fifty lines of 1 MB.
+struct Cells {
+    static constexpr std::size_t kKept = 3;
+    std::vector<Cell> kept;
+    std::size_t count {0};
+};
+
+Cells splitCells(std::string_view line, char separator)
 {
-    std::vector<Cell> cells;
+    Cells cells;
     std::size_t start = 0;
+    std::size_t counted = 0; // bytes of the line whose characters are in `column`
+    int column = 1;
     while (true) {
         const std::size_t end = std::min(line.find(separator, start), line.size());
-        std::size_t offset = start;
-        std::string_view cell = trimmed(line.substr(start, end - start), offset);
-        // Spreadsheets may quote numbers: "12.5".
-        if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
-            ++offset;
-            cell = trimmed(cell.substr(1, cell.size() - 2), offset);
+        if (cells.kept.size() < Cells::kKept) {
+            std::size_t offset = start;
+            std::string_view cell = trimmed(line.substr(start, end - start), offset);
+            // Spreadsheets may quote numbers: "12.5".
+            if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
+                ++offset;
+                cell = trimmed(cell.substr(1, cell.size() - 2), offset);
+            }
+            column += json::characterCount(line.substr(counted, offset - counted));
+            counted = offset;
+            cells.kept.push_back(Cell {cell, column});
         }
-        cells.push_back(Cell {cell, json::characterCount(line.substr(0, offset)) + 1});
+        ++cells.count;
         if (end == line.size())
             return cells;
         start = end + 1;
@@ -329,7 +344,8 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName)
         const bool first = !separator;
         if (first)
             separator = chooseSeparator(line);
-        const std::vector<Cell> cells = splitCells(line, *separator);
+        const Cells split = splitCells(line, *separator);
+        const std::vector<Cell> &cells = split.kept;
         if (first) {
             // A first line in which nothing is a number is a header: "x;y", "East,North".
             bool anyNumber = false;
@@ -344,9 +360,9 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName)
             p.column = column;
             return p;
         };
-        if (cells.size() != 2) {
-            Problem p = at(ProblemCode::CsvWrongColumnCount, cells.size() > 2 ? cells[2].column : 1);
-            p.values = {double(cells.size())};
+        if (split.count != 2) {
+            Problem p = at(ProblemCode::CsvWrongColumnCount, split.count > 2 ? cells[2].column : 1);
+            p.values = {double(split.count)};
             problems.add(std::move(p));
             continue;
         }

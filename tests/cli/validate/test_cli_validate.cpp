@@ -196,6 +196,11 @@ void TestCliValidate::hostileInputNeverCrashes_data()
         zeros += ",0";
     QTest::newRow("many values") << write("many.geojson", zeros + "]")
                                  << ":1:2000000 at /999999: error: The file holds more than 1,000,000 values";
+    std::string wide = "0;0\n1";
+    for (int i = 1; i < 10'000'000; ++i)
+        wide += ";1";
+    QTest::newRow("one line of ten million cells") << write("wide.csv", wide + "\n")
+                                                  << ":2:5: error: Expected 2 values (x,y in metres); found 10000000.";
     QTest::newRow("whitespace only") << write("blank.furrow", " \n\t\r\n") << ": error: The file is empty.";
     const QString large = write("large.csv", "0,0\n");
     std::filesystem::resize_file(large.toStdString(), 50'000'001);
