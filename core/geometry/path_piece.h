@@ -48,7 +48,8 @@ struct PathPiece {
     Gear gear {Gear::Forward};
     PieceKind kind {PieceKind::Turn};
     SpeedClass speed {SpeedClass::Curve};
-    int group {-1};        // the pass, loop or turn this piece belongs to (set by the planner)
+    int group {-1};        ///< set by the planner: the turn (Turn pieces), the pass or loop
+                           ///< (Work pieces), -1 for transits
 
     bool isArc() const { return curvature != 0.0; }
     double motionHeading() const { return gear == Gear::Forward ? heading : heading + kPi; }

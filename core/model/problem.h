@@ -69,8 +69,10 @@ enum class ProblemCode {
     PlanHeadlandTooWide,      ///< subject: "headland_width_m" or "band_width_m"; values[0]: width [m]
     PlanTurnDoesNotFit,       ///< index: pass (0-based); values[0]: headland [m]; detail: the turns tried
     PlanRestrictedTurnReplaced, ///< warning; index: pass or corner; detail: "restricted,used"
-    PlanTransitionLeavesField,///< warning; values[0]: how far outside [m]
+    PlanTransitionLeavesField,///< no move between two parts of the plan stays inside; index: loop or -1
     PlanNoAutoHeadland,       ///< values[0]: the widest headland tried [m]
+    PlanCornerDoesNotFit,     ///< index: loop (0-based); values[0]: exterior angle [deg], values[1]: R [m]
+    PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
 };
 
 enum class Severity { Error, Warning };

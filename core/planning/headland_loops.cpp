@@ -20,13 +20,61 @@ ConvexPolygon rotatedToStartEdge(const ConvexPolygon &polygon)
     return out;
 }
 
-std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets)
+ConvexPolygon withoutShortEdges(const ConvexPolygon &polygon, double shortest, double largestBulge)
+{
+    ConvexPolygon out = polygon;
+    for (bool merged = true; merged && out.size() > 3;) {
+        merged = false;
+        const std::size_t n = out.size();
+        for (std::size_t i = 0; i < n && out.size() > 3; ++i) {
+            const Vec2 a = out.vertex(i);
+            const Vec2 b = out.vertex(i + 1);
+            if ((b - a).norm() >= shortest)
+                continue;
+            // Extend the edges before and after until they meet, replacing a and b.
+            const Vec2 before = out.vertex(i + n - 1);
+            const Vec2 after = out.vertex(i + 2);
+            const Vec2 u = (a - before).normalized();
+            const Vec2 v = (after - b).normalized();
+            const double denominator = cross(u, v);
+            if (denominator <= 1e-12)
+                continue; // the two edges do not meet ahead (the corners turn more than 180 degrees)
+            const double lambda = cross(b - a, v) / denominator;
+            const Vec2 meet = a + lambda * u;
+            // How far the new corner sticks out beyond the dropped edge's line.
+            const Vec2 normal = leftNormal((b - a).normalized());
+            const double bulge = -normal.dot(meet - a);
+            if (lambda < 0.0 || bulge > largestBulge)
+                continue;
+            std::vector<Vec2> vertices;
+            std::vector<int> sources;
+            for (std::size_t k = 0; k < n; ++k) {
+                if (k == i) {
+                    vertices.push_back(meet);
+                    sources.push_back(out.edgeSource[(i + 1) % n]);
+                } else if (k != (i + 1) % n) {
+                    vertices.push_back(out.vertices[k]);
+                    sources.push_back(out.edgeSource[k]);
+                }
+            }
+            out.vertices = std::move(vertices);
+            out.edgeSource = std::move(sources);
+            merged = true;
+            break;
+        }
+    }
+    return out;
+}
+
+std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets,
+                                      double shortestEdge, double largestBulge)
 {
     std::vector<LoopPolygon> loops;
     for (double offset : offsets) {
         ConvexPolygon polygon = offsetInward(field, offset);
         if (polygon.empty())
             break;
+        polygon = withoutShortEdges(polygon, shortestEdge, largestBulge);
         loops.push_back({rotatedToStartEdge(polygon), offset});
     }
     return loops;
@@ -65,7 +113,8 @@ bool isSliver(const ConvexPolygon &polygon, double implementWidth)
 
 } // namespace
 
-std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit)
+std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit,
+                                     double shortestEdge, double largestBulge)
 {
     std::vector<LoopPolygon> loops;
     for (int j = 0; j < limit; ++j) {
@@ -73,6 +122,7 @@ std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implemen
         ConvexPolygon polygon = offsetInward(field, offset);
         if (polygon.empty() || (j > 0 && isSliver(polygon, implementWidth)))
             break;
+        polygon = withoutShortEdges(polygon, shortestEdge, largestBulge);
         loops.push_back({rotatedToStartEdge(polygon), offset});
     }
     return loops;

@@ -14,9 +14,18 @@ struct LoopPolygon {
     double offset {0.0}; // [m] from the field boundary
 };
 
+/// The polygon with every edge shorter than `shortest` merged into one corner with its
+/// neighbours (their edges extended until they meet), where that corner sticks out no more
+/// than `largestBulge` beyond the dropped edge. A machine cannot turn twice on a few
+/// centimetres; one corner turn there is what a driver does.
+ConvexPolygon withoutShortEdges(const ConvexPolygon &polygon, double shortest, double largestBulge);
+
 /// The program polygons of the loops at the given offsets from the boundary, outermost
-/// first; stops at the first offset where nothing is left.
-std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets);
+/// first; stops at the first offset where nothing is left. Edges shorter than
+/// `shortestEdge` are merged (withoutShortEdges) where the merged corner bulges no more than
+/// `largestBulge`: within the overlap of neighbouring swaths it leaves no gap.
+std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets,
+                                      double shortestEdge, double largestBulge);
 
 /// Loop offsets for a band (or headland) of `width` worked by loops: w/2, w/2 + s, ... until
 /// the loops' swaths cover the band (Shieh 1993, rules 1 and 2). At least one loop.
@@ -24,8 +33,9 @@ std::vector<double> bandOffsets(double width, double implementWidth, double spac
 
 /// Loops inward until Shieh's rule 6 ends continuous plowing: the next loop has fewer than 3
 /// edges, or 3 edges with the third vertex closer than half the implement width to the
-/// longest edge. `limit` bounds the count.
-std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit);
+/// longest edge. `limit` bounds the count; short edges are merged as in loopPolygons.
+std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit,
+                                     double shortestEdge, double largestBulge);
 
 /// The polygon's vertices rotated so that vertex 0 starts the edge with the smallest source.
 ConvexPolygon rotatedToStartEdge(const ConvexPolygon &polygon);

@@ -81,6 +81,7 @@ struct UnworkedArea {
                           ///< (the alpha and delta overshoot R tan(phi/2) is shorter than the swath's)
         SequencingRemainder, ///< rule 7 ends the passes less than a spacing from the central
                           ///< region's farthest node; the strip beyond the last swath is left
+        TooTightForLoops, ///< inside the innermost loop the machine can turn in (continuous method)
         Unexplained,      ///< none of the above: a gap the planner did not mean to leave
     };
     Reason reason {Reason::Unexplained};

@@ -11,6 +11,7 @@
 #include "model/names.h"
 #include "model/timing.h"
 #include "planning/headland_loops.h"
+#include "planning/transitions.h"
 #include "planning/zones.h"
 #include "stats/coverage.h"
 #include "stats/statistics.h"
@@ -19,6 +20,8 @@
 #include "turns/trailed_turns.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -32,6 +35,8 @@ constexpr double kFitTolerance = 1e-6;           // [m]
 constexpr double kShallowCorner = 3.0 * kPi / 180.0; // [rad] below it a corner is filleted
 constexpr double kJoinTolerance = 1e-6;          // [m] where a piece must start where the last ended
 constexpr int kMaximumLoops = 100000;
+constexpr double kShortestLoopEdge = 0.25; // [R] shorter loop edges are merged into one corner
+constexpr double kSmallestBulge = 0.05;    // [w] a merged corner may always bulge this much
 
 // ---------------------------------------------------------------------------------------
 // Turns are the same wherever the same turn is needed: build each once per plan.
@@ -124,6 +129,7 @@ struct Context {
     double headland {0};  // [m] return: headland; continuous: band (0: loops only)
     TurnCache cache;
     Problems warnings;
+    double drift {0.0}; ///< [m] largest miss of a corner by the path (a planner defect if not ~0)
 
     Context(const Machine &m, const PlanSettings &ps) : machine(m), settings(ps), cache(m) {}
 };
@@ -180,6 +186,18 @@ public:
         turns.push_back(std::move(record));
     }
 
+    // Appends another path (which must start where this one is), with its turns.
+    void extend(const Assembler &other)
+    {
+        const int offset = int(pieces.size());
+        for (PlanTurn turn : other.turns) {
+            turn.firstPiece += offset;
+            turns.push_back(std::move(turn));
+        }
+        for (const PathPiece &piece : other.pieces)
+            push(piece);
+    }
+
 private:
     void push(const PathPiece &piece)
     {
@@ -188,6 +206,38 @@ private:
         heading = piece.endHeading();
     }
 };
+
+// The same path driven backwards in time: every piece from its end to its start with the
+// tractor facing the other way (so forward stays forward and reverse stays reverse, and
+// yaw stays continuous across cusps); turns keep their pieces and go the other way round.
+Assembler reversedInTime(const Assembler &path)
+{
+    Assembler out;
+    const int count = int(path.pieces.size());
+    for (int i = count - 1; i >= 0; --i) {
+        PathPiece piece = path.pieces[std::size_t(i)];
+        const Vec2 end = piece.end();
+        piece.heading = piece.endHeading() + kPi;
+        piece.start = end;
+        piece.curvature = -piece.curvature;
+        out.pieces.push_back(piece);
+    }
+    for (auto it = path.turns.rbegin(); it != path.turns.rend(); ++it) {
+        PlanTurn turn = *it;
+        turn.firstPiece = count - (it->firstPiece + it->pieceCount);
+        turn.side = turn.side == TurnSide::Left ? TurnSide::Right : turn.side == TurnSide::Right ? TurnSide::Left : turn.side;
+        out.turns.push_back(std::move(turn));
+    }
+    // Pieces point at their turn by index: renumber them for the new order.
+    for (std::size_t t = 0; t < out.turns.size(); ++t)
+        for (int i = 0; i < out.turns[t].pieceCount; ++i)
+            out.pieces[std::size_t(out.turns[t].firstPiece + i)].group = int(t);
+    if (!out.pieces.empty()) {
+        out.position = out.pieces.back().end();
+        out.heading = out.pieces.back().endHeading();
+    }
+    return out;
+}
 
 Placement placementAt(const Vec2 &origin, double heading) { return {origin, heading, false}; }
 
@@ -213,6 +263,7 @@ struct Corner {
 
 struct CornerChoice {
     const Turn *turn {nullptr};
+    std::optional<Turn> cut; ///< a corner cut made for this corner, pieces already placed
     TurnReason reason {TurnReason::RoomForAlpha};
     std::vector<TurnCandidate> candidates;
 };
@@ -295,13 +346,35 @@ CornerChoice chooseCorner(Context &ctx, const Corner &corner)
     if (!fallback)
         fallback = quickest(true);
     if (!fallback) {
-        // Nothing stays inside (edges shorter than any fillet): the shortest turn there is.
-        for (const Option &o : options)
-            if (!(ctx.trailed && hasReverse(*o.turn)) && (!fallback || o.turn->length < fallback->turn->length))
-                fallback = &o;
+        // No turn of the papers fits: cut the corner as an L turn would, but with the longest
+        // cuts the edges allow, joined by the shortest forward path that stays inside.
+        // The shortest cuts that work leave the least unworked.
+        const Vec2 uIn = unitVector(corner.headingIn);
+        const Vec2 uOut = unitVector(corner.headingIn + phi);
+        const double roomIn = std::max(0.0, corner.roomIn);
+        const double roomOut = std::max(0.0, corner.roomOut);
+        const double fillet = ctx.R * std::tan(0.5 * std::min(phi, kPi - 1e-3));
+        for (double share : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 1e9}) {
+            const double a = std::min(roomIn, share * std::max(fillet, ctx.R));
+            const double b = std::min(roomOut, share * std::max(fillet, ctx.R));
+            const auto move = shortestDubins(corner.vertex - a * uIn, corner.headingIn, corner.vertex + b * uOut,
+                                             corner.headingIn + phi, ctx.R, PieceKind::Turn, SpeedClass::Curve,
+                                             SpeedClass::Straight,
+                                             [&](const auto &pieces) { return fitsInside(ctx, pieces, 0.0); });
+            if (move) {
+                Turn cut = turnFromPieces(TurnType::L, TurnSide::Left, *move, 0.0, ctx.machine);
+                cut.entryCut = a;
+                cut.exitCut = b;
+                choice.cut = std::move(cut);
+                choice.reason = TurnReason::FallbackFits;
+                return choice;
+            }
+            if (a >= roomIn && b >= roomOut)
+                break;
+        }
     }
     if (!fallback)
-        return choice;
+        return choice; // nothing can be driven inside the field here
     if (restricted && fallback->type != *restricted) {
         Problem warning {ProblemCode::PlanRestrictedTurnReplaced, Severity::Warning};
         warning.index = int(corner.loop);
@@ -323,16 +396,23 @@ bool intersectLines(const Vec2 &p, const Vec2 &u, const Vec2 &q, const Vec2 &v, 
     return true;
 }
 
-void driveCorner(Context &ctx, Assembler &path, const Corner &corner)
+// Drives the corner's turn; a problem when no turn can be driven inside the field there.
+std::optional<Problem> driveCorner(Context &ctx, Assembler &path, const Corner &corner)
 {
     const CornerChoice choice = chooseCorner(ctx, corner);
-    if (!choice.turn)
-        return;
-    const Turn &turn = *choice.turn;
-    // An L turn is cut into the edges: stop short of the corner by its entry cut.
-    if (turn.entryCut > 0.0)
-        path.work(corner.vertex - turn.entryCut * unitVector(corner.headingIn), corner.loop);
+    if (!choice.turn && !choice.cut) {
+        Problem p {ProblemCode::PlanCornerDoesNotFit};
+        p.index = corner.loop;
+        p.values = {degrees(corner.exteriorAngle), ctx.R};
+        return p;
+    }
+    const Turn &turn = choice.cut ? *choice.cut : *choice.turn;
+    // Work up to the corner, or short of it by an L turn's entry cut.
+    const Vec2 target = corner.vertex - turn.entryCut * unitVector(corner.headingIn);
+    path.work(target, corner.loop);
     const Vec2 start = path.position;
+    ctx.drift = std::max(ctx.drift, (start - target).norm());
+    if ((start - target).norm() > 1e-6 && std::getenv("FURROW_DEBUG")) std::fprintf(stderr, "drift %.3f loop %d roomIn %.3f roomOut %.3f cut %.3f type %s phi %.1f\n", (start - target).norm(), corner.loop, corner.roomIn, corner.roomOut, turn.entryCut, name(turn.type), degrees(corner.exteriorAngle));
     const Placement at = placementAt(start + turn.entryCut * unitVector(corner.headingIn), corner.headingIn);
     PlanTurn record;
     record.reason = choice.reason;
@@ -340,101 +420,120 @@ void driveCorner(Context &ctx, Assembler &path, const Corner &corner)
     record.loop = corner.loop;
     record.candidates = choice.candidates;
     record.at = corner.vertex;
-    path.turn(turn, placed(turn.pieces, at), record);
+    path.turn(turn, choice.cut ? turn.pieces : placed(turn.pieces, at), record);
+    return std::nullopt;
 }
 
-// Drives loops one after another (Shieh 1993, Fig. 5: each loop's last edge runs on to the
-// next loop's first edge, where it turns onto it). `loops` are in driving order. The path
-// must already be at the first loop's start vertex, heading along its first edge. With
-// `finalCorner`, the last loop ends with a corner turn onto its first edge (the outermost
-// loop's start corner, worked last when loops go inside-out).
-void driveLoops(Context &ctx, Assembler &path, const std::vector<LoopPolygon> &loops, int firstLoopIndex,
-                bool finalCorner, double outermostOffset)
+// Drives loops outside-in, one after another (Shieh 1993, Fig. 5: each loop's last edge runs
+// on to the next loop's first edge, where it turns onto it). The path must already be on the
+// first loop's first edge, heading along it. Loops worked inside-out are these, reversed in
+// time (reversedInTime), as the paper computes them.
+std::optional<Problem> driveLoops(Context &ctx, Assembler &path, const std::vector<LoopPolygon> &loops,
+                                  double outermostOffset)
 {
+    // A loop entered by a transition, not by the spiral's step, has its start corner
+    // unworked until it closes with a corner turn there.
+    bool enteredByTransition = false;
     for (std::size_t k = 0; k < loops.size(); ++k) {
         const ConvexPolygon &poly = loops[k].polygon;
         const double offset = loops[k].offset;
         const std::size_t m = poly.size();
         const bool outermost = std::abs(offset - outermostOffset) < 1e-9;
-        const int loopIndex = firstLoopIndex + int(k);
+        const int loopIndex = int(k);
         auto edgeLength = [&](std::size_t i) { return (poly.vertex(i + 1) - poly.vertex(i)).norm(); };
+        const Vec2 &last = poly.vertex(m - 1);
+        const Vec2 lastDir = (poly.vertex(0) - last).normalized();
+        // The last edge up to the start vertex, and there a corner turn onto the first edge
+        // when the start corner has not been worked (the loop began there after a transition).
+        auto closeLoop = [&](bool withCorner) -> std::optional<Problem> {
+            if (!withCorner) {
+                path.work(poly.vertex(0), loopIndex);
+                return std::nullopt;
+            }
+            Corner corner;
+            corner.vertex = poly.vertex(0);
+            corner.headingIn = std::atan2(lastDir.y(), lastDir.x());
+            corner.exteriorAngle = poly.exteriorAngle(0);
+            corner.offsetBefore = corner.offsetAfter = offset;
+            corner.outermost = outermost;
+            corner.roomIn = (poly.vertex(0) - path.position).dot(lastDir);
+            corner.roomOut = edgeLength(0) * 0.5;
+            corner.loop = loopIndex;
+            return driveCorner(ctx, path, corner);
+        };
+        // Where the last edge meets the next loop's first edge (the spiral's step inward or
+        // outward): ahead on this edge, before the middle of the next loop's first edge, and
+        // no closer to the boundary than the outer of the two loops.
+        std::optional<Vec2> crossing;
+        Vec2 nextDir(1.0, 0.0);
+        double lambda = 0.0, mu = 0.0, nextFirstEdge = 0.0;
+        if (k + 1 < loops.size()) {
+            const ConvexPolygon &next = loops[k + 1].polygon;
+            nextDir = (next.vertex(1) - next.vertex(0)).normalized();
+            nextFirstEdge = (next.vertex(1) - next.vertex(0)).norm();
+            const bool crosses = intersectLines(last, lastDir, next.vertex(0), nextDir, lambda, mu);
+            const Vec2 x = last + lambda * lastDir;
+            const double innerOffset = std::min(offset, loops[k + 1].offset);
+            const double turnAngle = std::atan2(cross(lastDir, nextDir), lastDir.dot(nextDir));
+            if (crosses && lambda > 0.0 && mu < nextFirstEdge * 0.5 && turnAngle > 1e-9
+                && ctx.field.insideMargin(x) >= innerOffset - kFitTolerance)
+                crossing = x;
+        }
         // Corners at vertices 1..m-1 of this loop.
         for (std::size_t i = 1; i < m; ++i) {
             const Vec2 &v = poly.vertex(i);
             const Vec2 in = (v - poly.vertex(i - 1)).normalized();
-            path.work(v, loopIndex);
             Corner corner;
-            corner.vertex = path.position;
+            corner.vertex = v;
             corner.headingIn = std::atan2(in.y(), in.x());
             corner.exteriorAngle = poly.exteriorAngle(i);
             corner.offsetBefore = corner.offsetAfter = offset;
             corner.outermost = outermost;
-            corner.roomIn = i == 1 ? (v - path.position).norm() + edgeLength(0) * 0.5 : edgeLength(i - 1) * 0.5;
-            corner.roomOut = edgeLength(i) * 0.5;
+            // An L turn's cuts: up to where the path is now, and half of the next edge (of
+            // the last edge, up to the spiral's step).
+            corner.roomIn = (v - path.position).dot(in);
+            corner.roomOut = (i + 1 == m && crossing && !enteredByTransition ? lambda : edgeLength(i)) * 0.5;
             corner.loop = loopIndex;
-            corner.roomIn = std::max(corner.roomIn, (v - poly.vertex(i - 1)).norm() * 0.5);
-            driveCorner(ctx, path, corner);
+            if (auto problem = driveCorner(ctx, path, corner))
+                return problem;
         }
-        const Vec2 &last = poly.vertex(m - 1);
-        const Vec2 lastDir = (poly.vertex(0) - last).normalized();
         if (k + 1 < loops.size()) {
-            // The last edge runs on to the next loop's first edge.
             const ConvexPolygon &next = loops[k + 1].polygon;
-            const Vec2 nextDir = (next.vertex(1) - next.vertex(0)).normalized();
-            double lambda = 0, mu = 0;
-            const bool crosses = intersectLines(last, lastDir, next.vertex(0), nextDir, lambda, mu);
-            const double nextFirstEdge = (next.vertex(1) - next.vertex(0)).norm();
-            if (crosses && lambda > 0.0 && mu < nextFirstEdge * 0.5) {
-                const Vec2 x = last + lambda * lastDir;
-                path.work(x, loopIndex);
+            if (crossing && !enteredByTransition) {
                 Corner corner;
-                corner.vertex = path.position;
+                corner.vertex = *crossing;
                 corner.headingIn = std::atan2(lastDir.y(), lastDir.x());
                 corner.exteriorAngle = std::atan2(cross(lastDir, nextDir), lastDir.dot(nextDir));
                 corner.offsetBefore = offset;
                 corner.offsetAfter = loops[k + 1].offset;
                 corner.outermost = outermost || std::abs(loops[k + 1].offset - outermostOffset) < 1e-9;
-                corner.roomIn = lambda * 0.5;
-                corner.roomOut = (nextFirstEdge - mu) * 0.5;
+                corner.roomIn = (*crossing - path.position).dot(lastDir);
+                corner.roomOut = std::max(0.0, nextFirstEdge - mu) * 0.5;
                 corner.loop = loopIndex;
-                if (corner.exteriorAngle > 1e-9) {
-                    driveCorner(ctx, path, corner);
-                    continue;
-                }
+                if (auto problem = driveCorner(ctx, path, corner))
+                    return problem;
+                continue;
             }
             // No usable crossing: close this loop and move over with a transition.
-            path.work(poly.vertex(0), loopIndex);
-            const auto move = shortestDubins(path.position, path.heading, next.vertex(0), std::atan2(nextDir.y(), nextDir.x()),
-                                             ctx.R, PieceKind::Transit, SpeedClass::Curve, SpeedClass::Straight,
-                                             [&](const auto &pieces) { return fitsInside(ctx, pieces, 0.0); });
-            if (move)
+            if (auto problem = closeLoop(enteredByTransition))
+                return problem;
+            enteredByTransition = true;
+            const auto move = transitionInside(ctx.field, path.position, path.heading, next.vertex(0),
+                                               std::atan2(nextDir.y(), nextDir.x()), ctx.R);
+            if (move) {
                 path.append(*move, -1);
-            else {
-                const auto any = shortestDubins(path.position, path.heading, next.vertex(0), std::atan2(nextDir.y(), nextDir.x()),
-                                                ctx.R, PieceKind::Transit, SpeedClass::Curve, SpeedClass::Straight, {});
-                if (any) {
-                    Problem warning {ProblemCode::PlanTransitionLeavesField, Severity::Warning};
-                    warning.values = {-insideMargin(ctx.field, *any)};
-                    ctx.warnings.push_back(warning);
-                    path.append(*any, -1);
-                }
+                continue;
             }
-            continue;
+            // No move stays inside: going inwards the caller ends the loops here; going
+            // outwards the plan cannot be made with this headland.
+            Problem stuck {ProblemCode::PlanTransitionLeavesField};
+            stuck.index = loopIndex + 1;
+            return stuck;
         }
-        path.work(poly.vertex(0), loopIndex);
-        if (finalCorner) {
-            Corner corner;
-            corner.vertex = path.position;
-            corner.headingIn = std::atan2(lastDir.y(), lastDir.x());
-            corner.exteriorAngle = poly.exteriorAngle(0);
-            corner.offsetBefore = corner.offsetAfter = offset;
-            corner.outermost = outermost;
-            corner.roomIn = (poly.vertex(0) - last).norm() * 0.5;
-            corner.roomOut = (poly.vertex(1) - poly.vertex(0)).norm() * 0.5;
-            corner.loop = loopIndex;
-            driveCorner(ctx, path, corner);
-        }
+        if (auto problem = closeLoop(enteredByTransition))
+            return problem;
     }
+    return std::nullopt;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -716,21 +815,7 @@ Placement toField(const Frame &frame)
     return {frame.origin, frame.mirrored ? -frame.rotation : frame.rotation, frame.mirrored};
 }
 
-ConvexPolygon rotated(const ConvexPolygon &polygon, double angle)
-{
-    ConvexPolygon out = polygon;
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (Vec2 &v : out.vertices)
-        v = Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-    return out;
-}
 
-struct Built {
-    Assembler path;
-    std::vector<PlanPass> passes;
-    std::vector<LoopPolygon> loops;
-    std::vector<Vec2> remainder; ///< what rule 7 leaves beyond the last pass's swath
-};
 
 // The part of a convex polygon above y (the strip rule 7 leaves), slightly enlarged so the
 // gap it explains lies inside it.
@@ -759,6 +844,93 @@ std::vector<Vec2> remainderBeyond(const ConvexPolygon &polygon, double y)
     return out;
 }
 
+ConvexPolygon rotated(const ConvexPolygon &polygon, double angle)
+{
+    ConvexPolygon out = polygon;
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (Vec2 &v : out.vertices)
+        v = Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+    return out;
+}
+
+struct Built {
+    Assembler path;
+    std::vector<PlanPass> passes;
+    std::vector<LoopPolygon> loops;
+    std::vector<Vec2> remainder; ///< what rule 7 leaves beyond the last pass's swath
+    std::vector<Vec2> tooTight;  ///< inside the last loop the machine could drive
+};
+
+// Rule 6 ends the spiral when the next loop would be empty or a sliver; the loops' swaths
+// do not always reach the middle. What is left, the core, is worked with straight passes
+// along its longest edge, joined by moves inside the field; if the machine cannot reach
+// them, the core is reported unworked.
+void driveCore(Context &ctx, Assembler &path, Built &built)
+{
+    const double reached = built.loops.back().offset + 0.5 * ctx.w;
+    const ConvexPolygon core = offsetInward(ctx.field, reached - 1e-6);
+    if (core.empty() || core.area() <= kSmallestGap)
+        return;
+    std::size_t longest = 0;
+    for (std::size_t i = 1; i < core.size(); ++i)
+        if ((core.vertex(i + 1) - core.vertex(i)).norm() > (core.vertex(longest + 1) - core.vertex(longest)).norm())
+            longest = i;
+    const Vec2 along = (core.vertex(longest + 1) - core.vertex(longest)).normalized();
+    const double angle = std::atan2(along.y(), along.x());
+    const ConvexPolygon local = rotated(core, -angle);
+    const double y0 = local.minY();
+    const double y1 = local.maxY();
+    std::vector<double> ys;
+    if (y1 - y0 <= ctx.w) {
+        ys.push_back(0.5 * (y0 + y1));
+    } else {
+        for (double y = y0 + 0.5 * ctx.w; y - 0.5 * ctx.w < y1 && ys.size() < 1000; y += ctx.s)
+            ys.push_back(std::min(y, y1 - 0.5 * ctx.w));
+    }
+    const Placement back {Vec2(0, 0), angle, false};
+    Assembler attempt = path;
+    std::vector<PlanPass> passes;
+    double dir = 0.0;
+    for (double y : ys) {
+        const auto extent = stripExtent(local, y - 0.5 * ctx.w, y + 0.5 * ctx.w);
+        if (!extent)
+            continue;
+        const Vec2 lo = back.apply({extent->first, y});
+        const Vec2 hi = back.apply({extent->second, y});
+        // The first pass goes whichever way the move to it is shorter; the rest alternate.
+        std::optional<std::vector<PathPiece>> move;
+        Vec2 from = lo, to = hi;
+        for (double d : dir == 0.0 ? std::vector<double> {1.0, -1.0} : std::vector<double> {-dir}) {
+            const Vec2 a = d > 0 ? lo : hi;
+            const Vec2 b = d > 0 ? hi : lo;
+            const double heading = std::atan2((b - a).y(), (b - a).x());
+            const Vec2 start = a + ctx.trail * (b - a).normalized();
+            auto candidate = transitionInside(ctx.field, attempt.position, attempt.heading, start, heading, ctx.R);
+            if (candidate && (!move || totalLength(*candidate) < totalLength(*move))) {
+                move = candidate;
+                from = a;
+                to = b;
+                dir = d;
+            }
+        }
+        if (!move) {
+            built.tooTight = core.vertices;
+            return;
+        }
+        attempt.append(*move, -1);
+        const Vec2 u = (to - from).normalized();
+        attempt.work(to + ctx.trail * u, int(built.passes.size() + passes.size()));
+        PlanPass pass;
+        pass.start = from;
+        pass.end = to;
+        pass.index = int(passes.size());
+        passes.push_back(pass);
+    }
+    path = std::move(attempt);
+    for (const PlanPass &pass : passes)
+        built.passes.push_back(pass);
+}
+
 Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
 {
     Built built;
@@ -768,10 +940,12 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
 
     // Loops: the headland (return) or the band (continuous).
     std::vector<LoopPolygon> loops;
+    // Short loop edges are merged where the bulge stays within the swaths' overlap.
+    const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
     if (returnMethod || ctx.headland > 0.0)
-        loops = loopPolygons(field, bandOffsets(ctx.headland, ctx.w, ctx.s));
+        loops = loopPolygons(field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
     else
-        loops = spiralLoops(field, ctx.w, ctx.s, kMaximumLoops);
+        loops = spiralLoops(field, ctx.w, ctx.s, kMaximumLoops, kShortestLoopEdge * ctx.R, bulge);
     if (loops.empty()) {
         Problem p {ProblemCode::PlanHeadlandTooWide};
         p.subject = returnMethod ? "headland_width_m" : "band_width_m";
@@ -800,38 +974,41 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
     }
 
     Assembler &path = built.path;
-    auto loopStartHeading = [](const LoopPolygon &loop) {
-        const Vec2 d = (loop.polygon.vertex(1) - loop.polygon.vertex(0)).normalized();
-        return std::atan2(d.y(), d.x());
-    };
-    auto transit = [&](const Vec2 &to, double heading) {
-        const auto move = shortestDubins(path.position, path.heading, to, heading, ctx.R, PieceKind::Transit,
-                                         SpeedClass::Curve, SpeedClass::Straight,
-                                         [&](const auto &pieces) { return fitsInside(ctx, pieces, 0.0); });
-        if (move) {
-            path.append(*move, -1);
-            return;
+    auto transit = [&](const Vec2 &to, double heading) -> std::optional<Problem> {
+        const auto move = transitionInside(ctx.field, path.position, path.heading, to, heading, ctx.R);
+        if (!move) {
+            Problem stuck {ProblemCode::PlanTransitionLeavesField};
+            return stuck;
         }
-        const auto any = shortestDubins(path.position, path.heading, to, heading, ctx.R, PieceKind::Transit,
-                                        SpeedClass::Curve, SpeedClass::Straight, {});
-        if (any) {
-            Problem warning {ProblemCode::PlanTransitionLeavesField, Severity::Warning};
-            warning.values = {-insideMargin(ctx.field, *any)};
-            ctx.warnings.push_back(warning);
-            path.append(*any, -1);
-        }
+        path.append(*move, -1);
+        return std::nullopt;
     };
 
-    // The loops outside-in (continuous method): start backed into the start corner, so the
-    // implement works it (as Fig. 1's reverse does at the other corners).
-    auto driveLoopsOutsideIn = [&]() {
+    // The loops outside-in, into their own path: the first starts backed into the start
+    // corner, so the implement works it (as Fig. 1's reverse does at the other corners).
+    // With `mayEndEarly`, inner loops too tight for the machine end the spiral with the last
+    // loop that can be driven, and what lies inside it is reported unworked.
+    auto loopsOutsideIn = [&](bool mayEndEarly) -> Expected<Assembler, Problem> {
         const ConvexPolygon &outer = loops.front().polygon;
         const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
         const double phi0 = outer.exteriorAngle(0);
         const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
-        path.begin(outer.vertex(0) - std::min(back, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()) * u0,
-                   std::atan2(u0.y(), u0.x()));
-        driveLoops(ctx, path, loops, 0, false, outermost);
+        const Vec2 start = outer.vertex(0) - std::min(back, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()) * u0;
+        for (;;) {
+            Assembler attempt;
+            attempt.begin(start, std::atan2(u0.y(), u0.x()));
+            const Problems warningsBefore = ctx.warnings;
+            auto problem = driveLoops(ctx, attempt, loops, outermost);
+            if (!problem)
+                return attempt;
+            ctx.warnings = warningsBefore;
+            if (!mayEndEarly || problem->index < 1 || problem->index >= int(loops.size()))
+                return *problem;
+            loops.resize(std::size_t(problem->index));
+            built.loops = loops;
+            const double inner = loops.back().offset + 0.5 * ctx.w;
+            built.tooTight = offsetInward(field, inner - 1e-3).vertices;
+        }
     };
 
     // The passes, zone by zone.
@@ -862,7 +1039,8 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
             if (k == 0 && begin)
                 path.begin({startX, a.y}, dir > 0 ? 0.0 : kPi);
             else if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1])
-                transit({startX, a.y}, dir > 0 ? 0.0 : kPi);
+                if (auto problem = transit({startX, a.y}, dir > 0 ? 0.0 : kPi))
+                    return problem;
             PlanPass pass;
             pass.start = path.position - dir * ctx.trail * Vec2(1, 0);
             pass.zone = zoneOfOrder[k];
@@ -909,15 +1087,25 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
     if (returnMethod) {
         if (auto problem = drivePasses(true))
             return Problems {*problem};
-        // The headland inside-out: computed outside-in, driven in reverse order.
-        std::vector<LoopPolygon> insideOut(loops.rbegin(), loops.rend());
+        // The headland inside-out: computed outside-in and driven reversed in time, as the
+        // paper does with its stack.
+        auto headland = loopsOutsideIn(false);
+        if (!headland.ok())
+            return Problems {headland.error()};
+        Assembler reversed = reversedInTime(headland.value());
+        const PathPiece &first = reversed.pieces.front();
         if (lines.empty())
-            path.begin(insideOut.front().polygon.vertex(0), loopStartHeading(insideOut.front()));
-        else
-            transit(insideOut.front().polygon.vertex(0), loopStartHeading(insideOut.front()));
-        driveLoops(ctx, path, insideOut, 0, true, outermost);
+            path.begin(first.start, first.heading);
+        else if (auto problem = transit(first.start, first.heading))
+            return Problems {*problem};
+        path.extend(reversed);
     } else {
-        driveLoopsOutsideIn();
+        auto spiral = loopsOutsideIn(ctx.headland <= 0.0);
+        if (!spiral.ok())
+            return Problems {spiral.error()};
+        path = std::move(spiral).value();
+        if (ctx.headland <= 0.0 && built.tooTight.empty())
+            driveCore(ctx, path, built);
         if (!lines.empty())
             if (auto problem = drivePasses(false))
                 return Problems {*problem};
@@ -984,6 +1172,9 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     plan.direction = worldDirection;
     plan.pieces = placed(b.path.pieces, back);
     plan.turns = std::move(b.path.turns);
+    for (std::size_t t = 0; t < plan.turns.size(); ++t)
+        for (int i = 0; i < plan.turns[t].pieceCount; ++i)
+            plan.pieces[std::size_t(plan.turns[t].firstPiece + i)].group = int(t);
     for (PlanTurn &turn : plan.turns)
         if (frame.mirrored)
             turn.side = turn.side == TurnSide::Left ? TurnSide::Right : turn.side == TurnSide::Right ? TurnSide::Left : turn.side;
@@ -1001,14 +1192,24 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     }
     for (PlanTurn &turn : plan.turns)
         turn.at = back.apply(turn.at);
-    if (b.remainder.size() >= 3) {
+    auto expect = [&](const std::vector<Vec2> &polygon, UnworkedArea::Reason reason) {
+        if (polygon.size() < 3)
+            return;
         UnworkedArea expected;
-        expected.reason = UnworkedArea::Reason::SequencingRemainder;
-        for (const Vec2 &v : b.remainder)
+        expected.reason = reason;
+        for (const Vec2 &v : polygon)
             expected.polygon.push_back(back.apply(v));
         plan.unworked.push_back(expected);
-    }
+    };
+    expect(b.remainder, UnworkedArea::Reason::SequencingRemainder);
+    expect(b.tooTight, UnworkedArea::Reason::TooTightForLoops);
     plan.warnings = ctx.warnings;
+    if (ctx.drift > kJoinTolerance) {
+        Problem p {ProblemCode::PlanInternalError, Severity::Warning};
+        p.detail = "corner missed";
+        p.values = {ctx.drift};
+        plan.warnings.push_back(p);
+    }
     finishPlan(plan, options.coverage);
     return plan;
 }
@@ -1060,7 +1261,11 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         auto consider = [&](double direction, const PlanOptions &opts) {
             auto plan = planAt(field, machine, settings, prepared, direction, headland, opts);
             if (!plan.ok()) {
-                lastProblems = plan.error();
+                // Keep the most telling reason: a wider headland that leaves no room for
+                // passes says less than the turn that did not fit in a narrower one.
+                const bool tooWide = plan.error().size() == 1 && plan.error().front().code == ProblemCode::PlanHeadlandTooWide;
+                if (lastProblems.empty() || !tooWide)
+                    lastProblems = plan.error();
                 return std::optional<double>();
             }
             const double time = plan.value().statistics.totalTime;

@@ -238,7 +238,15 @@ QString ProblemText::message(const Problem &p)
             .arg(turnLabel(p.detail.substr(0, p.detail.find(',')))).arg(p.index + 1)
             .arg(turnLabel(p.detail.find(',') == std::string::npos ? std::string() : p.detail.substr(p.detail.find(',') + 1)));
     case ProblemCode::PlanTransitionLeavesField:
-        return tr("A move between two parts of the plan leaves the field by %1.").arg(valueWithUnit("_m", valueAt(p, 0)));
+        return tr("The machine cannot move between two parts of the plan without leaving the field "
+                  "(its turning radius is too large for the room there); try another start node, direction or headland.");
+    case ProblemCode::PlanCornerDoesNotFit:
+        return tr("Loop %1 turns by %2 at one corner, too sharp for a turning radius of %3: no turn stays inside the field there.")
+            .arg(p.index + 1)
+            .arg(valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
+    case ProblemCode::PlanInternalError:
+        return tr("Internal planner error (%1, by %2); please report it with this field.")
+            .arg(detail, valueWithUnit("_m", valueAt(p, 0)));
     case ProblemCode::PlanNoAutoHeadland:
         return tr("No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.")
             .arg(valueWithUnit("_m", valueAt(p, 0)));
