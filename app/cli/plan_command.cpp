@@ -47,6 +47,8 @@ void printHelp()
         "  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight\n"
         "  --policy paper|fastest     Shieh's rules, or the quickest turn that fits\n"
         "  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle\n"
+        "  --cover-remainder yes|no   work the strip Shieh's rule 7 leaves with one more pass\n"
+        "                             (default yes; the shieh1993 preset: no, as Table 1)\n"
         "  --summary json             print the plan's figures as one JSON object\n"
         "  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece\n"
         "  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,\n"
@@ -93,7 +95,7 @@ int runPlan(const std::vector<std::string> &argv)
 {
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
-                          "--return-turns", "--policy", "--direction", "--summary", "--path-csv"})
+                          "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--cover-remainder"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -168,6 +170,11 @@ int runPlan(const std::vector<std::string> &argv)
             throw UsageError {utf8(tr("--direction expects edge, auto or an angle in degrees, not “%1”")
                                        .arg(QString::fromStdString(*v)))};
         }
+    }
+    if (const auto v = args.value("--cover-remainder")) {
+        if (*v != "yes" && *v != "no")
+            throw UsageError {utf8(tr("--cover-remainder expects yes or no, not “%1”").arg(QString::fromStdString(*v)))};
+        s.coverRemainder = *v == "yes";
     }
     if (const auto v = args.value("--summary"); v && *v != "json")
         throw UsageError {utf8(tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};

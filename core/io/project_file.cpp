@@ -171,6 +171,7 @@ json::Value settingsToJson(const PlanSettings &settings)
     out.insert("continuous_turns", json::Value(name(settings.continuousTurns)));
     out.insert("return_turns", json::Value(name(settings.returnTurns)));
     out.insert("policy", json::Value(name(settings.policy)));
+    out.insert("cover_remainder", json::Value(settings.coverRemainder));
     switch (settings.direction.mode) {
     case DrivingDirection::Mode::GuidingEdge: out.insert("direction", json::Value(kGuidingEdge)); break;
     case DrivingDirection::Mode::Auto: out.insert("direction", json::Value(kAuto)); break;
@@ -513,7 +514,7 @@ private:
         if (!expectObject(value, path, "an object with the plan settings"))
             return;
         unknownKeys(value, path, {"method", "headland_width_m", "band_width_m", "zones", "start_node", "continuous_turns",
-                                  "return_turns", "policy", "direction"});
+                                  "return_turns", "policy", "direction", "cover_remainder"});
         for (const json::Member &m : value.members())
             planPlaces_[m.key] = Place {json::pointer(path, m.key), m.value.position()};
 
@@ -548,6 +549,12 @@ private:
         readName(value, path, "continuous_turns", &parseContinuousTurns, &allowedContinuousTurns, settings.continuousTurns, false);
         readName(value, path, "return_turns", &parseReturnTurns, &allowedReturnTurns, settings.returnTurns, false);
         readName(value, path, "policy", &parseTurnPolicy, &allowedTurnPolicies, settings.policy, false);
+        if (const json::Value *cover = value.find("cover_remainder")) {
+            if (cover->isBoolean())
+                settings.coverRemainder = cover->boolean();
+            else
+                wrongType(*cover, json::pointer(path, "cover_remainder"), "true or false");
+        }
         if (const json::Value *direction = value.find("direction")) {
             const std::string at = json::pointer(path, "direction");
             if (direction->isNumber()) {

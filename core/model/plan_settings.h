@@ -52,6 +52,10 @@ struct PlanSettings {
     ReturnTurns returnTurns {ReturnTurns::Any};
     TurnPolicy policy {TurnPolicy::Paper};
     DrivingDirection direction;
+    /// Shieh's rule 7 ends the passes up to one spacing short of the farthest node. With
+    /// this set, one more, overlapping pass works that strip; without, it is left and
+    /// reported (as the paper's Table 1 counts its passes).
+    bool coverRemainder {true};
 };
 
 /// Problems with the settings on their own and, when given, against the field.

@@ -33,6 +33,7 @@ Preset shiehPreset()
     s.headlandWidth = 21.0;
     s.zones = {ZoneMethod::Sequencing};
     s.startNode = 1;
+    s.coverRemainder = false; // Table 1 counts the passes of rule 7 as printed
     return preset;
 }
 

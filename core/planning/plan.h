@@ -52,6 +52,7 @@ struct PlanTurn {
     double time {0.0};       // [s] including gear shifts
     double headlandDepth {0.0}; // [m] the headland this turn needs
     Vec2 at {0.0, 0.0};      // [m] the loop's corner vertex, or where the pass ends
+    double spacing {0.0};    // [m] pass-end turns: the distance between the two passes
     int pass {-1};           ///< pass ending here (pass-end turns), else -1
     int loop {-1};           ///< loop of a corner turn, else -1
     std::vector<TurnCandidate> candidates;

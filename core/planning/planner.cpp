@@ -37,6 +37,7 @@ constexpr double kJoinTolerance = 1e-6;          // [m] where a piece must start
 constexpr int kMaximumLoops = 100000;
 constexpr double kShortestLoopEdge = 0.25; // [R] shorter loop edges are merged into one corner
 constexpr double kSmallestBulge = 0.05;    // [w] a merged corner may always bulge this much
+constexpr double kRemainderTolerance = 1e-3; // [m] a strip narrower than this is not worth a pass
 
 // ---------------------------------------------------------------------------------------
 // Turns are the same wherever the same turn is needed: build each once per plan.
@@ -616,6 +617,9 @@ std::vector<PassLine> passLines(const Context &ctx, const ConvexPolygon &central
             if (ys.size() > 1000000)
                 break;
         }
+        // What rule 7 leaves, worked by one more pass against the far side.
+        if (ctx.settings.coverRemainder && maxY - (ys.back() + 0.5 * ctx.w) > kRemainderTolerance)
+            ys.push_back(maxY - 0.5 * ctx.w);
     }
     for (double y : ys) {
         PassLine line;
@@ -993,7 +997,10 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
         const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
         const double phi0 = outer.exteriorAngle(0);
         const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
-        const Vec2 start = outer.vertex(0) - std::min(back, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()) * u0;
+        // Never past the boundary behind (the loop's corner may stand for two of the field's).
+        const double room = roomAlong(field, outer.vertex(0), -u0);
+        const Vec2 start = outer.vertex(0)
+            - std::min({back, 0.9 * room, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()}) * u0;
         for (;;) {
             Assembler attempt;
             attempt.begin(start, std::atan2(u0.y(), u0.x()));
@@ -1078,6 +1085,7 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
             record.pass = int(built.passes.size()) - 1;
             record.candidates = choice.candidates;
             record.at = path.position;
+            record.spacing = std::abs(b.y - a.y);
             path.turn(*option.turn, option.pieces, record);
             dir = -dir;
         }

@@ -56,8 +56,10 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
     for (const PlanTurn &turn : plan.turns) {
         if (turn.loop < 0)
             continue;
-        // The tip of a sharp field corner lies (w/2) / cos(phi/2) beyond the loop's corner.
-        const double reach = r + w + 0.5 * w / std::max(std::cos(0.5 * turn.angle), 1e-3);
+        // The tip of a sharp field corner lies (w/2) / cos(phi/2) beyond the loop's corner;
+        // an L turn or a corner cut leaves the edges as far back as the turn is long.
+        const double reach = r + w + 0.5 * w / std::max(std::cos(0.5 * turn.angle), 1e-3)
+            + (turn.type == TurnType::L ? turn.length : 0.0);
         const double distance = (turn.at - centre).norm();
         if (distance < reach && distance < best) {
             best = distance;

@@ -73,6 +73,7 @@ void compareProjects(const Project &a, const Project &b)
     QCOMPARE(s.continuousTurns, t.continuousTurns);
     QCOMPARE(s.returnTurns, t.returnTurns);
     QCOMPARE(s.policy, t.policy);
+    QCOMPARE(s.coverRemainder, t.coverRemainder);
     QCOMPARE(s.direction.mode, t.direction.mode);
     if (s.direction.mode == DrivingDirection::Mode::Angle)
         COMPARE_BITS(s.direction.angle, t.direction.angle);
@@ -196,6 +197,7 @@ void TestProjectFile::roundTripIsExact_data()
         p.settings.continuousTurns = continuous[k % 4];
         p.settings.returnTurns = returns[k];
         p.settings.policy = (k / 2) % 2 ? TurnPolicy::Fastest : TurnPolicy::Paper;
+        p.settings.coverRemainder = k % 5 != 0;
         p.settings.direction.mode = modes[k % 3];
         p.settings.direction.angle = modes[k % 3] == DrivingDirection::Mode::Angle ? radians(12.5 * double(k)) : 0.0;
         p.settings.zones = {ZoneMethod::Gathering, ZoneMethod::Casting, ZoneMethod::Sequencing, ZoneMethod::Casting};

@@ -1,0 +1,334 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The planner against Shieh (1993): Table 1 (the hexagon, continuous method with a sequencing
+// centre) and the invariants of Table 2 (the rectangle, return method), and the paper's rules
+// for choosing turns.
+#include "model/presets.h"
+#include "planning/planner.h"
+
+#include <QtTest>
+
+using namespace furrow;
+
+namespace {
+
+double relative(double value, double reference) { return std::abs(value - reference) / reference; }
+
+int countOf(const Plan &plan, const char *turn)
+{
+    const auto it = plan.statistics.turns.find(turn);
+    return it == plan.statistics.turns.end() ? 0 : it->second;
+}
+
+Field rectangleOfTable2()
+{
+    Field field;
+    field.name = "Shieh 1993, Table 2 rectangle";
+    field.boundary = {{25, 25}, {205, 25}, {205, 145}, {25, 145}};
+    return field;
+}
+
+Plan planOrFail(const Field &field, const Machine &machine, const PlanSettings &settings)
+{
+    auto plan = planField(field, machine, settings);
+    if (!plan.ok())
+        qFatal("planning failed with code %d", int(plan.error().front().code));
+    return std::move(plan).value();
+}
+
+} // namespace
+
+class TestPlannerShieh : public QObject {
+    Q_OBJECT
+
+private slots:
+    void table1_data();
+    void table1();
+    void table2Invariants();
+    void zoningCutsTurning();
+    void rule4PicksTheTurn();
+    void restrictionsAreObeyed();
+    void fastestIsNeverSlower();
+    void autoDirectionIsTheQuickest();
+    void autoHeadlandIsTheLeastThatFits();
+    void clockwiseFieldMirrorsTheTurns();
+    void badInputIsRefused();
+};
+
+void TestPlannerShieh::table1_data()
+{
+    QTest::addColumn<int>("startNode");
+    QTest::addColumn<double>("band");      // [m]
+    QTest::addColumn<int>("loops");        // -1: not given by the paper
+    QTest::addColumn<int>("passes");
+    QTest::addColumn<int>("uTurns");
+    QTest::addColumn<double>("netTime");   // [s]
+    QTest::addColumn<double>("turningTime");
+    QTest::addColumn<double>("netPath");   // [mm]
+    QTest::addColumn<double>("turningPath");
+    // Shieh (1993), Table 1, as cleaned in shieh-1993.md (rows 1 and 2 lost a digit of the net
+    // path: 4 438 2xx and 4 439 0xx mm, taken at the middle of their range).
+    QTest::newRow("1: band 21, 1>2>...>6") << 1 << 21.0 << 7 << 25 << 24 << 4931.0 << 803.0 << 4438250.0 << 407575.0;
+    QTest::newRow("2: band 21, 2>...>6>1") << 2 << 21.0 << -1 << -1 << -1 << 4932.0 << 836.0 << 4439050.0 << 427383.0;
+    QTest::newRow("3: band 21, 3>...>1>2") << 3 << 21.0 << -1 << -1 << -1 << 4938.0 << 885.0 << 4444183.0 << 457457.0;
+    QTest::newRow("4: band 15, 1>2>...>6") << 1 << 15.0 << 5 << 30 << 29 << 4920.0 << 694.0 << 4428716.0 << 342602.0;
+    QTest::newRow("5: band 27, 1>2>...>6") << 1 << 27.0 << 9 << 21 << 20 << 4927.0 << 919.0 << 4434353.0 << 477147.0;
+}
+
+void TestPlannerShieh::table1()
+{
+    QFETCH(int, startNode);
+    QFETCH(double, band);
+    QFETCH(int, loops);
+    QFETCH(int, passes);
+    QFETCH(int, uTurns);
+    QFETCH(double, netTime);
+    QFETCH(double, turningTime);
+    QFETCH(double, netPath);
+    QFETCH(double, turningPath);
+    const Preset preset = shiehPreset();
+    PlanSettings settings = preset.settings;
+    settings.startNode = startNode;
+    settings.bandWidth = band;
+    const Plan plan = planOrFail(shiehHexagonField(), preset.machine, settings);
+    const PlanStatistics &s = plan.statistics;
+    if (loops >= 0) {
+        QCOMPARE(s.loops, loops);
+        QCOMPARE(s.passes, passes);
+        QCOMPARE(countOf(plan, "u"), uTurns);
+    }
+    // With R <= s/2 every pass-end turn is a U turn; alpha turns on every loop but the
+    // outermost, which turns with the Fig. 1 sequence.
+    QCOMPARE(countOf(plan, "u"), s.passes - 1);
+    QCOMPARE(countOf(plan, "outer_corner"), 6);
+    QCOMPARE(countOf(plan, "delta") + countOf(plan, "l"), 0);
+    constexpr double kTolerance = 0.02; // the 2 %
+    QVERIFY2(relative(s.netTime, netTime) < kTolerance, qPrintable(QString::number(s.netTime)));
+    QVERIFY2(relative(s.turningTime, turningTime) < kTolerance, qPrintable(QString::number(s.turningTime)));
+    QVERIFY2(relative(s.netLength * 1000.0, netPath) < kTolerance, qPrintable(QString::number(s.netLength)));
+    QVERIFY2(relative(s.turningLength * 1000.0, turningPath) < kTolerance, qPrintable(QString::number(s.turningLength)));
+    // The paper's booking: net is the working speed.
+    QVERIFY(std::abs(s.netTime - s.netLength / preset.machine.forwardSpeed) < 1e-6);
+    QVERIFY(std::abs(s.totalTime - s.netTime - s.turningTime) < 1e-9);
+    QVERIFY(s.coverageRatio > 0.998);
+    QVERIFY(s.unworkedArea - s.unworkedExplained < 0.01);
+}
+
+void TestPlannerShieh::table2Invariants()
+{
+    // Table 2, rows 11-13: one gathering zone, headlands 12, 18 and 24 m.
+    const Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.zones = {ZoneMethod::Gathering};
+    std::vector<double> net, turning;
+    for (double headland : {12.0, 18.0, 24.0}) {
+        settings.headlandWidth = headland;
+        const Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+        net.push_back(plan.statistics.netLength);
+        turning.push_back(plan.statistics.turningLength);
+        QVERIFY(plan.statistics.coverageRatio > 0.998);
+    }
+    const double netSecond = net[2] - 2.0 * net[1] + net[0];
+    const double turningSecond = turning[2] - 2.0 * turning[1] + turning[0];
+    QVERIFY2(std::abs(netSecond) < 0.5, qPrintable(QString::number(netSecond)));
+    // The paper: 1 026 526, 802 912, 627 297 mm: a second difference of +48 000 mm.
+    QVERIFY2(std::abs(turningSecond - 48.0) < 2.0, qPrintable(QString::number(turningSecond)));
+    // Net path barely moves with the headland (the paper: 4 657, 4 676, 4 694 m).
+    QVERIFY(relative(net[2], net[0]) < 0.01);
+}
+
+void TestPlannerShieh::zoningCutsTurning()
+{
+    // The paper: zoning cuts turning; gathering over the whole centre turns the most.
+    const Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    settings.zones = {ZoneMethod::Gathering};
+    const double one = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    settings.zones = {ZoneMethod::Casting, ZoneMethod::Gathering, ZoneMethod::Casting};
+    const double three = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    settings.zones = {ZoneMethod::Sequencing};
+    const double sequencing = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    QVERIFY(three < one);
+    QVERIFY(sequencing < three);
+}
+
+void TestPlannerShieh::rule4PicksTheTurn()
+{
+    Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    // R <= s/2: U turns.
+    Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    QVERIFY(countOf(plan, "u") > 0);
+    for (const PlanTurn &turn : plan.turns)
+        if (turn.pass >= 0)
+            QCOMPARE(turn.reason, TurnReason::RuleU);
+    // R = 1.6 m > s/2, headland 12 m >= 3R + w/2 = 6.3 m: omega.
+    machine.turningRadius = 1.6;
+    plan = planOrFail(rectangleOfTable2(), machine, settings);
+    QVERIFY(countOf(plan, "omega") > 0);
+    QCOMPARE(countOf(plan, "u"), 0);
+    // Headland 6 m < 6.3 m: the reverse turn.
+    settings.headlandWidth = 6.0;
+    plan = planOrFail(rectangleOfTable2(), machine, settings);
+    QVERIFY(countOf(plan, "reverse") > 0);
+    QCOMPARE(countOf(plan, "omega"), 0);
+    for (const PlanTurn &turn : plan.turns)
+        if (turn.type == TurnType::Reverse)
+            QCOMPARE(turn.reason, TurnReason::RuleReverse);
+    QVERIFY(plan.statistics.reverseLength > 0.0);
+    QVERIFY(plan.statistics.gearShifts >= 2 * countOf(plan, "reverse"));
+}
+
+void TestPlannerShieh::restrictionsAreObeyed()
+{
+    const Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 15.0;
+    settings.returnTurns = ReturnTurns::Figure8;
+    Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    int passEnds = 0;
+    for (const PlanTurn &turn : plan.turns) {
+        if (turn.pass < 0)
+            continue;
+        ++passEnds;
+        QCOMPARE(turn.type, TurnType::Figure8);
+        QCOMPARE(turn.reason, TurnReason::Restricted);
+        // Figure 8 at R 1.4, s 3: 13 395 mm (Shieh 1993).
+        QVERIFY(std::abs(turn.length - 13.395) < 0.001);
+    }
+    QCOMPARE(passEnds, plan.statistics.passes - 1);
+    // Continuous method restricted to delta turns: no alpha anywhere; the outermost loop's
+    // corners too turn with a delta.
+    PlanSettings continuous = shiehPreset().settings;
+    continuous.continuousTurns = ContinuousTurns::Delta;
+    plan = planOrFail(shiehHexagonField(), machine, continuous);
+    QCOMPARE(countOf(plan, "alpha"), 0);
+    QVERIFY(countOf(plan, "delta") > 0);
+    // L only: every corner an L, and the corners it leaves are reported.
+    continuous.continuousTurns = ContinuousTurns::L;
+    plan = planOrFail(shiehHexagonField(), machine, continuous);
+    QVERIFY(countOf(plan, "l") > 30);
+    double lArea = 0.0;
+    for (const UnworkedArea &area : plan.unworked)
+        if (area.reason == UnworkedArea::Reason::LTurnCorner)
+            lArea += area.area;
+    QVERIFY(lArea > 1.0);
+    QVERIFY(plan.statistics.unworkedArea - plan.statistics.unworkedExplained < 0.01);
+    // The L turn is the shortest corner turn (the paper's conclusion).
+    QVERIFY(plan.statistics.turningLength < planOrFail(shiehHexagonField(), machine, shiehPreset().settings).statistics.turningLength);
+}
+
+void TestPlannerShieh::fastestIsNeverSlower()
+{
+    Machine machine = shiehPreset().machine;
+    machine.turningRadius = 1.6; // U impossible: the policies differ
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    const Plan paper = planOrFail(rectangleOfTable2(), machine, settings);
+    settings.policy = TurnPolicy::Fastest;
+    const Plan fastest = planOrFail(rectangleOfTable2(), machine, settings);
+    QVERIFY(fastest.statistics.totalTime <= paper.statistics.totalTime + 1e-9);
+    for (const PlanTurn &turn : fastest.turns) {
+        if (turn.pass < 0)
+            continue;
+        QCOMPARE(turn.reason, TurnReason::Fastest);
+        for (const TurnCandidate &c : turn.candidates)
+            if (c.fits)
+                QVERIFY(turn.time <= c.time + 1e-9);
+    }
+}
+
+void TestPlannerShieh::autoDirectionIsTheQuickest()
+{
+    const Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    const Plan best = planOrFail(shiehHexagonField(), machine, settings);
+    settings.direction.mode = DrivingDirection::Mode::Angle;
+    for (int degree = 0; degree < 180; degree += 15) {
+        settings.direction.angle = radians(degree + 0.37);
+        const auto other = planField(shiehHexagonField(), machine, settings, PlanOptions {false});
+        if (other.ok())
+            QVERIFY2(best.statistics.totalTime <= other.value().statistics.totalTime + 1e-6, qPrintable(QString::number(degree)));
+    }
+    // The paper: guiding the passes along the longest edge needs the fewest turns and the
+    // least time. On the rectangle that is along the 180 m edges rather than the 120 m ones,
+    // and the quickest direction found lies within a few degrees of it.
+    settings.direction.angle = 0.0;
+    const Plan alongLong = planOrFail(rectangleOfTable2(), machine, settings);
+    settings.direction.angle = kPi / 2;
+    const Plan alongShort = planOrFail(rectangleOfTable2(), machine, settings);
+    QVERIFY(alongLong.statistics.turns.at("u") < alongShort.statistics.turns.at("u"));
+    QVERIFY(alongLong.statistics.totalTime < alongShort.statistics.totalTime);
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    const Plan rectangle = planOrFail(rectangleOfTable2(), machine, settings);
+    const double d = degrees(rectangle.direction);
+    QVERIFY2(d < 5.0 || d > 175.0, qPrintable(QString::number(d)));
+    QVERIFY(rectangle.statistics.totalTime <= alongLong.statistics.totalTime + 1e-9);
+}
+
+void TestPlannerShieh::autoHeadlandIsTheLeastThatFits()
+{
+    Machine machine = shiehPreset().machine;
+    machine.turningRadius = 4.0; // wide turns: the headland must grow
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.policy = TurnPolicy::Fastest;
+    const Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    const double k = plan.headlandWidth / machine.implementWidth;
+    QVERIFY(std::abs(k - std::round(k)) < 1e-9);
+    for (const PlanTurn &turn : plan.turns)
+        if (turn.pass >= 0)
+            QVERIFY(turn.headlandDepth <= plan.headlandWidth + 1e-9);
+    // One pass less of headland does not fit every turn.
+    settings.headlandWidth = plan.headlandWidth - machine.implementWidth;
+    if (*settings.headlandWidth > 0.0)
+        QVERIFY(!planField(rectangleOfTable2(), machine, settings).ok());
+}
+
+void TestPlannerShieh::clockwiseFieldMirrorsTheTurns()
+{
+    const Preset preset = shiehPreset();
+    Field reversed = shiehHexagonField();
+    std::reverse(reversed.boundary.begin(), reversed.boundary.end());
+    PlanSettings settings = preset.settings;
+    settings.startNode = 6; // the same start node as node 1 of the original order
+    const Plan cw = planOrFail(reversed, preset.machine, settings);
+    for (const PlanTurn &turn : cw.turns)
+        if (turn.loop >= 0)
+            QCOMPARE(turn.side, TurnSide::Right);
+    QCOMPARE(cw.statistics.loops, 7);
+    QVERIFY(cw.statistics.coverageRatio > 0.998);
+}
+
+void TestPlannerShieh::badInputIsRefused()
+{
+    const Preset preset = shiehPreset();
+    Machine machine = preset.machine;
+    machine.turningRadius = -1.0;
+    auto plan = planField(shiehHexagonField(), machine, preset.settings);
+    QVERIFY(!plan.ok());
+    QCOMPARE(plan.error().front().code, ProblemCode::ParameterNotPositive);
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 80.0; // wider than the hexagon's half
+    plan = planField(shiehHexagonField(), preset.machine, settings);
+    QVERIFY(!plan.ok());
+    QCOMPARE(plan.error().front().code, ProblemCode::PlanHeadlandTooWide);
+    Field bad = shiehHexagonField();
+    bad.boundary[4] = {950.0, 10.0}; // Table 1 as printed
+    plan = planField(bad, preset.machine, preset.settings);
+    QVERIFY(!plan.ok());
+    QCOMPARE(plan.error().front().code, ProblemCode::FieldNotConvex);
+}
+
+QTEST_APPLESS_MAIN(TestPlannerShieh)
+#include "test_planner_shieh.moc"
