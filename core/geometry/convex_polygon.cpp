@@ -205,29 +205,45 @@ ConvexPolygon offsetInward(const ConvexPolygon &polygon, double distance)
 
 namespace {
 
-// Least signed distance from a line (point a, inside normal) over one piece.
-double pieceMarginToLine(const PathPiece &piece, const Vec2 &a, const Vec2 &normal)
+// Least signed distance from a line (point a, inside normal) over one piece, whose start,
+// end and (for arcs) centre, radius and start angle are known.
+struct PieceShape {
+    Vec2 start, end, centre;
+    double radius {0.0};
+    double startAngle {0.0}; // of start - centre
+    double sweep {0.0};      // signed, of the radius vector (same sign as the curvature)
+};
+
+PieceShape shapeOf(const PathPiece &piece)
 {
-    auto dist = [&](const Vec2 &p) { return normal.dot(p - a); };
-    double best = std::min(dist(piece.start), dist(piece.end()));
-    if (piece.curvature == 0.0)
+    PieceShape shape;
+    shape.start = piece.start;
+    shape.end = piece.end();
+    if (piece.curvature != 0.0) {
+        shape.radius = 1.0 / std::abs(piece.curvature);
+        const double sign = piece.curvature > 0.0 ? 1.0 : -1.0;
+        shape.centre = piece.start + sign * shape.radius * leftNormal(unitVector(piece.motionHeading()));
+        const Vec2 r0 = piece.start - shape.centre;
+        shape.startAngle = std::atan2(r0.y(), r0.x());
+        shape.sweep = piece.sweep();
+    }
+    return shape;
+}
+
+double marginToLine(const PieceShape &shape, const Vec2 &a, const Vec2 &normal, double normalAngle)
+{
+    double best = std::min(normal.dot(shape.start - a), normal.dot(shape.end - a));
+    if (shape.radius == 0.0)
         return best;
-    // On an arc, the distance to a line is extreme where the direction of motion is
-    // parallel to the line; check those points if the arc passes them.
-    const double r = 1.0 / std::abs(piece.curvature);
-    const double sign = piece.curvature > 0.0 ? 1.0 : -1.0;
-    const double theta0 = piece.motionHeading();
-    const Vec2 centre = piece.start + sign * r * leftNormal(unitVector(theta0));
-    // The point of the circle farthest along -normal.
-    const Vec2 extreme = centre - r * normal;
-    // Its angle on the circle relative to the start, in the direction of travel.
-    const Vec2 fromCentre0 = piece.start - centre;
-    const Vec2 fromCentreX = extreme - centre;
-    double swept = std::atan2(cross(fromCentre0, fromCentreX), fromCentre0.dot(fromCentreX)) * sign;
-    if (swept < 0.0)
-        swept += kTwoPi;
-    if (swept * r <= piece.length)
-        best = std::min(best, dist(extreme));
+    // On an arc the distance to a line is least at the circle's point farthest along
+    // -normal, if the arc passes it: its angle is normalAngle + pi.
+    double offset = wrapAngle(normalAngle + kPi - shape.startAngle);
+    if (shape.sweep < 0.0)
+        offset = -offset;
+    if (offset < 0.0)
+        offset += kTwoPi;
+    if (offset <= std::abs(shape.sweep))
+        best = std::min(best, normal.dot(shape.centre - a) - shape.radius);
     return best;
 }
 
@@ -235,20 +251,35 @@ double pieceMarginToLine(const PathPiece &piece, const Vec2 &a, const Vec2 &norm
 
 double insideMargin(const ConvexPolygon &polygon, const PathPiece &piece)
 {
+    const PieceShape shape = shapeOf(piece);
     double margin = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < polygon.size(); ++i) {
         const Vec2 &a = polygon.vertex(i);
         const Vec2 normal = leftNormal((polygon.vertex(i + 1) - a).normalized());
-        margin = std::min(margin, pieceMarginToLine(piece, a, normal));
+        margin = std::min(margin, marginToLine(shape, a, normal, std::atan2(normal.y(), normal.x())));
     }
     return margin;
 }
 
 double insideMargin(const ConvexPolygon &polygon, const std::vector<PathPiece> &pieces)
 {
+    // The edges' lines once for all pieces.
+    struct Line {
+        Vec2 a, normal;
+        double angle;
+    };
+    std::vector<Line> lines;
+    lines.reserve(polygon.size());
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec2 normal = leftNormal((polygon.vertex(i + 1) - polygon.vertex(i)).normalized());
+        lines.push_back({polygon.vertex(i), normal, std::atan2(normal.y(), normal.x())});
+    }
     double margin = std::numeric_limits<double>::infinity();
-    for (const PathPiece &piece : pieces)
-        margin = std::min(margin, insideMargin(polygon, piece));
+    for (const PathPiece &piece : pieces) {
+        const PieceShape shape = shapeOf(piece);
+        for (const Line &line : lines)
+            margin = std::min(margin, marginToLine(shape, line.a, line.normal, line.angle));
+    }
     return margin;
 }
 

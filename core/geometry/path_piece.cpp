@@ -87,10 +87,19 @@ PathBuilder &PathBuilder::arc(double radius, double angle, Gear gear, PieceKind 
 
 std::vector<PathPiece> placed(const std::vector<PathPiece> &pieces, const Placement &placement)
 {
+    // One rotation for all pieces (placing turns is the planner's inner loop).
+    const double c = std::cos(placement.rotation);
+    const double s = std::sin(placement.rotation);
     std::vector<PathPiece> out;
     out.reserve(pieces.size());
-    for (const PathPiece &piece : pieces)
-        out.push_back(piece.placed(placement));
+    for (PathPiece piece : pieces) {
+        const Vec2 p = placement.mirrored ? Vec2(piece.start.x(), -piece.start.y()) : piece.start;
+        piece.start = placement.origin + Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+        piece.heading = placement.applyHeading(piece.heading);
+        if (placement.mirrored)
+            piece.curvature = -piece.curvature;
+        out.push_back(piece);
+    }
     return out;
 }
 

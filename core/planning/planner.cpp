@@ -117,6 +117,12 @@ std::optional<TurnType> restrictedCornerType(ContinuousTurns restriction)
     return std::nullopt;
 }
 
+// A circle holding every point of a turn, in the turn's own frame.
+struct Circle {
+    Vec2 centre {0.0, 0.0};
+    double radius {0.0};
+};
+
 // ---------------------------------------------------------------------------------------
 struct Context {
     Machine machine;
@@ -131,6 +137,8 @@ struct Context {
     TurnCache cache;
     Problems warnings;
     double drift {0.0}; ///< [m] largest miss of a corner by the path (a planner defect if not ~0)
+    bool explain {true}; ///< weigh and keep every candidate turn (off while searching)
+    std::map<const Turn *, Circle> circles; ///< enclosing circles of the cached turns
 
     Context(const Machine &m, const PlanSettings &ps) : machine(m), settings(ps), cache(m) {}
 };
@@ -247,6 +255,55 @@ bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double
     return insideMargin(ctx.field, pieces) >= margin - kFitTolerance;
 }
 
+Circle enclosingCircle(const Turn &turn)
+{
+    Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    Vec2 hi = -lo;
+    for (const PathPiece &piece : turn.pieces)
+        for (const Vec2 &p : {piece.start, piece.end()}) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+    Circle circle;
+    circle.centre = 0.5 * (lo + hi);
+    for (const PathPiece &piece : turn.pieces) {
+        double far = std::max((piece.start - circle.centre).norm(), (piece.end() - circle.centre).norm());
+        if (piece.curvature != 0.0) {
+            // The arc's point farthest from the circle's centre, if the arc passes it.
+            const double r = 1.0 / std::abs(piece.curvature);
+            const double sign = piece.curvature > 0 ? 1.0 : -1.0;
+            const Vec2 arcCentre = piece.start + sign * r * leftNormal(unitVector(piece.motionHeading()));
+            const Vec2 away = arcCentre - circle.centre;
+            if (away.norm() > 1e-12) {
+                const Vec2 r0 = piece.start - arcCentre;
+                const Vec2 target = away.normalized();
+                double swept = std::atan2(cross(r0, target), r0.dot(target)) * sign;
+                if (swept < 0.0)
+                    swept += kTwoPi;
+                if (swept <= std::abs(piece.sweep()))
+                    far = std::max(far, away.norm() + r);
+            } else {
+                far = std::max(far, r);
+            }
+        }
+        circle.radius = std::max(circle.radius, far);
+    }
+    return circle;
+}
+
+// Whether a turn placed there stays `margin` inside the field: at once when its enclosing
+// circle does, exactly (piece by piece) otherwise.
+bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin)
+{
+    auto it = ctx.circles.find(&turn);
+    if (it == ctx.circles.end())
+        it = ctx.circles.emplace(&turn, enclosingCircle(turn)).first;
+    const Circle &circle = it->second;
+    if (ctx.field.insideMargin(at.apply(circle.centre)) >= circle.radius + margin)
+        return true;
+    return fitsInside(ctx, placed(turn.pieces, at), margin);
+}
+
 // ---------------------------------------------------------------------------------------
 // Corners of loops (continuous method; the headland of the return method).
 
@@ -288,7 +345,7 @@ CornerChoice chooseCorner(Context &ctx, const Corner &corner)
             const Turn &turn = built.value();
             const bool drivable = !(ctx.trailed && hasReverse(turn));
             const bool cutsFit = turn.entryCut <= corner.roomIn + kFitTolerance && turn.exitCut <= corner.roomOut + kFitTolerance;
-            candidate.fits = drivable && cutsFit && fitsInside(ctx, placed(turn.pieces, at), 0.0);
+            candidate.fits = drivable && cutsFit && turnFits(ctx, turn, at, 0.0);
             candidate.time = turn.time;
             candidate.length = turn.length;
             options.push_back({type, &turn, candidate.fits});
@@ -644,7 +701,7 @@ std::vector<PassLine> passLines(const Context &ctx, const ConvexPolygon &central
 
 struct PassEndOption {
     const Turn *turn {nullptr};
-    std::vector<PathPiece> pieces; // placed
+    Placement placement; ///< where the turn's pieces go
     double endA {0};   // x where the path leaves pass A
     double startB {0}; // x where the path joins pass B
     double cost {0};   // [s] turn time plus the work it adds beyond the central region
@@ -704,7 +761,8 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
                                 : std::min({a.workLo, b.workLo, currentX + ctx.trail});
     const double coverA = atHi ? a.coverHi : a.coverLo;
     const double coverB = atHi ? b.coverHi : b.coverLo;
-    for (TurnType type : allowed) {
+    // Builds one candidate and, if it can be built, its option.
+    auto evaluate = [&](TurnType type) {
         TurnCandidate candidate {type, side, false, false, 0.0, 0.0};
         PassEndOption option;
         if (!isTrailedType(type)) {
@@ -715,7 +773,7 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
                 option.turn = &turn;
                 option.endA = aligned + dir * ctx.trail;
                 option.startB = aligned - dir * ctx.trail;
-                option.pieces = placed(turn.pieces, {Vec2(option.endA, a.y), rotation, false});
+                option.placement = {Vec2(option.endA, a.y), rotation, false};
                 const double extra = std::abs(aligned - coverA) + std::abs(aligned - coverB);
                 option.cost = turn.time + extra / ctx.machine.forwardSpeed;
             }
@@ -727,16 +785,15 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
             candidate.side = trailedSide;
             if (built.ok()) {
                 candidate.feasible = true;
-                std::vector<PathPiece> pieces = placed(built.value().pieces, trailedFrame);
-                const Vec2 from = pieces.front().start;
-                const Vec2 to = pieces.back().end();
+                const Vec2 from = trailedFrame.apply(built.value().pieces.front().start);
+                const Vec2 to = trailedFrame.apply(built.value().pieces.back().end());
                 // The turn must leave A ahead of where the path is and join B on its line.
                 if (std::abs(from.y() - a.y) < kJoinTolerance && std::abs(to.y() - b.y) < kJoinTolerance
                     && (from.x() - currentX) * dir >= -kJoinTolerance) {
                     option.turn = &built.value();
                     option.endA = from.x();
                     option.startB = to.x();
-                    option.pieces = std::move(pieces);
+                    option.placement = trailedFrame;
                     const double extra = std::abs(option.endA - dir * ctx.trail - coverA)
                         + std::abs(option.startB + dir * ctx.trail - coverB);
                     option.cost = built.value().time + extra / ctx.machine.forwardSpeed;
@@ -745,15 +802,14 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
         }
         if (option.turn) {
             const bool drivable = !(ctx.trailed && hasReverse(*option.turn));
-            option.fits = drivable && fitsInside(ctx, option.pieces, ctx.halfWidth);
+            option.fits = drivable && turnFits(ctx, *option.turn, option.placement, ctx.halfWidth);
             candidate.fits = option.fits;
             candidate.time = option.turn->time;
             candidate.length = option.turn->length;
             options.emplace_back(type, std::move(option));
         }
         choice.candidates.push_back(candidate);
-    }
-
+    };
     auto find = [&](TurnType type) -> PassEndOption * {
         for (auto &[t, o] : options)
             if (t == type)
@@ -773,11 +829,7 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
         wanted = restricted;
         reason = TurnReason::Restricted;
     } else if (ctx.settings.policy == TurnPolicy::Fastest) {
-        if (PassEndOption *best = quickest()) {
-            choice.option = *best;
-            choice.reason = TurnReason::Fastest;
-            return choice;
-        }
+        // all candidates below
     } else if (ctx.R <= 0.5 * spacing + 1e-12) {
         // Shieh (1993), rule 4.
         wanted = TurnType::U;
@@ -788,6 +840,26 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
     } else {
         wanted = TurnType::Reverse;
         reason = TurnReason::RuleReverse;
+    }
+    // The rule's turn alone first: when it fits and nobody asks why, that is the answer.
+    if (wanted && !ctx.explain) {
+        evaluate(*wanted);
+        if (!options.empty() && options.back().first == *wanted && options.back().second.fits) {
+            choice.option = std::move(options.back().second);
+            choice.reason = reason;
+            return choice;
+        }
+        options.clear();
+        choice.candidates.clear();
+    }
+    for (TurnType type : allowed)
+        evaluate(type);
+    if (!wanted) {
+        if (PassEndOption *best = quickest()) {
+            choice.option = *best;
+            choice.reason = TurnReason::Fastest;
+        }
+        return choice;
     }
     if (wanted) {
         if (PassEndOption *o = find(*wanted); o && o->fits) {
@@ -1086,7 +1158,7 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
             record.candidates = choice.candidates;
             record.at = path.position;
             record.spacing = std::abs(b.y - a.y);
-            path.turn(*option.turn, option.pieces, record);
+            path.turn(*option.turn, placed(option.turn->pieces, option.placement), record);
             dir = -dir;
         }
         return std::nullopt;
@@ -1159,6 +1231,7 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     ctx.trailed = machine.hitch == Hitch::Trailed;
     ctx.trail = ctx.trailed ? machine.kinematicLength : 0.0;
     ctx.headland = headland;
+    ctx.explain = options.explain;
     Frame frame = prepared.frame;
     frame.rotation = direction;
     auto built = buildInFrame(ctx, frame);
@@ -1281,7 +1354,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                 best = std::move(plan).value();
             return std::optional<double>(time);
         };
-        const PlanOptions quick {false};
+        const PlanOptions quick {false, false};
         if (searchDirection) {
             // Every degree over half a turn, then refined around the best to 0.01 degree.
             double bestDirection = prepared.guidingDirection;

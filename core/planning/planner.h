@@ -14,6 +14,9 @@ struct PlanOptions {
     /// Compute the worked, double-worked and unworked areas (the union of the footprints).
     /// The direction and headland searches leave it off for the plans they only compare.
     bool coverage {true};
+    /// Weigh every candidate turn and keep them in the plan (PlanTurn::candidates), so it
+    /// can say why each turn was chosen. Off for the plans a search only compares.
+    bool explain {true};
 };
 
 /// Plans the tractor's path over a convex field (Shieh 1993, with the trailed turns of

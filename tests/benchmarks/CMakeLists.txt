@@ -1,1 +1,5 @@
-# tests of benchmarks
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Google Benchmark targets (Debian's libbenchmark-dev); built, not run by ctest.
+find_package(benchmark REQUIRED)
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE furrow_core benchmark::benchmark)

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Planner speed (Google Benchmark; not a test). The field: the 99.3 ha pentagon
+// (0,0) (1000,0) (1140,590) (500,1090) (-140,590), 3 m implement and spacing, R 5 m, return
+// method, 12 m headland.
+#include "model/presets.h"
+#include "planning/planner.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+using namespace furrow;
+
+namespace {
+
+Field pentagon(double scale = 1.0)
+{
+    Field field;
+    field.name = "pentagon";
+    for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
+        field.boundary.push_back(p * scale);
+    return field;
+}
+
+Machine machine()
+{
+    Machine m = shiehPreset().machine;
+    m.implementWidth = 3.0;
+    m.passSpacing = 3.0;
+    m.turningRadius = 5.0;
+    return m;
+}
+
+PlanSettings settings(DrivingDirection::Mode mode)
+{
+    PlanSettings s;
+    s.method = Method::Return;
+    s.headlandWidth = 12.0;
+    s.direction.mode = mode;
+    return s;
+}
+
+void run(benchmark::State &state, const Field &field, const PlanSettings &s, bool coverage)
+{
+    const Machine m = machine();
+    std::size_t pieces = 0;
+    int passes = 0;
+    for (auto _ : state) {
+        auto plan = planField(field, m, s, PlanOptions {coverage});
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        pieces = plan.value().pieces.size();
+        passes = plan.value().statistics.passes;
+        benchmark::DoNotOptimize(plan);
+    }
+    state.counters["passes"] = passes;
+    state.counters["pieces"] = double(pieces);
+}
+
+// The whole plan with its geometry (every piece of the path, every turn, the statistics).
+void BM_PentagonPlan(benchmark::State &state)
+{
+    run(state, pentagon(), settings(DrivingDirection::Mode::GuidingEdge), false);
+}
+BENCHMARK(BM_PentagonPlan)->Unit(benchmark::kMillisecond);
+
+// The same with the worked, double-worked and unworked areas (union of every footprint).
+void BM_PentagonPlanWithCoverage(benchmark::State &state)
+{
+    run(state, pentagon(), settings(DrivingDirection::Mode::GuidingEdge), true);
+}
+BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
+
+// --direction auto: every degree over 180, refined to 0.01 degree; the best plan in full.
+void BM_PentagonAutoDirection(benchmark::State &state)
+{
+    run(state, pentagon(), settings(DrivingDirection::Mode::Auto), false);
+}
+BENCHMARK(BM_PentagonAutoDirection)->Unit(benchmark::kMillisecond);
+
+// Plan time against field size, 1 ha to 1 000 ha: the pentagon scaled.
+void BM_PlanBySize(benchmark::State &state)
+{
+    const double hectares = double(state.range(0));
+    const double scale = std::sqrt(hectares / 99.3);
+    run(state, pentagon(scale), settings(DrivingDirection::Mode::GuidingEdge), false);
+    state.counters["ha"] = hectares;
+}
+BENCHMARK(BM_PlanBySize)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
