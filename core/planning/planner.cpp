@@ -871,6 +871,12 @@ PassEndChoice choosePassEnd(Context &ctx, const PassLine &a, const PassLine &b, 
     if (PassEndOption *best = quickest()) {
         choice.option = *best;
         choice.reason = TurnReason::FallbackFits;
+        if (restricted && best->turn->type != *restricted) {
+            Problem warning {ProblemCode::PlanRestrictedTurnReplaced, Severity::Warning};
+            warning.index = -1;
+            warning.detail = std::string(name(*restricted)) + "," + name(best->turn->type);
+            ctx.warnings.push_back(warning);
+        }
     }
     return choice;
 }
@@ -1284,7 +1290,14 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     };
     expect(b.remainder, UnworkedArea::Reason::SequencingRemainder);
     expect(b.tooTight, UnworkedArea::Reason::TooTightForLoops);
-    plan.warnings = ctx.warnings;
+    // Each warning once.
+    for (const Problem &w : ctx.warnings) {
+        const bool seen = std::any_of(plan.warnings.begin(), plan.warnings.end(), [&](const Problem &o) {
+            return o.code == w.code && o.index == w.index && o.detail == w.detail;
+        });
+        if (!seen)
+            plan.warnings.push_back(w);
+    }
     if (ctx.drift > kJoinTolerance) {
         Problem p {ProblemCode::PlanInternalError, Severity::Warning};
         p.detail = "corner missed";

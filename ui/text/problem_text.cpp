@@ -234,9 +234,15 @@ QString ProblemText::message(const Problem &p)
             .arg(p.index + 1)
             .arg(detail);
     case ProblemCode::PlanRestrictedTurnReplaced:
-        return tr("The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.")
-            .arg(turnLabel(p.detail.substr(0, p.detail.find(',')))).arg(p.index + 1)
-            .arg(turnLabel(p.detail.find(',') == std::string::npos ? std::string() : p.detail.substr(p.detail.find(',') + 1)));
+    {
+        const std::string restricted = p.detail.substr(0, p.detail.find(','));
+        const std::string used = p.detail.find(',') == std::string::npos ? std::string() : p.detail.substr(p.detail.find(',') + 1);
+        if (p.index < 0)
+            return tr("The chosen turn (%1) cannot be driven at some pass ends (it does not fit or the passes are too far "
+                      "apart for it); %2 is used there.").arg(turnLabel(restricted), turnLabel(used));
+        return tr("The chosen turn (%1) cannot be driven inside the field at a corner of loop %2; %3 is used there.")
+            .arg(turnLabel(restricted)).arg(p.index + 1).arg(turnLabel(used));
+    }
     case ProblemCode::PlanTransitionLeavesField:
         return tr("The machine cannot move between two parts of the plan without leaving the field "
                   "(its turning radius is too large for the room there); try another start node, direction or headland.");

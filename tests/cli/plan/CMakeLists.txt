@@ -1,1 +1,5 @@
-# tests of furrow-cli plan
+# SPDX-License-Identifier: GPL-3.0-or-later
+# furrow-cli plan, run as a process.
+furrow_add_test(test_plan_command SOURCES test_plan_command.cpp)
+target_compile_definitions(test_plan_command PRIVATE FURROW_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/resources/examples")
+add_dependencies(test_plan_command furrow-cli)
