@@ -65,25 +65,26 @@ double ConvexPolygon::insideMargin(const Vec2 &p) const
     return margin;
 }
 
-std::optional<std::pair<double, double>> ConvexPolygon::spanAtY(double y) const
+std::optional<std::pair<double, double>> ConvexPolygon::spanAtY(double y) const { return extentBetween(y, y); }
+
+std::optional<std::pair<double, double>> ConvexPolygon::extentBetween(double y0, double y1) const
 {
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     for (std::size_t i = 0; i < size(); ++i) {
         const Vec2 &a = vertex(i);
         const Vec2 &b = vertex(i + 1);
-        if ((a.y() - y) * (b.y() - y) > 0.0)
-            continue;
-        if (a.y() == b.y()) {
-            if (a.y() != y)
-                continue;
-            lo = std::min({lo, a.x(), b.x()});
-            hi = std::max({hi, a.x(), b.x()});
-            continue;
+        if (a.y() >= y0 && a.y() <= y1) {
+            lo = std::min(lo, a.x());
+            hi = std::max(hi, a.x());
         }
-        const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
+        for (double y : {y0, y1}) {
+            if ((a.y() - y) * (b.y() - y) < 0.0) {
+                const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
+            }
+        }
     }
     if (!(lo <= hi))
         return std::nullopt;

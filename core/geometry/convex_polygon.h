@@ -29,6 +29,8 @@ struct ConvexPolygon {
     double insideMargin(const Vec2 &p) const;
     /// The x-range where the line y = const crosses the polygon, if it does.
     std::optional<std::pair<double, double>> spanAtY(double y) const;
+    /// The x-range of the part of the polygon between the lines y0 and y1 (y0 <= y1).
+    std::optional<std::pair<double, double>> extentBetween(double y0, double y1) const;
     double minY() const;
     double maxY() const;
 };

@@ -47,41 +47,40 @@ public:
 
     const Expected<Turn, Problem> &passEnd(TurnType type, TurnSide side, double spacing, double offset)
     {
-        const Key key {int(type), int(side), spacing, offset};
-        auto it = passEnd_.find(key);
-        if (it == passEnd_.end()) {
-            Machine m = machine_;
-            m.passSpacing = spacing;
-            it = passEnd_.emplace(key, passEndTurn(type, m, side, offset)).first;
-        }
-        return it->second;
+        return find(passEnd_, {int(type), int(side), spacing, offset},
+                    [&](const Machine &m) { return passEndTurn(type, m, side, offset); });
     }
 
     const Expected<Turn, Problem> &corner(TurnType type, double exteriorAngle)
     {
-        const Key key {int(type), 0, exteriorAngle, 0.0};
-        auto it = corner_.find(key);
-        if (it == corner_.end())
-            it = corner_.emplace(key, cornerTurn(type, machine_, exteriorAngle, TurnSide::Left)).first;
-        return it->second;
+        return find(corner_, {int(type), 0, machine_.passSpacing, exteriorAngle},
+                    [&](const Machine &m) { return cornerTurn(type, m, exteriorAngle, TurnSide::Left); });
     }
 
     const Expected<Turn, Problem> &trailed(TurnType type, TurnSide side, double spacing, double alpha)
     {
-        const Key key {int(type), int(side), spacing, alpha};
-        auto it = trailed_.find(key);
-        if (it == trailed_.end()) {
+        return find(trailed_, {int(type), int(side), spacing, alpha},
+                    [&](const Machine &m) { return trailedTurn(type, m, alpha, side); });
+    }
+
+private:
+    using Key = std::tuple<int, int, double, double>; // type, side, spacing, angle or offset
+    using Map = std::map<Key, Expected<Turn, Problem>>;
+
+    template <typename Build>
+    const Expected<Turn, Problem> &find(Map &map, const Key &key, Build build)
+    {
+        auto it = map.find(key);
+        if (it == map.end()) {
             Machine m = machine_;
-            m.passSpacing = spacing;
-            it = trailed_.emplace(key, trailedTurn(type, m, alpha, side)).first;
+            m.passSpacing = std::get<2>(key); // the turn's own spacing (casting zones turn wide)
+            it = map.emplace(key, build(m)).first;
         }
         return it->second;
     }
 
-private:
-    using Key = std::tuple<int, int, double, double>;
     Machine machine_;
-    std::map<Key, Expected<Turn, Problem>> passEnd_, corner_, trailed_;
+    Map passEnd_, corner_, trailed_;
 };
 
 bool isTrailedType(TurnType type)
@@ -606,31 +605,6 @@ struct PassLine {
     int edgeLo {-1}, edgeHi {-1};   ///< edges of the central region crossed at each end
 };
 
-// Extent in x of the part of a convex polygon between y0 and y1.
-std::optional<std::pair<double, double>> stripExtent(const ConvexPolygon &polygon, double y0, double y1)
-{
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
-        const Vec2 &a = polygon.vertex(i);
-        const Vec2 &b = polygon.vertex(i + 1);
-        if (a.y() >= y0 && a.y() <= y1) {
-            lo = std::min(lo, a.x());
-            hi = std::max(hi, a.x());
-        }
-        for (double y : {y0, y1}) {
-            if ((a.y() - y) * (b.y() - y) < 0.0) {
-                const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-                lo = std::min(lo, x);
-                hi = std::max(hi, x);
-            }
-        }
-    }
-    if (!(lo <= hi))
-        return std::nullopt;
-    return std::make_pair(lo, hi);
-}
-
 // Where the line y crosses the polygon, with the edges it crosses.
 bool crossing(const ConvexPolygon &polygon, double y, double &lo, double &hi, int &edgeLo, int &edgeHi)
 {
@@ -681,7 +655,7 @@ std::vector<PassLine> passLines(const Context &ctx, const ConvexPolygon &central
     for (double y : ys) {
         PassLine line;
         line.y = y;
-        const auto cover = stripExtent(central, y - 0.5 * ctx.w, y + 0.5 * ctx.w);
+        const auto cover = central.extentBetween(y - 0.5 * ctx.w, y + 0.5 * ctx.w);
         if (!cover)
             continue;
         line.coverLo = cover->first;
@@ -974,7 +948,7 @@ void driveCore(Context &ctx, Assembler &path, Built &built)
     std::vector<PlanPass> passes;
     double dir = 0.0;
     for (double y : ys) {
-        const auto extent = stripExtent(local, y - 0.5 * ctx.w, y + 0.5 * ctx.w);
+        const auto extent = local.extentBetween(y - 0.5 * ctx.w, y + 0.5 * ctx.w);
         if (!extent)
             continue;
         const Vec2 lo = back.apply({extent->first, y});
