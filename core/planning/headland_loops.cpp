@@ -66,6 +66,27 @@ ConvexPolygon withoutShortEdges(const ConvexPolygon &polygon, double shortest, d
     return out;
 }
 
+ConvexPolygon rotatedToSource(const ConvexPolygon &polygon, int source, int edgeCount)
+{
+    if (polygon.empty() || edgeCount <= 0)
+        return polygon;
+    std::size_t shift = 0;
+    int best = edgeCount;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const int after = ((polygon.edgeSource[i] - source) % edgeCount + edgeCount) % edgeCount;
+        if (after < best) {
+            best = after;
+            shift = i;
+        }
+    }
+    ConvexPolygon out;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        out.vertices.push_back(polygon.vertex(i + shift));
+        out.edgeSource.push_back(polygon.edgeSource[(i + shift) % polygon.size()]);
+    }
+    return out;
+}
+
 std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vector<double> &offsets,
                                       double shortestEdge, double largestBulge)
 {

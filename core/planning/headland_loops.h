@@ -40,4 +40,8 @@ std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implemen
 /// The polygon's vertices rotated so that vertex 0 starts the edge with the smallest source.
 ConvexPolygon rotatedToStartEdge(const ConvexPolygon &polygon);
 
+/// The polygon's vertices rotated so that vertex 0 starts the edge that follows field edge
+/// `source`, or the first edge after it (of `edgeCount` field edges) where that one vanished.
+ConvexPolygon rotatedToSource(const ConvexPolygon &polygon, int source, int edgeCount);
+
 } // namespace furrow

@@ -1091,7 +1091,15 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
                 zoneOfOrder.push_back(z);
             }
         }
+        // The first pass starts at whichever end is nearer (the continuous method comes to the
+        // passes from the loops); then the directions alternate.
         double dir = 1.0;
+        if (!begin && !order.empty()) {
+            const PassLine &first = lines[std::size_t(order.front())];
+            const double fromLo = (Vec2(first.workLo, first.y) - path.position).norm();
+            const double fromHi = (Vec2(first.workHi, first.y) - path.position).norm();
+            dir = fromLo <= fromHi ? 1.0 : -1.0;
+        }
         for (std::size_t k = 0; k < order.size(); ++k) {
             const PassLine &a = lines[std::size_t(order[k])];
             const double startX = (dir > 0 ? a.workLo : a.workHi) + dir * ctx.trail;
@@ -1148,7 +1156,19 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
         if (auto problem = drivePasses(true))
             return Problems {*problem};
         // The headland inside-out: computed outside-in and driven reversed in time, as the
-        // paper does with its stack.
+        // paper does with its stack. It starts where the innermost loop's spiral ends: at the
+        // corner of the innermost loop nearest to where the passes ended.
+        if (!lines.empty()) {
+            const ConvexPolygon &innermost = loops.back().polygon;
+            std::size_t nearest = 0;
+            for (std::size_t i = 1; i < innermost.size(); ++i)
+                if ((innermost.vertex(i) - path.position).norm() < (innermost.vertex(nearest) - path.position).norm())
+                    nearest = i;
+            const int source = innermost.edgeSource[nearest];
+            for (LoopPolygon &loop : loops)
+                loop.polygon = rotatedToSource(loop.polygon, source, int(frame.normalised.size()));
+            built.loops = loops;
+        }
         auto headland = loopsOutsideIn(false);
         if (!headland.ok())
             return Problems {headland.error()};
