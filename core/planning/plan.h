@@ -26,7 +26,6 @@ enum class TurnReason {
     Fastest,            ///< policy fastest: the least time among the turns that fit
     FallbackFits,       ///< the rule's turn does not fit in the field here; the quickest that does
     ShallowCorner,      ///< a corner under 3 degrees: a plain fillet; its sliver is reported unworked
-    Transition,         ///< not a turn of the rules: a move between loops, zones or regions
 };
 
 /// One candidate weighed at a turn, kept so the plan can say why.

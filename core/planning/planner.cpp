@@ -1336,12 +1336,10 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     auto directionIn = [&](double worldAngle) {
         return prepared.frame.mirrored ? -worldAngle : worldAngle;
     };
-    std::vector<double> directions;
     const bool searchDirection = settings.direction.mode == DrivingDirection::Mode::Auto;
-    if (settings.direction.mode == DrivingDirection::Mode::Angle)
-        directions.push_back(directionIn(settings.direction.angle));
-    else
-        directions.push_back(prepared.guidingDirection);
+    const double fixedDirection = settings.direction.mode == DrivingDirection::Mode::Angle
+        ? directionIn(settings.direction.angle)
+        : prepared.guidingDirection;
 
     Problems lastProblems;
     for (double headland : headlands) {
@@ -1384,7 +1382,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             if (std::isfinite(bestTime))
                 consider(bestDirection, options);
         } else {
-            consider(directions.front(), options);
+            consider(fixedDirection, options);
         }
         if (best)
             return std::move(*best);
