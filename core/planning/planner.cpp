@@ -1370,9 +1370,17 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                     bestDirection = direction;
                 }
             };
-            for (int degree = 0; degree < 180; ++degree)
+            probe(prepared.guidingDirection);
+            // The headland loops do not depend on the direction: when they cannot be driven
+            // (or leave no room for passes), no direction will do, so do not try them all.
+            const bool hopeless = !std::isfinite(bestTime) && !lastProblems.empty()
+                && (lastProblems.front().code == ProblemCode::PlanCornerDoesNotFit
+                    || lastProblems.front().code == ProblemCode::PlanHeadlandTooWide);
+            for (int degree = 1; degree < 180 && !hopeless; ++degree)
                 probe(prepared.guidingDirection + degree * kPi / 180.0);
             for (double step : {0.1, 0.01}) {
+                if (!std::isfinite(bestTime))
+                    break;
                 const double centre = bestDirection;
                 for (int i = -9; i <= 9; ++i)
                     if (i != 0)
