@@ -15,8 +15,6 @@ namespace furrow::cli {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
-
 std::string utf8(const QString &text) { return text.toUtf8().toStdString(); }
 
 } // namespace
@@ -34,17 +32,17 @@ Arguments::Arguments(std::vector<std::string> args, std::set<std::string> valueO
             }
             if (flags.count(option)) {
                 if (inlineValue)
-                    throw UsageError {utf8(tr("%1 takes no value").arg(QString::fromStdString(option)))};
+                    throw UsageError {utf8(FurrowCli::tr("%1 takes no value").arg(QString::fromStdString(option)))};
                 flags_.insert(option);
             } else if (valueOptions.count(option)) {
                 if (!inlineValue) {
                     if (i + 1 >= args.size())
-                        throw UsageError {utf8(tr("%1 needs a value").arg(QString::fromStdString(option)))};
+                        throw UsageError {utf8(FurrowCli::tr("%1 needs a value").arg(QString::fromStdString(option)))};
                     inlineValue = args[++i];
                 }
                 values_.emplace_back(option, *inlineValue);
             } else {
-                throw UsageError {utf8(tr("unknown option %1").arg(QString::fromStdString(option)))};
+                throw UsageError {utf8(FurrowCli::tr("unknown option %1").arg(QString::fromStdString(option)))};
             }
         } else {
             positional_.push_back(arg);
@@ -83,7 +81,7 @@ std::optional<double> Arguments::number(const std::string &option) const
         return std::nullopt;
     const auto parsed = parseNumber(*text);
     if (!parsed)
-        throw UsageError {utf8(tr("%1 expects a number (with a decimal point), not “%2”")
+        throw UsageError {utf8(FurrowCli::tr("%1 expects a number (with a decimal point), not “%2”")
                                    .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
     return parsed;
 }
@@ -96,7 +94,7 @@ std::optional<int> Arguments::integer(const std::string &option) const
     int result = 0;
     const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), result);
     if (ec != std::errc() || ptr != text->data() + text->size() || text->empty())
-        throw UsageError {utf8(tr("%1 expects a whole number, not “%2”")
+        throw UsageError {utf8(FurrowCli::tr("%1 expects a whole number, not “%2”")
                                    .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
     return result;
 }
@@ -118,7 +116,7 @@ Machine machineFromArguments(const Arguments &args, const std::string &fallbackP
             QStringList names;
             for (const Preset &p : presets())
                 names << QString::fromStdString(p.key) + QStringLiteral(" (“") + QString::fromStdString(p.name) + QStringLiteral("”)");
-            throw UsageError {utf8(tr("unknown preset “%1”; known presets: %2")
+            throw UsageError {utf8(FurrowCli::tr("unknown preset “%1”; known presets: %2")
                                        .arg(QString::fromStdString(*presetName), names.join(QStringLiteral(", "))))};
         }
         m = preset->machine;
@@ -149,7 +147,7 @@ Machine machineFromArguments(const Arguments &args, const std::string &fallbackP
     if (const auto hitch = args.value("--hitch")) {
         const auto parsed = parseHitch(*hitch);
         if (!parsed)
-            throw UsageError {utf8(tr("--hitch expects one of %1, not “%2”")
+            throw UsageError {utf8(FurrowCli::tr("--hitch expects one of %1, not “%2”")
                                        .arg(QString::fromStdString(allowedHitches()), QString::fromStdString(*hitch)))};
         m.hitch = *parsed;
     }

@@ -4,12 +4,19 @@
 #include "model/machine.h"
 #include "model/problem.h"
 
+#include <QCoreApplication>
+
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace furrow::cli {
+
+/// The translation context of furrow-cli's own strings (lupdate files them under FurrowCli).
+class FurrowCli {
+    Q_DECLARE_TR_FUNCTIONS(FurrowCli)
+};
 
 /// Exit codes of furrow-cli.
 inline constexpr int kExitOk = 0;

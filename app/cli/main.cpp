@@ -12,11 +12,9 @@
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
-
 void printHelp()
 {
-    const QString help = tr(
+    const QString help = furrow::cli::FurrowCli::tr(
         "Usage: furrow-cli COMMAND [OPTIONS]\n"
         "\n"
         "Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).\n"
@@ -69,7 +67,7 @@ int main(int argc, char *argv[])
         if (command == "plan")
             return furrow::cli::runPlan(rest);
         throw furrow::cli::UsageError {
-            tr("unknown command “%1”; try furrow-cli --help").arg(QString::fromStdString(command)).toUtf8().toStdString()};
+            furrow::cli::FurrowCli::tr("unknown command “%1”; try furrow-cli --help").arg(QString::fromStdString(command)).toUtf8().toStdString()};
     } catch (const furrow::cli::UsageError &error) {
         std::fprintf(stderr, "furrow-cli: %s\n", error.message.c_str());
         return furrow::cli::kExitBadInput;

@@ -22,13 +22,11 @@ namespace furrow::cli {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
-
 std::string utf8(const QString &text) { return text.toUtf8().toStdString(); }
 
 void printHelp()
 {
-    const QString help = tr(
+    const QString help = FurrowCli::tr(
         "Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]\n"
         "\n"
         "Plans the tractor's path over a convex field: headland loops, passes and every\n"
@@ -65,7 +63,7 @@ T parseChoice(const std::string &option, const std::string &text, Parse parse, c
 {
     if (const auto value = parse(text))
         return *value;
-    throw UsageError {utf8(tr("%1 expects one of %2, not “%3”")
+    throw UsageError {utf8(FurrowCli::tr("%1 expects one of %2, not “%3”")
                                .arg(QString::fromStdString(option), QString::fromStdString(allowed),
                                     QString::fromStdString(text)))};
 }
@@ -77,7 +75,7 @@ std::optional<double> widthOption(const Arguments &args, const std::string &opti
         return std::nullopt;
     if (const auto number = parseNumber(*text))
         return number;
-    throw UsageError {utf8(tr("%1 expects metres or “auto”, not “%2”")
+    throw UsageError {utf8(FurrowCli::tr("%1 expects metres or “auto”, not “%2”")
                                .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
 }
 
@@ -103,7 +101,7 @@ int runPlan(const std::vector<std::string> &argv)
         return kExitOk;
     }
     if (args.positional().size() > 1)
-        throw UsageError {utf8(tr("plan takes one project file; got %1 files").arg(args.positional().size()))};
+        throw UsageError {utf8(FurrowCli::tr("plan takes one project file; got %1 files").arg(args.positional().size()))};
 
     Project project;
     const Preset fallback = findPreset(args.value("--preset").value_or("shieh1993")).value_or(shiehPreset());
@@ -131,7 +129,7 @@ int runPlan(const std::vector<std::string> &argv)
         haveField = true;
     }
     if (!haveField)
-        throw UsageError {utf8(tr("plan needs a field: give a project file or --field FILE"))};
+        throw UsageError {utf8(FurrowCli::tr("plan needs a field: give a project file or --field FILE"))};
 
     project.machine = machineFromArguments(args, "shieh1993", &project.machine);
     PlanSettings &s = project.settings;
@@ -167,17 +165,17 @@ int runPlan(const std::vector<std::string> &argv)
             s.direction.mode = DrivingDirection::Mode::Angle;
             s.direction.angle = radians(*degreesValue);
         } else {
-            throw UsageError {utf8(tr("--direction expects edge, auto or an angle in degrees, not “%1”")
+            throw UsageError {utf8(FurrowCli::tr("--direction expects edge, auto or an angle in degrees, not “%1”")
                                        .arg(QString::fromStdString(*v)))};
         }
     }
     if (const auto v = args.value("--cover-remainder")) {
         if (*v != "yes" && *v != "no")
-            throw UsageError {utf8(tr("--cover-remainder expects yes or no, not “%1”").arg(QString::fromStdString(*v)))};
+            throw UsageError {utf8(FurrowCli::tr("--cover-remainder expects yes or no, not “%1”").arg(QString::fromStdString(*v)))};
         s.coverRemainder = *v == "yes";
     }
     if (const auto v = args.value("--summary"); v && *v != "json")
-        throw UsageError {utf8(tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};
+        throw UsageError {utf8(FurrowCli::tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};
 
     const auto plan = planField(project.field, project.machine, project.settings);
     if (!plan.ok()) {
@@ -188,7 +186,7 @@ int runPlan(const std::vector<std::string> &argv)
     if (const auto file = args.value("--path-csv")) {
         if (!writeFile(*file, pathCsv(plan.value()))) {
             std::fprintf(stderr, "%s\n",
-                         utf8(tr("furrow-cli: cannot write %1").arg(QString::fromStdString(*file))).c_str());
+                         utf8(FurrowCli::tr("furrow-cli: cannot write %1").arg(QString::fromStdString(*file))).c_str());
             return kExitFailure;
         }
     }

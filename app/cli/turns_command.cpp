@@ -20,8 +20,6 @@ namespace furrow::cli {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
-
 std::string utf8(const QString &text) { return text.toUtf8().toStdString(); }
 
 constexpr const char *kHeader =
@@ -33,7 +31,7 @@ constexpr double kStepRounding = 1e-9;     // relative to the step
 
 void printHelp()
 {
-    const QString help = tr(
+    const QString help = FurrowCli::tr(
         "Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP\n"
         "\n"
         "Prints CSV with one row for every headland angle α and every turn of the turn\n"
@@ -94,7 +92,7 @@ void appendInteger(std::string &out, int value)
 std::vector<double> alphaRange(const std::string &text)
 {
     const auto bad = [&text]() {
-        return UsageError {utf8(tr("--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”")
+        return UsageError {utf8(FurrowCli::tr("--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”")
                                     .arg(QString::fromStdString(text)))};
     };
     std::vector<double> parts;
@@ -117,21 +115,21 @@ std::vector<double> alphaRange(const std::string &text)
     const double to = parts[1];
     const double step = parts[2];
     if (!(step > 0.0))
-        throw UsageError {utf8(tr("--alpha: the step must be greater than 0; it is %1").arg(step))};
+        throw UsageError {utf8(FurrowCli::tr("--alpha: the step must be greater than 0; it is %1").arg(step))};
     if (from > to)
-        throw UsageError {utf8(tr("--alpha: FROM (%1) is greater than TO (%2)").arg(from).arg(to))};
+        throw UsageError {utf8(FurrowCli::tr("--alpha: FROM (%1) is greater than TO (%2)").arg(from).arg(to))};
     if (from < -kLargestAlpha || to > kLargestAlpha)
-        throw UsageError {utf8(tr("--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond")
+        throw UsageError {utf8(FurrowCli::tr("--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond")
                                    .arg(from).arg(to))};
     const double count = std::floor((to - from) / step + kStepRounding) + 1.0;
     if (count > double(kMaximumAngles))
-        throw UsageError {utf8(tr("--alpha: %1 gives %2 angles; at most %3 are allowed")
+        throw UsageError {utf8(FurrowCli::tr("--alpha: %1 gives %2 angles; at most %3 are allowed")
                                    .arg(QString::fromStdString(text)).arg(count, 0, 'f', 0).arg(kMaximumAngles))};
     std::vector<double> angles;
     for (std::size_t i = 0; i < std::size_t(count); ++i) {
         const double alpha = std::min(from + double(i) * step, to);
         if (std::abs(alpha) <= kStepRounding * step)
-            throw UsageError {utf8(tr("--alpha: %1 includes 0, which is not a headland angle (the passes "
+            throw UsageError {utf8(FurrowCli::tr("--alpha: %1 includes 0, which is not a headland angle (the passes "
                                       "would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10")
                                        .arg(QString::fromStdString(text)))};
         angles.push_back(alpha);
@@ -151,11 +149,11 @@ int runTurns(const std::vector<std::string> &args)
         return kExitOk;
     }
     if (!arguments.positional().empty())
-        throw UsageError {utf8(tr("turns takes no file or other argument: “%1”; try furrow-cli turns --help")
+        throw UsageError {utf8(FurrowCli::tr("turns takes no file or other argument: “%1”; try furrow-cli turns --help")
                                    .arg(QString::fromStdString(arguments.positional().front())))};
     const auto alphaText = arguments.value("--alpha");
     if (!alphaText)
-        throw UsageError {utf8(tr("turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help"))};
+        throw UsageError {utf8(FurrowCli::tr("turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help"))};
     const std::vector<double> angles = alphaRange(*alphaText);
     const Machine machine = machineFromArguments(arguments, "trendafilov2018");
     if (printProblems(validate(machine)))
@@ -179,7 +177,7 @@ int runTurns(const std::vector<std::string> &args)
                     csv += ",,,,,,,,,,0\n";
                     const std::string key = std::string(name(entry.type)) + ' ' + name(side);
                     if (explained.insert(key).second) {
-                        const QString reason = tr("%1 %2 is not feasible (first at α = %3°): %4")
+                        const QString reason = FurrowCli::tr("%1 %2 is not feasible (first at α = %3°): %4")
                                                    .arg(QString::fromLatin1(name(entry.type)),
                                                         QString::fromLatin1(name(side)))
                                                    .arg(alphaDegrees)

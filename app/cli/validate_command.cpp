@@ -14,13 +14,11 @@ namespace furrow::cli {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("furrow-cli", text); }
-
 constexpr double kSquareMetresPerHectare = 10'000.0;
 
 void printValidateHelp()
 {
-    const QString help = tr(
+    const QString help = FurrowCli::tr(
         "Usage: furrow-cli validate FILE...\n"
         "\n"
         "Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/\n"
@@ -45,7 +43,7 @@ int runValidate(const std::vector<std::string> &args)
         return kExitOk;
     }
     if (arguments.positional().empty())
-        throw UsageError {tr("validate needs at least one file; try furrow-cli validate --help").toUtf8().toStdString()};
+        throw UsageError {FurrowCli::tr("validate needs at least one file; try furrow-cli validate --help").toUtf8().toStdString()};
 
     const QLocale locale;
     bool anyError = false;
@@ -56,8 +54,8 @@ int runValidate(const std::vector<std::string> &args)
         if (error)
             continue;
         const Field &field = loaded.value->field;
-        const QString name = field.name.empty() ? tr("without a name") : QString::fromStdString(field.name);
-        const QString line = tr("%1: OK (field %2, %3 corners, %4 ha)")
+        const QString name = field.name.empty() ? FurrowCli::tr("without a name") : QString::fromStdString(field.name);
+        const QString line = FurrowCli::tr("%1: OK (field %2, %3 corners, %4 ha)")
                                  .arg(QString::fromStdString(path), name)
                                  .arg(field.boundary.size())
                                  .arg(locale.toString(field.area() / kSquareMetresPerHectare, 'f', 2));
