@@ -1,7 +1,12 @@
 target_sources(furrow_core PRIVATE
     plan.h
+    planner.h planner.cpp
+    plan_building.h plan_building.cpp
     headland_loops.h headland_loops.cpp
+    loop_driving.h loop_driving.cpp
+    corner_choice.h corner_choice.cpp
+    pass_lines.h pass_lines.cpp
+    pass_end_choice.h pass_end_choice.cpp
     zones.h zones.cpp
     transitions.h transitions.cpp
-    planner.h planner.cpp
 )

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/corner_choice.h"
+
+#include "geometry/dubins.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace furrow::planning {
+
+namespace {
+
+constexpr double kShallowCorner = 3.0 * kPi / 180.0; // [rad] below it a corner is filleted
+
+std::optional<TurnType> restrictedCornerType(ContinuousTurns restriction)
+{
+    switch (restriction) {
+    case ContinuousTurns::Any: return std::nullopt;
+    case ContinuousTurns::L: return TurnType::L;
+    case ContinuousTurns::Delta: return TurnType::Delta;
+    case ContinuousTurns::Alpha: return TurnType::Alpha;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+CornerChoice chooseCorner(Context &ctx, const Corner &corner)
+{
+    const double phi = corner.exteriorAngle;
+    const Placement at = placementAt(corner.vertex, corner.headingIn);
+    std::vector<TurnType> allowed {TurnType::Alpha, TurnType::Delta, TurnType::OuterCorner, TurnType::L};
+    CornerChoice choice;
+    struct Option {
+        TurnType type;
+        const Turn *turn;
+        bool fits;
+    };
+    std::vector<Option> options;
+    for (TurnType type : allowed) {
+        const auto &built = ctx.cache.corner(type, phi);
+        TurnCandidate candidate {type, TurnSide::Left, built.ok(), false, 0.0, 0.0};
+        if (built.ok()) {
+            const Turn &turn = built.value();
+            const bool drivable = !(ctx.trailed && hasReverse(turn));
+            const bool cutsFit = turn.entryCut <= corner.roomIn + kFitTolerance && turn.exitCut <= corner.roomOut + kFitTolerance;
+            candidate.fits = drivable && cutsFit && turnFits(ctx, turn, at, 0.0);
+            candidate.time = turn.time;
+            candidate.length = turn.length;
+            options.push_back({type, &turn, candidate.fits});
+        }
+        choice.candidates.push_back(candidate);
+    }
+    auto find = [&](TurnType type) -> const Option * {
+        for (const Option &o : options)
+            if (o.type == type)
+                return &o;
+        return nullptr;
+    };
+    auto quickest = [&](bool allowL) -> const Option * {
+        const Option *best = nullptr;
+        for (const Option &o : options)
+            if (o.fits && (allowL || o.type != TurnType::L) && (!best || o.turn->time < best->turn->time))
+                best = &o;
+        return best;
+    };
+
+    std::optional<TurnType> wanted;
+    TurnReason reason = TurnReason::RoomForAlpha;
+    const auto restricted = restrictedCornerType(ctx.settings.continuousTurns);
+    if (restricted) {
+        wanted = restricted;
+        reason = TurnReason::Restricted;
+    } else if (phi < kShallowCorner) {
+        wanted = TurnType::L;
+        reason = TurnReason::ShallowCorner;
+    } else if (ctx.settings.policy == TurnPolicy::Fastest) {
+        if (const Option *best = quickest(false)) {
+            choice.turn = best->turn;
+            choice.reason = TurnReason::Fastest;
+            return choice;
+        }
+    } else if (corner.outermost && !ctx.trailed) {
+        wanted = TurnType::OuterCorner;
+        reason = TurnReason::OutermostLoop;
+    } else if (std::min(corner.offsetBefore, corner.offsetAfter) >= 2.0 * ctx.R + ctx.halfWidth - kFitTolerance) {
+        // Shieh (1993), rule 3: room for the alpha turn's loop on both sides.
+        wanted = TurnType::Alpha;
+        reason = TurnReason::RoomForAlpha;
+    } else {
+        wanted = ctx.trailed ? TurnType::Alpha : TurnType::Delta;
+        reason = TurnReason::NoRoomDelta;
+    }
+    if (wanted) {
+        if (const Option *o = find(*wanted); o && o->fits) {
+            choice.turn = o->turn;
+            choice.reason = reason;
+            return choice;
+        }
+    }
+    // The rule's turn cannot be driven here: the quickest that can, an L fillet if nothing else.
+    const Option *fallback = quickest(false);
+    if (!fallback)
+        fallback = quickest(true);
+    if (!fallback) {
+        // No turn of the papers fits: cut the corner as an L turn would, but with the longest
+        // cuts the edges allow, joined by the shortest forward path that stays inside.
+        // The shortest cuts that work leave the least unworked.
+        const Vec2 uIn = unitVector(corner.headingIn);
+        const Vec2 uOut = unitVector(corner.headingIn + phi);
+        const double roomIn = std::max(0.0, corner.roomIn);
+        const double roomOut = std::max(0.0, corner.roomOut);
+        const double fillet = ctx.R * std::tan(0.5 * std::min(phi, kPi - 1e-3));
+        for (double share : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 1e9}) {
+            const double a = std::min(roomIn, share * std::max(fillet, ctx.R));
+            const double b = std::min(roomOut, share * std::max(fillet, ctx.R));
+            const auto move = shortestDubins(corner.vertex - a * uIn, corner.headingIn, corner.vertex + b * uOut,
+                                             corner.headingIn + phi, ctx.R, PieceKind::Turn, SpeedClass::Curve,
+                                             SpeedClass::Straight,
+                                             [&](const auto &pieces) { return fitsInside(ctx, pieces, 0.0); });
+            if (move) {
+                Turn cut = turnFromPieces(TurnType::L, TurnSide::Left, *move, 0.0, ctx.machine);
+                cut.entryCut = a;
+                cut.exitCut = b;
+                choice.cut = std::move(cut);
+                choice.reason = TurnReason::FallbackFits;
+                return choice;
+            }
+            if (a >= roomIn && b >= roomOut)
+                break;
+        }
+    }
+    if (!fallback)
+        return choice; // nothing can be driven inside the field here
+    if (restricted && fallback->type != *restricted) {
+        Problem warning {ProblemCode::PlanRestrictedTurnReplaced, Severity::Warning};
+        warning.index = int(corner.loop);
+        warning.detail = std::string(name(*restricted)) + "," + name(fallback->type);
+        ctx.warnings.push_back(warning);
+    }
+    choice.turn = fallback->turn;
+    choice.reason = TurnReason::FallbackFits;
+    return choice;
+}
+
+} // namespace furrow::planning

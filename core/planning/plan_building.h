@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// What the parts of the planner share while they put a plan together (internal to
+// core/planning): the turns built once per plan, the plan being assembled, and the test of
+// whether a turn stays inside the field.
+
+#include "geometry/convex_polygon.h"
+#include "model/machine.h"
+#include "model/plan_settings.h"
+#include "planning/plan.h"
+#include "turns/turn.h"
+#include "util/expected.h"
+
+#include <map>
+#include <tuple>
+#include <vector>
+
+namespace furrow::planning {
+
+inline constexpr double kFitTolerance = 1e-6;  // [m]
+inline constexpr double kJoinTolerance = 1e-6; // [m] where a piece must start where the last ended
+
+// Turns are the same wherever the same turn is needed: build each once per plan.
+class TurnCache {
+public:
+    explicit TurnCache(const Machine &machine) : machine_(machine) {}
+
+    const Expected<Turn, Problem> &passEnd(TurnType type, TurnSide side, double spacing, double offset);
+    const Expected<Turn, Problem> &corner(TurnType type, double exteriorAngle);
+    const Expected<Turn, Problem> &trailed(TurnType type, TurnSide side, double spacing, double alpha);
+
+private:
+    using Key = std::tuple<int, int, double, double>; // type, side, spacing, angle or offset
+    using Map = std::map<Key, Expected<Turn, Problem>>;
+
+    template <typename Build>
+    const Expected<Turn, Problem> &find(Map &map, const Key &key, Build build)
+    {
+        auto it = map.find(key);
+        if (it == map.end()) {
+            Machine m = machine_;
+            m.passSpacing = std::get<2>(key); // the turn's own spacing (casting zones turn wide)
+            it = map.emplace(key, build(m)).first;
+        }
+        return it->second;
+    }
+
+    Machine machine_;
+    Map passEnd_, corner_, trailed_;
+};
+
+// A circle holding every point of a turn, in the turn's own frame.
+struct Circle {
+    Vec2 centre {0.0, 0.0};
+    double radius {0.0};
+};
+
+struct Context {
+    Machine machine;
+    PlanSettings settings;
+    ConvexPolygon field; ///< pass frame, counter-clockwise
+    ConvexPolygon central; ///< the return-plowed region, pass frame
+    double w {0}, s {0}, R {0};
+    double halfWidth {0}; // [m] half the wider of implement and tractor
+    double trail {0};     // [m] how far the path's reference point leads the implement's centre
+    bool trailed {false};
+    double headland {0};  // [m] return: headland; continuous: band (0: loops only)
+    TurnCache cache;
+    Problems warnings;
+    double drift {0.0}; ///< [m] largest miss of a corner by the path (a planner defect if not ~0)
+    bool explain {true}; ///< weigh and keep every candidate turn (off while searching)
+    std::map<const Turn *, Circle> circles; ///< enclosing circles of the cached turns
+
+    Context(const Machine &m, const PlanSettings &ps) : machine(m), settings(ps), cache(m) {}
+};
+
+// The path as it is put together, piece by piece, always continuous.
+class Assembler {
+public:
+    std::vector<PathPiece> pieces;
+    std::vector<PlanTurn> turns;
+    Vec2 position {0, 0};
+    double heading {0};
+
+    void begin(const Vec2 &p, double h)
+    {
+        position = p;
+        heading = h;
+    }
+
+    // Forward work along the current heading up to the point abreast of `to`.
+    void work(const Vec2 &to, int group)
+    {
+        const double length = (to - position).dot(unitVector(heading));
+        if (length <= 1e-9)
+            return;
+        PathPiece piece;
+        piece.start = position;
+        piece.heading = heading;
+        piece.length = length;
+        piece.gear = Gear::Forward;
+        piece.kind = PieceKind::Work;
+        piece.speed = SpeedClass::Working;
+        piece.group = group;
+        push(piece);
+    }
+
+    void append(const std::vector<PathPiece> &placedPieces, int group)
+    {
+        for (PathPiece piece : placedPieces) {
+            piece.group = group;
+            push(piece);
+        }
+    }
+
+    void turn(const Turn &turn, const std::vector<PathPiece> &placedPieces, PlanTurn record)
+    {
+        record.type = turn.type;
+        record.side = turn.side;
+        record.firstPiece = int(pieces.size());
+        record.pieceCount = int(placedPieces.size());
+        record.length = turn.length;
+        record.time = turn.time;
+        record.headlandDepth = turn.headlandDepth;
+        append(placedPieces, int(turns.size()));
+        turns.push_back(std::move(record));
+    }
+
+    // Appends another path (which must start where this one is), with its turns.
+    void extend(const Assembler &other)
+    {
+        const int offset = int(pieces.size());
+        for (PlanTurn turn : other.turns) {
+            turn.firstPiece += offset;
+            turns.push_back(std::move(turn));
+        }
+        for (const PathPiece &piece : other.pieces)
+            push(piece);
+    }
+
+private:
+    void push(const PathPiece &piece)
+    {
+        pieces.push_back(piece);
+        position = piece.end();
+        heading = piece.endHeading();
+    }
+};
+
+bool isTrailedType(TurnType type);
+inline bool hasReverse(const Turn &turn) { return turn.reverseLength > 0.0; }
+inline Placement placementAt(const Vec2 &origin, double heading) { return {origin, heading, false}; }
+
+/// The same path driven backwards in time (see the definition).
+Assembler reversedInTime(const Assembler &path);
+/// Whether placed pieces stay `margin` inside the field.
+bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double margin);
+/// Whether a turn placed there stays `margin` inside the field.
+bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin);
+
+} // namespace furrow::planning
