@@ -25,7 +25,7 @@ find_package(PROJ 9 REQUIRED CONFIG)
 
 set(FURROW_QT_COMPONENTS Core)
 if(FURROW_BUILD_GUI)
-    list(APPEND FURROW_QT_COMPONENTS Gui Widgets Charts Svg LinguistTools)
+    list(APPEND FURROW_QT_COMPONENTS Gui Widgets Concurrent Charts Svg LinguistTools)
 endif()
 if(FURROW_BUILD_TESTS)
     list(APPEND FURROW_QT_COMPONENTS Test)

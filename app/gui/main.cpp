@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow: the desktop application. Application setup only; the window does the rest.
 #include "widgets/main_window.h"
+#include "widgets/project_document.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -64,10 +65,21 @@ int main(int argc, char *argv[])
 
     if (parser.isSet(screenshot)) {
         const QString path = parser.value(screenshot);
-        QTimer::singleShot(0, &window, [&window, path] {
-            const bool saved = window.grab().save(path);
-            QApplication::exit(saved ? 0 : 1);
-        });
+        // Once the first plan is in (or is known to fail), and after the window has laid
+        // itself out and painted.
+        const auto grab = [&window, path] {
+            QTimer::singleShot(0, &window, [&window, path] {
+                const bool saved = window.grab().save(path);
+                QApplication::exit(saved ? 0 : 1);
+            });
+        };
+        furrow::ProjectDocument *document = window.document();
+        if (document->isPlanning()) {
+            QObject::connect(document, &furrow::ProjectDocument::planReady, &window, grab, Qt::SingleShotConnection);
+            QObject::connect(document, &furrow::ProjectDocument::planFailed, &window, grab, Qt::SingleShotConnection);
+        } else {
+            grab();
+        }
     }
     return QApplication::exec();
 }

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // FieldView: the field to scale and whole in the window, its corners numbered in input
 // order, the guiding edge marked; wheel zoom around the cursor, drag to pan, double click
-// to fit; bad fields drawn without crashing.
+// to fit; bad fields drawn without crashing; the plan's path drawn where core put it,
+// faded while out of date, hidden on request.
 #include "model/field.h"
+#include "model/presets.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
 
@@ -66,6 +68,7 @@ private slots:
     void editedFieldStaysZoomed();
     void drawsBadFieldsWithoutCrashing_data();
     void drawsBadFieldsWithoutCrashing();
+    void drawsThePlansPath();
 
 private:
     std::unique_ptr<ProjectDocument> document_;
@@ -279,6 +282,85 @@ void FieldViewTest::drawsBadFieldsWithoutCrashing()
         sendWheel(view_.get(), QPointF(450, 320), -1200);
     view_->repaint();
     QVERIFY(std::isfinite(view_->viewTransform().scale()));
+}
+
+void FieldViewTest::drawsThePlansPath()
+{
+    Project project;
+    project.field = shiehHexagonField();
+    project.machine = shiehPreset().machine;
+    project.settings = shiehPreset().settings;
+    document_->setProject(project, QString());
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    QVERIFY(plan);
+    QVERIFY(document_->isPlanCurrent());
+    view_->repaint();
+    const FieldPicture &picture = view_->picture();
+
+    // Every piece is drawn.
+    int drawable = 0;
+    for (const PathPiece &piece : plan->pieces)
+        drawable += piece.length > 0.0 ? 1 : 0;
+    QVERIFY(drawable > 100);
+    QCOMPARE(picture.pathPieces, drawable);
+    QVERIFY(!picture.planOutOfDate);
+    QVERIFY(picture.strokes.contains(PlanDrawing::Stroke::WorkForward));
+    QVERIFY(picture.strokes.contains(PlanDrawing::Stroke::TurnForward));
+    QVERIFY(picture.legend.contains(QStringLiteral("working path")));
+    QCOMPARE(picture.unworkedDrawn, !plan->unworked.empty());
+
+    // The drawn path covers exactly the plan's extent (core's points, sampled), mapped
+    // through the view, within a pixel; and it lies inside the widget.
+    double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
+    for (const PathPiece &piece : plan->pieces) {
+        const int samples = piece.isArc() ? 64 : 1;
+        for (int i = 0; i <= samples; ++i) {
+            const Vec2 p = piece.pointAt(piece.length * i / samples);
+            minX = std::min(minX, p.x());
+            maxX = std::max(maxX, p.x());
+            minY = std::min(minY, p.y());
+            maxY = std::max(maxY, p.y());
+        }
+    }
+    const QRectF expected = view_->viewTransform().toScreen(QRectF(QPointF(minX, minY), QPointF(maxX, maxY)));
+    const QRectF drawn = picture.pathBounds;
+    constexpr double kPixel = 1.0;
+    QVERIFY2(std::abs(drawn.left() - expected.left()) <= kPixel && std::abs(drawn.right() - expected.right()) <= kPixel
+                 && std::abs(drawn.top() - expected.top()) <= kPixel
+                 && std::abs(drawn.bottom() - expected.bottom()) <= kPixel,
+             qPrintable(QStringLiteral("drawn %1,%2 %3x%4 vs %5,%6 %7x%8")
+                            .arg(drawn.x()).arg(drawn.y()).arg(drawn.width()).arg(drawn.height())
+                            .arg(expected.x()).arg(expected.y()).arg(expected.width()).arg(expected.height())));
+    QVERIFY(QRectF(view_->rect()).contains(drawn));
+    // Inside the field too (the plan stays in it), so inside the drawn boundary's box.
+    QVERIFY(picture.boundary.boundingRect().adjusted(-kPixel, -kPixel, kPixel, kPixel).contains(drawn));
+
+    // Zoomed, the same drawing follows the new mapping.
+    view_->zoomAt(QRectF(view_->rect()).center(), 2.0);
+    view_->repaint();
+    const QRectF zoomed = view_->viewTransform().toScreen(QRectF(QPointF(minX, minY), QPointF(maxX, maxY)));
+    QVERIFY(std::abs(view_->picture().pathBounds.width() - zoomed.width()) <= kPixel);
+    QVERIFY(std::abs(view_->picture().pathBounds.center().x() - zoomed.center().x()) <= kPixel);
+
+    // An edit fades the old path until the new plan is in.
+    Machine machine = document_->machine();
+    machine.turningRadius = 2.0;
+    document_->setMachine(machine);
+    view_->repaint();
+    QVERIFY(view_->picture().planOutOfDate);
+    QCOMPARE(view_->picture().pathPieces, drawable);
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    view_->repaint();
+    QVERIFY(!view_->picture().planOutOfDate);
+    QVERIFY(view_->planDrawing().pieceCount() > 0);
+
+    // Hidden on request: nothing of the path, and no legend entry for it.
+    view_->setPathVisible(false);
+    view_->repaint();
+    QCOMPARE(view_->picture().pathPieces, 0);
+    QVERIFY(view_->picture().pathBounds.isNull());
+    QVERIFY(!view_->picture().legend.contains(QStringLiteral("working path")));
 }
 
 QTEST_MAIN(FieldViewTest)

@@ -60,6 +60,8 @@ QString turnLabel(const std::string &key)
 
 } // namespace
 
+QString ProblemText::turnName(const std::string &key) { return turnLabel(key); }
+
 QString ProblemText::parameterLabel(const std::string &subject)
 {
     struct Label { const char *key; const char *text; };

@@ -22,6 +22,8 @@ public:
     static QString location(const Problem &problem);
     /// "LOCATION: error: MESSAGE", as the command line prints it.
     static QString line(const Problem &problem);
+    /// "U turn" for "u": a turn named as in files, as people call it.
+    static QString turnName(const std::string &key);
 };
 
 } // namespace furrow

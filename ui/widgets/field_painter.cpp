@@ -105,12 +105,89 @@ FieldPainter::FieldPainter(FieldStyle style) : style_(std::move(style)) {}
 FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const ViewTransform &view,
                                  const QRectF &viewport) const
 {
+    return paint(painter, field, nullptr, false, view, viewport);
+}
+
+FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const PlanDrawing *plan, bool outOfDate,
+                                 const ViewTransform &view, const QRectF &viewport) const
+{
     FieldPicture picture;
     paintBackground(painter, view, viewport, picture);
     paintField(painter, field, view, viewport, picture);
+    if (plan)
+        paintPlan(painter, *plan, outOfDate, view, viewport, picture);
     paintNodes(painter, field, view, viewport, picture);
     paintAnnotations(painter, field, view, viewport, picture);
     return picture;
+}
+
+QPen FieldPainter::strokePen(PlanDrawing::Stroke stroke) const
+{
+    QPen pen;
+    switch (stroke) {
+    case PlanDrawing::Stroke::WorkForward:
+        pen = QPen(style_.work, style_.workWidth);
+        break;
+    case PlanDrawing::Stroke::WorkReverse:
+        pen = QPen(style_.work, style_.workWidth, Qt::DashLine);
+        break;
+    case PlanDrawing::Stroke::TurnForward:
+        pen = QPen(style_.turn, style_.turnWidth);
+        break;
+    case PlanDrawing::Stroke::TurnReverse:
+        pen = QPen(style_.turn, style_.turnWidth, Qt::DashLine);
+        break;
+    case PlanDrawing::Stroke::Transit:
+        pen = QPen(style_.transit, style_.transitWidth, Qt::DotLine);
+        break;
+    }
+    pen.setCosmetic(true);
+    pen.setCapStyle(Qt::FlatCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    return pen;
+}
+
+void FieldPainter::paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
+                             const QRectF &viewport, FieldPicture &picture) const
+{
+    if (plan.isEmpty())
+        return;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setClipRect(viewport);
+    // The paths are in metres; the view's transform puts them on screen, and cosmetic pens
+    // and the (cosmetic) hatch keep their pixel sizes at any zoom.
+    painter.setTransform(view.toQTransform(), true);
+    if (outOfDate)
+        painter.setOpacity(style_.outOfDateOpacity);
+    if (!plan.unworked().isEmpty()) {
+        QColor fill = style_.unworked;
+        fill.setAlpha(50);
+        QPen outline(style_.unworked, 1.0);
+        outline.setCosmetic(true);
+        painter.setPen(outline);
+        painter.setBrush(fill);
+        painter.drawPath(plan.unworked());
+        painter.setBrush(QBrush(style_.unworked, Qt::BDiagPattern));
+        painter.drawPath(plan.unworked());
+        picture.unworkedDrawn = true;
+    }
+    painter.setBrush(Qt::NoBrush);
+    // Transits under the turns under the work, so the work is never hidden.
+    using Stroke = PlanDrawing::Stroke;
+    for (const Stroke stroke : {Stroke::Transit, Stroke::TurnForward, Stroke::TurnReverse, Stroke::WorkForward,
+                                Stroke::WorkReverse}) {
+        if (plan.stroke(stroke).isEmpty())
+            continue;
+        painter.setPen(strokePen(stroke));
+        painter.drawPath(plan.stroke(stroke));
+        picture.strokes << stroke;
+    }
+    painter.restore();
+    picture.pathPieces = plan.pieceCount();
+    if (!plan.pathBounds().isNull())
+        picture.pathBounds = view.toScreen(plan.pathBounds());
+    picture.planOutOfDate = outOfDate;
 }
 
 void FieldPainter::paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport,
@@ -335,25 +412,70 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
         picture.scaleBar = bar;
     }
 
-    // Legend, bottom right: what the orange edge means.
+    // Legend, bottom right, one entry a line: the orange edge, then what the path's
+    // strokes mean (only those drawn).
+    struct Entry { QString text; QPen pen; bool hatch; };
+    QList<Entry> entries;
     if (picture.guidingEdgeDrawn) {
-        const QString legend = tr("guiding edge (corner 1 → 2)");
-        const double sample = 24.0;
-        const double width = sample + 6.0 + baseMetrics.horizontalAdvance(legend);
-        const QRectF box(viewport.right() - m - width - 4 * kLabelPadding, viewport.bottom() - m - baseMetrics.height(),
-                         width + 4 * kLabelPadding, baseMetrics.height());
+        QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
+        edge.setCapStyle(Qt::RoundCap);
+        entries.push_back({tr("guiding edge (corner 1 → 2)"), edge, false});
+    }
+    using Stroke = PlanDrawing::Stroke;
+    const auto drawn = [&picture](Stroke stroke) { return picture.strokes.contains(stroke); };
+    if (drawn(Stroke::WorkForward) || drawn(Stroke::WorkReverse))
+        entries.push_back({tr("working path"), strokePen(Stroke::WorkForward), false});
+    if (drawn(Stroke::TurnForward) || drawn(Stroke::TurnReverse))
+        entries.push_back({tr("turn"), strokePen(Stroke::TurnForward), false});
+    if (drawn(Stroke::WorkReverse) || drawn(Stroke::TurnReverse)) {
+        QPen reverse = strokePen(Stroke::TurnReverse);
+        reverse.setColor(style_.text);
+        entries.push_back({tr("reversing (dashed)"), reverse, false});
+    }
+    if (drawn(Stroke::Transit))
+        entries.push_back({tr("transit between parts"), strokePen(Stroke::Transit), false});
+    if (picture.unworkedDrawn)
+        entries.push_back({tr("unworked"), QPen(style_.unworked, 1.0), true});
+    if (!entries.isEmpty()) {
+        const double sample = 24.0; // [px] length of a legend's line
+        const double gap = 6.0;     // [px] between the line and its text
+        double textWidth = 0.0;
+        for (const Entry &entry : entries)
+            textWidth = std::max(textWidth, baseMetrics.horizontalAdvance(entry.text));
+        const double lineHeight = baseMetrics.height();
+        const double width = sample + gap + textWidth;
+        const double height = lineHeight * double(entries.size());
+        const QRectF box(viewport.right() - m - width - 4 * kLabelPadding, viewport.bottom() - m - height,
+                         width + 4 * kLabelPadding, height);
         painter.setPen(Qt::NoPen);
         painter.setBrush(back);
         painter.drawRoundedRect(box.adjusted(0, -kLabelPadding, 0, kLabelPadding), 4.0, 4.0);
-        QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
-        edge.setCapStyle(Qt::RoundCap);
-        painter.setPen(edge);
-        const double y = box.center().y();
         const double x0 = box.left() + 2 * kLabelPadding + style_.guidingEdgeWidth / 2.0;
-        painter.drawLine(QPointF(x0, y), QPointF(x0 + sample - style_.guidingEdgeWidth, y));
-        painter.setPen(style_.text);
-        painter.drawText(QRectF(x0 + sample + 6.0 - style_.guidingEdgeWidth / 2.0, box.top(), width, box.height()),
-                         Qt::AlignLeft | Qt::AlignVCenter, legend);
+        for (qsizetype i = 0; i < entries.size(); ++i) {
+            const Entry &entry = entries[i];
+            const QRectF line(box.left(), box.top() + lineHeight * double(i), box.width(), lineHeight);
+            const double y = line.center().y();
+            if (entry.hatch) {
+                const QRectF swatch(x0 - style_.guidingEdgeWidth / 2.0, y - lineHeight * 0.3,
+                                    sample - style_.guidingEdgeWidth / 2.0, lineHeight * 0.6);
+                QColor fill = style_.unworked;
+                fill.setAlpha(50);
+                painter.setPen(entry.pen);
+                painter.setBrush(fill);
+                painter.drawRect(swatch);
+                painter.setBrush(QBrush(style_.unworked, Qt::BDiagPattern));
+                painter.drawRect(swatch);
+            } else {
+                painter.setPen(entry.pen);
+                painter.setBrush(Qt::NoBrush);
+                painter.drawLine(QPointF(x0, y), QPointF(x0 + sample - style_.guidingEdgeWidth, y));
+            }
+            painter.setPen(style_.text);
+            painter.drawText(QRectF(x0 + sample + gap - style_.guidingEdgeWidth / 2.0, line.top(), textWidth + gap,
+                                    line.height()),
+                             Qt::AlignLeft | Qt::AlignVCenter, entry.text);
+            picture.legend << entry.text;
+        }
     }
     painter.restore();
 }

@@ -2,15 +2,18 @@
 #pragma once
 
 #include "model/field.h"
+#include "widgets/plan_drawing.h"
 #include "widgets/view_transform.h"
 
 #include <QColor>
 #include <QCoreApplication>
 #include <QList>
+#include <QPen>
 #include <QPointF>
 #include <QPolygonF>
 #include <QRectF>
 #include <QString>
+#include <QStringList>
 
 class QLocale;
 class QPainter;
@@ -28,9 +31,17 @@ struct FieldStyle {
     QColor node {0x2b, 0x2b, 0x2b};
     QColor text {0x22, 0x22, 0x22};
     QColor mutedText {0x5c, 0x5c, 0x5c};
+    QColor work {0x1d, 0x4e, 0x89};
+    QColor turn {0x9b, 0x2f, 0xae};
+    QColor transit {0x55, 0x55, 0x55};
+    QColor unworked {0xc6, 0x28, 0x28};
     double boundaryWidth {2.0};    // [px]
     double guidingEdgeWidth {5.0}; // [px]
     double nodeRadius {4.5};       // [px]
+    double workWidth {1.6};        // [px] the path is drawn in pixels, whatever the zoom
+    double turnWidth {1.4};        // [px]
+    double transitWidth {1.0};     // [px]
+    double outOfDateOpacity {0.35}; ///< a plan of older inputs is drawn faded
     double margin {12.0};          // [px] between the picture's edge and its annotations
 };
 
@@ -44,6 +55,12 @@ struct FieldPicture {
     double scaleBarLength {0.0};   ///< [m] 0 when no scale bar was drawn
     QRectF scaleBar;               ///< the bar itself, without its label
     double gridStep {0.0};         ///< [m] 0 when no grid was drawn
+    int pathPieces {0};            ///< pieces of the plan's path drawn
+    QList<PlanDrawing::Stroke> strokes; ///< the path's strokes drawn, in drawing order
+    QRectF pathBounds;             ///< box of the drawn path; null when none was drawn
+    bool unworkedDrawn {false};
+    bool planOutOfDate {false};    ///< the path drawn is of older inputs (faded)
+    QStringList legend;            ///< the legend's entries, top to bottom
 };
 
 /// Draws a field to scale through a ViewTransform: one routine for the screen and for
@@ -59,10 +76,17 @@ public:
 
     /// Every layer in order; `viewport` is the whole picture in pixels.
     FieldPicture paint(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport) const;
+    /// The same with the plan's path between the field and the nodes; `plan` may be null.
+    /// `outOfDate`: the plan is of older inputs, drawn faded.
+    FieldPicture paint(QPainter &painter, const Field &field, const PlanDrawing *plan, bool outOfDate,
+                       const ViewTransform &view, const QRectF &viewport) const;
 
     void paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const;
     void paintField(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                     FieldPicture &picture) const;
+    /// The unworked areas (hatched) and the path, in pixels of constant width.
+    void paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
+                   const QRectF &viewport, FieldPicture &picture) const;
     void paintNodes(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                     FieldPicture &picture) const;
     /// Title (name and area), scale bar and legend, in pixels on top of everything.
@@ -81,6 +105,8 @@ public:
     static QString areaText(double squareMetres, const QLocale &locale);
     /// "50 m" or "2 km".
     static QString lengthText(double metres, const QLocale &locale);
+    /// The pen a stroke of the path is drawn with (cosmetic: its width is in pixels).
+    QPen strokePen(PlanDrawing::Stroke stroke) const;
 
 private:
     FieldStyle style_;

@@ -30,7 +30,11 @@ FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(paren
     setAccessibleName(tr("Field view"));
     connect(document_, &ProjectDocument::projectReplaced, this, &FieldView::onProjectReplaced);
     connect(document_, &ProjectDocument::fieldChanged, this, &FieldView::onFieldChanged);
+    connect(document_, &ProjectDocument::planStarted, this, &FieldView::onPlanChanged);
+    connect(document_, &ProjectDocument::planReady, this, &FieldView::onPlanChanged);
+    connect(document_, &ProjectDocument::planFailed, this, &FieldView::onPlanChanged);
     view_ = fittedTransform();
+    onPlanChanged();
 }
 
 QRectF FieldView::fieldArea() const { return painter_.fieldArea(QRectF(rect()), font()); }
@@ -77,6 +81,25 @@ void FieldView::zoomAt(QPointF pixel, double factor)
 
 void FieldView::onProjectReplaced() { fitted_ = true; }
 
+void FieldView::onPlanChanged()
+{
+    // The drawing is rebuilt only for a different plan; a plan going out of date only fades.
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    if (plan != drawnPlan_) {
+        drawnPlan_ = plan;
+        drawing_ = plan ? PlanDrawing(*plan) : PlanDrawing();
+    }
+    update();
+}
+
+void FieldView::setPathVisible(bool visible)
+{
+    if (visible == pathVisible_)
+        return;
+    pathVisible_ = visible;
+    update();
+}
+
 void FieldView::onFieldChanged()
 {
     if (fitted_)
@@ -90,7 +113,9 @@ void FieldView::paintEvent(QPaintEvent *)
     QPainter painter(this);
     const QRectF viewport(rect());
     const Field &field = document_->field();
-    picture_ = painter_.paint(painter, field, view_, viewport);
+    const bool showPlan = pathVisible_ && drawnPlan_;
+    picture_ = painter_.paint(painter, field, showPlan ? &drawing_ : nullptr, !document_->isPlanCurrent(), view_,
+                              viewport);
     if (field.boundary.empty()) {
         painter.setPen(painter_.style().mutedText);
         painter.drawText(viewport, Qt::AlignCenter | Qt::TextWordWrap,

@@ -4,16 +4,20 @@
 #include "widgets/field_painter.h"
 #include "widgets/view_transform.h"
 
+#include "widgets/plan_drawing.h"
+
 #include <QPointF>
 #include <QWidget>
 
+#include <memory>
 #include <optional>
 
 namespace furrow {
 
 class ProjectDocument;
 
-/// The field drawn to scale: numbered corners, the guiding edge, a scale bar, name and area.
+/// The field drawn to scale: numbered corners, the guiding edge, a scale bar, name and area,
+/// and the document's plan between the field and the nodes (faded while it is out of date).
 ///
 /// Wheel zooms around the cursor, dragging pans, a double click fits the field again. The
 /// view only listens to the document. Its own paintEvent with a ViewTransform (rather than
@@ -37,6 +41,9 @@ public:
     const FieldPicture &picture() const { return picture_; }
     /// The part of the widget the field is fitted into.
     QRectF fieldArea() const;
+    /// The plan's path as drawn, built once per plan (in metres).
+    const PlanDrawing &planDrawing() const { return drawing_; }
+    bool isPathVisible() const { return pathVisible_; }
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
@@ -47,6 +54,7 @@ public slots:
     void zoomOut();
     /// Zooms by `factor` keeping the world point under `pixel` in place.
     void zoomAt(QPointF pixel, double factor);
+    void setPathVisible(bool visible);
 
 signals:
     /// The cursor is over the view at this point of the local plane. [m]
@@ -68,6 +76,7 @@ protected:
 private:
     void onProjectReplaced();
     void onFieldChanged();
+    void onPlanChanged();
     void setViewTransform(const ViewTransform &view);
     ViewTransform fittedTransform() const;
 
@@ -77,6 +86,9 @@ private:
     bool fitted_ {true};
     std::optional<QPointF> dragFrom_;
     FieldPicture picture_;
+    std::shared_ptr<const Plan> drawnPlan_; ///< the plan drawing_ was built from
+    PlanDrawing drawing_;
+    bool pathVisible_ {true};
 };
 
 } // namespace furrow

@@ -7,11 +7,13 @@
 #include "text/problem_text.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
+#include "widgets/statistics_panel.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -37,10 +39,12 @@ constexpr int kProblemsListed = 8;
 // The first window covers this share of the screen.
 constexpr double kInitialScreenShare = 0.7;
 constexpr int kStatusMessageTimeout = 5000; // [ms]
+constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
 
 const char *const kGeometryKey = "mainWindow/geometry";
 const char *const kStateKey = "mainWindow/state";
 const char *const kLastDirectoryKey = "files/lastDirectory";
+const char *const kShowPathKey = "view/showPath";
 
 // The desktop's icon when it has one, else Furrow's own drawing of it.
 QIcon themeIcon(const QString &name)
@@ -63,12 +67,14 @@ Project builtInExample()
 } // namespace
 
 MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent), document_(new ProjectDocument(this)), fieldView_(new FieldView(document_, this))
+    : QMainWindow(parent), document_(new ProjectDocument(this)), fieldView_(new FieldView(document_, this)),
+      statisticsPanel_(new StatisticsPanel(document_, this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     fieldView_->setObjectName(QStringLiteral("fieldView"));
     fieldView_->setStatusTip(tr("Wheel: zoom around the cursor · drag: pan · double-click: whole field"));
     setCentralWidget(fieldView_);
+    createDocks();
     createActions();
     createMenus();
     createStatusBar();
@@ -76,6 +82,9 @@ MainWindow::MainWindow(QWidget *parent)
     connect(document_, &ProjectDocument::modifiedChanged, this, &QWidget::setWindowModified);
     connect(fieldView_, &FieldView::cursorMoved, this, &MainWindow::showCursorPosition);
     connect(fieldView_, &FieldView::cursorLeft, cursorLabel_, &QLabel::clear);
+    connect(document_, &ProjectDocument::planStarted, this, &MainWindow::showPlanStatus);
+    connect(document_, &ProjectDocument::planReady, this, &MainWindow::showPlanStatus);
+    connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
     updateTitle();
     readSettings();
 }
@@ -126,6 +135,13 @@ void MainWindow::createActions()
     zoomOutAction_->setShortcuts(QKeySequence::ZoomOut);
     connect(zoomOutAction_, &QAction::triggered, fieldView_, &FieldView::zoomOut);
 
+    showPathAction_ = new QAction(tr("Show &Path"), this);
+    showPathAction_->setObjectName(QStringLiteral("actionShowPath"));
+    showPathAction_->setCheckable(true);
+    showPathAction_->setChecked(fieldView_->isPathVisible());
+    showPathAction_->setStatusTip(tr("Draw the planned path and the unworked areas on the field"));
+    connect(showPathAction_, &QAction::toggled, fieldView_, &FieldView::setPathVisible);
+
     aboutAction_ = new QAction(themeIcon(QStringLiteral("help-about")), tr("&About Furrow"), this);
     aboutAction_->setObjectName(QStringLiteral("actionAbout"));
     aboutAction_->setMenuRole(QAction::AboutRole);
@@ -151,6 +167,13 @@ void MainWindow::createMenus()
     view->addAction(fitAction_);
     view->addAction(zoomInAction_);
     view->addAction(zoomOutAction_);
+    view->addSeparator();
+    view->addAction(showPathAction_);
+    QAction *statisticsToggle = statisticsDock_->toggleViewAction();
+    statisticsToggle->setObjectName(QStringLiteral("actionShowStatistics"));
+    statisticsToggle->setText(tr("Plan &Figures"));
+    statisticsToggle->setStatusTip(tr("Show or hide the plan's figures"));
+    view->addAction(statisticsToggle);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("menuHelp"));
@@ -168,6 +191,15 @@ void MainWindow::createStatusBar()
     statusBar()->addPermanentWidget(cursorLabel_);
 }
 
+void MainWindow::createDocks()
+{
+    statisticsPanel_->setObjectName(QStringLiteral("statisticsPanel"));
+    statisticsDock_ = new QDockWidget(tr("Plan Figures"), this);
+    statisticsDock_->setObjectName(QStringLiteral("statisticsDock"));
+    statisticsDock_->setWidget(statisticsPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, statisticsDock_);
+}
+
 void MainWindow::readSettings()
 {
     QSettings settings;
@@ -177,7 +209,9 @@ void MainWindow::readSettings()
         resize((QSizeF(available.size()) * kInitialScreenShare).toSize());
         move(available.center() - rect().center());
     }
-    restoreState(settings.value(kStateKey).toByteArray());
+    if (!restoreState(settings.value(kStateKey).toByteArray()))
+        resizeDocks({statisticsDock_}, {kStatisticsDockWidth}, Qt::Horizontal);
+    showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
 }
 
 void MainWindow::writeSettings() const
@@ -185,6 +219,7 @@ void MainWindow::writeSettings() const
     QSettings settings;
     settings.setValue(kGeometryKey, saveGeometry());
     settings.setValue(kStateKey, saveState());
+    settings.setValue(kShowPathKey, showPathAction_->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -302,6 +337,18 @@ void MainWindow::about()
            "ABSOLUTELY NO WARRANTY.</p>")
             .arg(QStringLiteral(FURROW_VERSION), shieh, trendafilov);
     QMessageBox::about(this, tr("About Furrow"), text);
+}
+
+void MainWindow::showPlanStatus()
+{
+    // The dock says what and why; the status bar only says that something happened.
+    if (document_->isPlanning())
+        statusBar()->showMessage(tr("Planning…"));
+    else if (!document_->planProblems().empty())
+        statusBar()->showMessage(tr("This project cannot be planned; the plan's figures say why."),
+                                 kStatusMessageTimeout);
+    else
+        statusBar()->clearMessage();
 }
 
 void MainWindow::updateTitle()

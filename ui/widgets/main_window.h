@@ -7,14 +7,17 @@
 #include <QPointF>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 
 namespace furrow {
 
 class FieldView;
 class ProjectDocument;
+class StatisticsPanel;
 
-/// The desktop application's window: menus, the field view and the status bar. Wiring
+/// The desktop application's window: menus, the field view with the plan, the plan's
+/// figures in a dock, and the status bar. Wiring
 /// only; the project lives in the ProjectDocument and every computation in core/.
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -25,6 +28,7 @@ public:
 
     ProjectDocument *document() const { return document_; }
     FieldView *fieldView() const { return fieldView_; }
+    StatisticsPanel *statisticsPanel() const { return statisticsPanel_; }
 
     /// Opens a project (.furrow) or a field (.csv, .geojson). When the file cannot be
     /// opened, a message box says why and the current project stays. Warnings are shown
@@ -45,6 +49,7 @@ private:
     void createActions();
     void createMenus();
     void createStatusBar();
+    void createDocks();
     void readSettings();
     void writeSettings() const;
 
@@ -53,9 +58,12 @@ private:
     void updateTitle();
     void showCursorPosition(QPointF metres);
     void showProblems(const QString &path, const Problems &problems, bool opened);
+    void showPlanStatus();
 
     ProjectDocument *document_;
     FieldView *fieldView_;
+    StatisticsPanel *statisticsPanel_;
+    QDockWidget *statisticsDock_ {nullptr};
     QLabel *cursorLabel_ {nullptr};
 
     QAction *openAction_ {nullptr};
@@ -64,6 +72,7 @@ private:
     QAction *fitAction_ {nullptr};
     QAction *zoomInAction_ {nullptr};
     QAction *zoomOutAction_ {nullptr};
+    QAction *showPathAction_ {nullptr};
     QAction *aboutAction_ {nullptr};
     QAction *aboutQtAction_ {nullptr};
 };

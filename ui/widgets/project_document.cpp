@@ -1,13 +1,34 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/project_document.h"
 
+#include "widgets/plan_runner.h"
+
 #include <QFileInfo>
 
 #include <utility>
 
 namespace furrow {
 
-ProjectDocument::ProjectDocument(QObject *parent) : QObject(parent) {}
+ProjectDocument::ProjectDocument(QObject *parent) : QObject(parent), planner_(new PlanRunner(this))
+{
+    connect(planner_, &PlanRunner::planStarted, this, &ProjectDocument::planStarted);
+    connect(planner_, &PlanRunner::planReady, this, &ProjectDocument::planReady);
+    connect(planner_, &PlanRunner::planFailed, this, &ProjectDocument::planFailed);
+}
+
+std::shared_ptr<const Plan> ProjectDocument::plan() const { return planner_->plan(); }
+
+const Problems &ProjectDocument::planProblems() const
+{
+    static const Problems none;
+    return planner_->isBusy() ? none : planner_->problems();
+}
+
+bool ProjectDocument::isPlanning() const { return planner_->isBusy(); }
+
+bool ProjectDocument::isPlanCurrent() const { return planner_->isCurrent(); }
+
+void ProjectDocument::replan() { planner_->request(project_.field, project_.machine, project_.settings); }
 
 QString ProjectDocument::displayName() const
 {
@@ -25,6 +46,8 @@ void ProjectDocument::setProject(Project project, const QString &fileName)
     project_ = std::move(project);
     const bool fileNameDiffers = fileName_ != fileName;
     fileName_ = fileName;
+    // The old project's path must not be drawn over the new field.
+    planner_->clear();
     emit projectReplaced();
     emit fieldChanged();
     emit machineChanged();
@@ -32,6 +55,7 @@ void ProjectDocument::setProject(Project project, const QString &fileName)
     emit nameChanged();
     if (fileNameDiffers)
         emit fileNameChanged(fileName_);
+    replan();
     setModified(false);
 }
 
@@ -42,6 +66,7 @@ void ProjectDocument::setField(Field field)
     emit fieldChanged();
     if (nameDiffers)
         emit nameChanged();
+    replan();
     setModified(true);
 }
 
@@ -49,6 +74,7 @@ void ProjectDocument::setMachine(Machine machine)
 {
     project_.machine = std::move(machine);
     emit machineChanged();
+    replan();
     setModified(true);
 }
 
@@ -56,6 +82,7 @@ void ProjectDocument::setSettings(PlanSettings settings)
 {
     project_.settings = std::move(settings);
     emit settingsChanged();
+    replan();
     setModified(true);
 }
 

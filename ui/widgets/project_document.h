@@ -2,17 +2,23 @@
 #pragma once
 
 #include "model/project.h"
+#include "planning/plan.h"
 
 #include <QObject>
 #include <QString>
 
+#include <memory>
+
 namespace furrow {
+
+class PlanRunner;
 
 /// The open project: owns the Field, Machine and PlanSettings and announces every change.
 ///
 /// Views only listen to its signals; edits go through its setters (later through undo
 /// commands that call them), so there is one place where the project changes and one
-/// place that says so.
+/// place that says so. Every change of the field, machine or settings re-plans off the GUI
+/// thread (PlanRunner); the document keeps the last good plan and why the newest failed.
 class ProjectDocument : public QObject {
     Q_OBJECT
 
@@ -41,6 +47,17 @@ public:
     void setFileName(const QString &fileName);
     void setModified(bool modified);
 
+    /// The last plan that could be made (of older inputs while planning or after a
+    /// failure); null before the first, and after another project was opened until its
+    /// first plan is ready.
+    std::shared_ptr<const Plan> plan() const;
+    /// Why the current inputs cannot be planned; empty when they can or while planning.
+    const Problems &planProblems() const;
+    bool isPlanning() const;
+    /// Whether plan() is the plan of the current inputs.
+    bool isPlanCurrent() const;
+    PlanRunner *planRunner() const { return planner_; }
+
 signals:
     /// A different project was put in place; views reset (fit the field, clear selections).
     void projectReplaced();
@@ -52,8 +69,17 @@ signals:
     void nameChanged();
     void fileNameChanged(const QString &fileName);
     void modifiedChanged(bool modified);
+    /// Planning the current inputs began; plan() is out of date (or null).
+    void planStarted();
+    /// plan() is the plan of the current inputs.
+    void planReady();
+    /// The current inputs cannot be planned; plan() stays the last good one.
+    void planFailed(const furrow::Problems &problems);
 
 private:
+    void replan();
+
+    PlanRunner *planner_;
     Project project_;
     QString fileName_;
     bool modified_ {false};

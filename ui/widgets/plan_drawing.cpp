@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/plan_drawing.h"
+
+#include <cmath>
+
+namespace furrow {
+
+namespace {
+
+// Pieces closer than this to where the stroke's last piece ended continue it (one polyline
+// with proper joins); farther ones start a new subpath. [m]
+constexpr double kJoinTolerance = 1e-6;
+// An arc flatter than this sweep, or of a larger radius, is drawn as its chord: a circle's
+// box that large would lose the arc in rounding, and the chord is within 1e-4 m of it. [rad], [m]
+constexpr double kSmallestSweep = 1e-9;
+constexpr double kLargestArcRadius = 1e6;
+
+bool isFinite(const Vec2 &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+QPointF toQPointF(const Vec2 &p) { return {p.x(), p.y()}; }
+
+void addPiece(QPainterPath &path, const PathPiece &piece)
+{
+    const QPointF start = toQPointF(piece.start);
+    const QPointF end = toQPointF(piece.end());
+    if (path.elementCount() == 0 || std::hypot(path.currentPosition().x() - start.x(),
+                                               path.currentPosition().y() - start.y()) > kJoinTolerance)
+        path.moveTo(start);
+    const double sweep = piece.sweep();
+    if (!piece.isArc() || std::abs(sweep) < kSmallestSweep || 1.0 / std::abs(piece.curvature) > kLargestArcRadius) {
+        path.lineTo(end);
+        return;
+    }
+    // The centre lies 1/curvature to the left of the direction of motion (right when the
+    // curvature is negative); the arc sweeps curvature * length counter-clockwise.
+    const double radius = 1.0 / std::abs(piece.curvature);
+    const Vec2 centre = piece.start + leftNormal(unitVector(piece.motionHeading())) / piece.curvature;
+    const double startAngle = std::atan2(piece.start.y() - centre.y(), piece.start.x() - centre.x());
+    const QRectF circle(centre.x() - radius, centre.y() - radius, 2.0 * radius, 2.0 * radius);
+    // QPainterPath measures angles for a y-down plane (a point at angle a is at
+    // (cx + r cos a, cy - r sin a)); in the field's y-up plane that is the angle -a.
+    path.arcTo(circle, -degrees(startAngle), -degrees(sweep));
+}
+
+} // namespace
+
+PlanDrawing::Stroke PlanDrawing::strokeOf(const PathPiece &piece)
+{
+    const bool reverse = piece.gear == Gear::Reverse;
+    switch (piece.kind) {
+    case PieceKind::Work:
+        return reverse ? Stroke::WorkReverse : Stroke::WorkForward;
+    case PieceKind::Turn:
+        return reverse ? Stroke::TurnReverse : Stroke::TurnForward;
+    case PieceKind::Transit:
+        return Stroke::Transit;
+    }
+    return Stroke::Transit;
+}
+
+PlanDrawing::PlanDrawing(const Plan &plan)
+{
+    for (const PathPiece &piece : plan.pieces) {
+        if (!isFinite(piece.start) || !std::isfinite(piece.heading) || !std::isfinite(piece.length)
+            || !std::isfinite(piece.curvature) || piece.length <= 0.0)
+            continue;
+        addPiece(strokes_[std::size_t(strokeOf(piece))], piece);
+        ++pieceCount_;
+    }
+    for (const QPainterPath &path : strokes_)
+        if (!path.isEmpty())
+            pathBounds_ = pathBounds_.isNull() ? path.boundingRect() : pathBounds_.united(path.boundingRect());
+
+    unworked_.setFillRule(Qt::WindingFill);
+    for (const UnworkedArea &area : plan.unworked) {
+        QPolygonF polygon;
+        for (const Vec2 &p : area.polygon)
+            if (isFinite(p))
+                polygon << toQPointF(p);
+        if (polygon.size() >= 3) {
+            unworked_.addPolygon(polygon);
+            unworked_.closeSubpath();
+        }
+    }
+}
+
+} // namespace furrow

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "planning/plan.h"
+
+#include <QPainterPath>
+#include <QRectF>
+
+#include <array>
+
+namespace furrow {
+
+/// A plan's path as painter paths in the field's plane (metres, y up), built once per plan
+/// and drawn through the view's transform at every paint, so that zooming and panning
+/// never walk the pieces again.
+///
+/// Arcs are exact circular arcs (QPainterPath::arcTo) from each piece's start, heading and
+/// curvature; every piece starts and ends where core says (PathPiece::end()).
+class PlanDrawing {
+public:
+    /// The strokes, each drawn with its own pen.
+    enum class Stroke {
+        WorkForward,
+        WorkReverse,
+        TurnForward,
+        TurnReverse,
+        Transit,
+    };
+    static constexpr int kStrokeCount = 5;
+
+    PlanDrawing() = default;
+    explicit PlanDrawing(const Plan &plan);
+
+    const QPainterPath &stroke(Stroke stroke) const { return strokes_[std::size_t(stroke)]; }
+    /// The unworked areas, all reasons together (a hatched fill).
+    const QPainterPath &unworked() const { return unworked_; }
+    /// How many pieces the strokes hold.
+    int pieceCount() const { return pieceCount_; }
+    /// The box of every stroke [m]; null when there are none.
+    QRectF pathBounds() const { return pathBounds_; }
+    bool isEmpty() const { return pieceCount_ == 0 && unworked_.isEmpty(); }
+
+    /// Which stroke a piece belongs to.
+    static Stroke strokeOf(const PathPiece &piece);
+
+private:
+    std::array<QPainterPath, kStrokeCount> strokes_;
+    QPainterPath unworked_;
+    int pieceCount_ {0};
+    QRectF pathBounds_;
+};
+
+} // namespace furrow

@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/statistics_panel.h"
+
+#include "text/problem_text.h"
+#include "widgets/field_painter.h"
+#include "widgets/project_document.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <map>
+
+namespace furrow {
+
+namespace {
+
+constexpr double kMetresPerKilometre = 1000.0;
+constexpr int kSecondsPerMinute = 60;
+constexpr int kSecondsPerHour = 3600;
+// Unworked areas below this are rounding, not gaps worth a line. [m2]
+constexpr double kSmallestAreaShown = 0.01;
+
+constexpr int kKeyRole = Qt::UserRole;
+
+} // namespace
+
+StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
+    : QWidget(parent), document_(document), status_(new QLabel(this)), tree_(new QTreeWidget(this))
+{
+    status_->setObjectName(QStringLiteral("planStatus"));
+    status_->setWordWrap(true);
+    status_->setTextFormat(Qt::PlainText);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    status_->setMargin(4);
+    status_->setFrameShape(QFrame::StyledPanel);
+    tree_->setObjectName(QStringLiteral("statisticsTree"));
+    tree_->setColumnCount(2);
+    tree_->setHeaderLabels({tr("Figure"), tr("Value")});
+    tree_->setRootIsDecorated(false);
+    tree_->setUniformRowHeights(true);
+    tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    // The figures always show whole; a label too long for a narrow dock is elided.
+    tree_->header()->setStretchLastSection(false);
+    tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    tree_->setTextElideMode(Qt::ElideMiddle);
+    tree_->setAccessibleName(tr("Plan figures"));
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(status_);
+    layout->addWidget(tree_, 1);
+
+    connect(document_, &ProjectDocument::planStarted, this, &StatisticsPanel::refresh);
+    connect(document_, &ProjectDocument::planReady, this, &StatisticsPanel::refresh);
+    connect(document_, &ProjectDocument::planFailed, this, &StatisticsPanel::refresh);
+    refresh();
+}
+
+QString StatisticsPanel::lengthText(double metres, const QLocale &locale)
+{
+    if (std::abs(metres) >= kMetresPerKilometre)
+        return tr("%1 m (%2 km)")
+            .arg(locale.toString(metres, 'f', 1), locale.toString(metres / kMetresPerKilometre, 'f', 2));
+    return tr("%1 m").arg(locale.toString(metres, 'f', 1));
+}
+
+QString StatisticsPanel::durationText(double seconds, const QLocale &locale)
+{
+    if (!std::isfinite(seconds))
+        return locale.toString(seconds);
+    if (std::abs(seconds) < kSecondsPerMinute)
+        return tr("%1 s").arg(locale.toString(seconds, 'f', 1));
+    // Shieh (1993) gives times in seconds; people read hours and minutes: both.
+    const qint64 whole = qint64(std::llround(std::abs(seconds)));
+    const qint64 hours = whole / kSecondsPerHour;
+    const qint64 minutes = whole % kSecondsPerHour / kSecondsPerMinute;
+    const qint64 rest = whole % kSecondsPerMinute;
+    const QString clock = QStringLiteral("%1%2:%3:%4")
+                              .arg(seconds < 0 ? QStringLiteral("-") : QString())
+                              .arg(hours)
+                              .arg(minutes, 2, 10, QLatin1Char('0'))
+                              .arg(rest, 2, 10, QLatin1Char('0'));
+    return tr("%1 (%2 s)").arg(clock, locale.toString(seconds, 'f', 0));
+}
+
+QString StatisticsPanel::percentText(double ratio, const QLocale &locale)
+{
+    return tr("%1 %").arg(locale.toString(ratio * 100.0, 'f', 1));
+}
+
+QString StatisticsPanel::unworkedReasonText(UnworkedArea::Reason reason)
+{
+    switch (reason) {
+    case UnworkedArea::Reason::LTurnCorner:
+        return tr("Corners cut by L turns");
+    case UnworkedArea::Reason::CornerTip:
+        return tr("Corner tips");
+    case UnworkedArea::Reason::CornerSliver:
+        return tr("Corner slivers");
+    case UnworkedArea::Reason::SequencingRemainder:
+        return tr("Strip past the last pass");
+    case UnworkedArea::Reason::TooTightForLoops:
+        return tr("Centre too tight for loops");
+    case UnworkedArea::Reason::Unexplained:
+        return tr("Unexplained gaps");
+    }
+    return tr("Other gaps");
+}
+
+QString StatisticsPanel::unworkedReasonExplanation(UnworkedArea::Reason reason)
+{
+    switch (reason) {
+    case UnworkedArea::Reason::LTurnCorner:
+        return tr("An L turn cuts the corner of the field (Shieh 1993 uses it only when asked for).");
+    case UnworkedArea::Reason::CornerTip:
+        return tr("The tip of a field corner that the outermost loop's corner turns do not reach.");
+    case UnworkedArea::Reason::CornerSliver:
+        return tr("The outer corner of a swath that the overshoot of an α or Δ turn does not reach.");
+    case UnworkedArea::Reason::SequencingRemainder:
+        return tr("Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond "
+                  "the last pass is left (see “cover remainder” in the plan settings).");
+    case UnworkedArea::Reason::TooTightForLoops:
+        return tr("Inside the innermost loop the machine can turn in.");
+    case UnworkedArea::Reason::Unexplained:
+        return tr("A gap the planner did not mean to leave; please report it with this field.");
+    }
+    return QString();
+}
+
+QString StatisticsPanel::unworkedReasonKey(UnworkedArea::Reason reason)
+{
+    switch (reason) {
+    case UnworkedArea::Reason::LTurnCorner:
+        return QStringLiteral("l_turn_corner");
+    case UnworkedArea::Reason::CornerTip:
+        return QStringLiteral("corner_tip");
+    case UnworkedArea::Reason::CornerSliver:
+        return QStringLiteral("corner_sliver");
+    case UnworkedArea::Reason::SequencingRemainder:
+        return QStringLiteral("sequencing_remainder");
+    case UnworkedArea::Reason::TooTightForLoops:
+        return QStringLiteral("too_tight_for_loops");
+    case UnworkedArea::Reason::Unexplained:
+        return QStringLiteral("unexplained");
+    }
+    return QStringLiteral("other");
+}
+
+QTreeWidgetItem *StatisticsPanel::addSection(const QString &title)
+{
+    auto *item = new QTreeWidgetItem(tree_, {title});
+    QFont font = item->font(0);
+    font.setBold(true);
+    item->setFont(0, font);
+    item->setFirstColumnSpanned(true);
+    item->setFlags(Qt::ItemIsEnabled);
+    item->setExpanded(true);
+    return item;
+}
+
+QTreeWidgetItem *StatisticsPanel::addRow(QTreeWidgetItem *parent, const QString &key, const QString &label,
+                                         const QString &value)
+{
+    auto *item = new QTreeWidgetItem(parent, {label, value});
+    item->setData(0, kKeyRole, key);
+    item->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+}
+
+QTreeWidgetItem *StatisticsPanel::find(const QString &key) const
+{
+    for (QTreeWidgetItemIterator it(tree_); *it; ++it)
+        if ((*it)->data(0, kKeyRole).toString() == key)
+            return *it;
+    return nullptr;
+}
+
+QString StatisticsPanel::valueText(const QString &key) const
+{
+    const QTreeWidgetItem *item = find(key);
+    return item ? item->text(1) : QString();
+}
+
+QString StatisticsPanel::labelText(const QString &key) const
+{
+    const QTreeWidgetItem *item = find(key);
+    return item ? item->text(0) : QString();
+}
+
+QStringList StatisticsPanel::keys() const
+{
+    QStringList result;
+    for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+        const QString key = (*it)->data(0, kKeyRole).toString();
+        if (!key.isEmpty())
+            result << key;
+    }
+    return result;
+}
+
+QString StatisticsPanel::statusText() const { return status_->isHidden() ? QString() : status_->text(); }
+
+void StatisticsPanel::fill(const Plan &plan)
+{
+    const QLocale locale;
+    const PlanStatistics &stats = plan.statistics;
+    tree_->clear();
+
+    QTreeWidgetItem *figures = addSection(tr("Path and time (Shieh 1993)"));
+    addRow(figures, QStringLiteral("netLength"), tr("Net working path"), lengthText(stats.netLength, locale));
+    addRow(figures, QStringLiteral("netTime"), tr("Net working time"), durationText(stats.netTime, locale));
+    addRow(figures, QStringLiteral("turningLength"), tr("Turning path"), lengthText(stats.turningLength, locale));
+    addRow(figures, QStringLiteral("turningTime"), tr("Turning time (with gear shifts)"),
+           durationText(stats.turningTime, locale));
+    addRow(figures, QStringLiteral("totalTime"), tr("Total time"), durationText(stats.totalTime, locale));
+    addRow(figures, QStringLiteral("efficiency"), tr("Field efficiency (net / total time)"),
+           percentText(stats.efficiency, locale));
+
+    QTreeWidgetItem *driving = addSection(tr("Driving"));
+    addRow(driving, QStringLiteral("passes"), tr("Passes"), locale.toString(stats.passes));
+    addRow(driving, QStringLiteral("loops"), tr("Headland loops"), locale.toString(stats.loops));
+    if (plan.headlandWidth > 0.0) {
+        const QString label = plan.settings.method == Method::Return ? tr("Headland width") : tr("Band of loops");
+        addRow(driving, QStringLiteral("headlandWidth"), label, lengthText(plan.headlandWidth, locale));
+    }
+    addRow(driving, QStringLiteral("reverseLength"), tr("Reversing"), lengthText(stats.reverseLength, locale));
+    addRow(driving, QStringLiteral("gearShifts"), tr("Gear shifts"), locale.toString(stats.gearShifts));
+    int turnCount = 0;
+    for (const auto &[type, count] : stats.turns)
+        turnCount += count;
+    QTreeWidgetItem *turns = addRow(driving, QStringLiteral("turns"), tr("Turns"), locale.toString(turnCount));
+    for (const auto &[type, count] : stats.turns)
+        addRow(turns, QStringLiteral("turns/%1").arg(QString::fromStdString(type)), ProblemText::turnName(type),
+               locale.toString(count));
+    turns->setExpanded(true);
+
+    QTreeWidgetItem *area = addSection(tr("Area"));
+    addRow(area, QStringLiteral("fieldArea"), tr("Field area"), FieldPainter::areaText(stats.fieldArea, locale));
+    addRow(area, QStringLiteral("workedArea"), tr("Worked area"), FieldPainter::areaText(stats.workedArea, locale));
+    addRow(area, QStringLiteral("coverage"), tr("Coverage"), percentText(stats.coverageRatio, locale));
+    addRow(area, QStringLiteral("doubleWorkedArea"), tr("Worked twice or more"),
+           FieldPainter::areaText(stats.doubleWorkedArea, locale));
+    QTreeWidgetItem *unworked = addRow(area, QStringLiteral("unworkedArea"), tr("Unworked area"),
+                                       FieldPainter::areaText(stats.unworkedArea, locale));
+    // The unworked parts by why they are left, in the order of the reasons.
+    struct Tally { int count {0}; double area {0.0}; };
+    std::map<UnworkedArea::Reason, Tally> byReason;
+    for (const UnworkedArea &gap : plan.unworked) {
+        Tally &tally = byReason[gap.reason];
+        ++tally.count;
+        tally.area += gap.area;
+    }
+    for (const auto &[reason, tally] : byReason) {
+        if (tally.area < kSmallestAreaShown)
+            continue;
+        QTreeWidgetItem *row = addRow(unworked, QStringLiteral("unworked/%1").arg(unworkedReasonKey(reason)),
+                                      tr("%1 (%n place(s))", nullptr, tally.count).arg(unworkedReasonText(reason)),
+                                      FieldPainter::areaText(tally.area, locale));
+        row->setToolTip(0, unworkedReasonExplanation(reason));
+    }
+    unworked->setExpanded(true);
+
+    if (!plan.warnings.empty()) {
+        QTreeWidgetItem *warnings = addSection(tr("Warnings"));
+        int index = 0;
+        for (const Problem &warning : plan.warnings) {
+            QTreeWidgetItem *row = addRow(warnings, QStringLiteral("warnings/%1").arg(index++),
+                                          ProblemText::message(warning), QString());
+            row->setFirstColumnSpanned(true);
+            row->setToolTip(0, ProblemText::message(warning));
+        }
+    }
+}
+
+void StatisticsPanel::refresh()
+{
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    if (plan != shown_) {
+        shown_ = plan;
+        if (plan)
+            fill(*plan);
+        else
+            tree_->clear();
+    }
+    current_ = plan && document_->isPlanCurrent();
+
+    QString status;
+    if (document_->isPlanning()) {
+        status = plan ? tr("Planning… The figures below are of the previous plan.") : tr("Planning…");
+    } else if (!document_->planProblems().empty()) {
+        QStringList reasons;
+        for (const Problem &problem : document_->planProblems())
+            if (problem.isError())
+                reasons << ProblemText::message(problem);
+        if (reasons.isEmpty())
+            for (const Problem &problem : document_->planProblems())
+                reasons << ProblemText::message(problem);
+        status = tr("This project cannot be planned: %1").arg(reasons.join(QLatin1Char('\n')));
+        if (plan)
+            status += QLatin1String("\n\n") + tr("The figures below are of the last plan that could be made.");
+    } else if (!plan) {
+        status = tr("No plan yet.");
+    }
+    status_->setText(status);
+    status_->setHidden(status.isEmpty());
+
+    // Greyed while out of date; the disabled text colour keeps the figures readable.
+    const QBrush text = palette().brush(current_ ? QPalette::Active : QPalette::Disabled, QPalette::Text);
+    for (QTreeWidgetItemIterator it(tree_); *it; ++it)
+        for (int column = 0; column < tree_->columnCount(); ++column)
+            (*it)->setForeground(column, text);
+}
+
+} // namespace furrow
