@@ -41,6 +41,251 @@
         <source>%1 m</source>
         <translation>%1 м</translation>
     </message>
+    <message>
+        <source>working path</source>
+        <translation>работен път</translation>
+    </message>
+    <message>
+        <source>turn</source>
+        <translation>завой</translation>
+    </message>
+    <message>
+        <source>reversing (dashed)</source>
+        <translation>заден ход (прекъсната линия)</translation>
+    </message>
+    <message>
+        <source>transit between parts</source>
+        <translation>преход между частите</translation>
+    </message>
+    <message>
+        <source>unworked</source>
+        <translation>необработено</translation>
+    </message>
+</context>
+<context>
+    <name>FurrowCli</name>
+    <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
+                     problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown command “%1”; try furrow-cli --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 needs a value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown option %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a number (with a decimal point), not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a whole number, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown preset “%1”; known presets: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--hitch expects one of %1, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude) and projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validate needs at least one file; try furrow-cli validate --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
+
+Prints CSV with one row for every headland angle α and every turn of the turn
+library: its curved, straight and reverse parts, length, gear shifts, the minimum
+headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
+the real headland k·B and the time. A turn that cannot be built for the machine has
+feasible=0 and empty figures; the reason is printed to stderr once per turn.
+
+  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
+                        every angle must lie in [-90, 90] and not be 0. α is the angle
+                        between the headland boundary and the passes (90 for a
+                        rectangular field); negative α mirrors the turns.
+  --preset NAME         start from a preset (shieh1993, trendafilov2018);
+                        default trendafilov2018
+  --implement-width M   working width B
+  --kinematic-length M  kinematic length l_a of a trailed unit
+  --radius M            turning radius R
+  --spacing M           spacing s between neighbouring passes
+  --curve-speed KMH     speed on the arcs of a turn
+  --straight-speed KMH  speed on the forward straights of a turn
+  --reverse-speed KMH   reverse speed
+  --shift-time S        time of one gear shift between forward and reverse
+  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+        --implement-offset M, --hitch mounted|trailed
+  --help                show this help
+
+How each turn uses α:
+  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
+    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
+    extended by that straight (rule 5). At 90 they are the square turns.
+  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
+    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
+  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
+    directions (left and right); the others are mirror images and say &apos;any&apos;.
+
+Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
+
+Exit status: 0 success, 2 invalid option or machine.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: the step must be greater than 0; it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects one of %2, not “%3”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects metres or “auto”, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan takes one project file; got %1 files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs a field: give a project file or --field FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--cover-remainder expects yes or no, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--summary expects json, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ProblemText</name>
@@ -442,15 +687,35 @@
     </message>
     <message>
         <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
-        <translation>Избраният завой (%1) не може да се изпълни в нивата при завой %2; там е използван %3.</translation>
+        <translation type="vanished">Избраният завой (%1) не може да се изпълни в нивата при завой %2; там е използван %3.</translation>
     </message>
     <message>
         <source>A move between two parts of the plan leaves the field by %1.</source>
-        <translation>Преходът между две части на плана излиза от нивата с %1.</translation>
+        <translation type="vanished">Преходът между две части на плана излиза от нивата с %1.</translation>
     </message>
     <message>
         <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
         <translation>Никоя ивица за завиване до %1 не побира всички завои на този план; изберете завоите или ивицата ръчно.</translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven at some pass ends (it does not fit or the passes are too far apart for it); %2 is used there.</source>
+        <translation>Избраният завой (%1) не може да се изпълни в някои краища на ходовете (не се побира или ходовете са твърде раздалечени за него); там се използва %2.</translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven inside the field at a corner of loop %2; %3 is used there.</source>
+        <translation>Избраният завой (%1) не може да се изпълни в нивата при ъгъл на обиколка %2; там се използва %3.</translation>
+    </message>
+    <message>
+        <source>The machine cannot move between two parts of the plan without leaving the field (its turning radius is too large for the room there); try another start node, direction or headland.</source>
+        <translation>Агрегатът не може да премине между две части на плана, без да излезе от нивата (радиусът на завой е твърде голям за мястото там); опитайте друг начален ъгъл, посока или ивица за завиване.</translation>
+    </message>
+    <message>
+        <source>Loop %1 turns by %2 at one corner, too sharp for a turning radius of %3: no turn stays inside the field there.</source>
+        <translation>Обиколка %1 завива с %2 при един ъгъл — твърде остро за радиус на завой %3: там никой завой не остава в нивата.</translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1, by %2); please report it with this field.</source>
+        <translation>Вътрешна грешка на планировчика (%1, с %2); моля, съобщете за нея заедно с тази нива.</translation>
     </message>
 </context>
 <context>
@@ -595,6 +860,34 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Wheel: zoom around the cursor · drag: pan · double-click: whole field</source>
         <translation>Колелце: мащабиране около курсора · влачене: преместване · двукратно щракване: цялата нива</translation>
     </message>
+    <message>
+        <source>Show &amp;Path</source>
+        <translation>Показване на &amp;пътя</translation>
+    </message>
+    <message>
+        <source>Draw the planned path and the unworked areas on the field</source>
+        <translation>Показване на планирания път и необработените участъци върху нивата</translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures</source>
+        <translation>&amp;Показатели на плана</translation>
+    </message>
+    <message>
+        <source>Show or hide the plan&apos;s figures</source>
+        <translation>Показване или скриване на показателите на плана</translation>
+    </message>
+    <message>
+        <source>Plan Figures</source>
+        <translation>Показатели на плана</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Планиране…</translation>
+    </message>
+    <message>
+        <source>This project cannot be planned; the plan&apos;s figures say why.</source>
+        <translation>Този проект не може да се планира; причината е посочена в показателите на плана.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
@@ -604,158 +897,205 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
-    <name>furrow::cli</name>
+    <name>furrow::StatisticsPanel</name>
     <message>
-        <source>unknown preset “%1”; known presets: %2</source>
-        <translation type="unfinished"></translation>
+        <source>Figure</source>
+        <translation>Показател</translation>
     </message>
     <message>
-        <source>--hitch expects one of %1, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Value</source>
+        <translation>Стойност</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
-        <translation type="unfinished"></translation>
+        <source>Plan figures</source>
+        <translation>Показатели на плана</translation>
     </message>
     <message>
-        <source>validate needs at least one file; try furrow-cli validate --help</source>
-        <translation type="unfinished"></translation>
+        <source>%1 m (%2 km)</source>
+        <translation>%1 м (%2 км)</translation>
     </message>
     <message>
-        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
-        <translation type="unfinished"></translation>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
     </message>
     <message>
-        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>%1 s</source>
+        <translation>%1 с</translation>
     </message>
     <message>
-        <source>--alpha: the step must be greater than 0; it is %1</source>
-        <translation type="unfinished"></translation>
+        <source>%1 (%2 s)</source>
+        <translation>%1 (%2 с)</translation>
     </message>
     <message>
-        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
-        <translation type="unfinished"></translation>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
     </message>
     <message>
-        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
-        <translation type="unfinished"></translation>
+        <source>Corners cut by L turns</source>
+        <translation>Ъгли, отрязани от L-образни завои</translation>
     </message>
     <message>
-        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
-        <translation type="unfinished"></translation>
+        <source>Corner tips</source>
+        <translation>Върхове на ъглите</translation>
     </message>
     <message>
-        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
-        <translation type="unfinished"></translation>
+        <source>Corner slivers</source>
+        <translation>Ивици при ъглите</translation>
     </message>
     <message>
-        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <source>Strip past the last pass</source>
+        <translation>Ивица след последния ход</translation>
     </message>
     <message>
-        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <source>Centre too tight for loops</source>
+        <translation>Център, твърде тесен за обиколки</translation>
     </message>
     <message>
-        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
-        <translation type="unfinished"></translation>
+        <source>Unexplained gaps</source>
+        <translation>Необяснени пропуски</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field (.csv x,y in metres, or .geojson)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
-</source>
-        <translation type="unfinished"></translation>
+        <source>Other gaps</source>
+        <translation>Други пропуски</translation>
     </message>
     <message>
-        <source>%1 expects one of %2, not “%3”</source>
-        <translation type="unfinished"></translation>
+        <source>An L turn cuts the corner of the field (Shieh 1993 uses it only when asked for).</source>
+        <translation>L-образен завой отрязва ъгъла на нивата (Shieh 1993 го използва само при изрично искане).</translation>
     </message>
     <message>
-        <source>%1 expects metres or “auto”, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>The tip of a field corner that the outermost loop&apos;s corner turns do not reach.</source>
+        <translation>Върхът на ъгъл на нивата, до който завоите на най-външната обиколка не достигат.</translation>
     </message>
     <message>
-        <source>plan takes one project file; got %1 files</source>
-        <translation type="unfinished"></translation>
+        <source>The outer corner of a swath that the overshoot of an α or Δ turn does not reach.</source>
+        <translation>Външният ъгъл на обработена ивица, до който излизането напред при α- или Δ-образен завой не достига.</translation>
     </message>
     <message>
-        <source>plan needs a field: give a project file or --field FILE</source>
-        <translation type="unfinished"></translation>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
+        <translation>Правило 7 завършва ходовете до едно разстояние между ходовете преди най-далечния ъгъл; ивицата след последния ход остава (вижте „обработване на остатъка“ в настройките на плана).</translation>
     </message>
     <message>
-        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>Inside the innermost loop the machine can turn in.</source>
+        <translation>Вътре в най-вътрешната обиколка, в която агрегатът може да завие.</translation>
     </message>
     <message>
-        <source>--summary expects json, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>A gap the planner did not mean to leave; please report it with this field.</source>
+        <translation>Пропуск, който планировчикът не е трябвало да остави; моля, съобщете за него заедно с тази нива.</translation>
     </message>
     <message>
-        <source>furrow-cli: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <source>Path and time (Shieh 1993)</source>
+        <translation>Път и време (Shieh 1993)</translation>
     </message>
     <message>
-        <source>without a name</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>furrow::cli::Arguments</name>
-    <message>
-        <source>%1 takes no value</source>
-        <translation type="unfinished"></translation>
+        <source>Net working path</source>
+        <translation>Чист работен път</translation>
     </message>
     <message>
-        <source>%1 needs a value</source>
-        <translation type="unfinished"></translation>
+        <source>Net working time</source>
+        <translation>Чисто работно време</translation>
     </message>
     <message>
-        <source>unknown option %1</source>
-        <translation type="unfinished"></translation>
+        <source>Turning path</source>
+        <translation>Път при завиване</translation>
     </message>
     <message>
-        <source>%1 expects a number (with a decimal point), not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Turning time (with gear shifts)</source>
+        <translation>Време за завиване (с превключванията)</translation>
     </message>
     <message>
-        <source>%1 expects a whole number, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Total time</source>
+        <translation>Общо време</translation>
+    </message>
+    <message>
+        <source>Field efficiency (net / total time)</source>
+        <translation>Полева ефективност (чисто / общо време)</translation>
+    </message>
+    <message>
+        <source>Driving</source>
+        <translation>Движение</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>Ходове</translation>
+    </message>
+    <message>
+        <source>Headland loops</source>
+        <translation>Обиколки</translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation>Ширина на ивицата за завиване</translation>
+    </message>
+    <message>
+        <source>Band of loops</source>
+        <translation>Ивица на обиколките</translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation>Заден ход</translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation>Превключвания</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>Завои</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Площ</translation>
+    </message>
+    <message>
+        <source>Field area</source>
+        <translation>Площ на нивата</translation>
+    </message>
+    <message>
+        <source>Worked area</source>
+        <translation>Обработена площ</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Покритие</translation>
+    </message>
+    <message>
+        <source>Worked twice or more</source>
+        <translation>Обработено двукратно или повече</translation>
+    </message>
+    <message>
+        <source>Unworked area</source>
+        <translation>Необработена площ</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n place(s))</source>
+        <translation>
+            <numerusform>%1 (%n място)</numerusform>
+            <numerusform>%1 (%n места)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Предупреждения</translation>
+    </message>
+    <message>
+        <source>Planning… The figures below are of the previous plan.</source>
+        <translation>Планиране… Показателите по-долу са на предишния план.</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Планиране…</translation>
+    </message>
+    <message>
+        <source>This project cannot be planned: %1</source>
+        <translation>Този проект не може да се планира: %1</translation>
+    </message>
+    <message>
+        <source>The figures below are of the last plan that could be made.</source>
+        <translation>Показателите по-долу са на последния план, който можа да бъде съставен.</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>Все още няма план.</translation>
     </message>
 </context>
 <context>
@@ -767,52 +1107,6 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     <message>
         <source>A project (.furrow) or a field (.csv, .geojson) to open.</source>
         <translation>Проект (.furrow) или нива (.csv, .geojson) за отваряне.</translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
-
-Prints CSV with one row for every headland angle α and every turn of the turn
-library: its curved, straight and reverse parts, length, gear shifts, the minimum
-headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
-the real headland k·B and the time. A turn that cannot be built for the machine has
-feasible=0 and empty figures; the reason is printed to stderr once per turn.
-
-  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
-                        every angle must lie in [-90, 90] and not be 0. α is the angle
-                        between the headland boundary and the passes (90 for a
-                        rectangular field); negative α mirrors the turns.
-  --preset NAME         start from a preset (shieh1993, trendafilov2018);
-                        default trendafilov2018
-  --implement-width M   working width B
-  --kinematic-length M  kinematic length l_a of a trailed unit
-  --radius M            turning radius R
-  --spacing M           spacing s between neighbouring passes
-  --curve-speed KMH     speed on the arcs of a turn
-  --straight-speed KMH  speed on the forward straights of a turn
-  --reverse-speed KMH   reverse speed
-  --shift-time S        time of one gear shift between forward and reverse
-  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-        --implement-offset M, --hitch mounted|trailed
-  --help                show this help
-
-How each turn uses α:
-  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
-    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
-    extended by that straight (rule 5). At 90 they are the square turns.
-  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
-    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
-  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
-    directions (left and right); the others are mirror images and say &apos;any&apos;.
-
-Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
-headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
-
-Exit status: 0 success, 2 invalid option or machine.
-</source>
-        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

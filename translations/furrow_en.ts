@@ -41,6 +41,251 @@
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>working path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reversing (dashed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>transit between parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unworked</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>FurrowCli</name>
+    <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
+                     problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown command “%1”; try furrow-cli --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 needs a value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown option %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a number (with a decimal point), not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a whole number, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown preset “%1”; known presets: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--hitch expects one of %1, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude) and projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validate needs at least one file; try furrow-cli validate --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
+
+Prints CSV with one row for every headland angle α and every turn of the turn
+library: its curved, straight and reverse parts, length, gear shifts, the minimum
+headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
+the real headland k·B and the time. A turn that cannot be built for the machine has
+feasible=0 and empty figures; the reason is printed to stderr once per turn.
+
+  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
+                        every angle must lie in [-90, 90] and not be 0. α is the angle
+                        between the headland boundary and the passes (90 for a
+                        rectangular field); negative α mirrors the turns.
+  --preset NAME         start from a preset (shieh1993, trendafilov2018);
+                        default trendafilov2018
+  --implement-width M   working width B
+  --kinematic-length M  kinematic length l_a of a trailed unit
+  --radius M            turning radius R
+  --spacing M           spacing s between neighbouring passes
+  --curve-speed KMH     speed on the arcs of a turn
+  --straight-speed KMH  speed on the forward straights of a turn
+  --reverse-speed KMH   reverse speed
+  --shift-time S        time of one gear shift between forward and reverse
+  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+        --implement-offset M, --hitch mounted|trailed
+  --help                show this help
+
+How each turn uses α:
+  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
+    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
+    extended by that straight (rule 5). At 90 they are the square turns.
+  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
+    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
+  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
+    directions (left and right); the others are mirror images and say &apos;any&apos;.
+
+Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
+
+Exit status: 0 success, 2 invalid option or machine.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: the step must be greater than 0; it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects one of %2, not “%3”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects metres or “auto”, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan takes one project file; got %1 files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs a field: give a project file or --field FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--cover-remainder expects yes or no, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--summary expects json, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ProblemText</name>
@@ -441,15 +686,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A move between two parts of the plan leaves the field by %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven at some pass ends (it does not fit or the passes are too far apart for it); %2 is used there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven inside the field at a corner of loop %2; %3 is used there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The machine cannot move between two parts of the plan without leaving the field (its turning radius is too large for the room there); try another start node, direction or headland.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop %1 turns by %2 at one corner, too sharp for a turning radius of %3: no turn stays inside the field there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1, by %2); please report it with this field.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -594,6 +851,34 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Wheel: zoom around the cursor · drag: pan · double-click: whole field</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Show &amp;Path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw the planned path and the unworked areas on the field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the plan&apos;s figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This project cannot be planned; the plan&apos;s figures say why.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
@@ -603,157 +888,204 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
-    <name>furrow::cli</name>
+    <name>furrow::StatisticsPanel</name>
     <message>
-        <source>unknown preset “%1”; known presets: %2</source>
+        <source>Figure</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--hitch expects one of %1, not “%2”</source>
+        <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
+        <source>Plan figures</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>validate needs at least one file; try furrow-cli validate --help</source>
+        <source>%1 m (%2 km)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
+        <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
+        <source>%1 s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha: the step must be greater than 0; it is %1</source>
+        <source>%1 (%2 s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
+        <source>%1 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
+        <source>Corners cut by L turns</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
+        <source>Corner tips</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
+        <source>Corner slivers</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
+        <source>Strip past the last pass</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
+        <source>Centre too tight for loops</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
+        <source>Unexplained gaps</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field (.csv x,y in metres, or .geojson)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
-</source>
+        <source>Other gaps</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 expects one of %2, not “%3”</source>
+        <source>An L turn cuts the corner of the field (Shieh 1993 uses it only when asked for).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 expects metres or “auto”, not “%2”</source>
+        <source>The tip of a field corner that the outermost loop&apos;s corner turns do not reach.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>plan takes one project file; got %1 files</source>
+        <source>The outer corner of a swath that the overshoot of an α or Δ turn does not reach.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>plan needs a field: give a project file or --field FILE</source>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
+        <source>Inside the innermost loop the machine can turn in.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--summary expects json, not “%1”</source>
+        <source>A gap the planner did not mean to leave; please report it with this field.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>furrow-cli: cannot write %1</source>
+        <source>Path and time (Shieh 1993)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>without a name</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>furrow::cli::Arguments</name>
-    <message>
-        <source>%1 takes no value</source>
+        <source>Net working path</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 needs a value</source>
+        <source>Net working time</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown option %1</source>
+        <source>Turning path</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 expects a number (with a decimal point), not “%2”</source>
+        <source>Turning time (with gear shifts)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 expects a whole number, not “%2”</source>
+        <source>Total time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field efficiency (net / total time)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Driving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland loops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band of loops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worked area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worked twice or more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unworked area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n place(s))</source>
+        <translation>
+            <numerusform>%1 (%n place)</numerusform>
+            <numerusform>%1 (%n places)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning… The figures below are of the previous plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This project cannot be planned: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The figures below are of the last plan that could be made.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -765,52 +1097,6 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     </message>
     <message>
         <source>A project (.furrow) or a field (.csv, .geojson) to open.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
-
-Prints CSV with one row for every headland angle α and every turn of the turn
-library: its curved, straight and reverse parts, length, gear shifts, the minimum
-headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
-the real headland k·B and the time. A turn that cannot be built for the machine has
-feasible=0 and empty figures; the reason is printed to stderr once per turn.
-
-  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
-                        every angle must lie in [-90, 90] and not be 0. α is the angle
-                        between the headland boundary and the passes (90 for a
-                        rectangular field); negative α mirrors the turns.
-  --preset NAME         start from a preset (shieh1993, trendafilov2018);
-                        default trendafilov2018
-  --implement-width M   working width B
-  --kinematic-length M  kinematic length l_a of a trailed unit
-  --radius M            turning radius R
-  --spacing M           spacing s between neighbouring passes
-  --curve-speed KMH     speed on the arcs of a turn
-  --straight-speed KMH  speed on the forward straights of a turn
-  --reverse-speed KMH   reverse speed
-  --shift-time S        time of one gear shift between forward and reverse
-  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-        --implement-offset M, --hitch mounted|trailed
-  --help                show this help
-
-How each turn uses α:
-  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
-    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
-    extended by that straight (rule 5). At 90 they are the square turns.
-  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
-    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
-  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
-    directions (left and right); the others are mirror images and say &apos;any&apos;.
-
-Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
-headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
-
-Exit status: 0 success, 2 invalid option or machine.
-</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

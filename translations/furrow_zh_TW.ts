@@ -39,6 +39,251 @@
         <source>%1 m</source>
         <translation>%1 公尺</translation>
     </message>
+    <message>
+        <source>working path</source>
+        <translation>作業路徑</translation>
+    </message>
+    <message>
+        <source>turn</source>
+        <translation>轉彎</translation>
+    </message>
+    <message>
+        <source>reversing (dashed)</source>
+        <translation>倒車（虛線）</translation>
+    </message>
+    <message>
+        <source>transit between parts</source>
+        <translation>區段間移動</translation>
+    </message>
+    <message>
+        <source>unworked</source>
+        <translation>未作業</translation>
+    </message>
+</context>
+<context>
+    <name>FurrowCli</name>
+    <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
+                     problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown command “%1”; try furrow-cli --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 needs a value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown option %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a number (with a decimal point), not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a whole number, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown preset “%1”; known presets: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--hitch expects one of %1, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude) and projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validate needs at least one file; try furrow-cli validate --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
+
+Prints CSV with one row for every headland angle α and every turn of the turn
+library: its curved, straight and reverse parts, length, gear shifts, the minimum
+headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
+the real headland k·B and the time. A turn that cannot be built for the machine has
+feasible=0 and empty figures; the reason is printed to stderr once per turn.
+
+  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
+                        every angle must lie in [-90, 90] and not be 0. α is the angle
+                        between the headland boundary and the passes (90 for a
+                        rectangular field); negative α mirrors the turns.
+  --preset NAME         start from a preset (shieh1993, trendafilov2018);
+                        default trendafilov2018
+  --implement-width M   working width B
+  --kinematic-length M  kinematic length l_a of a trailed unit
+  --radius M            turning radius R
+  --spacing M           spacing s between neighbouring passes
+  --curve-speed KMH     speed on the arcs of a turn
+  --straight-speed KMH  speed on the forward straights of a turn
+  --reverse-speed KMH   reverse speed
+  --shift-time S        time of one gear shift between forward and reverse
+  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+        --implement-offset M, --hitch mounted|trailed
+  --help                show this help
+
+How each turn uses α:
+  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
+    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
+    extended by that straight (rule 5). At 90 they are the square turns.
+  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
+    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
+  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
+    directions (left and right); the others are mirror images and say &apos;any&apos;.
+
+Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
+
+Exit status: 0 success, 2 invalid option or machine.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: the step must be greater than 0; it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects one of %2, not “%3”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects metres or “auto”, not “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan takes one project file; got %1 files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs a field: give a project file or --field FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--cover-remainder expects yes or no, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--summary expects json, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ProblemText</name>
@@ -436,15 +681,35 @@
     </message>
     <message>
         <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
-        <translation>所選轉彎（%1）無法在田區內完成第 %2 次轉彎；該處改用%3。</translation>
+        <translation type="vanished">所選轉彎（%1）無法在田區內完成第 %2 次轉彎；該處改用%3。</translation>
     </message>
     <message>
         <source>A move between two parts of the plan leaves the field by %1.</source>
-        <translation>規劃中兩部分之間的移動超出田區 %1。</translation>
+        <translation type="vanished">規劃中兩部分之間的移動超出田區 %1。</translation>
     </message>
     <message>
         <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
         <translation>寬度在 %1 以內的頭地都無法容納此規劃的所有轉彎；請手動選擇轉彎方式或頭地寬度。</translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven at some pass ends (it does not fit or the passes are too far apart for it); %2 is used there.</source>
+        <translation>所選的轉彎（%1）在部分迴路末端無法執行（容納不下，或迴路間距太大）；這些地方改用%2。</translation>
+    </message>
+    <message>
+        <source>The chosen turn (%1) cannot be driven inside the field at a corner of loop %2; %3 is used there.</source>
+        <translation>所選的轉彎（%1）在第 %2 圈的一個角落無法在田區內執行；該處改用%3。</translation>
+    </message>
+    <message>
+        <source>The machine cannot move between two parts of the plan without leaving the field (its turning radius is too large for the room there); try another start node, direction or headland.</source>
+        <translation>機具無法在不離開田區的情況下於規劃的兩個區段之間移動（迴轉半徑對該處空間而言太大）；請嘗試其他起始節點、方向或頭地。</translation>
+    </message>
+    <message>
+        <source>Loop %1 turns by %2 at one corner, too sharp for a turning radius of %3: no turn stays inside the field there.</source>
+        <translation>第 %1 圈在一個角落轉向 %2，對迴轉半徑 %3 而言太急：該處沒有任何轉彎能留在田區內。</translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1, by %2); please report it with this field.</source>
+        <translation>規劃器內部錯誤（%1，差 %2）；請連同此田區一併回報。</translation>
     </message>
 </context>
 <context>
@@ -588,6 +853,34 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Wheel: zoom around the cursor · drag: pan · double-click: whole field</source>
         <translation>滾輪：以游標為中心縮放 · 拖曳：平移 · 按兩下：顯示整個田區</translation>
     </message>
+    <message>
+        <source>Show &amp;Path</source>
+        <translation>顯示路徑(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Draw the planned path and the unworked areas on the field</source>
+        <translation>在田區上繪製規劃路徑與未作業區域</translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures</source>
+        <translation>規劃數據(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Show or hide the plan&apos;s figures</source>
+        <translation>顯示或隱藏規劃數據</translation>
+    </message>
+    <message>
+        <source>Plan Figures</source>
+        <translation>規劃數據</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>規劃中…</translation>
+    </message>
+    <message>
+        <source>This project cannot be planned; the plan&apos;s figures say why.</source>
+        <translation>此專案無法規劃；原因請見規劃數據。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
@@ -597,158 +890,204 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
-    <name>furrow::cli</name>
+    <name>furrow::StatisticsPanel</name>
     <message>
-        <source>unknown preset “%1”; known presets: %2</source>
-        <translation type="unfinished"></translation>
+        <source>Figure</source>
+        <translation>項目</translation>
     </message>
     <message>
-        <source>--hitch expects one of %1, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Value</source>
+        <translation>數值</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
-        <translation type="unfinished"></translation>
+        <source>Plan figures</source>
+        <translation>規劃數據</translation>
     </message>
     <message>
-        <source>validate needs at least one file; try furrow-cli validate --help</source>
-        <translation type="unfinished"></translation>
+        <source>%1 m (%2 km)</source>
+        <translation>%1 公尺（%2 公里）</translation>
     </message>
     <message>
-        <source>%1: OK (field %2, %3 corners, %4 ha)</source>
-        <translation type="unfinished"></translation>
+        <source>%1 m</source>
+        <translation>%1 公尺</translation>
     </message>
     <message>
-        <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
     </message>
     <message>
-        <source>--alpha: the step must be greater than 0; it is %1</source>
-        <translation type="unfinished"></translation>
+        <source>%1 (%2 s)</source>
+        <translation>%1（%2 秒）</translation>
     </message>
     <message>
-        <source>--alpha: FROM (%1) is greater than TO (%2)</source>
-        <translation type="unfinished"></translation>
+        <source>%1 %</source>
+        <translation>%1%</translation>
     </message>
     <message>
-        <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
-        <translation type="unfinished"></translation>
+        <source>Corners cut by L turns</source>
+        <translation>L 形轉彎切過的角落</translation>
     </message>
     <message>
-        <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
-        <translation type="unfinished"></translation>
+        <source>Corner tips</source>
+        <translation>角落尖端</translation>
     </message>
     <message>
-        <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
-        <translation type="unfinished"></translation>
+        <source>Corner slivers</source>
+        <translation>角落狹條</translation>
     </message>
     <message>
-        <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <source>Strip past the last pass</source>
+        <translation>最後一條迴路外的條帶</translation>
     </message>
     <message>
-        <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <source>Centre too tight for loops</source>
+        <translation>中央太窄無法再繞圈</translation>
     </message>
     <message>
-        <source>%1 %2 is not feasible (first at α = %3°): %4</source>
-        <translation type="unfinished"></translation>
+        <source>Unexplained gaps</source>
+        <translation>無法解釋的缺口</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field (.csv x,y in metres, or .geojson)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
-</source>
-        <translation type="unfinished"></translation>
+        <source>Other gaps</source>
+        <translation>其他缺口</translation>
     </message>
     <message>
-        <source>%1 expects one of %2, not “%3”</source>
-        <translation type="unfinished"></translation>
+        <source>An L turn cuts the corner of the field (Shieh 1993 uses it only when asked for).</source>
+        <translation>L 形轉彎切過田區角落（Shieh 1993 僅在指定時使用）。</translation>
     </message>
     <message>
-        <source>%1 expects metres or “auto”, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>The tip of a field corner that the outermost loop&apos;s corner turns do not reach.</source>
+        <translation>最外圈的角落轉彎到不了的田區角落尖端。</translation>
     </message>
     <message>
-        <source>plan takes one project file; got %1 files</source>
-        <translation type="unfinished"></translation>
+        <source>The outer corner of a swath that the overshoot of an α or Δ turn does not reach.</source>
+        <translation>α 或 Δ 形轉彎的前衝到不了的作業帶外角。</translation>
     </message>
     <message>
-        <source>plan needs a field: give a project file or --field FILE</source>
-        <translation type="unfinished"></translation>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
+        <translation>規則 7 讓迴路在距最遠節點不到一個間距處結束；最後一條迴路外的條帶未作業（見規劃設定中的「作業剩餘部分」）。</translation>
     </message>
     <message>
-        <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>Inside the innermost loop the machine can turn in.</source>
+        <translation>機具能轉彎的最內圈以內的區域。</translation>
     </message>
     <message>
-        <source>--summary expects json, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <source>A gap the planner did not mean to leave; please report it with this field.</source>
+        <translation>規劃器不應留下的缺口；請連同此田區一併回報。</translation>
     </message>
     <message>
-        <source>furrow-cli: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <source>Path and time (Shieh 1993)</source>
+        <translation>路徑與時間（Shieh 1993）</translation>
     </message>
     <message>
-        <source>without a name</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>furrow::cli::Arguments</name>
-    <message>
-        <source>%1 takes no value</source>
-        <translation type="unfinished"></translation>
+        <source>Net working path</source>
+        <translation>淨作業路徑</translation>
     </message>
     <message>
-        <source>%1 needs a value</source>
-        <translation type="unfinished"></translation>
+        <source>Net working time</source>
+        <translation>淨作業時間</translation>
     </message>
     <message>
-        <source>unknown option %1</source>
-        <translation type="unfinished"></translation>
+        <source>Turning path</source>
+        <translation>轉彎路徑</translation>
     </message>
     <message>
-        <source>%1 expects a number (with a decimal point), not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Turning time (with gear shifts)</source>
+        <translation>轉彎時間（含換檔）</translation>
     </message>
     <message>
-        <source>%1 expects a whole number, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <source>Total time</source>
+        <translation>總時間</translation>
+    </message>
+    <message>
+        <source>Field efficiency (net / total time)</source>
+        <translation>田間效率（淨作業／總時間）</translation>
+    </message>
+    <message>
+        <source>Driving</source>
+        <translation>行駛</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>迴路數</translation>
+    </message>
+    <message>
+        <source>Headland loops</source>
+        <translation>繞圈數</translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation>頭地寬度</translation>
+    </message>
+    <message>
+        <source>Band of loops</source>
+        <translation>繞圈帶寬度</translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation>倒車</translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation>換檔次數</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>轉彎數</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>面積</translation>
+    </message>
+    <message>
+        <source>Field area</source>
+        <translation>田區面積</translation>
+    </message>
+    <message>
+        <source>Worked area</source>
+        <translation>已作業面積</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>覆蓋率</translation>
+    </message>
+    <message>
+        <source>Worked twice or more</source>
+        <translation>重複作業面積</translation>
+    </message>
+    <message>
+        <source>Unworked area</source>
+        <translation>未作業面積</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n place(s))</source>
+        <translation>
+            <numerusform>%1（%n 處）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>Planning… The figures below are of the previous plan.</source>
+        <translation>規劃中…下列數據屬於先前的規劃。</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>規劃中…</translation>
+    </message>
+    <message>
+        <source>This project cannot be planned: %1</source>
+        <translation>此專案無法規劃：%1</translation>
+    </message>
+    <message>
+        <source>The figures below are of the last plan that could be made.</source>
+        <translation>下列數據屬於最後一次成功的規劃。</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>尚無規劃。</translation>
     </message>
 </context>
 <context>
@@ -760,52 +1099,6 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     <message>
         <source>A project (.furrow) or a field (.csv, .geojson) to open.</source>
         <translation>要開啟的專案（.furrow）或田區（.csv、.geojson）。</translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
-
-Prints CSV with one row for every headland angle α and every turn of the turn
-library: its curved, straight and reverse parts, length, gear shifts, the minimum
-headland it needs, the passes k (the least whole number with k·B ≥ that minimum),
-the real headland k·B and the time. A turn that cannot be built for the machine has
-feasible=0 and empty figures; the reason is printed to stderr once per turn.
-
-  --alpha FROM:TO:STEP  headland angles in degrees, e.g. 20:90:10 (or one angle, 60);
-                        every angle must lie in [-90, 90] and not be 0. α is the angle
-                        between the headland boundary and the passes (90 for a
-                        rectangular field); negative α mirrors the turns.
-  --preset NAME         start from a preset (shieh1993, trendafilov2018);
-                        default trendafilov2018
-  --implement-width M   working width B
-  --kinematic-length M  kinematic length l_a of a trailed unit
-  --radius M            turning radius R
-  --spacing M           spacing s between neighbouring passes
-  --curve-speed KMH     speed on the arcs of a turn
-  --straight-speed KMH  speed on the forward straights of a turn
-  --reverse-speed KMH   reverse speed
-  --shift-time S        time of one gear shift between forward and reverse
-  also: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-        --implement-offset M, --hitch mounted|trailed
-  --help                show this help
-
-How each turn uses α:
-  u, reverse, figure8, omega (pass-end turns, Shieh 1993): the two passes meet a
-    boundary slanted at α, so their ends are s/tan α apart; the shorter leg is
-    extended by that straight (rule 5). At 90 they are the square turns.
-  l, delta, alpha, outer_corner (corner turns, Shieh 1993): built at the exterior
-    angle φ = α of the loop&apos;s corner; at 90 they are Shieh&apos;s 90-degree corners.
-  oblong_pear, shortened_pear, eight (trailed unit, Trendafilov 2018): at α, both
-    directions (left and right); the others are mirror images and say &apos;any&apos;.
-
-Columns: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
-headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C locale).
-
-Exit status: 0 success, 2 invalid option or machine.
-</source>
-        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -6,6 +6,7 @@
 #include "widgets/field_painter.h"
 #include "widgets/main_window.h"
 #include "widgets/project_document.h"
+#include "widgets/statistics_panel.h"
 
 #include <QMenu>
 #include <QMenuBar>
@@ -102,6 +103,10 @@ void TranslationsTest::translatesWindowAndMessages()
     QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 6), corners);
     QVERIFY(FieldPainter::tr("guiding edge (corner 1 → 2)") != QStringLiteral("guiding edge (corner 1 → 2)"));
     QVERIFY(ProjectDocument::tr("Untitled") != QStringLiteral("Untitled"));
+    // The plan's figures and the path's legend.
+    QVERIFY(StatisticsPanel::tr("Net working path") != QStringLiteral("Net working path"));
+    QVERIFY(StatisticsPanel::tr("Turning time (with gear shifts)") != QStringLiteral("Turning time (with gear shifts)"));
+    QVERIFY(FieldPainter::tr("working path") != QStringLiteral("working path"));
     QVERIFY(QCoreApplication::removeTranslator(&translator));
 }
 
@@ -112,6 +117,10 @@ void TranslationsTest::englishHasPluralForms()
     QVERIFY(QCoreApplication::installTranslator(&translator));
     QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 1), QStringLiteral("1 corner"));
     QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 6), QStringLiteral("6 corners"));
+    QCOMPARE(StatisticsPanel::tr("%1 (%n place(s))", nullptr, 1).arg(QStringLiteral("Corner tips")),
+             QStringLiteral("Corner tips (1 place)"));
+    QCOMPARE(StatisticsPanel::tr("%1 (%n place(s))", nullptr, 34).arg(QStringLiteral("Corner slivers")),
+             QStringLiteral("Corner slivers (34 places)"));
     QVERIFY(QCoreApplication::removeTranslator(&translator));
 }
 

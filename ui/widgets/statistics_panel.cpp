@@ -168,6 +168,7 @@ QTreeWidgetItem *StatisticsPanel::addRow(QTreeWidgetItem *parent, const QString 
 {
     auto *item = new QTreeWidgetItem(parent, {label, value});
     item->setData(0, kKeyRole, key);
+    item->setToolTip(0, label); // whole, when a narrow dock elides it
     item->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
     return item;
 }
