@@ -253,6 +253,8 @@ QString ProblemText::message(const Problem &p)
             .arg(p.index + 1)
             .arg(valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
     case ProblemCode::PlanInternalError:
+        if (p.values.empty())
+            return tr("Internal planner error (%1); please report it with this field.").arg(detail);
         return tr("Internal planner error (%1, by %2); please report it with this field.")
             .arg(detail, valueWithUnit("_m", valueAt(p, 0)));
     case ProblemCode::PlanNoAutoHeadland:
