@@ -72,6 +72,7 @@ enum class ProblemCode {
     PlanTransitionLeavesField,///< no move between two parts of the plan stays inside; index: loop or -1
     PlanNoAutoHeadland,       ///< values[0]: the widest headland tried [m]
     PlanCornerDoesNotFit,     ///< index: loop (0-based); values[0]: exterior angle [deg], values[1]: R [m]
+    PlanConnectorUsed,        ///< warning: no turn fits the headland at some pass ends; values[0]: headland [m]
     PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
 };
 

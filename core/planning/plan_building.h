@@ -69,6 +69,7 @@ struct Context {
     Problems warnings;
     double drift {0.0}; ///< [m] largest miss of a corner by the path (a planner defect if not ~0)
     bool explain {true}; ///< weigh and keep every candidate turn (off while searching)
+    bool connectors {false}; ///< join passes by a plain move where no turn fits the headland
     std::map<const Turn *, Circle> circles; ///< enclosing circles of the cached turns
 
     Context(const Machine &m, const PlanSettings &ps) : machine(m), settings(ps), cache(m) {}

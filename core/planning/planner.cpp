@@ -297,6 +297,27 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
             }
             const PassLine &b = lines[std::size_t(order[k + 1])];
             const PassEndChoice choice = choosePassEnd(ctx, a, b, dir, path.position.x());
+            if (!choice.option && ctx.connectors) {
+                // No turn of the papers fits this headland here (wide casting turns along a
+                // slanted boundary): a forward move inside the field joins the passes instead.
+                const double endA = (dir > 0 ? a.workHi : a.workLo) + dir * ctx.trail;
+                const double startB = (dir > 0 ? b.workHi : b.workLo) - dir * ctx.trail;
+                if ((endA - path.position.x()) * dir >= 0.0) {
+                    const Vec2 from(endA, a.y);
+                    const double headingA = dir > 0 ? 0.0 : kPi;
+                    if (auto move = transitionInside(ctx.field, from, headingA, {startB, b.y}, headingA + kPi, ctx.R)) {
+                        path.work(from, int(built.passes.size()));
+                        pass.end = path.position - dir * ctx.trail * Vec2(1, 0);
+                        built.passes.push_back(pass);
+                        path.append(*move, -1);
+                        Problem warning {ProblemCode::PlanConnectorUsed, Severity::Warning};
+                        warning.values = {ctx.headland};
+                        ctx.warnings.push_back(warning);
+                        dir = -dir;
+                        continue;
+                    }
+                }
+            }
             if (!choice.option) {
                 Problem p {ProblemCode::PlanTurnDoesNotFit};
                 p.index = int(built.passes.size());
@@ -407,6 +428,8 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     ctx.trail = ctx.trailed ? machine.kinematicLength : 0.0;
     ctx.headland = headland;
     ctx.explain = options.explain;
+    // A headland the user chose is kept even where no turn fits it; an automatic one grows.
+    ctx.connectors = settings.method == Method::Continuous || settings.headlandWidth.has_value();
     Frame frame = prepared.frame;
     frame.rotation = direction;
     auto built = buildInFrame(ctx, frame);

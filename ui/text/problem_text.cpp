@@ -248,6 +248,10 @@ QString ProblemText::message(const Problem &p)
     case ProblemCode::PlanTransitionLeavesField:
         return tr("The machine cannot move between two parts of the plan without leaving the field "
                   "(its turning radius is too large for the room there); try another start node, direction or headland.");
+    case ProblemCode::PlanConnectorUsed:
+        return tr("At some pass ends no turn of the papers fits the %1 headland; the passes are joined by a "
+                  "plain move there. A wider headland (or “auto”) gives proper turns.")
+            .arg(valueWithUnit("_m", valueAt(p, 0)));
     case ProblemCode::PlanCornerDoesNotFit:
         return tr("Loop %1 turns by %2 at one corner, too sharp for a turning radius of %3: no turn stays inside the field there.")
             .arg(p.index + 1)

@@ -2,6 +2,7 @@
 // The planner against Shieh (1993): Table 1 (the hexagon, continuous method with a sequencing
 // centre) and the invariants of Table 2 (the rectangle, return method), and the paper's rules
 // for choosing turns.
+#include "geometry/path_piece.h"
 #include "model/presets.h"
 #include "planning/planner.h"
 
@@ -51,6 +52,7 @@ private slots:
     void autoDirectionIsTheQuickest();
     void autoHeadlandIsTheLeastThatFits();
     void clockwiseFieldMirrorsTheTurns();
+    void connectorsWhereNoTurnFits();
     void badInputIsRefused();
 };
 
@@ -307,6 +309,35 @@ void TestPlannerShieh::clockwiseFieldMirrorsTheTurns()
             QCOMPARE(turn.side, TurnSide::Right);
     QCOMPARE(cw.statistics.loops, 7);
     QVERIFY(cw.statistics.coverageRatio > 0.998);
+}
+
+void TestPlannerShieh::connectorsWhereNoTurnFits()
+{
+    // Wide casting turns at the hexagon's slanted ends do not fit a 9 m headland. The
+    // user's headland is kept and those passes are joined by plain moves, with a warning;
+    // an automatic headland grows instead.
+    const Machine machine = shiehPreset().machine;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.zones = {ZoneMethod::Gathering, ZoneMethod::Casting};
+    settings.headlandWidth = 9.0;
+    const Plan fixed = planOrFail(shiehHexagonField(), machine, settings);
+    const bool warned = std::any_of(fixed.warnings.begin(), fixed.warnings.end(),
+                                    [](const Problem &p) { return p.code == ProblemCode::PlanConnectorUsed; });
+    QVERIFY(warned);
+    QCOMPARE(fixed.headlandWidth, 9.0);
+    int transits = 0;
+    for (const PathPiece &piece : fixed.pieces)
+        transits += piece.kind == PieceKind::Transit ? 1 : 0;
+    QVERIFY(transits > 0);
+    // Every pass but one ends in a turn or a connecting move: the path is one piece.
+    const Continuity c = continuity(fixed.pieces);
+    QVERIFY(c.maxPositionGap < 1e-6 && c.maxHeadingGap < 1e-6);
+    settings.headlandWidth.reset();
+    const Plan automatic = planOrFail(shiehHexagonField(), machine, settings);
+    QVERIFY(automatic.headlandWidth > 9.0);
+    for (const Problem &p : automatic.warnings)
+        QVERIFY(p.code != ProblemCode::PlanConnectorUsed);
 }
 
 void TestPlannerShieh::badInputIsRefused()
