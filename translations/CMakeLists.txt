@@ -35,7 +35,13 @@ function(furrow_translatable_sources out_var)
     set(${out_var} "${result}" PARENT_SCOPE)
 endfunction()
 
-furrow_translatable_sources(furrow_sources furrow_ui furrow_text furrow furrow-cli)
+set(furrow_string_targets furrow_ui furrow_text furrow_workbench furrow furrow-cli)
+foreach(part IN ITEMS setup editor charts scenarios preferences)
+    if(TARGET furrow_${part})
+        list(APPEND furrow_string_targets furrow_${part})
+    endif()
+endforeach()
+furrow_translatable_sources(furrow_sources ${furrow_string_targets})
 qt_add_lupdate(furrow
     TS_FILES ${FURROW_TS_FILES}
     SOURCES ${furrow_sources}

@@ -7,6 +7,20 @@ qt_add_library(furrow_text STATIC
 target_include_directories(furrow_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(furrow_text PUBLIC furrow_core Qt6::Core)
 
-if(FURROW_BUILD_GUI)
-    add_subdirectory(widgets)
+if(NOT FURROW_BUILD_GUI)
+    return()
 endif()
+
+# furrow_ui (widgets/, commands/): the project document, its undo commands, the field view.
+add_subdirectory(widgets)
+# The workbench's parts, each a library on furrow_ui.
+set(FURROW_UI_PARTS setup editor charts scenarios preferences)
+set(FURROW_UI_PART_LIBRARIES "")
+foreach(part IN LISTS FURROW_UI_PARTS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+        add_subdirectory(${part})
+        list(APPEND FURROW_UI_PART_LIBRARIES furrow_${part})
+    endif()
+endforeach()
+# furrow_workbench: the main window, wiring the parts together.
+add_subdirectory(workbench)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow: the desktop application. Application setup only; the window does the rest.
-#include "widgets/main_window.h"
+#include "workbench/main_window.h"
 #include "widgets/project_document.h"
 
 #include <QApplication>

@@ -17,6 +17,7 @@ struct GeoReference {
     double originLongitude {0.0}; // [deg] WGS 84 of the local origin
     double originLatitude {0.0};  // [deg]
     std::string projection;       ///< PROJ definition of the local plane (metres, origin at 0,0)
+    bool operator==(const GeoReference &) const = default;
 };
 
 /// A field: a name and its boundary on a local plane in metres.
@@ -35,6 +36,9 @@ struct Field {
     Orientation orientation() const;
     /// Largest distance between two vertices. [m]
     double extent() const;
+
+    /// Exact equality (an edit that changes nothing is no edit).
+    bool operator==(const Field &) const = default;
 };
 
 /// Fields larger than this across are refused as absurd. [m]

@@ -36,6 +36,8 @@ struct Machine {
 
     double effectiveCurveSpeed() const { return curveSpeed.value_or(turningSpeed); }
     double effectiveStraightSpeed() const { return straightSpeed.value_or(forwardSpeed); }
+
+    bool operator==(const Machine &) const = default;
 };
 
 /// Limits beyond which a value is not a farm machine (catches unit mistakes: mm typed as m).

@@ -36,6 +36,7 @@ struct DrivingDirection {
     enum class Mode { GuidingEdge, Angle, Auto };
     Mode mode {Mode::GuidingEdge};
     double angle {0.0}; // [rad] from the local +x axis, counter-clockwise, when mode is Angle
+    bool operator==(const DrivingDirection &) const = default;
 };
 
 struct PlanSettings {
@@ -56,6 +57,8 @@ struct PlanSettings {
     /// this set, one more, overlapping pass works that strip; without, it is left and
     /// reported (as the paper's Table 1 counts its passes).
     bool coverRemainder {true};
+
+    bool operator==(const PlanSettings &) const = default;
 };
 
 /// Problems with the settings on their own and, when given, against the field.

@@ -15,6 +15,8 @@ struct Project {
     Field field;
     Machine machine;
     PlanSettings settings;
+
+    bool operator==(const Project &) const = default;
 };
 
 } // namespace furrow

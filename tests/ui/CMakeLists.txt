@@ -4,12 +4,18 @@
 furrow_add_test(view_transform_test SOURCES view_transform_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(project_document_test SOURCES project_document_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(field_view_test SOURCES field_view_test.cpp LIBRARIES furrow_ui)
-furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_workbench)
 furrow_add_test(plan_runner_test SOURCES plan_runner_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(plan_drawing_test SOURCES plan_drawing_test.cpp LIBRARIES furrow_ui)
-furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIES furrow_ui)
-furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIES furrow_workbench)
+furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_workbench)
 target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}")
+# The tests of the workbench's parts, one folder each (as ui/).
+foreach(part IN ITEMS setup editor charts scenarios preferences)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+        add_subdirectory(${part})
+    endif()
+endforeach()
 add_dependencies(translations_test furrow_lrelease)
 
 # What the package installs. desktop-file-validate comes from the Debian package

@@ -6,7 +6,7 @@
 #include "model/field.h"
 #include "text/problem_text.h"
 #include "widgets/field_view.h"
-#include "widgets/main_window.h"
+#include "workbench/main_window.h"
 #include "widgets/project_document.h"
 
 #include <QFile>

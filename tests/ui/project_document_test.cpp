@@ -5,6 +5,7 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QUndoStack>
 
 using namespace furrow;
 
@@ -31,6 +32,11 @@ private slots:
     void displayName_data();
     void displayName();
     void savingClearsModified();
+    void undoRedoEveryKindOfEdit();
+    void editsMergeWithinOneSession();
+    void editThatChangesNothingIsNoStep();
+    void undoToSavedStateIsUnmodified();
+    void openingClearsHistory();
 };
 
 void ProjectDocumentTest::startsEmptyAndUnmodified()
@@ -157,6 +163,136 @@ void ProjectDocumentTest::savingClearsModified()
     document.setModified(false);
     QCOMPARE(fileName.count(), 1);
     QCOMPARE(modified.count(), 1);
+    QVERIFY(!document.isModified());
+}
+
+void ProjectDocumentTest::undoRedoEveryKindOfEdit()
+{
+    ProjectDocument document;
+    const Project original = exampleProject();
+    document.setProject(original, QString());
+    QUndoStack *stack = document.undoStack();
+
+    Field field = document.field();
+    field.boundary[2] = Vec2(101.0, 99.0);
+    document.editField(field, QStringLiteral("Move corner 3"));
+    Machine machine = document.machine();
+    machine.turningRadius = 2.5;
+    document.editMachine(machine, QStringLiteral("Turning radius"));
+    PlanSettings settings = document.settings();
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    document.editSettings(settings, QStringLiteral("Method"));
+    document.editName(QStringLiteral("North"), QStringLiteral("Rename"));
+    Machine preset = document.machine();
+    preset.implementWidth = 2.0;
+    preset.passSpacing = 2.0;
+    PlanSettings presetSettings = document.settings();
+    presetSettings.startNode = 3;
+    document.editMachineAndSettings(preset, presetSettings, QStringLiteral("Preset"));
+    QCOMPARE(stack->count(), 5);
+    QCOMPARE(stack->text(0), QStringLiteral("Move corner 3"));
+    QVERIFY(document.isModified());
+
+    const Project edited = document.project();
+    while (stack->canUndo())
+        stack->undo();
+    QVERIFY(document.project() == original);
+    QVERIFY(!document.isModified());
+    while (stack->canRedo())
+        stack->redo();
+    QVERIFY(document.project() == edited);
+    QCOMPARE(document.machine().implementWidth, 2.0);
+    QCOMPARE(document.settings().startNode, 3);
+    QCOMPARE(document.displayName(), QStringLiteral("North"));
+
+    // One step of machine and settings together.
+    stack->undo();
+    QCOMPARE(document.machine().implementWidth, original.machine.implementWidth);
+    QCOMPARE(document.settings().startNode, 1);
+    QCOMPARE(document.settings().method, Method::Return);
+}
+
+void ProjectDocumentTest::editsMergeWithinOneSession()
+{
+    ProjectDocument document;
+    document.setProject(exampleProject(), QString());
+    const Vec2 start = document.field().boundary[1];
+    // A drag: many moves of one corner, one step.
+    for (int i = 1; i <= 10; ++i) {
+        Field field = document.field();
+        field.boundary[1] = start + Vec2(i, 0.5 * i);
+        document.editField(field, QStringLiteral("Move corner 2"), QStringLiteral("field/vertex/1"));
+    }
+    document.endEditSession();
+    QCOMPARE(document.undoStack()->count(), 1);
+    QCOMPARE(document.field().boundary[1], Vec2(start + Vec2(10.0, 5.0)));
+    // The next drag of the same corner is a step of its own.
+    Field again = document.field();
+    again.boundary[1] = start;
+    document.editField(again, QStringLiteral("Move corner 2"), QStringLiteral("field/vertex/1"));
+    QCOMPARE(document.undoStack()->count(), 2);
+    // Another key does not merge either.
+    Machine machine = document.machine();
+    machine.turningRadius = 2.0;
+    document.editMachine(machine, QStringLiteral("Turning radius"), QStringLiteral("machine/turning_radius_m"));
+    machine.turningRadius = 2.2;
+    document.editMachine(machine, QStringLiteral("Turning radius"), QStringLiteral("machine/turning_radius_m"));
+    QCOMPARE(document.undoStack()->count(), 3);
+    document.undoStack()->undo();
+    QCOMPARE(document.machine().turningRadius, exampleProject().machine.turningRadius);
+    document.undoStack()->undo();
+    QCOMPARE(document.field().boundary[1], Vec2(start + Vec2(10.0, 5.0)));
+    document.undoStack()->undo();
+    QCOMPARE(document.field().boundary[1], start);
+}
+
+void ProjectDocumentTest::editThatChangesNothingIsNoStep()
+{
+    ProjectDocument document;
+    document.setProject(exampleProject(), QString());
+    QSignalSpy field(&document, &ProjectDocument::fieldChanged);
+    document.editField(document.field(), QStringLiteral("Nothing"));
+    document.editMachine(document.machine(), QStringLiteral("Nothing"), QStringLiteral("machine/x"));
+    QCOMPARE(document.undoStack()->count(), 0);
+    QCOMPARE(field.count(), 0);
+    QVERIFY(!document.isModified());
+    // A drag that comes back to where it began leaves no step.
+    const Field original = document.field();
+    Field moved = original;
+    moved.boundary[0] += Vec2(3.0, 0.0);
+    document.editField(moved, QStringLiteral("Move corner 1"), QStringLiteral("field/vertex/0"));
+    document.editField(original, QStringLiteral("Move corner 1"), QStringLiteral("field/vertex/0"));
+    QCOMPARE(document.undoStack()->count(), 0);
+    QVERIFY(document.field() == original);
+}
+
+void ProjectDocumentTest::undoToSavedStateIsUnmodified()
+{
+    ProjectDocument document;
+    document.setProject(exampleProject(), QStringLiteral("/tmp/a.furrow"));
+    Machine machine = document.machine();
+    machine.forwardSpeed = 1.2;
+    document.editMachine(machine, QStringLiteral("Speed"));
+    document.markSaved();
+    QVERIFY(!document.isModified());
+    machine.forwardSpeed = 1.5;
+    document.editMachine(machine, QStringLiteral("Speed"));
+    QVERIFY(document.isModified());
+    document.undoStack()->undo();
+    QVERIFY(!document.isModified());
+    document.undoStack()->undo();
+    QVERIFY(document.isModified()); // before the save
+}
+
+void ProjectDocumentTest::openingClearsHistory()
+{
+    ProjectDocument document;
+    document.setProject(exampleProject(), QString());
+    document.editName(QStringLiteral("x"), QStringLiteral("Rename"));
+    QCOMPARE(document.undoStack()->count(), 1);
+    document.setProject(exampleProject(), QStringLiteral("/tmp/b.furrow"));
+    QCOMPARE(document.undoStack()->count(), 0);
     QVERIFY(!document.isModified());
 }
 

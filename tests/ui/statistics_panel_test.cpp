@@ -8,7 +8,7 @@
 #include "text/problem_text.h"
 #include "widgets/field_painter.h"
 #include "widgets/field_view.h"
-#include "widgets/main_window.h"
+#include "workbench/main_window.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 

@@ -4,7 +4,7 @@
 #include "model/problem.h"
 #include "text/problem_text.h"
 #include "widgets/field_painter.h"
-#include "widgets/main_window.h"
+#include "workbench/main_window.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 

@@ -8,7 +8,7 @@ qt_add_library(furrow_ui STATIC
     field_painter.h field_painter.cpp
     field_view.h field_view.cpp
     statistics_panel.h statistics_panel.cpp
-    main_window.h main_window.cpp
+    ../commands/project_commands.h ../commands/project_commands.cpp
 )
 # Includes read "widgets/field_view.h", like "text/problem_text.h".
 target_include_directories(furrow_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/project_document.h"
 
+#include "commands/project_commands.h"
 #include "widgets/plan_runner.h"
 
 #include <QFileInfo>
+#include <QUndoStack>
 
 #include <utility>
 
 namespace furrow {
 
-ProjectDocument::ProjectDocument(QObject *parent) : QObject(parent), planner_(new PlanRunner(this))
+ProjectDocument::ProjectDocument(QObject *parent)
+    : QObject(parent), planner_(new PlanRunner(this)), undoStack_(new QUndoStack(this))
 {
+    undoStack_->setObjectName(QStringLiteral("undoStack"));
+    // Undoing back to the saved state makes the project unmodified again.
+    connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { setModified(!clean); });
     connect(planner_, &PlanRunner::planStarted, this, &ProjectDocument::planStarted);
     connect(planner_, &PlanRunner::planReady, this, &ProjectDocument::planReady);
     connect(planner_, &PlanRunner::planFailed, this, &ProjectDocument::planFailed);
@@ -48,6 +54,8 @@ void ProjectDocument::setProject(Project project, const QString &fileName)
     fileName_ = fileName;
     // The old project's path must not be drawn over the new field.
     planner_->clear();
+    undoStack_->clear();
+    ++editSession_;
     emit projectReplaced();
     emit fieldChanged();
     emit machineChanged();
@@ -56,6 +64,67 @@ void ProjectDocument::setProject(Project project, const QString &fileName)
     if (fileNameDiffers)
         emit fileNameChanged(fileName_);
     replan();
+    setModified(false);
+}
+
+void ProjectDocument::push(std::unique_ptr<ProjectEditCommand> command)
+{
+    // An edit that changes nothing is no step (and must not mark the project modified).
+    if (command->isNoOp())
+        return;
+    undoStack_->push(command.release()); // the stack owns its commands
+}
+
+void ProjectDocument::editField(Field field, const QString &text, const QString &mergeKey)
+{
+    ProjectEditCommand::Change before;
+    ProjectEditCommand::Change after;
+    before.field = project_.field;
+    after.field = std::move(field);
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+}
+
+void ProjectDocument::editMachine(Machine machine, const QString &text, const QString &mergeKey)
+{
+    ProjectEditCommand::Change before;
+    ProjectEditCommand::Change after;
+    before.machine = project_.machine;
+    after.machine = std::move(machine);
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+}
+
+void ProjectDocument::editSettings(PlanSettings settings, const QString &text, const QString &mergeKey)
+{
+    ProjectEditCommand::Change before;
+    ProjectEditCommand::Change after;
+    before.settings = project_.settings;
+    after.settings = std::move(settings);
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+}
+
+void ProjectDocument::editMachineAndSettings(Machine machine, PlanSettings settings, const QString &text)
+{
+    ProjectEditCommand::Change before;
+    ProjectEditCommand::Change after;
+    before.machine = project_.machine;
+    before.settings = project_.settings;
+    after.machine = std::move(machine);
+    after.settings = std::move(settings);
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, QString(), editSession_));
+}
+
+void ProjectDocument::editName(const QString &name, const QString &text, const QString &mergeKey)
+{
+    ProjectEditCommand::Change before;
+    ProjectEditCommand::Change after;
+    before.name = project_.name;
+    after.name = name.toStdString();
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+}
+
+void ProjectDocument::markSaved()
+{
+    undoStack_->setClean();
     setModified(false);
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "widgets/main_window.h"
+#include "workbench/main_window.h"
 
 #include "io/field_import.h"
 #include "io/project_file.h"
