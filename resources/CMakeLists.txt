@@ -10,7 +10,15 @@ qt_add_resources(furrow_ui "furrow_icons"
     FILES
         icons/furrow.svg
         icons/actions/application-exit.svg
+        icons/actions/document-export.svg
+        icons/actions/document-new.svg
         icons/actions/document-open.svg
+        icons/actions/document-revert.svg
+        icons/actions/document-save.svg
+        icons/actions/document-save-as.svg
+        icons/actions/edit-redo.svg
+        icons/actions/edit-undo.svg
+        icons/actions/preferences-system.svg
         icons/actions/help-about.svg
         icons/actions/zoom-fit-best.svg
         icons/actions/zoom-in.svg
@@ -24,6 +32,7 @@ if(EXISTS ${FURROW_EXAMPLE_PROJECT})
     qt_add_resources(furrow_ui "furrow_examples"
         PREFIX "/"
         FILES examples/shieh1993-hexagon.furrow
+              examples/shieh1993-rectangle.furrow
     )
 else()
     message(STATUS "resources/examples/shieh1993-hexagon.furrow not found: furrow will build its example")

@@ -36,7 +36,7 @@ function(furrow_translatable_sources out_var)
 endfunction()
 
 set(furrow_string_targets furrow_ui furrow_text furrow_workbench furrow furrow-cli)
-foreach(part IN ITEMS setup editor charts scenarios preferences)
+foreach(part IN LISTS FURROW_UI_PARTS)
     if(TARGET furrow_${part})
         list(APPEND furrow_string_targets furrow_${part})
     endif()

@@ -11,7 +11,7 @@ furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIE
 furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_workbench)
 target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}")
 # The tests of the workbench's parts, one folder each (as ui/).
-foreach(part IN ITEMS setup editor charts scenarios preferences)
+foreach(part IN LISTS FURROW_UI_PARTS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

@@ -3,6 +3,7 @@
 // cannot be opened is explained (the exact problem, where it is) and the current project
 // stays; the status bar shows the cursor in metres; the window remembers its size.
 #include "io/field_import.h"
+#include "io/project_file.h"
 #include "model/field.h"
 #include "text/problem_text.h"
 #include "widgets/field_view.h"
@@ -18,6 +19,12 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QAbstractItemModel>
+#include <QDockWidget>
+#include <QPushButton>
+#include <QTimer>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QWindow>
 
 #include <cmath>
@@ -69,6 +76,16 @@ private slots:
     void statusBarShowsCursorInMetres();
     void remembersGeometry();
     void menusHoldStandardActions();
+    void newStartsWithEmptyField();
+    void saveAndOpenAgain();
+    void saveFailureKeepsProject();
+    void titleShowsFileAndModifiedMark();
+    void closingAsksAboutUnsavedChanges();
+    void recentFilesNewestFirst();
+    void undoRedoActions();
+    void revertReadsFileAgain();
+    void everyActionHasShortcutOrMenuEntry();
+    void rendersWithoutQtWarnings();
 };
 
 void MainWindowTest::initTestCase()
@@ -215,8 +232,10 @@ void MainWindowTest::opensFieldFile()
     QVERIFY(window.openFile(path));
     QVERIFY(!problemBox(&window));
     QCOMPARE(window.document()->field().boundary.size(), std::size_t(4));
-    QCOMPARE(window.document()->fileName(), QFileInfo(path).absoluteFilePath());
+    // A field is not a project file: Save must ask where, never write JSON over the CSV.
+    QVERIFY(window.document()->fileName().isEmpty());
     QCOMPARE(window.windowHandle()->title(), QStringLiteral("%1 — Furrow").arg(window.document()->displayName()));
+    QCOMPARE(window.recentFiles().value(0), QFileInfo(path).absoluteFilePath());
     QCOMPARE(window.document()->displayName(), QStringLiteral("square"));
     window.fieldView()->repaint();
     QCOMPARE(window.fieldView()->picture().nodeNumbers, (QList<int> {1, 2, 3, 4}));
@@ -309,7 +328,8 @@ void MainWindowTest::menusHoldStandardActions()
     QStringList menus;
     for (QAction *menu : window.menuBar()->actions())
         menus << menu->text();
-    QCOMPARE(menus, (QStringList {QStringLiteral("&File"), QStringLiteral("&View"), QStringLiteral("&Help")}));
+    QCOMPARE(menus, (QStringList {QStringLiteral("&File"), QStringLiteral("&Edit"), QStringLiteral("&View"),
+                                  QStringLiteral("&Help")}));
 
     // Fit returns to the whole field after zooming.
     window.openExample();
@@ -320,6 +340,309 @@ void MainWindowTest::menusHoldStandardActions()
     QVERIFY(std::abs(window.fieldView()->viewTransform().scale() / fitted - FieldView::kZoomPerNotch) < 1e-9);
     action("actionFit")->trigger();
     QVERIFY(std::abs(window.fieldView()->viewTransform().scale() - fitted) < 1e-9 * fitted);
+}
+
+namespace {
+
+// Answers the next modal message box with `button` once it is shown.
+void answerNextMessageBox(QMessageBox::StandardButton button, QString *text = nullptr)
+{
+    QTimer::singleShot(0, qApp, [button, text] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box) {
+            answerNextMessageBox(button, text); // not shown yet
+            return;
+        }
+        if (text)
+            *text = box->text();
+        box->button(button)->click();
+    });
+}
+
+Machine editedMachine(const Machine &machine)
+{
+    Machine edited = machine;
+    edited.turningRadius += 0.4;
+    return edited;
+}
+
+QStringList menuEntries(QMenu *menu)
+{
+    QStringList entries;
+    for (QAction *action : menu->actions()) {
+        if (action->menu())
+            entries << menuEntries(action->menu());
+        else if (!action->isSeparator())
+            entries << action->objectName();
+    }
+    return entries;
+}
+
+} // namespace
+
+void MainWindowTest::newStartsWithEmptyField()
+{
+    MainWindow window;
+    window.openExample();
+    const Machine machine = editedMachine(window.document()->machine());
+    window.document()->setProject(Project {"x", shiehHexagonField(), machine, window.document()->settings()}, QString());
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.findChild<QAction *>(QStringLiteral("actionNew"))->trigger();
+    QVERIFY(window.document()->field().boundary.empty());
+    QVERIFY(window.document()->fileName().isEmpty());
+    QVERIFY(!window.document()->isModified());
+    QCOMPARE(window.document()->displayName(), QStringLiteral("Untitled"));
+    // The machine is kept: a new field for the same tractor.
+    QVERIFY(window.document()->machine() == machine);
+    QCOMPARE(window.document()->undoStack()->count(), 0);
+}
+
+void MainWindowTest::saveAndOpenAgain()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    QVERIFY(window.document()->isModified());
+    const QString path = dir.filePath(QStringLiteral("north"));
+    QVERIFY(window.saveAs(path));
+    // The suffix is added, the project is clean and knows its file.
+    QCOMPARE(window.document()->fileName(), QFileInfo(path + QStringLiteral(".furrow")).absoluteFilePath());
+    QVERIFY(!window.document()->isModified());
+    QCOMPARE(window.recentFiles().value(0), window.document()->fileName());
+    const Project saved = window.document()->project();
+
+    MainWindow other;
+    QVERIFY(other.openFile(path + QStringLiteral(".furrow")));
+    QVERIFY(other.document()->project() == saved);
+    QCOMPARE(other.document()->fileName(), window.document()->fileName());
+
+    // Save (Ctrl+S) writes to the same file again.
+    Field moved = window.document()->field();
+    moved.boundary[0] += Vec2(1.0, 0.0);
+    window.document()->editField(moved, QStringLiteral("Move"));
+    window.findChild<QAction *>(QStringLiteral("actionSave"))->trigger();
+    QVERIFY(!window.document()->isModified());
+    const Loaded<Project> reread = loadProject(QFile::encodeName(window.document()->fileName()).toStdString());
+    QVERIFY(reread.ok());
+    QVERIFY(reread.value->field == moved);
+}
+
+void MainWindowTest::saveFailureKeepsProject()
+{
+    QTemporaryDir dir;
+    // A folder that cannot exist: its parent is a file (root ignores permissions, not this).
+    const QString blocker = writeFile(dir, QStringLiteral("plain-file"), "x");
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    const Project before = window.document()->project();
+    QVERIFY(!window.saveAs(blocker + QStringLiteral("/sub/field.furrow")));
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("saveProblemBox"));
+    QVERIFY(box);
+    QVERIFY(box->text().contains(QStringLiteral("field.furrow")));
+    QVERIFY(box->text().contains(QStringLiteral("Nothing was lost")));
+    box->close();
+    QVERIFY(window.document()->isModified());
+    QVERIFY(window.document()->project() == before);
+    QVERIFY(window.document()->fileName().isEmpty());
+    QCOMPARE(window.document()->undoStack()->count(), 1);
+}
+
+void MainWindowTest::titleShowsFileAndModifiedMark()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.saveAs(dir.filePath(QStringLiteral("plot 7.furrow"))));
+    QCOMPARE(window.windowHandle()->title(), QStringLiteral("plot 7.furrow — Furrow"));
+    QVERIFY(!window.isWindowModified());
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    QVERIFY(window.isWindowModified());
+    QCOMPARE(window.windowTitle(), QStringLiteral("plot 7.furrow[*] — Furrow"));
+    window.findChild<QAction *>(QStringLiteral("actionUndo"))->trigger();
+    QVERIFY(!window.isWindowModified());
+}
+
+void MainWindowTest::closingAsksAboutUnsavedChanges()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // Unmodified: closes without asking.
+    QVERIFY(window.close());
+    window.show();
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+
+    // Cancel: the window stays, with the edit.
+    QString asked;
+    answerNextMessageBox(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());
+    QVERIFY(asked.contains(window.document()->displayName()));
+    QVERIFY(window.isVisible());
+    QVERIFY(window.document()->isModified());
+
+    // Opening another project over the edit asks the same; Cancel keeps the project.
+    answerNextMessageBox(QMessageBox::Cancel);
+    window.findChild<QAction *>(QStringLiteral("actionOpenExample"))->trigger();
+    QVERIFY(window.document()->isModified());
+    QCOMPARE(window.document()->undoStack()->count(), 1);
+
+    // Save: asks where (no file yet); the file dialog is skipped by giving the file first.
+    QVERIFY(window.saveAs(dir.filePath(QStringLiteral("kept.furrow"))));
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    answerNextMessageBox(QMessageBox::Save);
+    QVERIFY(window.close());
+    const Loaded<Project> saved = loadProject(QFile::encodeName(dir.filePath(QStringLiteral("kept.furrow"))).toStdString());
+    QVERIFY(saved.ok());
+    QVERIFY(saved.value->machine == window.document()->machine());
+
+    // Discard: closes and the file is as it was.
+    window.show();
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(window.close());
+    const Loaded<Project> unchanged = loadProject(QFile::encodeName(dir.filePath(QStringLiteral("kept.furrow"))).toStdString());
+    QVERIFY(unchanged.value->machine == saved.value->machine);
+}
+
+void MainWindowTest::recentFilesNewestFirst()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    QStringList written;
+    for (int i = 0; i < MainWindow::kMaximumRecentFiles + 2; ++i) {
+        written.prepend(writeFile(dir, QStringLiteral("f%1.csv").arg(i), "0,0\n100,0\n100,100\n0,100\n"));
+        QVERIFY(window.openFile(written.first()));
+    }
+    QCOMPARE(window.recentFiles(), written.mid(0, MainWindow::kMaximumRecentFiles));
+    // Opened again: moves to the top, no duplicate.
+    QVERIFY(window.openFile(written[3]));
+    QCOMPARE(window.recentFiles().value(0), written[3]);
+    QCOMPARE(window.recentFiles().count(written[3]), 1);
+    auto *menu = window.findChild<QMenu *>(QStringLiteral("menuRecent"));
+    QVERIFY(menu);
+    auto *first = window.findChild<QAction *>(QStringLiteral("actionRecent1"));
+    QVERIFY(first);
+    QCOMPARE(first->data().toString(), written[3]);
+    QCOMPARE(first->text(), QStringLiteral("&1 f%1.csv").arg(MainWindow::kMaximumRecentFiles + 2 - 1 - 3));
+    // Choosing one opens it.
+    window.findChild<QAction *>(QStringLiteral("actionRecent2"))->trigger();
+    QCOMPARE(window.document()->displayName(), QFileInfo(written[0]).completeBaseName());
+    // Kept across windows (QSettings), cleared on request.
+    MainWindow next;
+    QCOMPARE(next.recentFiles(), window.recentFiles());
+    next.findChild<QAction *>(QStringLiteral("actionClearRecent"))->trigger();
+    QVERIFY(next.recentFiles().isEmpty());
+    QVERIFY(!next.findChild<QAction *>(QStringLiteral("actionRecent1")));
+}
+
+void MainWindowTest::undoRedoActions()
+{
+    MainWindow window;
+    window.openExample();
+    QAction *undo = window.findChild<QAction *>(QStringLiteral("actionUndo"));
+    QAction *redo = window.findChild<QAction *>(QStringLiteral("actionRedo"));
+    QVERIFY(undo && redo);
+    QCOMPARE(undo->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    QVERIFY(!undo->isEnabled());
+    const Machine before = window.document()->machine();
+    window.document()->editMachine(editedMachine(before), QStringLiteral("Change turning radius"));
+    QVERIFY(undo->isEnabled());
+    QCOMPARE(undo->text(), QStringLiteral("&Undo Change turning radius"));
+    undo->trigger();
+    QVERIFY(window.document()->machine() == before);
+    QVERIFY(redo->isEnabled());
+    redo->trigger();
+    QVERIFY(window.document()->machine() == editedMachine(before));
+    // The history view lists the steps.
+    auto *view = window.findChild<QUndoView *>(QStringLiteral("undoView"));
+    QVERIFY(view);
+    QCOMPARE(view->model()->rowCount(), 2); // the opened state and one edit
+    QCOMPARE(view->model()->index(1, 0).data().toString(), QStringLiteral("Change turning radius"));
+    // Clicking the first row goes back to the opened state.
+    view->setCurrentIndex(view->model()->index(0, 0));
+    QVERIFY(window.document()->machine() == before);
+}
+
+void MainWindowTest::revertReadsFileAgain()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    QAction *revert = window.findChild<QAction *>(QStringLiteral("actionRevert"));
+    QVERIFY(!revert->isEnabled()); // no file
+    QVERIFY(window.saveAs(dir.filePath(QStringLiteral("r.furrow"))));
+    const Project saved = window.document()->project();
+    QVERIFY(!revert->isEnabled()); // nothing to revert
+    window.document()->editMachine(editedMachine(saved.machine), QStringLiteral("Radius"));
+    QVERIFY(revert->isEnabled());
+    answerNextMessageBox(QMessageBox::Discard);
+    revert->trigger();
+    QVERIFY(window.document()->project() == saved);
+    QVERIFY(!window.document()->isModified());
+}
+
+void MainWindowTest::everyActionHasShortcutOrMenuEntry()
+{
+    MainWindow window;
+    window.openExample();
+    QStringList inMenus;
+    for (QAction *menu : window.menuBar()->actions())
+        inMenus << menuEntries(menu->menu());
+    const QList<QAction *> actions = window.findChildren<QAction *>();
+    QVERIFY(actions.size() > 20);
+    for (QAction *action : actions) {
+        if (action->isSeparator() || action->menu() || action->objectName().isEmpty())
+            continue;
+        QVERIFY2(!action->shortcut().isEmpty() || inMenus.contains(action->objectName()),
+                 qPrintable(action->objectName()));
+    }
+    // The standard ones have the standard keys.
+    const auto key = [&](const char *name) { return window.findChild<QAction *>(QLatin1String(name))->shortcut(); };
+    QCOMPARE(key("actionNew"), QKeySequence(QKeySequence::New));
+    QCOMPARE(key("actionSave"), QKeySequence(QKeySequence::Save));
+    QCOMPARE(key("actionSaveAs"), QKeySequence(QKeySequence::SaveAs));
+    QCOMPARE(key("actionOpen"), QKeySequence(QKeySequence::Open));
+    QCOMPARE(key("actionQuit"), QKeySequence(QKeySequence::Quit));
+    // Every dock can be shown and hidden from the View menu.
+    for (QDockWidget *dock : window.findChildren<QDockWidget *>())
+        QVERIFY2(inMenus.contains(dock->toggleViewAction()->objectName()), qPrintable(dock->objectName()));
+}
+
+void MainWindowTest::rendersWithoutQtWarnings()
+{
+    static QStringList messages;
+    messages.clear();
+    const QtMessageHandler previous = qInstallMessageHandler([](QtMsgType type, const QMessageLogContext &, const QString &text) {
+        // The offscreen platform cannot resize native windows to hints; not the window's fault.
+        if (type != QtDebugMsg && type != QtInfoMsg && !text.contains(QLatin1String("propagateSizeHints")))
+            messages << text;
+    });
+    {
+        MainWindow window;
+        window.openExample();
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTRY_VERIFY(window.document()->isPlanCurrent());
+        const QImage picture = window.grab().toImage();
+        QVERIFY(!picture.isNull());
+        for (QDockWidget *dock : window.findChildren<QDockWidget *>()) {
+            dock->show();
+            dock->raise();
+            QVERIFY(!dock->grab().toImage().isNull());
+        }
+    }
+    qInstallMessageHandler(previous);
+    QVERIFY2(messages.isEmpty(), qPrintable(messages.join(QLatin1Char('\n'))));
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -26,6 +26,9 @@
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +48,10 @@ const char *const kGeometryKey = "mainWindow/geometry";
 const char *const kStateKey = "mainWindow/state";
 const char *const kLastDirectoryKey = "files/lastDirectory";
 const char *const kShowPathKey = "view/showPath";
+const char *const kRecentFilesKey = "files/recent";
+const char *const kProjectSuffix = "furrow";
+// Bumped when the docks change, so an old layout is not restored over new docks.
+constexpr int kStateVersion = 2;
 
 // The desktop's icon when it has one, else Furrow's own drawing of it.
 QIcon themeIcon(const QString &name)
@@ -68,25 +75,31 @@ Project builtInExample()
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), document_(new ProjectDocument(this)), fieldView_(new FieldView(document_, this)),
-      statisticsPanel_(new StatisticsPanel(document_, this))
+      statisticsPanel_(new StatisticsPanel(document_, this)), undoView_(new QUndoView(document_->undoStack(), this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     fieldView_->setObjectName(QStringLiteral("fieldView"));
     fieldView_->setStatusTip(tr("Wheel: zoom around the cursor · drag: pan · double-click: whole field"));
     setCentralWidget(fieldView_);
-    createDocks();
     createActions();
+    createDocks();
     createMenus();
+    createToolBar();
     createStatusBar();
     connect(document_, &ProjectDocument::nameChanged, this, &MainWindow::updateTitle);
+    connect(document_, &ProjectDocument::fileNameChanged, this, &MainWindow::updateTitle);
+    connect(document_, &ProjectDocument::fileNameChanged, this, &MainWindow::updateFileActions);
     connect(document_, &ProjectDocument::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(document_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateFileActions);
     connect(fieldView_, &FieldView::cursorMoved, this, &MainWindow::showCursorPosition);
     connect(fieldView_, &FieldView::cursorLeft, cursorLabel_, &QLabel::clear);
     connect(document_, &ProjectDocument::planStarted, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planReady, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
     updateTitle();
+    updateFileActions();
     readSettings();
+    updateRecentMenu();
 }
 
 MainWindow::~MainWindow() = default;
@@ -101,6 +114,15 @@ QString MainWindow::openFilter()
 
 void MainWindow::createActions()
 {
+    newAction_ = new QAction(themeIcon(QStringLiteral("document-new")), tr("&New"), this);
+    newAction_->setObjectName(QStringLiteral("actionNew"));
+    newAction_->setShortcuts(QKeySequence::New);
+    newAction_->setStatusTip(tr("Start a project with an empty field to draw, keeping the machine and the plan settings"));
+    connect(newAction_, &QAction::triggered, this, [this] {
+        if (maybeSave())
+            newProject();
+    });
+
     openAction_ = new QAction(themeIcon(QStringLiteral("document-open")), tr("&Open…"), this);
     openAction_->setObjectName(QStringLiteral("actionOpen"));
     openAction_->setShortcuts(QKeySequence::Open);
@@ -110,7 +132,48 @@ void MainWindow::createActions()
     openExampleAction_ = new QAction(tr("Open &Example"), this);
     openExampleAction_->setObjectName(QStringLiteral("actionOpenExample"));
     openExampleAction_->setStatusTip(tr("Open the hexagonal field of Shieh (1993), Table 1"));
-    connect(openExampleAction_, &QAction::triggered, this, &MainWindow::openExample);
+    connect(openExampleAction_, &QAction::triggered, this, [this] {
+        if (maybeSave())
+            openExample();
+    });
+
+    importFieldAction_ = new QAction(tr("&Import Field…"), this);
+    importFieldAction_->setObjectName(QStringLiteral("actionImportField"));
+    importFieldAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
+    importFieldAction_->setStatusTip(tr("Replace the field of this project by one from a CSV or GeoJSON file (undoable)"));
+    connect(importFieldAction_, &QAction::triggered, this, &MainWindow::chooseAndImportField);
+
+    saveAction_ = new QAction(themeIcon(QStringLiteral("document-save")), tr("&Save"), this);
+    saveAction_->setObjectName(QStringLiteral("actionSave"));
+    saveAction_->setShortcuts(QKeySequence::Save);
+    saveAction_->setStatusTip(tr("Save the project"));
+    connect(saveAction_, &QAction::triggered, this, &MainWindow::save);
+
+    saveAsAction_ = new QAction(themeIcon(QStringLiteral("document-save-as")), tr("Save &As…"), this);
+    saveAsAction_->setObjectName(QStringLiteral("actionSaveAs"));
+    saveAsAction_->setShortcuts(QKeySequence::SaveAs);
+    saveAsAction_->setStatusTip(tr("Save the project to another file"));
+    connect(saveAsAction_, &QAction::triggered, this, &MainWindow::chooseAndSaveAs);
+
+    revertAction_ = new QAction(themeIcon(QStringLiteral("document-revert")), tr("Re&vert"), this);
+    revertAction_->setObjectName(QStringLiteral("actionRevert"));
+    revertAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    revertAction_->setStatusTip(tr("Drop the unsaved changes and read the project's file again"));
+    connect(revertAction_, &QAction::triggered, this, [this] {
+        const auto answer = QMessageBox::question(
+            this, tr("Revert"), tr("Drop every change since the project was saved and read “%1” again?")
+                                    .arg(QFileInfo(document_->fileName()).fileName()),
+            QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+        if (answer == QMessageBox::Discard)
+            revert();
+    });
+
+    clearRecentAction_ = new QAction(tr("&Clear List"), this);
+    clearRecentAction_->setObjectName(QStringLiteral("actionClearRecent"));
+    connect(clearRecentAction_, &QAction::triggered, this, [this] {
+        QSettings().remove(QLatin1String(kRecentFilesKey));
+        updateRecentMenu();
+    });
 
     quitAction_ = new QAction(themeIcon(QStringLiteral("application-exit")), tr("&Quit"), this);
     quitAction_->setObjectName(QStringLiteral("actionQuit"));
@@ -118,6 +181,18 @@ void MainWindow::createActions()
     quitAction_->setMenuRole(QAction::QuitRole);
     quitAction_->setStatusTip(tr("Quit Furrow"));
     connect(quitAction_, &QAction::triggered, this, &QWidget::close);
+
+    QUndoStack *stack = document_->undoStack();
+    undoAction_ = stack->createUndoAction(this, tr("&Undo"));
+    undoAction_->setObjectName(QStringLiteral("actionUndo"));
+    undoAction_->setIcon(themeIcon(QStringLiteral("edit-undo")));
+    undoAction_->setShortcuts(QKeySequence::Undo);
+    undoAction_->setStatusTip(tr("Undo the last edit"));
+    redoAction_ = stack->createRedoAction(this, tr("&Redo"));
+    redoAction_->setObjectName(QStringLiteral("actionRedo"));
+    redoAction_->setIcon(themeIcon(QStringLiteral("edit-redo")));
+    redoAction_->setShortcuts(QKeySequence::Redo);
+    redoAction_->setStatusTip(tr("Redo the edit last undone"));
 
     fitAction_ = new QAction(themeIcon(QStringLiteral("zoom-fit-best")), tr("&Fit Field"), this);
     fitAction_->setObjectName(QStringLiteral("actionFit"));
@@ -128,17 +203,20 @@ void MainWindow::createActions()
     zoomInAction_ = new QAction(themeIcon(QStringLiteral("zoom-in")), tr("Zoom &In"), this);
     zoomInAction_->setObjectName(QStringLiteral("actionZoomIn"));
     zoomInAction_->setShortcuts(QKeySequence::ZoomIn);
+    zoomInAction_->setStatusTip(tr("Zoom in on the middle of the view"));
     connect(zoomInAction_, &QAction::triggered, fieldView_, &FieldView::zoomIn);
 
     zoomOutAction_ = new QAction(themeIcon(QStringLiteral("zoom-out")), tr("Zoom &Out"), this);
     zoomOutAction_->setObjectName(QStringLiteral("actionZoomOut"));
     zoomOutAction_->setShortcuts(QKeySequence::ZoomOut);
+    zoomOutAction_->setStatusTip(tr("Zoom out from the middle of the view"));
     connect(zoomOutAction_, &QAction::triggered, fieldView_, &FieldView::zoomOut);
 
     showPathAction_ = new QAction(tr("Show &Path"), this);
     showPathAction_->setObjectName(QStringLiteral("actionShowPath"));
     showPathAction_->setCheckable(true);
     showPathAction_->setChecked(fieldView_->isPathVisible());
+    showPathAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     showPathAction_->setStatusTip(tr("Draw the planned path and the unworked areas on the field"));
     connect(showPathAction_, &QAction::toggled, fieldView_, &FieldView::setPathVisible);
 
@@ -157,28 +235,65 @@ void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
+    file->addAction(newAction_);
     file->addAction(openAction_);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recentMenu_->setObjectName(QStringLiteral("menuRecent"));
     file->addAction(openExampleAction_);
+    file->addSeparator();
+    file->addAction(saveAction_);
+    file->addAction(saveAsAction_);
+    file->addAction(revertAction_);
+    file->addSeparator();
+    file->addAction(importFieldAction_);
     file->addSeparator();
     file->addAction(quitAction_);
 
-    QMenu *view = menuBar()->addMenu(tr("&View"));
-    view->setObjectName(QStringLiteral("menuView"));
-    view->addAction(fitAction_);
-    view->addAction(zoomInAction_);
-    view->addAction(zoomOutAction_);
-    view->addSeparator();
-    view->addAction(showPathAction_);
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName(QStringLiteral("menuEdit"));
+    edit->addAction(undoAction_);
+    edit->addAction(redoAction_);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->setObjectName(QStringLiteral("menuView"));
+    viewMenu_->addAction(fitAction_);
+    viewMenu_->addAction(zoomInAction_);
+    viewMenu_->addAction(zoomOutAction_);
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(showPathAction_);
+    docksSeparator_ = viewMenu_->addSeparator();
+    // The docks' own toggles, named for the menu.
     QAction *statisticsToggle = statisticsDock_->toggleViewAction();
     statisticsToggle->setObjectName(QStringLiteral("actionShowStatistics"));
     statisticsToggle->setText(tr("Plan &Figures"));
     statisticsToggle->setStatusTip(tr("Show or hide the plan's figures"));
-    view->addAction(statisticsToggle);
+    for (QDockWidget *dock : std::as_const(docks_))
+        viewMenu_->addAction(dock->toggleViewAction());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("menuHelp"));
     help->addAction(aboutAction_);
     help->addAction(aboutQtAction_);
+}
+
+void MainWindow::createToolBar()
+{
+    fileToolBar_ = addToolBar(tr("Main Toolbar"));
+    fileToolBar_->setObjectName(QStringLiteral("mainToolBar"));
+    fileToolBar_->addAction(newAction_);
+    fileToolBar_->addAction(openAction_);
+    fileToolBar_->addAction(saveAction_);
+    fileToolBar_->addSeparator();
+    fileToolBar_->addAction(undoAction_);
+    fileToolBar_->addAction(redoAction_);
+    fileToolBar_->addSeparator();
+    fileToolBar_->addAction(fitAction_);
+    fileToolBar_->addAction(zoomInAction_);
+    fileToolBar_->addAction(zoomOutAction_);
+    QAction *toggle = fileToolBar_->toggleViewAction();
+    toggle->setObjectName(QStringLiteral("actionShowToolBar"));
+    toggle->setText(tr("&Toolbar"));
+    viewMenu_->insertAction(docksSeparator_, toggle);
 }
 
 void MainWindow::createStatusBar()
@@ -191,13 +306,32 @@ void MainWindow::createStatusBar()
     statusBar()->addPermanentWidget(cursorLabel_);
 }
 
+QDockWidget *MainWindow::addDock(QWidget *widget, const QString &title, const QString &objectName,
+                                 Qt::DockWidgetArea area)
+{
+    auto *dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);
+    dock->setWidget(widget);
+    addDockWidget(area, dock);
+    QAction *toggle = dock->toggleViewAction();
+    toggle->setObjectName(QStringLiteral("actionShow") + objectName.left(1).toUpper() + objectName.mid(1));
+    toggle->setStatusTip(tr("Show or hide the dock “%1”").arg(title));
+    docks_ << dock;
+    return dock;
+}
+
 void MainWindow::createDocks()
 {
     statisticsPanel_->setObjectName(QStringLiteral("statisticsPanel"));
-    statisticsDock_ = new QDockWidget(tr("Plan Figures"), this);
-    statisticsDock_->setObjectName(QStringLiteral("statisticsDock"));
-    statisticsDock_->setWidget(statisticsPanel_);
-    addDockWidget(Qt::RightDockWidgetArea, statisticsDock_);
+    statisticsDock_ = addDock(statisticsPanel_, tr("Plan Figures"), QStringLiteral("statisticsDock"),
+                              Qt::RightDockWidgetArea);
+
+    undoView_->setObjectName(QStringLiteral("undoView"));
+    undoView_->setEmptyLabel(tr("<opened>"));
+    undoView_->setAccessibleName(tr("Edit history"));
+    undoDock_ = addDock(undoView_, tr("History"), QStringLiteral("undoDock"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(statisticsDock_, undoDock_);
+    statisticsDock_->raise();
 }
 
 void MainWindow::readSettings()
@@ -209,7 +343,7 @@ void MainWindow::readSettings()
         resize((QSizeF(available.size()) * kInitialScreenShare).toSize());
         move(available.center() - rect().center());
     }
-    if (!restoreState(settings.value(kStateKey).toByteArray()))
+    if (!restoreState(settings.value(kStateKey).toByteArray(), kStateVersion))
         resizeDocks({statisticsDock_}, {kStatisticsDockWidth}, Qt::Horizontal);
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
 }
@@ -218,18 +352,45 @@ void MainWindow::writeSettings() const
 {
     QSettings settings;
     settings.setValue(kGeometryKey, saveGeometry());
-    settings.setValue(kStateKey, saveState());
+    settings.setValue(kStateKey, saveState(kStateVersion));
     settings.setValue(kShowPathKey, showPathAction_->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
     writeSettings();
     event->accept();
 }
 
+bool MainWindow::maybeSave()
+{
+    if (!document_->isModified())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved Changes"),
+                    tr("“%1” has changes that are not saved.").arg(document_->displayName()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("unsavedChangesBox"));
+    box.setInformativeText(tr("Save them before going on?"));
+    box.setDefaultButton(QMessageBox::Save);
+    box.setEscapeButton(QMessageBox::Cancel);
+    switch (box.exec()) {
+    case QMessageBox::Save:
+        return save();
+    case QMessageBox::Discard:
+        return true;
+    default:
+        return false;
+    }
+}
+
 void MainWindow::chooseAndOpen()
 {
+    if (!maybeSave())
+        return;
     QSettings settings;
     const QString directory = settings.value(kLastDirectoryKey, QDir::homePath()).toString();
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Project or Field"), directory, openFilter());
@@ -246,11 +407,150 @@ bool MainWindow::openFile(const QString &path)
         showProblems(path, loaded.problems, false);
         return false;
     }
-    document_->setProject(*loaded.value, QFileInfo(path).absoluteFilePath());
+    // Only a project file is the project's file: a field opened from CSV or GeoJSON is a new
+    // project, and Save asks where (it never writes a project over the field's file).
+    const bool isProject = QFileInfo(path).suffix().compare(QLatin1String(kProjectSuffix), Qt::CaseInsensitive) == 0;
+    document_->setProject(*loaded.value, isProject ? QFileInfo(path).absoluteFilePath() : QString());
+    addRecentFile(path);
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
     if (!loaded.problems.empty())
         showProblems(path, loaded.problems, true);
     return true;
+}
+
+void MainWindow::newProject()
+{
+    Project project;
+    project.machine = document_->machine();
+    project.settings = document_->settings();
+    project.settings.startNode = 1;
+    document_->setProject(std::move(project), QString());
+    statusBar()->showMessage(tr("Click to place the corners of the field; Enter or a click on the first corner "
+                                "closes it, Escape takes the last corner back."));
+}
+
+bool MainWindow::save()
+{
+    if (document_->fileName().isEmpty()) {
+        chooseAndSaveAs();
+        return !document_->isModified() && !document_->fileName().isEmpty();
+    }
+    return saveAs(document_->fileName());
+}
+
+bool MainWindow::saveAs(const QString &requested)
+{
+    QString path = requested;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QLatin1Char('.') + QLatin1String(kProjectSuffix);
+    const Problems problems = saveProject(document_->project(), QFile::encodeName(path).toStdString());
+    if (hasErrors(problems)) {
+        showSaveProblems(path, problems);
+        return false;
+    }
+    document_->setFileName(QFileInfo(path).absoluteFilePath());
+    document_->markSaved();
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
+    return true;
+}
+
+void MainWindow::chooseAndSaveAs()
+{
+    QSettings settings;
+    QString suggested = document_->fileName();
+    if (suggested.isEmpty())
+        suggested = QDir(settings.value(kLastDirectoryKey, QDir::homePath()).toString())
+                        .filePath(document_->displayName() + QLatin1Char('.') + QLatin1String(kProjectSuffix));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, tr("Furrow projects (*.furrow)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+    saveAs(path);
+}
+
+bool MainWindow::revert()
+{
+    const QString path = document_->fileName();
+    if (path.isEmpty())
+        return false;
+    const Loaded<Project> loaded = loadProject(QFile::encodeName(path).toStdString());
+    if (!loaded.ok()) {
+        showProblems(path, loaded.problems, false);
+        return false;
+    }
+    document_->setProject(*loaded.value, path);
+    statusBar()->showMessage(tr("Reverted to %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
+    return true;
+}
+
+void MainWindow::chooseAndImportField()
+{
+    QSettings settings;
+    const QString directory = settings.value(kLastDirectoryKey, QDir::homePath()).toString();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Field"), directory,
+                                                      tr("Fields (*.csv *.geojson *.json);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+    const Loaded<Field> loaded = loadField(QFile::encodeName(path).toStdString());
+    if (!loaded.ok()) {
+        showProblems(path, loaded.problems, false);
+        return;
+    }
+    document_->editField(*loaded.value, tr("Import field “%1”").arg(QFileInfo(path).fileName()));
+    fieldView_->fitToField();
+    if (!loaded.problems.empty())
+        showProblems(path, loaded.problems, true);
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value(kRecentFilesKey).toStringList(); }
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    QStringList files = recentFiles();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaximumRecentFiles)
+        files.removeLast();
+    QSettings().setValue(kRecentFilesKey, files);
+    updateRecentMenu();
+}
+
+void MainWindow::openRecent(const QString &path)
+{
+    if (maybeSave())
+        openFile(path);
+}
+
+void MainWindow::updateRecentMenu()
+{
+    if (!recentMenu_)
+        return;
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString &path = files[i];
+        // &1 … &8: the number is the keyboard accelerator.
+        QAction *action = recentMenu_->addAction(
+            tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName().replace(QLatin1Char('&'), QLatin1String("&&"))));
+        action->setObjectName(QStringLiteral("actionRecent%1").arg(i + 1));
+        action->setStatusTip(QDir::toNativeSeparators(path));
+        action->setData(path);
+        connect(action, &QAction::triggered, this, [this, path] { openRecent(path); });
+    }
+    if (!files.isEmpty())
+        recentMenu_->addSeparator();
+    recentMenu_->addAction(clearRecentAction_);
+    clearRecentAction_->setEnabled(!files.isEmpty());
+    recentMenu_->setEnabled(true);
+}
+
+void MainWindow::updateFileActions()
+{
+    revertAction_->setEnabled(!document_->fileName().isEmpty() && document_->isModified());
 }
 
 void MainWindow::openExample()
@@ -269,6 +569,23 @@ void MainWindow::openExample()
             qWarning("bundled example: %s", qPrintable(ProblemText::line(problem)));
     }
     document_->setProject(builtInExample(), QString());
+}
+
+void MainWindow::showSaveProblems(const QString &path, const Problems &problems)
+{
+    QStringList lines;
+    for (const Problem &problem : problems)
+        lines << ProblemText::message(problem);
+    auto *box = new QMessageBox(QMessageBox::Critical, tr("Cannot Save"),
+                                tr("The project could not be saved to “%1”:").arg(QDir::toNativeSeparators(path))
+                                    + QLatin1String("\n\n") + lines.join(QLatin1Char('\n')) + QLatin1String("\n\n")
+                                    + tr("Nothing was lost: the project is still open, and the file as it was before."),
+                                QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("saveProblemBox"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    box->setTextFormat(Qt::PlainText);
+    box->open();
 }
 
 void MainWindow::showProblems(const QString &path, const Problems &problems, bool opened)
@@ -353,7 +670,10 @@ void MainWindow::showPlanStatus()
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(tr("%1[*] — Furrow").arg(document_->displayName()));
+    // The file's name once there is a file; before that what the project is called.
+    const QString fileName = document_->fileName();
+    setWindowTitle(tr("%1[*] — Furrow").arg(fileName.isEmpty() ? document_->displayName()
+                                                                 : QFileInfo(fileName).fileName()));
 }
 
 void MainWindow::showCursorPosition(QPointF metres)

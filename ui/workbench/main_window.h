@@ -5,10 +5,14 @@
 
 #include <QMainWindow>
 #include <QPointF>
+#include <QStringList>
 
 class QAction;
 class QDockWidget;
 class QLabel;
+class QMenu;
+class QToolBar;
+class QUndoView;
 
 namespace furrow {
 
@@ -16,13 +20,17 @@ class FieldView;
 class ProjectDocument;
 class StatisticsPanel;
 
-/// The desktop application's window: menus, the field view with the plan, the plan's
-/// figures in a dock, and the status bar. Wiring
-/// only; the project lives in the ProjectDocument and every computation in core/.
+/// The desktop application's window: menus, toolbar, the field view with the plan, the
+/// workbench's docks (setup, corners, figures, charts, scenarios, undo history) and the
+/// status bar. Wiring only; the project lives in the ProjectDocument and every computation
+/// in core/.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
+    /// How many files File > Open Recent lists.
+    static constexpr int kMaximumRecentFiles = 8;
+
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
 
@@ -32,10 +40,23 @@ public:
 
     /// Opens a project (.furrow) or a field (.csv, .geojson). When the file cannot be
     /// opened, a message box says why and the current project stays. Warnings are shown
-    /// too, but the file is opened. Returns whether the project was replaced.
+    /// too, but the file is opened. Returns whether the project was replaced. Does not ask
+    /// about unsaved changes (see openFileAsking()).
     bool openFile(const QString &path);
     /// The bundled example project: the hexagon of Shieh (1993), Table 1.
     void openExample();
+    /// A new project: the current machine and settings, an empty field, the view drawing.
+    void newProject();
+    /// Saves to the project's file, or asks for one (Save As) when it has none. Returns
+    /// whether the project was saved; on failure a message box says why and nothing is lost.
+    bool save();
+    /// Saves to `path` (a .furrow file; the suffix is added when missing).
+    bool saveAs(const QString &path);
+    /// Reads the project's file again, dropping the unsaved changes.
+    bool revert();
+
+    /// The files File > Open Recent lists, newest first.
+    QStringList recentFiles() const;
 
     /// Where the example is bundled (a Qt resource).
     static QString exampleResourcePath();
@@ -48,27 +69,53 @@ protected:
 private:
     void createActions();
     void createMenus();
+    void createToolBar();
     void createStatusBar();
     void createDocks();
+    QDockWidget *addDock(QWidget *widget, const QString &title, const QString &objectName, Qt::DockWidgetArea area);
     void readSettings();
     void writeSettings() const;
 
+    /// Asks whether to save unsaved changes. False when the user cancels (or saving failed).
+    bool maybeSave();
     void chooseAndOpen();
+    void chooseAndSaveAs();
+    void chooseAndImportField();
+    void openRecent(const QString &path);
+    void addRecentFile(const QString &path);
+    void updateRecentMenu();
     void about();
     void updateTitle();
+    void updateFileActions();
     void showCursorPosition(QPointF metres);
     void showProblems(const QString &path, const Problems &problems, bool opened);
+    void showSaveProblems(const QString &path, const Problems &problems);
     void showPlanStatus();
 
     ProjectDocument *document_;
     FieldView *fieldView_;
     StatisticsPanel *statisticsPanel_;
+    QUndoView *undoView_;
     QDockWidget *statisticsDock_ {nullptr};
+    QDockWidget *undoDock_ {nullptr};
+    QList<QDockWidget *> docks_;
+    QToolBar *fileToolBar_ {nullptr};
     QLabel *cursorLabel_ {nullptr};
+    QMenu *viewMenu_ {nullptr};
+    QMenu *recentMenu_ {nullptr};
+    QAction *docksSeparator_ {nullptr};
 
+    QAction *newAction_ {nullptr};
     QAction *openAction_ {nullptr};
     QAction *openExampleAction_ {nullptr};
+    QAction *importFieldAction_ {nullptr};
+    QAction *saveAction_ {nullptr};
+    QAction *saveAsAction_ {nullptr};
+    QAction *revertAction_ {nullptr};
+    QAction *clearRecentAction_ {nullptr};
     QAction *quitAction_ {nullptr};
+    QAction *undoAction_ {nullptr};
+    QAction *redoAction_ {nullptr};
     QAction *fitAction_ {nullptr};
     QAction *zoomInAction_ {nullptr};
     QAction *zoomOutAction_ {nullptr};
