@@ -16,6 +16,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(ci)
 if(FURROW_BUILD_GUI)
     add_subdirectory(ui)
 endif()
