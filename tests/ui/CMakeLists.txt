@@ -9,7 +9,8 @@ furrow_add_test(plan_runner_test SOURCES plan_runner_test.cpp LIBRARIES furrow_u
 furrow_add_test(plan_drawing_test SOURCES plan_drawing_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIES furrow_workbench)
 furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_workbench)
-target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}")
+target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}"
+                                                     FURROW_TS_DIR="${PROJECT_SOURCE_DIR}/translations")
 # The tests of the workbench's parts, one folder each (as ui/).
 foreach(part IN LISTS FURROW_UI_PARTS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -8,7 +8,9 @@
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 
+#include <QFile>
 #include <QMenu>
+#include <QXmlStreamReader>
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QTest>
@@ -51,6 +53,8 @@ private slots:
     void translatesWindowAndMessages_data();
     void translatesWindowAndMessages();
     void englishHasPluralForms();
+    void translationFilesAreComplete_data();
+    void translationFilesAreComplete();
 
 private:
     QStringList englishMenus_;
@@ -122,6 +126,55 @@ void TranslationsTest::englishHasPluralForms()
     QCOMPARE(StatisticsPanel::tr("%1 (%n place(s))", nullptr, 34).arg(QStringLiteral("Corner slivers")),
              QStringLiteral("Corner slivers (34 places)"));
     QVERIFY(QCoreApplication::removeTranslator(&translator));
+}
+
+void TranslationsTest::translationFilesAreComplete_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<bool>("everyMessage"); // English needs only its plural forms
+    QTest::newRow("Bulgarian") << "bg" << true;
+    QTest::newRow("Traditional Chinese") << "zh_TW" << true;
+    QTest::newRow("English") << "en" << false;
+}
+
+void TranslationsTest::translationFilesAreComplete()
+{
+    QFETCH(QString, language);
+    QFETCH(bool, everyMessage);
+    QFile file(QStringLiteral(FURROW_TS_DIR "/furrow_%1.ts").arg(language));
+    QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(file.fileName()));
+    QXmlStreamReader xml(&file);
+    QString context;
+    QString source;
+    bool numerus = false;
+    int messages = 0;
+    QStringList unfinished;
+    QStringList obsolete;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        if (xml.name() == QLatin1String("name")) {
+            context = xml.readElementText();
+        } else if (xml.name() == QLatin1String("message")) {
+            ++messages;
+            numerus = xml.attributes().value(QLatin1String("numerus")) == QLatin1String("yes");
+        } else if (xml.name() == QLatin1String("source")) {
+            source = xml.readElementText();
+        } else if (xml.name() == QLatin1String("translation")) {
+            const QStringView type = xml.attributes().value(QLatin1String("type"));
+            const QString where = context + QLatin1String(": ") + source;
+            if (type == QLatin1String("obsolete") || type == QLatin1String("vanished"))
+                obsolete << where;
+            else if (type == QLatin1String("unfinished") && (everyMessage || numerus))
+                unfinished << where;
+        }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(messages > 100);
+    QVERIFY2(unfinished.isEmpty(), qPrintable(QStringLiteral("%1 unfinished, e.g. %2")
+                                                  .arg(unfinished.size()).arg(unfinished.mid(0, 5).join(QLatin1String(" | ")))));
+    QVERIFY2(obsolete.isEmpty(), qPrintable(QStringLiteral("%1 obsolete, e.g. %2")
+                                                .arg(obsolete.size()).arg(obsolete.mid(0, 5).join(QLatin1String(" | ")))));
 }
 
 QTEST_MAIN(TranslationsTest)
