@@ -1,6 +1,7 @@
 target_sources(furrow_core PRIVATE
     vec2.h
     path_piece.h path_piece.cpp
+    piece_distance.h piece_distance.cpp
     convex_polygon.h convex_polygon.cpp
     dubins.h dubins.cpp
 )

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stats/statistics.h"
 
-#include "model/timing.h"
 #include "stats/coverage.h"
+#include "stats/timeline.h"
 
 #include <cmath>
 #include <limits>
@@ -110,8 +110,11 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
     stats.passes = int(plan.passes.size());
     stats.loops = int(plan.loops.size());
     std::vector<PathPiece> working;
-    for (const PathPiece &piece : plan.pieces) {
-        const double time = travelTime(piece, m);
+    // The playback's timeline: one booking of every piece's time and of the gear shifts.
+    const Timeline timeline(plan.pieces, m);
+    for (std::size_t i = 0; i < plan.pieces.size(); ++i) {
+        const PathPiece &piece = plan.pieces[i];
+        const double time = timeline.entries()[i].duration;
         if (piece.speed == SpeedClass::Working) {
             stats.netLength += piece.length;
             stats.netTime += time;
@@ -123,8 +126,9 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
         if (piece.gear == Gear::Reverse)
             stats.reverseLength += piece.length;
     }
-    stats.gearShifts = gearChanges(plan.pieces);
-    stats.turningTime += stats.gearShifts * m.gearShiftTime;
+    stats.gearShifts = timeline.gearShifts();
+    for (const Timeline::Entry &entry : timeline.entries())
+        stats.turningTime += entry.shift;
     stats.totalTime = stats.netTime + stats.turningTime;
     stats.efficiency = stats.totalTime > 0.0 ? stats.netTime / stats.totalTime : 0.0;
     for (const PlanTurn &turn : plan.turns)
