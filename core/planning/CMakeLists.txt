@@ -9,4 +9,6 @@ target_sources(furrow_core PRIVATE
     pass_end_choice.h pass_end_choice.cpp
     zones.h zones.cpp
     transitions.h transitions.cpp
+    scenarios.h scenarios.cpp
+    shieh_tables.h shieh_tables.cpp
 )

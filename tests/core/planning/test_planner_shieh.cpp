@@ -5,8 +5,11 @@
 #include "geometry/path_piece.h"
 #include "model/presets.h"
 #include "planning/planner.h"
+#include "planning/shieh_tables.h"
 
 #include <QtTest>
+
+#include <algorithm>
 
 using namespace furrow;
 
@@ -18,14 +21,6 @@ int countOf(const Plan &plan, const char *turn)
 {
     const auto it = plan.statistics.turns.find(turn);
     return it == plan.statistics.turns.end() ? 0 : it->second;
-}
-
-Field rectangleOfTable2()
-{
-    Field field;
-    field.name = "Shieh 1993, Table 2 rectangle";
-    field.boundary = {{25, 25}, {205, 25}, {205, 145}, {25, 145}};
-    return field;
 }
 
 Plan planOrFail(const Field &field, const Machine &machine, const PlanSettings &settings)
@@ -58,45 +53,29 @@ private slots:
 
 void TestPlannerShieh::table1_data()
 {
-    QTest::addColumn<int>("startNode");
-    QTest::addColumn<double>("band");      // [m]
-    QTest::addColumn<int>("loops");        // -1: not given by the paper
-    QTest::addColumn<int>("passes");
-    QTest::addColumn<int>("uTurns");
-    QTest::addColumn<double>("netTime");   // [s]
-    QTest::addColumn<double>("turningTime");
-    QTest::addColumn<double>("netPath");   // [mm]
-    QTest::addColumn<double>("turningPath");
-    // Shieh (1993), Table 1, as cleaned in shieh-1993.md (rows 1 and 2 lost a digit of the net
-    // path: 4 438 2xx and 4 439 0xx mm, taken at the middle of their range).
-    QTest::newRow("1: band 21, 1>2>...>6") << 1 << 21.0 << 7 << 25 << 24 << 4931.0 << 803.0 << 4438250.0 << 407575.0;
-    QTest::newRow("2: band 21, 2>...>6>1") << 2 << 21.0 << -1 << -1 << -1 << 4932.0 << 836.0 << 4439050.0 << 427383.0;
-    QTest::newRow("3: band 21, 3>...>1>2") << 3 << 21.0 << -1 << -1 << -1 << 4938.0 << 885.0 << 4444183.0 << 457457.0;
-    QTest::newRow("4: band 15, 1>2>...>6") << 1 << 15.0 << 5 << 30 << 29 << 4920.0 << 694.0 << 4428716.0 << 342602.0;
-    QTest::newRow("5: band 27, 1>2>...>6") << 1 << 27.0 << 9 << 21 << 20 << 4927.0 << 919.0 << 4434353.0 << 477147.0;
+    QTest::addColumn<int>("example");
+    // Shieh (1993), Table 1, as cleaned in shieh-1993.md (planning/shieh_tables.h).
+    for (const ShiehTable1Row &row : shiehTable1())
+        QTest::addRow("%d: band %g, start node %d", row.example, row.bandWidth, row.startNode) << row.example;
 }
 
 void TestPlannerShieh::table1()
 {
-    QFETCH(int, startNode);
-    QFETCH(double, band);
-    QFETCH(int, loops);
-    QFETCH(int, passes);
-    QFETCH(int, uTurns);
-    QFETCH(double, netTime);
-    QFETCH(double, turningTime);
-    QFETCH(double, netPath);
-    QFETCH(double, turningPath);
+    QFETCH(int, example);
+    const auto &rows = shiehTable1();
+    const auto it = std::find_if(rows.begin(), rows.end(), [example](const ShiehTable1Row &r) { return r.example == example; });
+    QVERIFY(it != rows.end());
+    const ShiehTable1Row &row = *it;
     const Preset preset = shiehPreset();
     PlanSettings settings = preset.settings;
-    settings.startNode = startNode;
-    settings.bandWidth = band;
+    settings.startNode = row.startNode;
+    settings.bandWidth = row.bandWidth;
     const Plan plan = planOrFail(shiehHexagonField(), preset.machine, settings);
     const PlanStatistics &s = plan.statistics;
-    if (loops >= 0) {
-        QCOMPARE(s.loops, loops);
-        QCOMPARE(s.passes, passes);
-        QCOMPARE(countOf(plan, "u"), uTurns);
+    if (row.counts) {
+        QCOMPARE(s.loops, row.counts->loops);
+        QCOMPARE(s.passes, row.counts->passes);
+        QCOMPARE(countOf(plan, "u"), row.counts->uTurns);
     }
     // With R <= s/2 every pass-end turn is a U turn; alpha turns on every loop but the
     // outermost, which turns with the Fig. 1 sequence.
@@ -104,10 +83,10 @@ void TestPlannerShieh::table1()
     QCOMPARE(countOf(plan, "outer_corner"), 6);
     QCOMPARE(countOf(plan, "delta") + countOf(plan, "l"), 0);
     constexpr double kTolerance = 0.02; // the 2 %
-    QVERIFY2(relative(s.netTime, netTime) < kTolerance, qPrintable(QString::number(s.netTime)));
-    QVERIFY2(relative(s.turningTime, turningTime) < kTolerance, qPrintable(QString::number(s.turningTime)));
-    QVERIFY2(relative(s.netLength * 1000.0, netPath) < kTolerance, qPrintable(QString::number(s.netLength)));
-    QVERIFY2(relative(s.turningLength * 1000.0, turningPath) < kTolerance, qPrintable(QString::number(s.turningLength)));
+    QVERIFY2(relative(s.netTime, row.paper.netTime) < kTolerance, qPrintable(QString::number(s.netTime)));
+    QVERIFY2(relative(s.turningTime, row.paper.turningTime) < kTolerance, qPrintable(QString::number(s.turningTime)));
+    QVERIFY2(relative(s.netLength, row.paper.netLength) < kTolerance, qPrintable(QString::number(s.netLength)));
+    QVERIFY2(relative(s.turningLength, row.paper.turningLength) < kTolerance, qPrintable(QString::number(s.turningLength)));
     // The paper's booking: net is the working speed.
     QVERIFY(std::abs(s.netTime - s.netLength / preset.machine.forwardSpeed) < 1e-6);
     QVERIFY(std::abs(s.totalTime - s.netTime - s.turningTime) < 1e-9);
@@ -125,7 +104,7 @@ void TestPlannerShieh::table2Invariants()
     std::vector<double> net, turning;
     for (double headland : {12.0, 18.0, 24.0}) {
         settings.headlandWidth = headland;
-        const Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+        const Plan plan = planOrFail(shiehRectangleField(), machine, settings);
         net.push_back(plan.statistics.netLength);
         turning.push_back(plan.statistics.turningLength);
         QVERIFY(plan.statistics.coverageRatio > 0.998);
@@ -147,11 +126,11 @@ void TestPlannerShieh::zoningCutsTurning()
     settings.method = Method::Return;
     settings.headlandWidth = 12.0;
     settings.zones = {ZoneMethod::Gathering};
-    const double one = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    const double one = planOrFail(shiehRectangleField(), machine, settings).statistics.turningLength;
     settings.zones = {ZoneMethod::Casting, ZoneMethod::Gathering, ZoneMethod::Casting};
-    const double three = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    const double three = planOrFail(shiehRectangleField(), machine, settings).statistics.turningLength;
     settings.zones = {ZoneMethod::Sequencing};
-    const double sequencing = planOrFail(rectangleOfTable2(), machine, settings).statistics.turningLength;
+    const double sequencing = planOrFail(shiehRectangleField(), machine, settings).statistics.turningLength;
     QVERIFY(three < one);
     QVERIFY(sequencing < three);
 }
@@ -163,19 +142,19 @@ void TestPlannerShieh::rule4PicksTheTurn()
     settings.method = Method::Return;
     settings.headlandWidth = 12.0;
     // R <= s/2: U turns.
-    Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    Plan plan = planOrFail(shiehRectangleField(), machine, settings);
     QVERIFY(countOf(plan, "u") > 0);
     for (const PlanTurn &turn : plan.turns)
         if (turn.pass >= 0)
             QCOMPARE(turn.reason, TurnReason::RuleU);
     // R = 1.6 m > s/2, headland 12 m >= 3R + w/2 = 6.3 m: omega.
     machine.turningRadius = 1.6;
-    plan = planOrFail(rectangleOfTable2(), machine, settings);
+    plan = planOrFail(shiehRectangleField(), machine, settings);
     QVERIFY(countOf(plan, "omega") > 0);
     QCOMPARE(countOf(plan, "u"), 0);
     // Headland 6 m < 6.3 m: the reverse turn.
     settings.headlandWidth = 6.0;
-    plan = planOrFail(rectangleOfTable2(), machine, settings);
+    plan = planOrFail(shiehRectangleField(), machine, settings);
     QVERIFY(countOf(plan, "reverse") > 0);
     QCOMPARE(countOf(plan, "omega"), 0);
     for (const PlanTurn &turn : plan.turns)
@@ -192,7 +171,7 @@ void TestPlannerShieh::restrictionsAreObeyed()
     settings.method = Method::Return;
     settings.headlandWidth = 15.0;
     settings.returnTurns = ReturnTurns::Figure8;
-    Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    Plan plan = planOrFail(shiehRectangleField(), machine, settings);
     int passEnds = 0;
     for (const PlanTurn &turn : plan.turns) {
         if (turn.pass < 0)
@@ -232,9 +211,9 @@ void TestPlannerShieh::fastestIsNeverSlower()
     PlanSettings settings;
     settings.method = Method::Return;
     settings.headlandWidth = 12.0;
-    const Plan paper = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan paper = planOrFail(shiehRectangleField(), machine, settings);
     settings.policy = TurnPolicy::Fastest;
-    const Plan fastest = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan fastest = planOrFail(shiehRectangleField(), machine, settings);
     QVERIFY(fastest.statistics.totalTime <= paper.statistics.totalTime + 1e-9);
     for (const PlanTurn &turn : fastest.turns) {
         if (turn.pass < 0)
@@ -265,13 +244,13 @@ void TestPlannerShieh::autoDirectionIsTheQuickest()
     // least time. On the rectangle that is along the 180 m edges rather than the 120 m ones,
     // and the quickest direction found lies within a few degrees of it.
     settings.direction.angle = 0.0;
-    const Plan alongLong = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan alongLong = planOrFail(shiehRectangleField(), machine, settings);
     settings.direction.angle = kPi / 2;
-    const Plan alongShort = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan alongShort = planOrFail(shiehRectangleField(), machine, settings);
     QVERIFY(alongLong.statistics.turns.at("u") < alongShort.statistics.turns.at("u"));
     QVERIFY(alongLong.statistics.totalTime < alongShort.statistics.totalTime);
     settings.direction.mode = DrivingDirection::Mode::Auto;
-    const Plan rectangle = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan rectangle = planOrFail(shiehRectangleField(), machine, settings);
     const double d = degrees(rectangle.direction);
     QVERIFY2(d < 5.0 || d > 175.0, qPrintable(QString::number(d)));
     QVERIFY(rectangle.statistics.totalTime <= alongLong.statistics.totalTime + 1e-9);
@@ -284,7 +263,7 @@ void TestPlannerShieh::autoHeadlandIsTheLeastThatFits()
     PlanSettings settings;
     settings.method = Method::Return;
     settings.policy = TurnPolicy::Fastest;
-    const Plan plan = planOrFail(rectangleOfTable2(), machine, settings);
+    const Plan plan = planOrFail(shiehRectangleField(), machine, settings);
     const double k = plan.headlandWidth / machine.implementWidth;
     QVERIFY(std::abs(k - std::round(k)) < 1e-9);
     for (const PlanTurn &turn : plan.turns)
@@ -293,7 +272,7 @@ void TestPlannerShieh::autoHeadlandIsTheLeastThatFits()
     // One pass less of headland does not fit every turn.
     settings.headlandWidth = plan.headlandWidth - machine.implementWidth;
     if (*settings.headlandWidth > 0.0)
-        QVERIFY(!planField(rectangleOfTable2(), machine, settings).ok());
+        QVERIFY(!planField(shiehRectangleField(), machine, settings).ok());
 }
 
 void TestPlannerShieh::clockwiseFieldMirrorsTheTurns()
