@@ -151,6 +151,14 @@ SetupPanel::SetupPanel(ProjectDocument *document, QWidget *parent)
     connect(document_, &ProjectDocument::settingsChanged, this, &SetupPanel::readSettings);
     connect(document_, &ProjectDocument::fieldChanged, this, &SetupPanel::readField);
     connect(document_, &ProjectDocument::planReady, this, &SetupPanel::showAutomaticWidths);
+    // Zones hidden in the last project are not remembered for this one.
+    connect(document_, &ProjectDocument::projectReplaced, this, [this] {
+        for (const Row &row : zoneRows_) {
+            auto *combo = static_cast<QComboBox *>(row.control);
+            const QSignalBlocker blocker(combo);
+            selectData(combo, ZoneMethod::Sequencing);
+        }
+    });
     connect(presets_, &PresetStore::changed, this, [this] { fillPresets(preset_->currentText()); });
 
     readField();
@@ -407,8 +415,11 @@ void SetupPanel::buildPlan(QGroupBox *box)
     addRow(form, "zones", tr("Number of zones"), zoneCount_);
     zoneCount_->setToolTip(tr("Strips of equal width parallel to the guiding edge, numbered from it (Shieh 1993)."));
     connect(zoneCount_, &QSpinBox::valueChanged, this, [this](int count) {
-        // New zones are sequenced, as core's default zone is.
-        settings_.zones.resize(std::size_t(std::max(count, 0)), ZoneMethod::Sequencing);
+        // A zone shown again keeps the method it had: typing "12" over "3" passes through
+        // "1" and must not lose zones 2 and 3.
+        settings_.zones.clear();
+        for (int zone = 1; zone <= count; ++zone)
+            settings_.zones.push_back(currentData<ZoneMethod>(zoneControl(zone)));
         readSettingsZones();
         commitSettings(tr("Change number of zones"), QStringLiteral("settings/zones"));
     });
@@ -447,6 +458,8 @@ QComboBox *SetupPanel::addZoneRow()
     combo->setItemData(1, tr("From the outside towards the zone's centre"), Qt::ToolTipRole);
     combo->addItem(tr("Sequencing"), int(ZoneMethod::Sequencing));
     combo->setItemData(2, tr("From one side of the zone to the other"), Qt::ToolTipRole);
+    // A new zone is sequenced, as core's default zone is.
+    selectData(combo, ZoneMethod::Sequencing);
     const QString text = tr("Zone %1").arg(zone);
     Row row;
     row.form = zoneForm_;
@@ -686,8 +699,10 @@ void SetupPanel::readSettings()
         const QSignalBlocker blocker(combo);
         selectData(combo, value);
     }
-    // The angle as a turn of at most 360° either way, as the spin box takes it.
-    showValue(directionAngle_, std::fmod(degrees(settings_.direction.angle), kFullTurn));
+    // The angle as a turn of at most 360° either way, as the spin box takes it; one that is
+    // not a number (core's reason is shown) as 0.
+    const double angle = std::fmod(degrees(settings_.direction.angle), kFullTurn);
+    showValue(directionAngle_, std::isfinite(angle) ? angle : 0.0);
     updateEnabled();
     showProblems();
 }

@@ -166,6 +166,7 @@ private slots:
     void invalidValueShowsReasonAndPlansNothing_data();
     void invalidValueShowsReasonAndPlansNothing();
     void invalidHeadlandWidthPlansNothing();
+    void automaticHeadlandShowsThePlansWidth();
     void fieldWithFewerCornersFlagsStartNode();
     void everyControlIsNamedByItsLabel();
     void tabWalksDownThePanel();
@@ -329,6 +330,16 @@ void SetupPanelTest::planSettingsAreWritten()
     QVERIFY(!f.panel->zoneControl(4)->isVisibleTo(f.panel.get()));
     choose(f.panel->zoneControl(2), int(ZoneMethod::Gathering));
     choose(f.panel->zoneControl(3), int(ZoneMethod::Casting));
+    QVERIFY((f.document.settings().zones
+             == std::vector<ZoneMethod> {ZoneMethod::Sequencing, ZoneMethod::Gathering, ZoneMethod::Casting}));
+
+    // Typing "12" passes through "1": the zones shown again keep their methods.
+    typeInto(zoneCount, QStringLiteral("12"));
+    QCOMPARE(f.document.settings().zones.size(), std::size_t(12));
+    QCOMPARE(f.document.settings().zones[1], ZoneMethod::Gathering);
+    QCOMPARE(f.document.settings().zones[2], ZoneMethod::Casting);
+    QCOMPARE(f.document.settings().zones[11], ZoneMethod::Sequencing);
+    typeInto(zoneCount, QStringLiteral("3"));
     QVERIFY((f.document.settings().zones
              == std::vector<ZoneMethod> {ZoneMethod::Sequencing, ZoneMethod::Gathering, ZoneMethod::Casting}));
 
@@ -542,6 +553,28 @@ void SetupPanelTest::invalidHeadlandWidthPlansNothing()
     QVERIFY(!f.document.settings().headlandWidth);
     QCOMPARE(f.document.settings().policy, TurnPolicy::Fastest);
     QCOMPARE(started.count(), 1);
+}
+
+void SetupPanelTest::automaticHeadlandShowsThePlansWidth()
+{
+    Project project = exampleProject();
+    project.settings.method = Method::Return;
+    Fixture f(project);
+    QVERIFY(waitForPlan(f.document));
+    const std::shared_ptr<const Plan> plan = f.document.plan();
+    QVERIFY2(plan && f.document.isPlanCurrent(), "the example must plan with an automatic headland");
+    QVERIFY(plan->headlandWidth > 0.0);
+    auto *headland = f.find<QDoubleSpinBox>(QStringLiteral("headlandWidth"));
+    QVERIFY(!headland->isEnabled());
+    QVERIFY(shows(headland, plan->headlandWidth));
+
+    // Unticked, the width starts from the one the plan chose.
+    f.find<QCheckBox>(QStringLiteral("headlandWidthAuto"))->click();
+    QVERIFY(headland->isEnabled());
+    QVERIFY(f.document.settings().headlandWidth.has_value());
+    QCOMPARE(f.document.settings().headlandWidth.value_or(-1.0), headland->value());
+    QVERIFY(shows(headland, plan->headlandWidth));
+    QCOMPARE(f.steps(), 1);
 }
 
 void SetupPanelTest::fieldWithFewerCornersFlagsStartNode()
