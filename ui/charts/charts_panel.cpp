@@ -61,6 +61,9 @@ constexpr qreal kReferenceLine = 1.5; // [px] Shieh's turns, whole-pass headland
 constexpr qreal kPointSize = 9.0;     // [px] a pass end
 constexpr int kNoteMargin = 8;        // [px] around the note under a chart
 constexpr int kChartMargin = 8;       // [px] the chart's own margins
+constexpr int kPageMargin = 4;        // [px] around a tab's controls
+// A chart smaller than this cannot show its axes and legend; the dock scrolls or grows.
+constexpr QSize kSmallestChart(320, 240); // [px]
 
 // A raster export is at least this big, and twice the screen's resolution for print.
 constexpr QSize kSmallestExport(900, 600); // [px]
@@ -190,7 +193,7 @@ void ChartsPanel::buildPage(int tab, const QString &title)
     page->view->setObjectName(QStringLiteral("chartView%1").arg(tab));
     page->view->setRenderHint(QPainter::Antialiasing);
     page->view->setAccessibleName(title);
-    page->view->setMinimumSize(320, 240);
+    page->view->setMinimumSize(kSmallestChart);
     page->note = new QGraphicsTextItem(page->chart);
     page->note->setDefaultTextColor(page->chart->titleBrush().color());
     page->value = new QLabel(page->widget);
@@ -211,7 +214,7 @@ void ChartsPanel::buildPage(int tab, const QString &title)
     page->top->addStretch(1);
     page->top->addWidget(page->save);
     auto *layout = new QVBoxLayout(page->widget);
-    layout->setContentsMargins(4, 4, 4, 4);
+    layout->setContentsMargins(kPageMargin, kPageMargin, kPageMargin, kPageMargin);
     layout->addLayout(page->top);
     layout->addWidget(page->view, 1);
     layout->addWidget(page->value);
@@ -405,9 +408,20 @@ QString ChartsPanel::curveNotes(const std::vector<std::pair<ChartTurn, TurnCurve
             continue;
         told.append(turn);
         const QString why = ProblemText::message(*curve.problem);
-        notes << (curve.exists ? tr("%1: none at α = %2°: %3")
-                                     .arg(turnLabel(turn), locale.toString(curve.problemAngle, 'f', 0), why)
-                               : tr("%1: none for this machine: %2").arg(turnLabel(turn), why));
+        if (!curve.exists) {
+            notes << tr("%1: none for this machine: %2").arg(turnLabel(turn), why);
+            continue;
+        }
+        // Where the curve ends: its last point below the problem, or its first above it.
+        const double first = curve.runs.first().first().x();
+        const double last = curve.runs.last().last().x();
+        if (curve.problemAngle > last)
+            notes << tr("%1: none above α = %2°: %3").arg(turnLabel(turn), locale.toString(last, 'f', 0), why);
+        else if (curve.problemAngle < first)
+            notes << tr("%1: none below α = %2°: %3").arg(turnLabel(turn), locale.toString(first, 'f', 0), why);
+        else
+            notes << tr("%1: none at α = %2°: %3")
+                         .arg(turnLabel(turn), locale.toString(curve.problemAngle, 'f', 0), why);
     }
     return notes.join(QLatin1Char('\n'));
 }

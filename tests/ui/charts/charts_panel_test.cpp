@@ -272,6 +272,19 @@ void ChartsPanelTest::turnChartsFollowTheMachine()
     QVERIFY(!none.ok());
     QVERIFY(panel.noteText(ChartsPanel::TurnLengths).contains(ProblemText::message(none.error())));
 
+    // The oblong pear-shaped turn exists only at small alpha for it: the note says from where not.
+    panel.setLengthTurn(0);
+    double lastOblong = 0.0;
+    for (const double alpha : chartAngles())
+        if (libraryTurn({TurnType::OblongPear, TurnSide::Left}, longDrawbarMachine(), alpha).ok())
+            lastOblong = alpha;
+    QVERIFY(lastOblong > 20.0 && lastOblong < 90.0);
+    const QString above = QStringLiteral("%1: none above α = %2°: ")
+                              .arg(ChartsPanel::turnLabel({TurnType::OblongPear, TurnSide::Left}))
+                              .arg(lastOblong);
+    QVERIFY2(panel.noteText(ChartsPanel::TurnLengths).contains(above), qPrintable(panel.noteText(ChartsPanel::TurnLengths)));
+    panel.setLengthTurn(4);
+
     // Undo brings the machine, and the curve, back.
     document.undoStack()->undo();
     auto *after = qobject_cast<QLineSeries *>(findSeries(panel.chart(ChartsPanel::TurnLengths), key));
