@@ -7,6 +7,8 @@ furrow_add_test(field_view_test SOURCES field_view_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_workbench)
 furrow_add_test(plan_runner_test SOURCES plan_runner_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(plan_drawing_test SOURCES plan_drawing_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(path_view_test SOURCES path_view_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(playback_bar_test SOURCES playback_bar_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIES furrow_workbench)
 furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_workbench)
 target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}"

@@ -8,8 +8,10 @@ qt_add_library(furrow_ui STATIC
     field_painter.h field_painter.cpp
     field_view.h field_view.cpp
     statistics_panel.h statistics_panel.cpp
+    path_overlay.h path_overlay.cpp
+    playback_bar.h playback_bar.cpp
     ../commands/project_commands.h ../commands/project_commands.cpp
 )
 # Includes read "widgets/field_view.h", like "text/problem_text.h".
 target_include_directories(furrow_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(furrow_ui PUBLIC furrow_core furrow_text Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(furrow_ui PUBLIC furrow_core furrow_text Qt6::Widgets Qt6::Concurrent Qt6::Svg)

@@ -3,6 +3,13 @@
 
 #include "widgets/project_document.h"
 
+#include <QBuffer>
+#include <QHelpEvent>
+#include <QImage>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <QToolTip>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -18,6 +25,7 @@ namespace {
 constexpr double kDegreesPerNotch = 15.0;
 constexpr double kEighthsOfDegree = 8.0; // QWheelEvent::angleDelta() is in 1/8 degree
 constexpr double kKeyPanFraction = 0.1;  // of the view's size per arrow key
+constexpr double kToolTipReach = 6.0;    // [px] a tooltip names the piece this near the cursor
 
 } // namespace
 
@@ -88,6 +96,8 @@ void FieldView::onPlanChanged()
     if (plan != drawnPlan_) {
         drawnPlan_ = plan;
         drawing_ = plan ? PlanDrawing(*plan) : PlanDrawing();
+        overlay_.setPlan(plan);
+        emit pathChanged();
     }
     update();
 }
@@ -113,9 +123,7 @@ void FieldView::paintEvent(QPaintEvent *)
     QPainter painter(this);
     const QRectF viewport(rect());
     const Field &field = document_->field();
-    const bool showPlan = pathVisible_ && drawnPlan_;
-    picture_ = painter_.paint(painter, field, showPlan ? &drawing_ : nullptr, !document_->isPlanCurrent(), view_,
-                              viewport);
+    picture_ = paintPicture(painter, viewport, &pathPicture_);
     if (field.boundary.empty()) {
         painter.setPen(painter_.style().mutedText);
         painter.drawText(viewport, Qt::AlignCenter | Qt::TextWordWrap,
@@ -234,6 +242,115 @@ void FieldView::keyPressEvent(QKeyEvent *event)
         return;
     }
     event->accept();
+}
+
+FieldPicture FieldView::paintPicture(QPainter &painter, const QRectF &viewport, PathPicture *path) const
+{
+    const bool showPlan = pathVisible_ && drawnPlan_;
+    const bool outOfDate = !document_->isPlanCurrent();
+    FieldPicture picture =
+        painter_.paint(painter, document_->field(), showPlan ? &drawing_ : nullptr, outOfDate, view_, viewport);
+    PathPicture marks;
+    if (showPlan)
+        marks = overlay_.paint(painter, painter_.style(), outOfDate, view_, viewport);
+    if (path)
+        *path = marks;
+    return picture;
+}
+
+void FieldView::setPassNumbersVisible(bool visible)
+{
+    overlay_.setPassNumbersVisible(visible);
+    update();
+}
+
+void FieldView::setDirectionArrowsVisible(bool visible)
+{
+    overlay_.setDirectionArrowsVisible(visible);
+    update();
+}
+
+void FieldView::setHighlight(PlanHighlight highlight)
+{
+    overlay_.setHighlight(highlight);
+    update();
+}
+
+void FieldView::setPlaybackTime(double seconds)
+{
+    overlay_.setPlaybackTime(seconds);
+    update();
+}
+
+void FieldView::clearPlaybackTime()
+{
+    overlay_.setPlaybackTime(std::nullopt);
+    update();
+}
+
+QString FieldView::pathToolTip(QPointF pixel) const
+{
+    if (!pathVisible_ || !drawnPlan_ || !(view_.scale() > 0.0))
+        return QString();
+    const QPointF metres = view_.toWorld(pixel);
+    return overlay_.toolTip(overlay_.pieceAt(Vec2(metres.x(), metres.y()), kToolTipReach / view_.scale()));
+}
+
+bool FieldView::event(QEvent *event)
+{
+    // Tooltips through QEvent::ToolTip, so that hovering never competes with the mouse
+    // handling of panning and editing.
+    if (event->type() == QEvent::ToolTip) {
+        const auto *help = static_cast<QHelpEvent *>(event);
+        const QString text = pathToolTip(QPointF(help->pos()));
+        if (text.isEmpty()) {
+            QToolTip::hideText();
+            event->ignore();
+        } else {
+            QToolTip::showText(help->globalPos(), text, this);
+        }
+        return true;
+    }
+    return QWidget::event(event);
+}
+
+bool FieldView::exportPng(const QString &fileName, double scale) const
+{
+    if (!(scale > 0.0) || !std::isfinite(scale))
+        return false;
+    QImage image(QSize(int(std::ceil(width() * scale)), int(std::ceil(height() * scale))),
+                 QImage::Format_ARGB32_Premultiplied);
+    if (image.isNull())
+        return false;
+    image.setDevicePixelRatio(scale);
+    {
+        QPainter painter(&image);
+        painter.setFont(font());
+        paintPicture(painter, QRectF(rect()));
+    }
+    // Written whole or not at all: a failed export never leaves half a file behind.
+    QSaveFile file(fileName);
+    return file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit();
+}
+
+bool FieldView::exportSvg(const QString &fileName) const
+{
+    QBuffer buffer;
+    QSvgGenerator generator;
+    generator.setOutputDevice(&buffer);
+    generator.setSize(size());
+    generator.setViewBox(rect());
+    generator.setTitle(document_->field().name.empty() ? tr("Field") : QString::fromStdString(document_->field().name));
+    generator.setDescription(tr("Furrow: the field and the plan's path"));
+    {
+        QPainter painter;
+        if (!painter.begin(&generator))
+            return false;
+        painter.setFont(font());
+        paintPicture(painter, QRectF(rect()));
+    }
+    QSaveFile file(fileName);
+    return file.open(QIODevice::WriteOnly) && file.write(buffer.data()) == buffer.size() && file.commit();
 }
 
 } // namespace furrow

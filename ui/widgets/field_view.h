@@ -4,6 +4,7 @@
 #include "widgets/field_painter.h"
 #include "widgets/view_transform.h"
 
+#include "widgets/path_overlay.h"
 #include "widgets/plan_drawing.h"
 
 #include <QPointF>
@@ -45,6 +46,21 @@ public:
     const PlanDrawing &planDrawing() const { return drawing_; }
     bool isPathVisible() const { return pathVisible_; }
 
+    /// The path's marks (PathOverlay): pass numbers, arrows, highlight, the machine at the
+    /// playback time; what the last paint drew of them, in widget pixels.
+    const PathOverlay &pathOverlay() const { return overlay_; }
+    const PathPicture &pathPicture() const { return pathPicture_; }
+    /// What the tooltip says at a pixel; empty when no piece of the path is near it.
+    QString pathToolTip(QPointF pixel) const;
+    /// The view as shown (field, path and its marks; not the editing marks) into any paint
+    /// device: the one routine for the screen's path and for the exports.
+    FieldPicture paintPicture(QPainter &painter, const QRectF &viewport, PathPicture *path = nullptr) const;
+    /// The view as a PNG of the widget's size times `scale`; false (and the file untouched)
+    /// when it cannot be written.
+    bool exportPng(const QString &fileName, double scale = 2.0) const;
+    /// The view as an SVG drawing; false (and the file untouched) when it cannot be written.
+    bool exportSvg(const QString &fileName) const;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -55,12 +71,21 @@ public slots:
     /// Zooms by `factor` keeping the world point under `pixel` in place.
     void zoomAt(QPointF pixel, double factor);
     void setPathVisible(bool visible);
+    void setPassNumbersVisible(bool visible);
+    void setDirectionArrowsVisible(bool visible);
+    /// Marks a turn or a pass of the plan (PlanHighlight::turn(i), ::pass(i), {} for none).
+    void setHighlight(furrow::PlanHighlight highlight);
+    /// Shows the tractor and its implement at this time of the plan. [s]
+    void setPlaybackTime(double seconds);
+    void clearPlaybackTime();
 
 signals:
     /// The cursor is over the view at this point of the local plane. [m]
     void cursorMoved(QPointF metres);
     void cursorLeft();
     void viewTransformChanged();
+    /// A different plan is drawn (its timeline, passes and turns may differ).
+    void pathChanged();
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -72,6 +97,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
+    bool event(QEvent *event) override;
 
 private:
     void onProjectReplaced();
@@ -89,6 +115,8 @@ private:
     std::shared_ptr<const Plan> drawnPlan_; ///< the plan drawing_ was built from
     PlanDrawing drawing_;
     bool pathVisible_ {true};
+    PathOverlay overlay_;
+    PathPicture pathPicture_;
 };
 
 } // namespace furrow

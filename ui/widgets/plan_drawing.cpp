@@ -19,7 +19,9 @@ bool isFinite(const Vec2 &p) { return std::isfinite(p.x()) && std::isfinite(p.y(
 
 QPointF toQPointF(const Vec2 &p) { return {p.x(), p.y()}; }
 
-void addPiece(QPainterPath &path, const PathPiece &piece)
+} // namespace
+
+void PlanDrawing::addPiece(QPainterPath &path, const PathPiece &piece)
 {
     const QPointF start = toQPointF(piece.start);
     const QPointF end = toQPointF(piece.end());
@@ -42,7 +44,11 @@ void addPiece(QPainterPath &path, const PathPiece &piece)
     path.arcTo(circle, -degrees(startAngle), -degrees(sweep));
 }
 
-} // namespace
+bool PlanDrawing::isDrawable(const PathPiece &piece)
+{
+    return isFinite(piece.start) && std::isfinite(piece.heading) && std::isfinite(piece.length)
+        && std::isfinite(piece.curvature) && piece.length > 0.0;
+}
 
 PlanDrawing::Stroke PlanDrawing::strokeOf(const PathPiece &piece)
 {
@@ -60,11 +66,12 @@ PlanDrawing::Stroke PlanDrawing::strokeOf(const PathPiece &piece)
 
 PlanDrawing::PlanDrawing(const Plan &plan)
 {
-    for (const PathPiece &piece : plan.pieces) {
-        if (!isFinite(piece.start) || !std::isfinite(piece.heading) || !std::isfinite(piece.length)
-            || !std::isfinite(piece.curvature) || piece.length <= 0.0)
+    for (std::size_t i = 0; i < plan.pieces.size(); ++i) {
+        const PathPiece &piece = plan.pieces[i];
+        if (!isDrawable(piece))
             continue;
         addPiece(strokes_[std::size_t(strokeOf(piece))], piece);
+        drawnPieces_.push_back(int(i));
         ++pieceCount_;
     }
     for (const QPainterPath &path : strokes_)

@@ -7,6 +7,7 @@
 #include <QRectF>
 
 #include <array>
+#include <vector>
 
 namespace furrow {
 
@@ -42,8 +43,16 @@ public:
 
     /// Which stroke a piece belongs to.
     static Stroke strokeOf(const PathPiece &piece);
+    /// Whether a piece can be drawn (finite and longer than zero).
+    static bool isDrawable(const PathPiece &piece);
+    /// Adds one piece to a path as the strokes hold it (exact arcs), continuing the path's
+    /// last subpath when the piece starts where it ended.
+    static void addPiece(QPainterPath &path, const PathPiece &piece);
+    /// The indices into Plan::pieces of every piece the strokes hold, in order.
+    const std::vector<int> &drawnPieces() const { return drawnPieces_; }
 
 private:
+    std::vector<int> drawnPieces_;
     std::array<QPainterPath, kStrokeCount> strokes_;
     QPainterPath unworked_;
     int pieceCount_ {0};

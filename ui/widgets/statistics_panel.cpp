@@ -25,11 +25,16 @@ constexpr int kSecondsPerHour = 3600;
 constexpr double kSmallestAreaShown = 0.01;
 
 constexpr int kKeyRole = Qt::UserRole;
+constexpr int kItemRole = Qt::UserRole + 1;
+// The figures take this share of the panel's height, the list of passes and turns the rest.
+constexpr int kFiguresStretch = 3;
+constexpr int kItemsStretch = 2;
 
 } // namespace
 
 StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
-    : QWidget(parent), document_(document), status_(new QLabel(this)), tree_(new QTreeWidget(this))
+    : QWidget(parent), document_(document), status_(new QLabel(this)), tree_(new QTreeWidget(this)),
+      items_(new QTreeWidget(this))
 {
     status_->setObjectName(QStringLiteral("planStatus"));
     status_->setWordWrap(true);
@@ -41,19 +46,37 @@ StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
     tree_->setColumnCount(2);
     tree_->setHeaderLabels({tr("Figure"), tr("Value")});
     tree_->setRootIsDecorated(false);
-    tree_->setUniformRowHeights(true);
     tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    // The figures always show whole; a label too long for a narrow dock is elided.
+    // The figures always show whole, and so do the labels: in a narrow dock (or a longer
+    // language) they wrap onto more lines rather than being cut.
+    tree_->setUniformRowHeights(false);
+    tree_->setWordWrap(true);
+    tree_->setTextElideMode(Qt::ElideNone);
     tree_->header()->setStretchLastSection(false);
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-    tree_->setTextElideMode(Qt::ElideMiddle);
     tree_->setAccessibleName(tr("Plan figures"));
+
+    items_->setObjectName(QStringLiteral("planItems"));
+    items_->setColumnCount(3);
+    items_->setHeaderLabels({tr("Pass or turn"), tr("Length"), tr("Time")});
+    items_->setRootIsDecorated(false);
+    items_->setUniformRowHeights(false);
+    items_->setWordWrap(true);
+    items_->setTextElideMode(Qt::ElideNone);
+    items_->setSelectionMode(QAbstractItemView::SingleSelection);
+    items_->header()->setStretchLastSection(false);
+    items_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    items_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    items_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    items_->setAccessibleName(tr("Passes and turns"));
+    connect(items_, &QTreeWidget::itemSelectionChanged, this, &StatisticsPanel::onItemSelectionChanged);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(status_);
-    layout->addWidget(tree_, 1);
+    layout->addWidget(tree_, kFiguresStretch);
+    layout->addWidget(items_, kItemsStretch);
 
     connect(document_, &ProjectDocument::planStarted, this, &StatisticsPanel::refresh);
     connect(document_, &ProjectDocument::planReady, this, &StatisticsPanel::refresh);
@@ -149,6 +172,118 @@ QString StatisticsPanel::unworkedReasonKey(UnworkedArea::Reason reason)
         return QStringLiteral("unexplained");
     }
     return QStringLiteral("other");
+}
+
+QString StatisticsPanel::turnReasonText(TurnReason reason)
+{
+    switch (reason) {
+    case TurnReason::Restricted:
+        return tr("The plan settings restrict the turns to this one.");
+    case TurnReason::RuleU:
+        return tr("Shieh's rule 4: the turning radius is at most half the pass spacing, so a U turn.");
+    case TurnReason::RuleOmega:
+        return tr("Shieh's rule 4: no U turn fits between the passes and the headland is wide enough for an Ω "
+                  "turn.");
+    case TurnReason::RuleReverse:
+        return tr("Shieh's rule 4: no U turn fits between the passes and the headland is too narrow for an Ω "
+                  "turn, so a reverse turn.");
+    case TurnReason::RoomForAlpha:
+        return tr("Shieh's rule 3: there is room for the α turn's loop on both sides of the corner.");
+    case TurnReason::NoRoomDelta:
+        return tr("Shieh's rule 3: no room for the α turn's loop, so a Δ turn.");
+    case TurnReason::OutermostLoop:
+        return tr("Shieh's rule 3: the corners of the outermost loop use the sequence of Fig. 1.");
+    case TurnReason::Fastest:
+        return tr("The fastest of the turns that fit (turn policy “fastest”).");
+    case TurnReason::FallbackFits:
+        return tr("The rule's turn leaves the field here; this is the quickest turn that stays inside.");
+    case TurnReason::ShallowCorner:
+        return tr("A corner under 3°: a plain curve; the sliver it leaves is reported as unworked.");
+    }
+    return QString();
+}
+
+QString StatisticsPanel::turnTitle(const Plan &plan, int turn)
+{
+    if (turn < 0 || std::size_t(turn) >= plan.turns.size())
+        return QString();
+    const PlanTurn &t = plan.turns[std::size_t(turn)];
+    const QString name = ProblemText::turnName(furrow::name(t.type));
+    const QLocale locale;
+    if (t.pass >= 0)
+        return tr("Turn %1: %2 at the end of pass %3")
+            .arg(locale.toString(turn + 1), name, locale.toString(t.pass + 1));
+    if (t.loop >= 0)
+        return tr("Turn %1: %2 on loop %3").arg(locale.toString(turn + 1), name, locale.toString(t.loop + 1));
+    return tr("Turn %1: %2").arg(locale.toString(turn + 1), name);
+}
+
+QString StatisticsPanel::passTitle(const Plan &plan, int pass)
+{
+    const QLocale locale;
+    return tr("Pass %1 of %2").arg(locale.toString(pass + 1), locale.toString(qsizetype(plan.passes.size())));
+}
+
+void StatisticsPanel::fillItems(const Plan &plan)
+{
+    const QLocale locale;
+    const QSignalBlocker blocker(items_);
+    items_->clear();
+    const auto add = [this](const QString &title, const QString &length, const QString &time, PlanHighlight item,
+                            const QString &toolTip) {
+        auto *row = new QTreeWidgetItem(items_, {title, length, time});
+        row->setData(0, kItemRole, QVariant::fromValue(item));
+        row->setToolTip(0, toolTip.isEmpty() ? title : toolTip);
+        row->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
+        row->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
+    };
+    // In driving order: every pass before the turn at its end.
+    std::size_t nextPass = 0;
+    const auto addPassesUpTo = [&](std::size_t last) {
+        for (; nextPass <= last && nextPass < plan.passes.size(); ++nextPass) {
+            const PlanPass &pass = plan.passes[nextPass];
+            add(passTitle(plan, int(nextPass)), lengthText((pass.end - pass.start).norm(), locale), QString(),
+                PlanHighlight::pass(int(nextPass)), QString());
+        }
+    };
+    for (std::size_t t = 0; t < plan.turns.size(); ++t) {
+        const PlanTurn &turn = plan.turns[t];
+        if (turn.pass >= 0)
+            addPassesUpTo(std::size_t(turn.pass));
+        add(turnTitle(plan, int(t)), lengthText(turn.length, locale), durationText(turn.time, locale),
+            PlanHighlight::turn(int(t)), turnTitle(plan, int(t)) + QLatin1Char('\n') + turnReasonText(turn.reason));
+    }
+    addPassesUpTo(plan.passes.size());
+}
+
+QList<PlanHighlight> StatisticsPanel::listedItems() const
+{
+    QList<PlanHighlight> result;
+    for (int i = 0; i < items_->topLevelItemCount(); ++i)
+        result << items_->topLevelItem(i)->data(0, kItemRole).value<PlanHighlight>();
+    return result;
+}
+
+void StatisticsPanel::onItemSelectionChanged()
+{
+    const QList<QTreeWidgetItem *> selected = items_->selectedItems();
+    emit highlightRequested(selected.isEmpty() ? PlanHighlight {}
+                                               : selected.front()->data(0, kItemRole).value<PlanHighlight>());
+}
+
+void StatisticsPanel::selectItem(PlanHighlight item)
+{
+    // Selected from outside (the view): no request back.
+    const QSignalBlocker blocker(items_);
+    for (int i = 0; i < items_->topLevelItemCount(); ++i) {
+        QTreeWidgetItem *row = items_->topLevelItem(i);
+        if (row->data(0, kItemRole).value<PlanHighlight>() == item) {
+            items_->setCurrentItem(row);
+            items_->scrollToItem(row);
+            return;
+        }
+    }
+    items_->clearSelection();
 }
 
 QTreeWidgetItem *StatisticsPanel::addSection(const QString &title)
@@ -274,6 +409,7 @@ void StatisticsPanel::fill(const Plan &plan)
                                           ProblemText::message(warning), QString());
             row->setFirstColumnSpanned(true);
             row->setToolTip(0, ProblemText::message(warning));
+            row->setTextAlignment(0, Qt::AlignLeft | Qt::AlignVCenter);
         }
     }
 }
@@ -283,10 +419,13 @@ void StatisticsPanel::refresh()
     const std::shared_ptr<const Plan> plan = document_->plan();
     if (plan != shown_) {
         shown_ = plan;
-        if (plan)
+        if (plan) {
             fill(*plan);
-        else
+            fillItems(*plan);
+        } else {
             tree_->clear();
+            items_->clear();
+        }
     }
     current_ = plan && document_->isPlanCurrent();
 
@@ -312,9 +451,10 @@ void StatisticsPanel::refresh()
 
     // Greyed while out of date; the disabled text colour keeps the figures readable.
     const QBrush text = palette().brush(current_ ? QPalette::Active : QPalette::Disabled, QPalette::Text);
-    for (QTreeWidgetItemIterator it(tree_); *it; ++it)
-        for (int column = 0; column < tree_->columnCount(); ++column)
-            (*it)->setForeground(column, text);
+    for (QTreeWidget *tree : {tree_, items_})
+        for (QTreeWidgetItemIterator it(tree); *it; ++it)
+            for (int column = 0; column < tree->columnCount(); ++column)
+                (*it)->setForeground(column, text);
 }
 
 } // namespace furrow

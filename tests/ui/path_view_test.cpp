@@ -1,0 +1,434 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The path view (FieldView with its PathOverlay): every piece of the plan drawn; pass numbers
+// and driving-direction arrows, one per pass of the plan, pointing the way the pass is
+// driven; the tooltip names the piece under the cursor as the plan has it (pass, turn type
+// and reason, lengths, times); the selected turn or pass highlighted where its pieces are;
+// the tractor drawn where core's Timeline puts it; PNG and SVG exports that read back.
+#include "model/presets.h"
+#include "stats/timeline.h"
+#include "text/problem_text.h"
+#include "widgets/field_view.h"
+#include "widgets/project_document.h"
+#include "widgets/statistics_panel.h"
+
+#include <QHelpEvent>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolTip>
+#include <QTreeWidget>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+using namespace furrow;
+
+namespace {
+
+constexpr double kPixel = 1.0; // [px]
+
+double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+QPointF toQPointF(const Vec2 &p) { return {p.x(), p.y()}; }
+
+// Shieh's Table 2 rectangle, return method: passes, U or reverse turns between them.
+Project rectangleProject(ReturnTurns turns)
+{
+    Project project;
+    const Preset preset = shiehPreset();
+    project.machine = preset.machine;
+    project.settings = preset.settings;
+    project.settings.method = Method::Return;
+    project.settings.returnTurns = turns;
+    project.field.name = "rectangle";
+    project.field.boundary = {{25, 25}, {205, 25}, {205, 145}, {25, 145}};
+    return project;
+}
+
+} // namespace
+
+class PathViewTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void drawsEveryPiece();
+    void passNumbersAndArrows();
+    void passNumbersLeaveOutWhatWouldOverlap();
+    void toolTipNamesThePieceUnderTheCursor();
+    void highlightsTheSelectedTurnOrPass();
+    void figuresListSelectsTheHighlight();
+    void tractorFollowsTheTimeline();
+    void exportsPngAndSvg();
+
+private:
+    void load(ReturnTurns turns);
+
+    std::unique_ptr<ProjectDocument> document_;
+    std::unique_ptr<FieldView> view_;
+    std::shared_ptr<const Plan> plan_;
+};
+
+void PathViewTest::initTestCase()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("FurrowTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("furrow-test-path-view"));
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+}
+
+void PathViewTest::init()
+{
+    document_ = std::make_unique<ProjectDocument>();
+    view_ = std::make_unique<FieldView>(document_.get());
+    view_->resize(1000, 760);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    load(ReturnTurns::Reverse);
+}
+
+void PathViewTest::load(ReturnTurns turns)
+{
+    QSignalSpy changed(view_.get(), &FieldView::pathChanged);
+    document_->setProject(rectangleProject(turns), QString());
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    plan_ = document_->plan();
+    QVERIFY(plan_);
+    QVERIFY(document_->isPlanCurrent());
+    QVERIFY(changed.count() >= 1);
+    QVERIFY(plan_->passes.size() >= 10);
+    QVERIFY(plan_->turns.size() >= 9);
+    view_->repaint();
+}
+
+void PathViewTest::cleanup()
+{
+    view_.reset();
+    document_.reset();
+    plan_.reset();
+}
+
+void PathViewTest::drawsEveryPiece()
+{
+    // One element of the drawing for every piece of the plan that has a length, in order.
+    std::vector<int> drawable;
+    for (std::size_t i = 0; i < plan_->pieces.size(); ++i)
+        if (plan_->pieces[i].length > 0.0)
+            drawable.push_back(int(i));
+    QCOMPARE(view_->planDrawing().drawnPieces(), drawable);
+    QCOMPARE(view_->picture().pathPieces, int(drawable.size()));
+    // The overlay's pieces are the plan's: the timeline has one entry per piece.
+    QCOMPARE(view_->pathOverlay().timeline().entries().size(), plan_->pieces.size());
+}
+
+void PathViewTest::passNumbersAndArrows()
+{
+    QVERIFY(view_->pathPicture().passNumbers.isEmpty());
+    QVERIFY(view_->pathPicture().arrows.isEmpty());
+    view_->setPassNumbersVisible(true);
+    view_->setDirectionArrowsVisible(true);
+    view_->repaint();
+    const PathPicture &picture = view_->pathPicture();
+    const int passes = int(plan_->passes.size());
+    QList<int> numbers, indices;
+    for (int i = 0; i < passes; ++i) {
+        numbers << i + 1;
+        indices << i;
+    }
+    QCOMPARE(picture.passNumbers, numbers);
+    QCOMPARE(picture.passNumbersHidden, 0);
+    QCOMPARE(picture.arrowPasses, indices);
+    QCOMPARE(picture.arrows.size(), passes);
+    const ViewTransform &view = view_->viewTransform();
+    for (int i = 0; i < passes; ++i) {
+        const PlanPass &pass = plan_->passes[std::size_t(i)];
+        const QPointF a = view.toScreen(toQPointF(pass.start));
+        const QPointF b = view.toScreen(toQPointF(pass.end));
+        // The arrow sits on the pass and its tip points from the start to the end.
+        const QPolygonF &arrow = picture.arrows[i];
+        const QPointF base = (arrow[1] + arrow[2]) / 2.0;
+        const QPointF pointing = arrow[0] - base;
+        const QPointF along = b - a;
+        QVERIFY2(pointing.x() * along.x() + pointing.y() * along.y() > 0.0, qPrintable(QString::number(i)));
+        QVERIFY(std::abs((along.x() * (arrow[0].y() - a.y()) - along.y() * (arrow[0].x() - a.x()))
+                         / std::hypot(along.x(), along.y()))
+                <= kPixel);
+        // Each number near its pass's start.
+        QVERIFY(distance(picture.passNumberBoxes[i].center(), a) < distance(picture.passNumberBoxes[i].center(), b));
+    }
+    view_->setPassNumbersVisible(false);
+    view_->setDirectionArrowsVisible(false);
+    view_->repaint();
+    QVERIFY(view_->pathPicture().passNumbers.isEmpty());
+    QVERIFY(view_->pathPicture().arrows.isEmpty());
+}
+
+void PathViewTest::passNumbersLeaveOutWhatWouldOverlap()
+{
+    view_->setPassNumbersVisible(true);
+    view_->setDirectionArrowsVisible(true);
+    view_->resize(260, 200);
+    view_->fitToField();
+    view_->repaint();
+    const PathPicture &picture = view_->pathPicture();
+    // Too small for every number: those drawn do not overlap, and none is lost uncounted.
+    QCOMPARE(picture.passNumbers.size() + picture.passNumbersHidden, int(plan_->passes.size()));
+    QVERIFY(picture.passNumbersHidden > 0);
+    for (int i = 0; i < picture.passNumberBoxes.size(); ++i)
+        for (int j = i + 1; j < picture.passNumberBoxes.size(); ++j)
+            QVERIFY(!picture.passNumberBoxes[i].intersects(picture.passNumberBoxes[j]));
+    // Arrows too small to tell apart are left out rather than run together.
+    const double spacing = plan_->machine.passSpacing * view_->viewTransform().scale();
+    QCOMPARE(picture.arrows.isEmpty(), spacing * 0.8 < PathOverlay::kSmallestArrow);
+}
+
+void PathViewTest::toolTipNamesThePieceUnderTheCursor()
+{
+    const ViewTransform &view = view_->viewTransform();
+    const Timeline timeline(plan_->pieces, plan_->machine);
+    const QLocale locale;
+    int workChecked = 0, turnChecked = 0;
+    for (std::size_t i = 0; i < plan_->pieces.size(); ++i) {
+        const PathPiece &piece = plan_->pieces[i];
+        // Long pieces only: a short one's middle lies within a pixel of its neighbours.
+        if (piece.length * view.scale() < 40.0)
+            continue;
+        const QPointF pixel = view.toScreen(toQPointF(piece.pointAt(piece.length / 2.0)));
+        const QString text = view_->pathToolTip(pixel);
+        QVERIFY2(text.contains(StatisticsPanel::lengthText(piece.length, locale)), qPrintable(text));
+        QVERIFY(text.contains(StatisticsPanel::durationText(timeline.entries()[i].duration, locale)));
+        if (piece.kind == PieceKind::Work) {
+            // The pass whose line the piece lies on.
+            int pass = -1;
+            for (std::size_t p = 0; p < plan_->passes.size(); ++p) {
+                const Vec2 d = plan_->passes[p].end - plan_->passes[p].start;
+                if (std::abs(cross(d.normalized(), piece.start - plan_->passes[p].start)) < 1e-3)
+                    pass = int(p);
+            }
+            if (pass >= 0) {
+                QVERIFY2(text.contains(StatisticsPanel::passTitle(*plan_, pass)), qPrintable(text));
+                ++workChecked;
+            } else {
+                // Not a pass: the headland loop the plan drives around the passes.
+                QVERIFY(piece.group >= 0 && std::size_t(piece.group) < plan_->loops.size());
+                QVERIFY2(text.contains(QStringLiteral("headland loop %1").arg(piece.group + 1)), qPrintable(text));
+            }
+        }
+    }
+    QVERIFY(workChecked >= int(plan_->passes.size()));
+
+    // Zoomed in on a turn, each of its pieces is named with its turn.
+    const PlanTurn &middle = plan_->turns[plan_->turns.size() / 2];
+    view_->zoomAt(view.toScreen(toQPointF(middle.at)), 12.0);
+    view_->repaint();
+    for (std::size_t i = 0; i < plan_->pieces.size(); ++i) {
+        const PathPiece &piece = plan_->pieces[i];
+        const QPointF pixel = view.toScreen(toQPointF(piece.pointAt(piece.length / 2.0)));
+        if (piece.kind != PieceKind::Turn || piece.length * view.scale() < 40.0 || !view_->rect().contains(pixel.toPoint()))
+            continue;
+        const QString text = view_->pathToolTip(pixel);
+        QVERIFY2(text.contains(StatisticsPanel::lengthText(piece.length, locale)), qPrintable(text));
+        {
+            const PlanTurn &turn = plan_->turns[std::size_t(piece.group)];
+            QVERIFY(int(i) >= turn.firstPiece && int(i) < turn.firstPiece + turn.pieceCount);
+            QVERIFY(text.contains(ProblemText::turnName(name(turn.type))));
+            QVERIFY(text.contains(StatisticsPanel::turnReasonText(turn.reason)));
+            QVERIFY(text.contains(StatisticsPanel::durationText(turn.time, locale)));
+            QVERIFY(text.contains(piece.gear == Gear::Reverse ? QStringLiteral("reversing") : QStringLiteral("forward")));
+            ++turnChecked;
+        }
+    }
+    QVERIFY(turnChecked > 0);
+    view_->fitToField();
+    view_->repaint();
+    // Away from the path, no tooltip.
+    QVERIFY(view_->pathToolTip(QPointF(2.0, 2.0)).isEmpty());
+
+    // Through the event a hovering user sends.
+    const PathPiece &first = plan_->pieces.front();
+    const QPoint at = view.toScreen(toQPointF(first.pointAt(first.length / 2.0))).toPoint();
+    QHelpEvent help(QEvent::ToolTip, at, view_->mapToGlobal(at));
+    QApplication::sendEvent(view_.get(), &help);
+    QTRY_COMPARE(QToolTip::text(), view_->pathToolTip(QPointF(at)));
+    QVERIFY(!QToolTip::text().isEmpty());
+}
+
+void PathViewTest::highlightsTheSelectedTurnOrPass()
+{
+    const ViewTransform &view = view_->viewTransform();
+    QVERIFY(view_->pathPicture().highlightedPieces.isEmpty());
+    const int turnIndex = int(plan_->turns.size() / 2);
+    const PlanTurn &turn = plan_->turns[std::size_t(turnIndex)];
+    view_->setHighlight(PlanHighlight::turn(turnIndex));
+    view_->repaint();
+    QList<int> expected;
+    for (int i = turn.firstPiece; i < turn.firstPiece + turn.pieceCount; ++i)
+        if (plan_->pieces[std::size_t(i)].length > 0.0)
+            expected << i;
+    QCOMPARE(view_->pathPicture().highlightedPieces, expected);
+    // The highlight is where the turn is.
+    const QRectF bounds = view_->pathPicture().highlightBounds;
+    for (const int i : expected) {
+        const PathPiece &piece = plan_->pieces[std::size_t(i)];
+        for (const double s : {0.0, piece.length / 2.0, piece.length})
+            QVERIFY(bounds.contains(view.toScreen(toQPointF(piece.pointAt(s)))));
+    }
+    QVERIFY(bounds.width() < view.toScreen(QRectF(25, 25, 180, 120)).width() / 2.0);
+
+    const int passIndex = 3;
+    view_->setHighlight(PlanHighlight::pass(passIndex));
+    view_->repaint();
+    const QList<int> pieces = view_->pathPicture().highlightedPieces;
+    QVERIFY(!pieces.isEmpty());
+    const PlanPass &pass = plan_->passes[std::size_t(passIndex)];
+    double length = 0.0;
+    for (const int i : pieces) {
+        QCOMPARE(plan_->pieces[std::size_t(i)].kind, PieceKind::Work);
+        length += plan_->pieces[std::size_t(i)].length;
+    }
+    // The pass's working pieces run from where it is lowered to where it is lifted.
+    QVERIFY(std::abs(length - (pass.end - pass.start).norm()) <= 2.0 * plan_->machine.kinematicLength + 1e-6);
+    QVERIFY(view_->pathPicture().highlightBounds.adjusted(-kPixel, -kPixel, kPixel, kPixel)
+                .contains(view.toScreen(toQPointF((pass.start + pass.end) / 2.0))));
+
+    // Out of the plan: nothing, and no crash.
+    view_->setHighlight(PlanHighlight::turn(int(plan_->turns.size())));
+    view_->repaint();
+    QVERIFY(view_->pathPicture().highlightedPieces.isEmpty());
+    QCOMPARE(view_->pathOverlay().highlight(), PlanHighlight {});
+}
+
+void PathViewTest::figuresListSelectsTheHighlight()
+{
+    StatisticsPanel panel(document_.get());
+    panel.resize(400, 700);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    connect(&panel, &StatisticsPanel::highlightRequested, view_.get(), &FieldView::setHighlight);
+    // Every pass and every turn listed once, in driving order.
+    const QList<PlanHighlight> listed = panel.listedItems();
+    QCOMPARE(listed.size(), int(plan_->passes.size() + plan_->turns.size()));
+    int lastPass = -1, lastTurn = -1;
+    for (const PlanHighlight &item : listed) {
+        if (item.kind == PlanHighlight::Kind::Pass) {
+            QCOMPARE(item.index, lastPass + 1);
+            lastPass = item.index;
+        } else {
+            QCOMPARE(item.kind, PlanHighlight::Kind::Turn);
+            QCOMPARE(item.index, lastTurn + 1);
+            lastTurn = item.index;
+            // A pass-end turn comes right after its pass.
+            if (plan_->turns[std::size_t(item.index)].pass >= 0)
+                QCOMPARE(plan_->turns[std::size_t(item.index)].pass, lastPass);
+        }
+    }
+    // Clicking a turn's row highlights that turn in the view.
+    QSignalSpy requested(&panel, &StatisticsPanel::highlightRequested);
+    QTreeWidget *items = panel.planItems();
+    QCOMPARE(items->objectName(), QStringLiteral("planItems"));
+    const int row = 3;
+    const QRect rect = items->visualItemRect(items->topLevelItem(row));
+    QTest::mouseClick(items->viewport(), Qt::LeftButton, Qt::NoModifier, rect.center());
+    QCOMPARE(requested.count(), 1);
+    const PlanHighlight clicked = requested.takeFirst().at(0).value<PlanHighlight>();
+    QCOMPARE(clicked, listed[row]);
+    view_->repaint();
+    QCOMPARE(view_->pathOverlay().highlight(), listed[row]);
+    QVERIFY(!view_->pathPicture().highlightedPieces.isEmpty());
+    // Keyboard: Down moves to the next row and its highlight.
+    QTest::keyClick(items, Qt::Key_Down);
+    QCOMPARE(view_->pathOverlay().highlight(), listed[row + 1]);
+    // Selecting from outside does not ask back.
+    panel.selectItem(listed[0]);
+    QCOMPARE(requested.count(), 1);
+    QCOMPARE(items->currentItem(), items->topLevelItem(0));
+}
+
+void PathViewTest::tractorFollowsTheTimeline()
+{
+    const Timeline timeline(plan_->pieces, plan_->machine);
+    QVERIFY(std::abs(timeline.totalTime() - plan_->statistics.totalTime) <= 1e-6);
+    QVERIFY(!view_->pathPicture().machineDrawn);
+    const ViewTransform &view = view_->viewTransform();
+    const double scale = view.scale();
+    for (const double share : {0.0, 0.1, 0.37, 0.5, 0.81, 1.0}) {
+        const double t = share * timeline.totalTime();
+        view_->setPlaybackTime(t);
+        view_->repaint();
+        const PathPicture &picture = view_->pathPicture();
+        QVERIFY(picture.machineDrawn);
+        // Where the plan's own pieces put the tractor at t.
+        const int index = timeline.entryAt(t);
+        const Timeline::Entry &entry = timeline.entries()[std::size_t(index)];
+        const PathPiece &piece = plan_->pieces[std::size_t(index)];
+        const double along = std::clamp((t - entry.moveBegin()) * entry.speed, 0.0, piece.length);
+        const QPointF expected = view.toScreen(toQPointF(piece.pointAt(along)));
+        QVERIFY2(distance(picture.machineAt, expected) <= 1e-6,
+                 qPrintable(QStringLiteral("%1 s: %2,%3 vs %4,%5").arg(t).arg(picture.machineAt.x())
+                                .arg(picture.machineAt.y()).arg(expected.x()).arg(expected.y())));
+        // The tractor and the implement drawn at the machine's size.
+        QCOMPARE(picture.tractor.size(), 4);
+        QVERIFY(std::abs(distance(picture.tractor[0], picture.tractor[1]) - plan_->machine.tractorLength * scale) <= 1e-6);
+        QVERIFY(std::abs(distance(picture.tractor[0], picture.tractor[3]) - plan_->machine.tractorWidth * scale) <= 1e-6);
+        QVERIFY(std::abs(distance(picture.implement[0], picture.implement[3]) - plan_->machine.implementWidth * scale)
+                <= 1e-6);
+    }
+    // At the end, at the path's end.
+    view_->setPlaybackTime(plan_->statistics.totalTime);
+    view_->repaint();
+    QVERIFY(distance(view_->pathPicture().machineAt, view.toScreen(toQPointF(plan_->pieces.back().end()))) <= 1e-6);
+    view_->clearPlaybackTime();
+    view_->repaint();
+    QVERIFY(!view_->pathPicture().machineDrawn);
+}
+
+void PathViewTest::exportsPngAndSvg()
+{
+    view_->setPassNumbersVisible(true);
+    view_->setDirectionArrowsVisible(true);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString png = dir.filePath(QStringLiteral("view.png"));
+    QVERIFY(view_->exportPng(png, 2.0));
+    QImage image;
+    QVERIFY(image.load(png));
+    QCOMPARE(image.size(), view_->size() * 2);
+    // The path's colour is in it (the work stroke).
+    const QColor work = FieldStyle().work;
+    bool pathSeen = false;
+    for (int y = 0; y < image.height() && !pathSeen; y += 2)
+        for (int x = 0; x < image.width() && !pathSeen; x += 2)
+            pathSeen = QColor(image.pixel(x, y)) == work;
+    QVERIFY(pathSeen);
+
+    const QString svg = dir.filePath(QStringLiteral("view.svg"));
+    QVERIFY(view_->exportSvg(svg));
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&file);
+    int paths = 0;
+    QString root;
+    while (!xml.atEnd()) {
+        if (xml.readNext() == QXmlStreamReader::StartElement) {
+            if (root.isEmpty())
+                root = xml.name().toString();
+            if (xml.name() == QLatin1String("path"))
+                ++paths;
+        }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QCOMPARE(root, QStringLiteral("svg"));
+    QVERIFY(paths >= plan_->passes.size());
+
+    // Where it cannot be written: false, and nothing is left behind.
+    const QString nowhere = dir.filePath(QStringLiteral("missing/view.png"));
+    QVERIFY(!view_->exportPng(nowhere));
+    QVERIFY(!view_->exportSvg(dir.filePath(QStringLiteral("missing/view.svg"))));
+    QVERIFY(!QFileInfo::exists(nowhere));
+}
+
+QTEST_MAIN(PathViewTest)
+#include "path_view_test.moc"

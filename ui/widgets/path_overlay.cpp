@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/path_overlay.h"
+
+#include "geometry/piece_distance.h"
+#include "widgets/plan_drawing.h"
+#include "widgets/statistics_panel.h"
+
+#include <QFontMetricsF>
+#include <QLocale>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace furrow {
+
+namespace {
+
+// A working piece drives a pass when its middle lies on the pass's line within this. [m]
+constexpr double kOnPassTolerance = 1e-3;
+// Where along a pass its number sits: near the start, so that neighbouring passes, driven
+// the other way, have theirs at the other end. [fraction of the pass]
+constexpr double kNumberPosition = 0.1;
+constexpr double kLabelPadding = 2.0;     // [px]
+constexpr double kArrowHalfWidth = 0.45;  // of the arrow's length
+constexpr double kArrowSpacingShare = 0.8; // an arrow at most this share of the pass spacing
+constexpr int kHighlightAlpha = 150;
+constexpr int kFootprintAlpha = 110;
+
+// Fixed "paper" colours, as FieldStyle's: a warm yellow that no stroke of the path uses,
+// and a tractor red.
+QColor highlightColour() { return {0xf2, 0xc1, 0x1d}; }
+QColor tractorColour() { return {0xc0, 0x39, 0x2b}; }
+
+QPointF toQPointF(const Vec2 &p) { return {p.x(), p.y()}; }
+
+double pointToLine(const Vec2 &p, const Vec2 &a, const Vec2 &b)
+{
+    const Vec2 d = b - a;
+    const double length = d.norm();
+    return length > 0.0 ? std::abs(cross(d, p - a)) / length : (p - a).norm();
+}
+
+QPolygonF onScreen(const std::vector<Vec2> &points, const ViewTransform &view)
+{
+    QPolygonF polygon;
+    for (const Vec2 &p : points)
+        polygon << view.toScreen(toQPointF(p));
+    return polygon;
+}
+
+std::vector<Vec2> rectangle(const Vec2 &rearCentre, const Vec2 &forward, double length, double width)
+{
+    const Vec2 side = leftNormal(forward) * (width / 2.0);
+    const Vec2 front = rearCentre + forward * length;
+    return {rearCentre - side, front - side, front + side, rearCentre + side};
+}
+
+} // namespace
+
+void PathOverlay::setPlan(std::shared_ptr<const Plan> plan)
+{
+    plan_ = std::move(plan);
+    timeline_ = plan_ ? Timeline(plan_->pieces, plan_->machine) : Timeline();
+    passOfPiece_.assign(plan_ ? plan_->pieces.size() : 0, -1);
+    if (plan_) {
+        // The planner numbers a working piece's group by its pass (or its loop): a piece is
+        // the pass's when it lies on the pass's line.
+        for (std::size_t i = 0; i < plan_->pieces.size(); ++i) {
+            const PathPiece &piece = plan_->pieces[i];
+            if (piece.kind != PieceKind::Work || piece.isArc() || piece.group < 0
+                || std::size_t(piece.group) >= plan_->passes.size())
+                continue;
+            const PlanPass &pass = plan_->passes[std::size_t(piece.group)];
+            if (pointToLine(piece.pointAt(piece.length / 2.0), pass.start, pass.end) <= kOnPassTolerance)
+                passOfPiece_[i] = piece.group;
+        }
+    }
+    setHighlight({});
+}
+
+bool PathOverlay::setHighlight(PlanHighlight highlight)
+{
+    const bool known = plan_
+        && ((highlight.kind == PlanHighlight::Kind::Turn && highlight.index >= 0
+             && std::size_t(highlight.index) < plan_->turns.size())
+            || (highlight.kind == PlanHighlight::Kind::Pass && highlight.index >= 0
+                && std::size_t(highlight.index) < plan_->passes.size()));
+    highlight_ = known ? highlight : PlanHighlight {};
+    highlightPieces_ = piecesOf(highlight_);
+    highlightPath_ = QPainterPath();
+    for (const int i : highlightPieces_)
+        PlanDrawing::addPiece(highlightPath_, plan_->pieces[std::size_t(i)]);
+    return known || highlight.kind == PlanHighlight::Kind::None;
+}
+
+std::vector<int> PathOverlay::piecesOf(PlanHighlight highlight) const
+{
+    std::vector<int> pieces;
+    if (!plan_ || highlight.index < 0)
+        return pieces;
+    if (highlight.kind == PlanHighlight::Kind::Turn && std::size_t(highlight.index) < plan_->turns.size()) {
+        const PlanTurn &turn = plan_->turns[std::size_t(highlight.index)];
+        for (int i = turn.firstPiece; i < turn.firstPiece + turn.pieceCount; ++i)
+            if (i >= 0 && std::size_t(i) < plan_->pieces.size() && PlanDrawing::isDrawable(plan_->pieces[std::size_t(i)]))
+                pieces.push_back(i);
+    } else if (highlight.kind == PlanHighlight::Kind::Pass) {
+        for (std::size_t i = 0; i < passOfPiece_.size(); ++i)
+            if (passOfPiece_[i] == highlight.index && PlanDrawing::isDrawable(plan_->pieces[i]))
+                pieces.push_back(int(i));
+    }
+    return pieces;
+}
+
+int PathOverlay::passOfPiece(int piece) const
+{
+    return piece >= 0 && std::size_t(piece) < passOfPiece_.size() ? passOfPiece_[std::size_t(piece)] : -1;
+}
+
+PathPicture PathOverlay::paint(QPainter &painter, const FieldStyle &style, bool outOfDate, const ViewTransform &view,
+                               const QRectF &viewport) const
+{
+    PathPicture picture;
+    if (!plan_)
+        return picture;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setClipRect(viewport);
+    if (outOfDate)
+        painter.setOpacity(style.outOfDateOpacity);
+
+    if (!highlightPath_.isEmpty()) {
+        QColor glow = highlightColour();
+        glow.setAlpha(kHighlightAlpha);
+        QPen pen(glow, kHighlightWidth);
+        pen.setCosmetic(true);
+        pen.setCapStyle(Qt::RoundCap);
+        pen.setJoinStyle(Qt::RoundJoin);
+        painter.save();
+        painter.setTransform(view.toQTransform(), true);
+        painter.setPen(pen);
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(highlightPath_);
+        painter.restore();
+        picture.highlightedPieces = QList<int>(highlightPieces_.begin(), highlightPieces_.end());
+        picture.highlightBounds = view.toScreen(highlightPath_.boundingRect())
+                                      .adjusted(-kHighlightWidth / 2, -kHighlightWidth / 2, kHighlightWidth / 2,
+                                                kHighlightWidth / 2);
+    }
+
+    const QRectF visible = viewport.adjusted(-kArrowSize, -kArrowSize, kArrowSize, kArrowSize);
+    if (arrows_) {
+        // As large as fits between neighbouring passes, so that arrows never run together.
+        const double size = std::min(kArrowSize, kArrowSpacingShare * plan_->machine.passSpacing * view.scale());
+        if (size >= kSmallestArrow) {
+            painter.setPen(QPen(style.work.darker(140), 1.0));
+            painter.setBrush(style.work);
+            for (std::size_t p = 0; p < plan_->passes.size(); ++p) {
+                const PlanPass &pass = plan_->passes[p];
+                const QPointF a = view.toScreen(toQPointF(pass.start));
+                const QPointF b = view.toScreen(toQPointF(pass.end));
+                const QPointF d = b - a;
+                const double length = std::hypot(d.x(), d.y());
+                const QPointF middle = (a + b) / 2.0;
+                if (length <= 0.0 || !visible.contains(middle))
+                    continue;
+                const QPointF u = d / length;
+                const QPointF side(-u.y(), u.x());
+                const QPointF tip = middle + u * (size / 2.0);
+                const QPolygonF arrow {tip, tip - u * size + side * (size * kArrowHalfWidth),
+                                       tip - u * size - side * (size * kArrowHalfWidth)};
+                painter.drawPolygon(arrow);
+                picture.arrowPasses << int(p);
+                picture.arrows << arrow;
+            }
+        }
+    }
+
+    if (passNumbers_) {
+        const QLocale locale;
+        const QFontMetricsF metrics(painter.font());
+        QList<QRectF> taken;
+        QColor back(Qt::white);
+        back.setAlpha(230);
+        for (std::size_t p = 0; p < plan_->passes.size(); ++p) {
+            const PlanPass &pass = plan_->passes[p];
+            const QPointF at = view.toScreen(toQPointF(pass.start + (pass.end - pass.start) * kNumberPosition));
+            if (!viewport.contains(at))
+                continue;
+            const QString text = locale.toString(qlonglong(p) + 1);
+            QRectF box(QPointF(), QSizeF(metrics.horizontalAdvance(text) + 2 * kLabelPadding, metrics.height()));
+            box.moveCenter(at);
+            if (std::any_of(taken.begin(), taken.end(), [&box](const QRectF &r) { return r.intersects(box); })) {
+                ++picture.passNumbersHidden;
+                continue;
+            }
+            taken << box;
+            painter.setPen(QPen(style.work, 1.0));
+            painter.setBrush(back);
+            painter.drawRoundedRect(box, 2.0, 2.0);
+            painter.setPen(style.text);
+            painter.drawText(box, Qt::AlignCenter, text);
+            picture.passNumbers << int(p) + 1;
+            picture.passNumberBoxes << box;
+        }
+    }
+
+    if (playbackTime_ && !timeline_.entries().empty()) {
+        const Timeline::Pose pose = timeline_.poseAt(*playbackTime_);
+        const MachineOutline outline = machineOutline(plan_->machine, pose);
+        picture.implement = onScreen(outline.implement, view);
+        picture.tractor = onScreen(outline.tractor, view);
+        picture.machineAt = view.toScreen(toQPointF(pose.position));
+        painter.setOpacity(1.0);
+        QColor footprint = style.work;
+        footprint.setAlpha(kFootprintAlpha);
+        painter.setPen(QPen(style.work.darker(150), 1.0));
+        painter.setBrush(footprint);
+        painter.drawPolygon(picture.implement);
+        painter.setPen(QPen(style.node, 1.5));
+        painter.setBrush(tractorColour());
+        painter.drawPolygon(picture.tractor);
+        picture.machineDrawn = true;
+    }
+    painter.restore();
+    return picture;
+}
+
+PathOverlay::MachineOutline PathOverlay::machineOutline(const Machine &machine, const Timeline::Pose &pose)
+{
+    const Vec2 forward = unitVector(pose.heading);
+    const bool trailed = machine.hitch == Hitch::Trailed;
+    // Coverage puts the implement's middle `trail` behind the reference point; a mounted
+    // implement is at the reference point, the tractor its offset ahead; a trailed one is
+    // drawn at the hitch, the tractor's rear.
+    const double trail = trailed ? machine.kinematicLength : 0.0;
+    const double tractorRear = trailed ? 0.0 : machine.implementOffset;
+    MachineOutline outline;
+    const Vec2 implementCentre = pose.position - forward * trail;
+    outline.implement = rectangle(implementCentre - forward * (kImplementDepth / 2.0), forward, kImplementDepth,
+                                  machine.implementWidth);
+    outline.tractor = rectangle(pose.position + forward * tractorRear, forward, machine.tractorLength,
+                                machine.tractorWidth);
+    return outline;
+}
+
+int PathOverlay::pieceAt(const Vec2 &metres, double tolerance) const
+{
+    if (!plan_)
+        return -1;
+    int best = -1;
+    double nearest = tolerance;
+    for (std::size_t i = 0; i < plan_->pieces.size(); ++i) {
+        const PathPiece &piece = plan_->pieces[i];
+        if (!PlanDrawing::isDrawable(piece))
+            continue;
+        const double distance = nearestOnPiece(piece, metres).distance;
+        // Work wins a tie with the turn it touches: the pass is what people point at.
+        if (distance < nearest || (best >= 0 && distance == nearest && piece.kind == PieceKind::Work)) {
+            nearest = distance;
+            best = int(i);
+        }
+    }
+    return best;
+}
+
+QString PathOverlay::toolTip(int index) const
+{
+    if (!plan_ || index < 0 || std::size_t(index) >= plan_->pieces.size())
+        return QString();
+    const QLocale locale;
+    const PathPiece &piece = plan_->pieces[std::size_t(index)];
+    const Timeline::Entry &entry = timeline_.entries()[std::size_t(index)];
+    QStringList lines;
+    switch (piece.kind) {
+    case PieceKind::Work: {
+        const int pass = passOfPiece(index);
+        if (pass >= 0)
+            lines << tr("Working: %1").arg(StatisticsPanel::passTitle(*plan_, pass));
+        else if (piece.group >= 0 && std::size_t(piece.group) < plan_->loops.size())
+            lines << tr("Working: headland loop %1").arg(locale.toString(piece.group + 1));
+        else
+            lines << tr("Working");
+        break;
+    }
+    case PieceKind::Turn:
+        if (piece.group >= 0 && std::size_t(piece.group) < plan_->turns.size()) {
+            const PlanTurn &turn = plan_->turns[std::size_t(piece.group)];
+            lines << StatisticsPanel::turnTitle(*plan_, piece.group);
+            lines << tr("Why: %1").arg(StatisticsPanel::turnReasonText(turn.reason));
+            lines << tr("The whole turn: %1, %2 (with gear shifts)")
+                         .arg(StatisticsPanel::lengthText(turn.length, locale),
+                              StatisticsPanel::durationText(turn.time, locale));
+        } else {
+            lines << tr("Turning");
+        }
+        break;
+    case PieceKind::Transit:
+        lines << tr("Transit between parts of the field");
+        break;
+    }
+    const QString shape = piece.isArc() ? tr("arc of radius %1").arg(StatisticsPanel::lengthText(
+                                              1.0 / std::abs(piece.curvature), locale))
+                                        : tr("straight");
+    const QString gear = piece.gear == Gear::Reverse ? tr("reversing") : tr("forward");
+    lines << tr("This piece: %1, %2, %3 long, %4 to drive")
+                 .arg(shape, gear, StatisticsPanel::lengthText(piece.length, locale),
+                      StatisticsPanel::durationText(entry.duration, locale));
+    lines << tr("Driven from %1 to %2 after the start")
+                 .arg(StatisticsPanel::durationText(entry.moveBegin(), locale),
+                      StatisticsPanel::durationText(entry.end(), locale));
+    return lines.join(QLatin1Char('\n'));
+}
+
+QString PathOverlay::activityText(double seconds) const
+{
+    if (!plan_ || timeline_.entries().empty())
+        return tr("No plan");
+    const Timeline::Pose pose = timeline_.poseAt(seconds);
+    const PathPiece &piece = plan_->pieces[std::size_t(pose.piece)];
+    if (pose.shifting)
+        return piece.gear == Gear::Reverse ? tr("Shifting into reverse") : tr("Shifting into forward");
+    const QLocale locale;
+    QString what;
+    switch (piece.kind) {
+    case PieceKind::Work: {
+        const int pass = passOfPiece(pose.piece);
+        if (pass >= 0)
+            what = tr("Working %1").arg(StatisticsPanel::passTitle(*plan_, pass));
+        else if (piece.group >= 0 && std::size_t(piece.group) < plan_->loops.size())
+            what = tr("Working headland loop %1").arg(locale.toString(piece.group + 1));
+        else
+            what = tr("Working");
+        break;
+    }
+    case PieceKind::Turn:
+        what = piece.group >= 0 && std::size_t(piece.group) < plan_->turns.size()
+            ? StatisticsPanel::turnTitle(*plan_, piece.group)
+            : tr("Turning");
+        break;
+    case PieceKind::Transit:
+        what = tr("Moving to the next part of the field");
+        break;
+    }
+    return piece.gear == Gear::Reverse ? tr("%1, reversing").arg(what) : what;
+}
+
+} // namespace furrow
