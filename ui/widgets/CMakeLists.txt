@@ -7,6 +7,7 @@ qt_add_library(furrow_ui STATIC
     view_transform.h view_transform.cpp
     field_painter.h field_painter.cpp
     field_view.h field_view.cpp
+    field_editing.h field_editing.cpp
     statistics_panel.h statistics_panel.cpp
     path_overlay.h path_overlay.cpp
     playback_bar.h playback_bar.cpp

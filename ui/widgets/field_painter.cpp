@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/field_painter.h"
 
+#include "text/problem_text.h"
+
 #include <QFontMetricsF>
 #include <QLocale>
 #include <QPainter>
@@ -545,6 +547,112 @@ QString FieldPainter::lengthText(double metres, const QLocale &locale)
     if (metres >= kMetresPerKilometre)
         return tr("%1 km").arg(locale.toString(metres / kMetresPerKilometre, 'g', 6));
     return tr("%1 m").arg(locale.toString(metres, 'g', 6));
+}
+
+QString FieldPainter::problemText(const Problems &problems)
+{
+    QStringList lines;
+    for (const Problem &problem : problems) {
+        if (!problem.isError())
+            continue;
+        const QString line = ProblemText::message(problem);
+        if (!lines.contains(line))
+            lines << line;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Problems &problems,
+                                 const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const
+{
+    if (!hasErrors(problems))
+        return;
+    constexpr double kMarkGap = 5.0;   // [px] between a corner's marker and the ring around it
+    constexpr double kMarkWidth = 2.5; // [px] of that ring
+    const int n = int(field.boundary.size());
+    const auto drawable = [&](int i) { return i >= 0 && i < n && isFinite(field.boundary[std::size_t(i)]); };
+    const auto screenAt = [&](int i) { return view.toScreen(toQPointF(field.boundary[std::size_t(i)])); };
+    picture.fieldInvalid = true;
+    for (const Problem &problem : problems) {
+        switch (problem.code) {
+        case ProblemCode::FieldSelfIntersection:
+            for (const int edge : {problem.index, problem.otherIndex})
+                if (drawable(edge) && drawable((edge + 1) % n) && !picture.problemEdges.contains(edge))
+                    picture.problemEdges << edge;
+            break;
+        case ProblemCode::FieldNotConvex:
+        case ProblemCode::FieldRepeatedVertex:
+            if (drawable(problem.index) && !picture.problemCorners.contains(problem.index))
+                picture.problemCorners << problem.index;
+            break;
+        default:
+            break;
+        }
+    }
+
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    // The whole boundary red over the green, so that it reads as "not plannable".
+    QPolygonF screen;
+    for (int i = 0; i < n; ++i)
+        if (drawable(i))
+            screen << screenAt(i);
+    QPen outline(style_.invalid, style_.boundaryWidth, Qt::DashLine);
+    outline.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(outline);
+    painter.setBrush(Qt::NoBrush);
+    if (screen.size() >= 3)
+        painter.drawPolygon(clippedToView(screen, viewport));
+    else if (screen.size() == 2)
+        painter.drawLine(screen[0], screen[1]);
+    // Where it goes wrong: the crossing edges thick, the bad corners ringed.
+    QPen edgePen(style_.invalid, style_.guidingEdgeWidth);
+    edgePen.setCapStyle(Qt::RoundCap);
+    const QRectF limit = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+    for (const int edge : picture.problemEdges) {
+        QPointF from = screenAt(edge);
+        QPointF to = screenAt((edge + 1) % n);
+        painter.setPen(edgePen);
+        if (clipSegment(limit, from, to))
+            painter.drawLine(from, to);
+    }
+    painter.setPen(QPen(style_.invalid, kMarkWidth));
+    for (const int corner : picture.problemCorners) {
+        const double radius = style_.nodeRadius + kMarkGap;
+        if (limit.contains(screenAt(corner)))
+            painter.drawEllipse(screenAt(corner), radius, radius);
+    }
+    painter.restore();
+
+    picture.problemText = problemText(problems);
+    picture.problemBanner = paintMessage(painter, picture.problemText, style_.invalid, viewport);
+}
+
+QRectF FieldPainter::paintMessage(QPainter &painter, const QString &text, const QColor &accent,
+                                  const QRectF &viewport) const
+{
+    if (text.isEmpty())
+        return {};
+    constexpr double kWidthFraction = 0.45; // of the viewport, at most
+    constexpr double kSmallestWidth = 120.0; // [px]
+    painter.save();
+    const QFontMetricsF metrics(painter.font());
+    const double m = style_.margin;
+    const double width = std::max(viewport.width() * kWidthFraction, kSmallestWidth);
+    const QRectF needed = metrics.boundingRect(QRectF(0.0, 0.0, width, 1e6), Qt::TextWordWrap, text);
+    QRectF box(0.0, 0.0, needed.width() + 4 * kLabelPadding, needed.height() + 2 * kLabelPadding);
+    box.moveTopRight(QPointF(viewport.right() - m, viewport.top() + m));
+    QColor back(Qt::white);
+    back.setAlpha(235);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setPen(QPen(accent, 1.5));
+    painter.setBrush(back);
+    painter.drawRoundedRect(box, 4.0, 4.0);
+    painter.setPen(style_.text);
+    painter.drawText(box.adjusted(2 * kLabelPadding, kLabelPadding, -2 * kLabelPadding, -kLabelPadding),
+                     Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, text);
+    painter.restore();
+    return box;
 }
 
 } // namespace furrow

@@ -35,6 +35,8 @@ struct FieldStyle {
     QColor turn {0x9b, 0x2f, 0xae};
     QColor transit {0x55, 0x55, 0x55};
     QColor unworked {0xc6, 0x28, 0x28};
+    QColor invalid {0xd3, 0x1b, 0x1b};   ///< a field that cannot be planned, and why
+    QColor selection {0x1e, 0x6f, 0xd9}; ///< the selected corner, the corners being drawn
     double boundaryWidth {2.0};    // [px]
     double guidingEdgeWidth {5.0}; // [px]
     double nodeRadius {4.5};       // [px]
@@ -61,6 +63,11 @@ struct FieldPicture {
     bool unworkedDrawn {false};
     bool planOutOfDate {false};    ///< the path drawn is of older inputs (faded)
     QStringList legend;            ///< the legend's entries, top to bottom
+    bool fieldInvalid {false};     ///< the boundary was drawn red: it cannot be planned
+    QList<int> problemCorners;     ///< corners (0-based) marked as where a problem is
+    QList<int> problemEdges;       ///< edges (from corner i to i + 1) marked
+    QString problemText;           ///< the reason shown in the view
+    QRectF problemBanner;          ///< where the reason was shown
 };
 
 /// Draws a field to scale through a ViewTransform: one routine for the screen and for
@@ -92,6 +99,14 @@ public:
     /// Title (name and area), scale bar and legend, in pixels on top of everything.
     void paintAnnotations(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                           FieldPicture &picture) const;
+    /// A field that cannot be planned: its boundary red, the corners and edges the
+    /// `problems` name marked, and their reason in a banner (on top of everything).
+    void paintProblems(QPainter &painter, const Field &field, const Problems &problems, const ViewTransform &view,
+                       const QRectF &viewport, FieldPicture &picture) const;
+    /// The errors among `problems` worded, one a line: the reason paintProblems() shows.
+    static QString problemText(const Problems &problems);
+    /// `text` in a box at the top right of `viewport`, edged in `accent`; returns the box.
+    QRectF paintMessage(QPainter &painter, const QString &text, const QColor &accent, const QRectF &viewport) const;
 
     /// The part of `viewport` the field itself should be fitted into: without the title band,
     /// the scale bar band and room for the node numbers.

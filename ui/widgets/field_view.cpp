@@ -10,7 +10,9 @@
 #include <QSvgGenerator>
 #include <QToolTip>
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QResizeEvent>
@@ -41,6 +43,12 @@ FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(paren
     connect(document_, &ProjectDocument::planStarted, this, &FieldView::onPlanChanged);
     connect(document_, &ProjectDocument::planReady, this, &FieldView::onPlanChanged);
     connect(document_, &ProjectDocument::planFailed, this, &FieldView::onPlanChanged);
+    editing_ = new FieldEditing(document_, this);
+    connect(editing_, &FieldEditing::changed, this, [this] { update(); });
+    connect(editing_, &FieldEditing::statusMessage, this, &FieldView::statusMessage);
+    connect(editing_, &FieldEditing::fieldProblemChanged, this, &FieldView::fieldProblemChanged);
+    connect(editing_, &FieldEditing::selectedCornerChanged, this, &FieldView::selectedCornerChanged);
+    connect(editing_, &FieldEditing::drawingChanged, this, &FieldView::drawingChanged);
     view_ = fittedTransform();
     onPlanChanged();
 }
@@ -53,7 +61,8 @@ QSize FieldView::minimumSizeHint() const { return {240, 180}; }
 
 ViewTransform FieldView::fittedTransform() const
 {
-    return ViewTransform::fitting(FieldPainter::bounds(document_->field()), fieldArea());
+    // No field (New) or a single point: a square around it, so that there is a grid to draw on.
+    return ViewTransform::fitting(FieldEditing::extentToFit(FieldPainter::bounds(document_->field())), fieldArea());
 }
 
 void FieldView::setViewTransform(const ViewTransform &view)
@@ -124,7 +133,8 @@ void FieldView::paintEvent(QPaintEvent *)
     const QRectF viewport(rect());
     const Field &field = document_->field();
     picture_ = paintPicture(painter, viewport, &pathPicture_);
-    if (field.boundary.empty()) {
+    editing_->paint(painter, painter_, view_, viewport, picture_);
+    if (field.boundary.empty() && !editing_->isDrawing()) {
         painter.setPen(painter_.style().mutedText);
         painter.drawText(viewport, Qt::AlignCenter | Qt::TextWordWrap,
                          tr("No field yet.\nOpen a field (.csv, .geojson) or a project (.furrow) with File ▸ Open."));
@@ -159,6 +169,12 @@ void FieldView::wheelEvent(QWheelEvent *event)
 
 void FieldView::mousePressEvent(QMouseEvent *event)
 {
+    if (editing_->mousePress(*event, view_)) {
+        // The view holds still while the user edits, rather than refitting under the cursor.
+        fitted_ = false;
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
         dragFrom_ = event->position();
         setCursor(Qt::ClosedHandCursor);
@@ -170,6 +186,11 @@ void FieldView::mousePressEvent(QMouseEvent *event)
 
 void FieldView::mouseMoveEvent(QMouseEvent *event)
 {
+    if (editing_->mouseMove(*event, view_)) {
+        emit cursorMoved(view_.toWorld(event->position()));
+        event->accept();
+        return;
+    }
     if (dragFrom_) {
         const QPointF delta = event->position() - *dragFrom_;
         dragFrom_ = event->position();
@@ -183,6 +204,10 @@ void FieldView::mouseMoveEvent(QMouseEvent *event)
 
 void FieldView::mouseReleaseEvent(QMouseEvent *event)
 {
+    if (editing_->mouseRelease(*event)) {
+        event->accept();
+        return;
+    }
     if (dragFrom_ && (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton)) {
         dragFrom_.reset();
         setCursor(Qt::CrossCursor);
@@ -194,6 +219,13 @@ void FieldView::mouseReleaseEvent(QMouseEvent *event)
 
 void FieldView::mouseDoubleClickEvent(QMouseEvent *event)
 {
+    if (editing_->mouseDoubleClick(*event, view_)) {
+        dragFrom_.reset();
+        setCursor(Qt::CrossCursor);
+        fitted_ = false;
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         dragFrom_.reset();
         setCursor(Qt::CrossCursor);
@@ -212,6 +244,10 @@ void FieldView::leaveEvent(QEvent *event)
 
 void FieldView::keyPressEvent(QKeyEvent *event)
 {
+    if (editing_->keyPress(*event)) {
+        event->accept();
+        return;
+    }
     const QSizeF step = QSizeF(size()) * kKeyPanFraction;
     switch (event->key()) {
     case Qt::Key_Plus:
@@ -241,6 +277,33 @@ void FieldView::keyPressEvent(QKeyEvent *event)
         QWidget::keyPressEvent(event);
         return;
     }
+    event->accept();
+}
+
+void FieldView::startDrawing()
+{
+    setFocus(Qt::OtherFocusReason);
+    editing_->startDrawing();
+}
+
+void FieldView::selectCorner(int index) { editing_->selectCorner(index); }
+
+std::unique_ptr<QMenu> FieldView::createContextMenu(QPointF pixel)
+{
+    auto menu = std::make_unique<QMenu>(this);
+    if (!editing_->populateContextMenu(*menu, pixel, view_))
+        return nullptr;
+    return menu;
+}
+
+void FieldView::contextMenuEvent(QContextMenuEvent *event)
+{
+    const std::unique_ptr<QMenu> menu = createContextMenu(QPointF(event->pos()));
+    if (!menu) {
+        QWidget::contextMenuEvent(event);
+        return;
+    }
+    menu->exec(event->globalPos());
     event->accept();
 }
 

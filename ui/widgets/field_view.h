@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "widgets/field_editing.h"
 #include "widgets/field_painter.h"
 #include "widgets/view_transform.h"
 
@@ -12,6 +13,8 @@
 
 #include <memory>
 #include <optional>
+
+class QMenu;
 
 namespace furrow {
 
@@ -61,6 +64,21 @@ public:
     /// The view as an SVG drawing; false (and the file untouched) when it cannot be written.
     bool exportSvg(const QString &fileName) const;
 
+    /// Editing (FieldEditing): a press on a corner drags it, a double click on an edge
+    /// inserts one, Delete removes the selected one, the context menu does both and sets
+    /// the start node. Drawing mode places a new field's corners with clicks.
+    bool isDrawing() const { return editing_->isDrawing(); }
+    /// Grid that placed and dragged corners snap to (0.1, 1, 10 m); 0 is off. [m]
+    void setSnapStep(double metres) { editing_->setSnapStep(metres); }
+    double snapStep() const { return editing_->snapStep(); }
+    /// The selected corner (0-based), -1 if none.
+    int selectedCorner() const { return editing_->selectedCorner(); }
+    /// Why the field cannot be planned, as shown in the view; empty when it can.
+    const QString &fieldProblem() const { return editing_->problemText(); }
+    FieldEditing *editing() const { return editing_; }
+    /// The context menu for `pixel`; null when there is nothing to offer.
+    std::unique_ptr<QMenu> createContextMenu(QPointF pixel);
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -71,6 +89,13 @@ public slots:
     /// Zooms by `factor` keeping the world point under `pixel` in place.
     void zoomAt(QPointF pixel, double factor);
     void setPathVisible(bool visible);
+    /// Drawing mode: clicks place corners; Enter, a double click or a click on the first
+    /// corner closes the field (one "Draw field" step); Esc removes the last corner, then
+    /// cancels.
+    void startDrawing();
+    void selectCorner(int index);
+    /// Off: mouse and keys only pan and zoom (playback).
+    void setEditingEnabled(bool enabled) { editing_->setEnabled(enabled); }
     void setPassNumbersVisible(bool visible);
     void setDirectionArrowsVisible(bool visible);
     /// Marks a turn or a pass of the plan (PlanHighlight::turn(i), ::pass(i), {} for none).
@@ -84,6 +109,12 @@ signals:
     void cursorMoved(QPointF metres);
     void cursorLeft();
     void viewTransformChanged();
+    /// For the window's status bar: how to draw, what was drawn.
+    void statusMessage(const QString &message);
+    /// fieldProblem() changed (empty: the field can be planned again).
+    void fieldProblemChanged(const QString &problem);
+    void selectedCornerChanged(int index);
+    void drawingChanged(bool drawing);
     /// A different plan is drawn (its timeline, passes and turns may differ).
     void pathChanged();
 
@@ -97,6 +128,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
     bool event(QEvent *event) override;
 
 private:
@@ -115,6 +147,7 @@ private:
     std::shared_ptr<const Plan> drawnPlan_; ///< the plan drawing_ was built from
     PlanDrawing drawing_;
     bool pathVisible_ {true};
+    FieldEditing *editing_ {nullptr};
     PathOverlay overlay_;
     PathPicture pathPicture_;
 };
