@@ -11,6 +11,7 @@ qt_add_library(furrow_ui STATIC
     statistics_panel.h statistics_panel.cpp
     path_overlay.h path_overlay.cpp
     playback_bar.h playback_bar.cpp
+    display_units.h display_units.cpp
     ../commands/project_commands.h ../commands/project_commands.cpp
 )
 # Includes read "widgets/field_view.h", like "text/problem_text.h".

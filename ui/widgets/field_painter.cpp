@@ -2,6 +2,7 @@
 #include "widgets/field_painter.h"
 
 #include "text/problem_text.h"
+#include "widgets/display_units.h"
 
 #include <QFontMetricsF>
 #include <QLocale>
@@ -16,7 +17,6 @@ namespace furrow {
 
 namespace {
 
-constexpr double kSquareMetresPerHectare = 10'000.0;
 constexpr double kMetresPerKilometre = 1000.0;
 // The scale bar is at most this long, and the grid lines at least this far apart. [px]
 constexpr double kScaleBarMaximumLength = 160.0;
@@ -536,10 +536,7 @@ double FieldPainter::niceLength(double maximum)
 
 QString FieldPainter::areaText(double squareMetres, const QLocale &locale)
 {
-    if (squareMetres >= kSquareMetresPerHectare)
-        return tr("%1 ha (%2 m²)")
-            .arg(locale.toString(squareMetres / kSquareMetresPerHectare, 'f', 2), locale.toString(squareMetres, 'f', 0));
-    return tr("%1 m²").arg(locale.toString(squareMetres, 'f', squareMetres < 10.0 ? 2 : 0));
+    return furrow::areaText(squareMetres, locale); // in the unit of the preferences
 }
 
 QString FieldPainter::lengthText(double metres, const QLocale &locale)

@@ -116,7 +116,7 @@ public:
     static QRectF bounds(const Field &field);
     /// The longest 1, 2 or 5 × 10^k metres not longer than `maximum` [m].
     static double niceLength(double maximum);
-    /// "1.33 ha (13,300 m²)" or "870 m²".
+    /// "1.33 ha" or "13,300 m²": in the unit of the preferences (widgets/display_units.h).
     static QString areaText(double squareMetres, const QLocale &locale);
     /// "50 m" or "2 km".
     static QString lengthText(double metres, const QLocale &locale);

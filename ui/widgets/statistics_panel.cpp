@@ -2,6 +2,7 @@
 #include "widgets/statistics_panel.h"
 
 #include "text/problem_text.h"
+#include "widgets/display_units.h"
 #include "widgets/field_painter.h"
 #include "widgets/project_document.h"
 
@@ -81,6 +82,11 @@ StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
     connect(document_, &ProjectDocument::planStarted, this, &StatisticsPanel::refresh);
     connect(document_, &ProjectDocument::planReady, this, &StatisticsPanel::refresh);
     connect(document_, &ProjectDocument::planFailed, this, &StatisticsPanel::refresh);
+    // The areas are worded in the unit of the preferences: a new unit rewords them.
+    connect(DisplayUnits::instance(), &DisplayUnits::areaUnitChanged, this, [this] {
+        shown_.reset();
+        refresh();
+    });
     refresh();
 }
 
