@@ -299,7 +299,7 @@ void MainWindowTest::statusBarShowsCursorInMetres()
 
 void MainWindowTest::remembersGeometry()
 {
-    const QSize size(930, 610);
+    const QSize size(1330, 830);
     {
         MainWindow first;
         first.show();

@@ -206,8 +206,10 @@ void ProjectDocumentTest::undoRedoEveryKindOfEdit()
     QCOMPARE(document.settings().startNode, 3);
     QCOMPARE(document.displayName(), QStringLiteral("North"));
 
-    // One step of machine and settings together.
+    // One step of machine and settings together, planned once.
+    QSignalSpy started(&document, &ProjectDocument::planStarted);
     stack->undo();
+    QCOMPARE(started.count(), 1);
     QCOMPARE(document.machine().implementWidth, original.machine.implementWidth);
     QCOMPARE(document.settings().startNode, 1);
     QCOMPARE(document.settings().method, Method::Return);

@@ -19,9 +19,11 @@ void ProjectEditCommand::apply(ProjectDocument *document, const Change &change)
 {
     if (change.field)
         document->setField(*change.field);
-    if (change.machine)
+    if (change.machine && change.settings)
+        document->setMachineAndSettings(*change.machine, *change.settings);
+    else if (change.machine)
         document->setMachine(*change.machine);
-    if (change.settings)
+    else if (change.settings)
         document->setSettings(*change.settings);
     if (change.name)
         document->setName(QString::fromStdString(*change.name));

@@ -139,6 +139,16 @@ void ProjectDocument::setField(Field field)
     setModified(true);
 }
 
+void ProjectDocument::setMachineAndSettings(Machine machine, PlanSettings settings)
+{
+    project_.machine = std::move(machine);
+    project_.settings = std::move(settings);
+    emit machineChanged();
+    emit settingsChanged();
+    replan(); // once, not once for each
+    setModified(true);
+}
+
 void ProjectDocument::setMachine(Machine machine)
 {
     project_.machine = std::move(machine);

@@ -64,6 +64,8 @@ public:
     /// undo step. Views use edit*().
     void setField(Field field);
     void setMachine(Machine machine);
+    /// Both, planned once.
+    void setMachineAndSettings(Machine machine, PlanSettings settings);
     void setSettings(PlanSettings settings);
     void setName(const QString &name);
     void setFileName(const QString &fileName);

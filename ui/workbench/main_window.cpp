@@ -5,6 +5,8 @@
 #include "io/project_file.h"
 #include "model/presets.h"
 #include "text/problem_text.h"
+#include "charts/charts_panel.h"
+#include "setup/setup_panel.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
@@ -43,6 +45,8 @@ constexpr int kProblemsListed = 8;
 constexpr double kInitialScreenShare = 0.7;
 constexpr int kStatusMessageTimeout = 5000; // [ms]
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
+constexpr int kSetupDockWidth = 360;        // [px] first width of the setup panel
+constexpr double kChartsDockShare = 0.32;   // first height of the charts, of the window's
 
 const char *const kGeometryKey = "mainWindow/geometry";
 const char *const kStateKey = "mainWindow/state";
@@ -246,6 +250,9 @@ void MainWindow::createMenus()
     file->addAction(revertAction_);
     file->addSeparator();
     file->addAction(importFieldAction_);
+    exportMenu_ = file->addMenu(themeIcon(QStringLiteral("document-export")), tr("&Export"));
+    exportMenu_->setObjectName(QStringLiteral("menuExport"));
+    exportMenu_->addAction(chartsPanel_->saveChartAction());
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -322,6 +329,14 @@ QDockWidget *MainWindow::addDock(QWidget *widget, const QString &title, const QS
 
 void MainWindow::createDocks()
 {
+    setupPanel_ = new SetupPanel(document_, this);
+    setupPanel_->setObjectName(QStringLiteral("setupPanel"));
+    setupDock_ = addDock(setupPanel_, tr("Setup"), QStringLiteral("setupDock"), Qt::LeftDockWidgetArea);
+
+    chartsPanel_ = new ChartsPanel(document_, this);
+    chartsPanel_->setObjectName(QStringLiteral("chartsPanel"));
+    chartsDock_ = addDock(chartsPanel_, tr("Charts"), QStringLiteral("chartsDock"), Qt::BottomDockWidgetArea);
+
     statisticsPanel_->setObjectName(QStringLiteral("statisticsPanel"));
     statisticsDock_ = addDock(statisticsPanel_, tr("Plan Figures"), QStringLiteral("statisticsDock"),
                               Qt::RightDockWidgetArea);
@@ -343,8 +358,10 @@ void MainWindow::readSettings()
         resize((QSizeF(available.size()) * kInitialScreenShare).toSize());
         move(available.center() - rect().center());
     }
-    if (!restoreState(settings.value(kStateKey).toByteArray(), kStateVersion))
-        resizeDocks({statisticsDock_}, {kStatisticsDockWidth}, Qt::Horizontal);
+    if (!restoreState(settings.value(kStateKey).toByteArray(), kStateVersion)) {
+        resizeDocks({setupDock_, statisticsDock_}, {kSetupDockWidth, kStatisticsDockWidth}, Qt::Horizontal);
+        resizeDocks({chartsDock_}, {int(height() * kChartsDockShare)}, Qt::Vertical);
+    }
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
 }
 

@@ -16,7 +16,9 @@ class QUndoView;
 
 namespace furrow {
 
+class ChartsPanel;
 class FieldView;
+class SetupPanel;
 class ProjectDocument;
 class StatisticsPanel;
 
@@ -37,6 +39,8 @@ public:
     ProjectDocument *document() const { return document_; }
     FieldView *fieldView() const { return fieldView_; }
     StatisticsPanel *statisticsPanel() const { return statisticsPanel_; }
+    SetupPanel *setupPanel() const { return setupPanel_; }
+    ChartsPanel *chartsPanel() const { return chartsPanel_; }
 
     /// Opens a project (.furrow) or a field (.csv, .geojson). When the file cannot be
     /// opened, a message box says why and the current project stays. Warnings are shown
@@ -96,6 +100,10 @@ private:
     FieldView *fieldView_;
     StatisticsPanel *statisticsPanel_;
     QUndoView *undoView_;
+    SetupPanel *setupPanel_ {nullptr};
+    ChartsPanel *chartsPanel_ {nullptr};
+    QDockWidget *setupDock_ {nullptr};
+    QDockWidget *chartsDock_ {nullptr};
     QDockWidget *statisticsDock_ {nullptr};
     QDockWidget *undoDock_ {nullptr};
     QList<QDockWidget *> docks_;
@@ -103,6 +111,7 @@ private:
     QLabel *cursorLabel_ {nullptr};
     QMenu *viewMenu_ {nullptr};
     QMenu *recentMenu_ {nullptr};
+    QMenu *exportMenu_ {nullptr};
     QAction *docksSeparator_ {nullptr};
 
     QAction *newAction_ {nullptr};
