@@ -13,6 +13,8 @@ furrow_add_test(statistics_panel_test SOURCES statistics_panel_test.cpp LIBRARIE
 furrow_add_test(translations_test SOURCES translations_test.cpp LIBRARIES furrow_workbench)
 target_compile_definitions(translations_test PRIVATE FURROW_QM_DIR="${FURROW_QM_DIR}"
                                                      FURROW_TS_DIR="${PROJECT_SOURCE_DIR}/translations")
+furrow_add_test(translation_fonts_test SOURCES translation_fonts_test.cpp LIBRARIES Qt6::Widgets)
+target_compile_definitions(translation_fonts_test PRIVATE FURROW_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 # The tests of the workbench's parts, one folder each (as ui/).
 foreach(part IN LISTS FURROW_UI_PARTS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

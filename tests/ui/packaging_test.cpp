@@ -79,6 +79,7 @@ private slots:
     void desktopEntryNamesWhatIsInstalled();
     void iconRenders();
     void installPutsEveryFileInPlace();
+    void packageRecommendsFonts();
 };
 
 void PackagingTest::desktopEntryIsValid()
@@ -147,6 +148,30 @@ void PackagingTest::installPutsEveryFileInPlace()
     QVERIFY(loaded.ok());
     QVERIFY(loaded.problems.empty());
     QCOMPARE(loaded.value->field.boundary.size(), std::size_t(6));
+}
+
+void PackagingTest::packageRecommendsFonts()
+{
+    // The .deb as CPack builds it, and its control file as dpkg reads it.
+    QTemporaryDir output;
+    QVERIFY(output.isValid());
+    const QString cpack = QFileInfo(QStringLiteral(FURROW_CMAKE_COMMAND)).dir().filePath(QStringLiteral("cpack"));
+    QProcess process;
+    process.setWorkingDirectory(QStringLiteral(FURROW_BINARY_DIR));
+    process.start(cpack, {QStringLiteral("-G"), QStringLiteral("DEB"), QStringLiteral("-B"), output.path()});
+    QVERIFY(process.waitForFinished(kProcessTimeout));
+    QVERIFY2(process.exitCode() == 0, (process.readAllStandardOutput() + process.readAllStandardError()).constData());
+    const QStringList packages = QDir(output.path()).entryList({QStringLiteral("*.deb")}, QDir::Files);
+    QCOMPARE(packages.size(), 1);
+
+    process.start(QStringLiteral("dpkg-deb"), {QStringLiteral("--field"), QDir(output.path()).filePath(packages.first()),
+                                               QStringLiteral("Recommends")});
+    QVERIFY(process.waitForFinished(kProcessTimeout));
+    QVERIFY2(process.exitCode() == 0, process.readAllStandardError().constData());
+    const QStringList recommends = QString::fromUtf8(process.readAllStandardOutput()).trimmed().split(QStringLiteral(", "));
+    // Without a CJK font the Traditional Chinese translation shows as empty boxes.
+    QVERIFY2(recommends.contains(QStringLiteral("fonts-noto-cjk")), qPrintable(recommends.join(QLatin1Char(','))));
+    QVERIFY2(recommends.contains(QStringLiteral("qt6-translations-l10n")), qPrintable(recommends.join(QLatin1Char(','))));
 }
 
 QTEST_GUILESS_MAIN(PackagingTest)
