@@ -42,11 +42,11 @@ namespace {
 // A message box lists this many problems; the rest are in its details.
 constexpr int kProblemsListed = 8;
 // The first window covers this share of the screen.
-constexpr double kInitialScreenShare = 0.7;
+constexpr double kInitialScreenShare = 0.9;
 constexpr int kStatusMessageTimeout = 5000; // [ms]
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
-constexpr int kSetupDockWidth = 360;        // [px] first width of the setup panel
-constexpr double kChartsDockShare = 0.32;   // first height of the charts, of the window's
+constexpr int kSetupDockWidth = 480;        // [px] first width: the setup panel's widest form
+constexpr double kChartsDockShare = 0.3;    // first height of the charts, of the window's
 
 const char *const kGeometryKey = "mainWindow/geometry";
 const char *const kStateKey = "mainWindow/state";
