@@ -45,7 +45,7 @@ constexpr int kProblemsListed = 8;
 constexpr double kInitialScreenShare = 0.9;
 constexpr int kStatusMessageTimeout = 5000; // [ms]
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
-constexpr int kSetupDockWidth = 480;        // [px] first width: the setup panel's widest form
+constexpr int kSetupDockWidth = 500;        // [px] first width: the setup panel's widest form
 constexpr double kChartsDockShare = 0.3;    // first height of the charts, of the window's
 
 const char *const kGeometryKey = "mainWindow/geometry";
