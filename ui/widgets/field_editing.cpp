@@ -155,8 +155,10 @@ void CornerEdits::removeCorners(ProjectDocument &document, QList<int> indices)
     for (int k = 0; k < count && indices.contains(start); ++k)
         start = (start + 1) % count;
     int startNode = 1;
-    if (!indices.contains(start))
-        startNode = start + 1 - int(std::count_if(indices.begin(), indices.end(), [start](int i) { return i < start; }));
+    if (!indices.contains(start)) {
+        const auto before = std::count_if(indices.begin(), indices.end(), [start](int i) { return i < start; });
+        startNode = start + 1 - int(before);
+    }
 
     for (auto i = indices.rbegin(); i != indices.rend(); ++i)
         field.boundary.erase(field.boundary.begin() + *i);
@@ -541,8 +543,12 @@ void FieldEditing::paint(QPainter &painter, const FieldPainter &fieldPainter, co
         const QLocale locale;
         QString hint = tr("Drawing a field: click to place corners; Enter, a double click or a click on the first "
                           "corner closes it; Esc removes the last corner.");
-        if (snapStep_ > 0.0)
+        // No scale bar while there is no field: the grid's spacing says the scale.
+        if (picture.gridStep > 0.0)
             hint += QLatin1Char('\n')
+                + tr("Grid lines every %1.").arg(FieldPainter::lengthText(picture.gridStep, locale));
+        if (snapStep_ > 0.0)
+            hint += QLatin1Char(' ')
                 + tr("Corners snap to a %1 grid.").arg(FieldPainter::lengthText(snapStep_, locale));
         fieldPainter.paintMessage(painter, hint, style.selection, viewport);
     }

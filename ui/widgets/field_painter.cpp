@@ -594,10 +594,13 @@ void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Pr
     for (int i = 0; i < n; ++i)
         if (drawable(i))
             screen << screenAt(i);
+    constexpr int kTintAlpha = 40; // of 255: the field's green shows through the red
     QPen outline(style_.invalid, style_.boundaryWidth, Qt::DashLine);
     outline.setJoinStyle(Qt::RoundJoin);
     painter.setPen(outline);
-    painter.setBrush(Qt::NoBrush);
+    QColor tint = style_.invalid;
+    tint.setAlpha(kTintAlpha);
+    painter.setBrush(tint);
     if (screen.size() >= 3)
         painter.drawPolygon(clippedToView(screen, viewport));
     else if (screen.size() == 2)

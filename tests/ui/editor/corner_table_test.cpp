@@ -140,7 +140,8 @@ void CornerTableTest::verifyAgreement()
         QCOMPARE(model->data(cell(row, 0)).toString(), locale.toString(corner.x(), 'f', 3));
         QCOMPARE(model->data(cell(row, 1)).toString(), locale.toString(corner.y(), 'f', 3));
         // What an editor opens with is the coordinate in full.
-        const std::optional<double> x = CornerTableModel::parseCoordinate(model->data(cell(row, 0), Qt::EditRole).toString());
+        const QString edited = model->data(cell(row, 0), Qt::EditRole).toString();
+        const std::optional<double> x = CornerTableModel::parseCoordinate(edited);
         QVERIFY(x && std::abs(*x - corner.x()) <= 1e-12 * std::max(1.0, std::abs(corner.x())));
         QCOMPARE(model->headerData(row, Qt::Vertical).toString(), locale.toString(row + 1));
         const QPointF drawn = view_->picture().boundary[row];
@@ -253,7 +254,8 @@ void CornerTableTest::addsAndRemovesRows()
     selection->select(cell(2, 1), QItemSelectionModel::Select);
     QTest::mouseClick(remove, Qt::LeftButton);
     QCOMPARE(field().boundary, (std::vector<Vec2> {kSquare[1], kSquare[2], kSquare[3]}));
-    QCOMPARE(undo()->text(undo()->count() - 1), QStringLiteral("Delete 2 corner(s)") /* source text; English plurals come from the .qm */);
+    // The source text: the English plural comes from the application's .qm.
+    QCOMPARE(undo()->text(undo()->count() - 1), QStringLiteral("Delete 2 corner(s)"));
     verifyAgreement();
 
     // Delete on the table removes the current row.
