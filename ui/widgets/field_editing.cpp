@@ -441,6 +441,19 @@ bool FieldEditing::keyPress(const QKeyEvent &event)
     return false;
 }
 
+Qt::CursorShape FieldEditing::cursorAt(QPointF pixel, const ViewTransform &view) const
+{
+    if (!enabled_)
+        return Qt::CrossCursor;
+    if (drawing_) {
+        const bool closes = drawn_.size() >= 3
+            && pixelDistance(view.toScreen(toQPointF(drawn_.front())), pixel) <= kCornerHitRadius;
+        return closes ? Qt::PointingHandCursor : Qt::CrossCursor;
+    }
+    const bool grabbable = CornerEdits::cornerAt(document_->field(), view, pixel, kCornerHitRadius) >= 0;
+    return grabbable ? Qt::SizeAllCursor : Qt::CrossCursor;
+}
+
 bool FieldEditing::populateContextMenu(QMenu &menu, QPointF pixel, const ViewTransform &view)
 {
     if (!enabled_)

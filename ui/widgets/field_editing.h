@@ -112,6 +112,9 @@ public:
     bool mouseRelease(const QMouseEvent &event);
     bool mouseDoubleClick(const QMouseEvent &event, const ViewTransform &view);
     bool keyPress(const QKeyEvent &event);
+    /// The cursor for `pixel`: over a corner that can be grabbed, over the first corner
+    /// while a click there closes the drawn field, else the cross.
+    Qt::CursorShape cursorAt(QPointF pixel, const ViewTransform &view) const;
     /// Adds the editing actions for `pixel` to `menu`; false when there are none.
     bool populateContextMenu(QMenu &menu, QPointF pixel, const ViewTransform &view);
 

@@ -198,6 +198,9 @@ void FieldView::mouseMoveEvent(QMouseEvent *event)
             fitted_ = false;
             setViewTransform(view_.panned(delta));
         }
+    } else {
+        // Says what a press here would do: grab a corner, close the drawn field.
+        setCursor(editing_->cursorAt(event->position(), view_));
     }
     emit cursorMoved(view_.toWorld(event->position()));
 }

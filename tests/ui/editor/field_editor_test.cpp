@@ -379,6 +379,15 @@ void FieldEditorTest::deleteKeyRemovesTheSelectedCorner()
     project.field.boundary.insert(project.field.boundary.begin() + 2, Vec2(120.0, 50.0));
     setProject(project);
     QSignalSpy selected(view_.get(), &FieldView::selectedCornerChanged);
+    // The cursor says where a corner can be grabbed.
+    const auto hover = [this](QPoint at) {
+        QMouseEvent move(QEvent::MouseMove, QPointF(at), view_->mapToGlobal(QPointF(at)), Qt::NoButton, Qt::NoButton,
+                         Qt::NoModifier);
+        QApplication::sendEvent(view_.get(), &move);
+        return view_->cursor().shape();
+    };
+    QCOMPARE(hover(pixel({120.0, 50.0}) + QPoint(3, 2)), Qt::SizeAllCursor);
+    QCOMPARE(hover(pixel({60.0, 50.0})), Qt::CrossCursor);
     // A click on corner 3 selects it and moves nothing.
     QTest::mouseClick(view_.get(), Qt::LeftButton, Qt::NoModifier, pixel({120.0, 50.0}));
     QCOMPARE(view_->selectedCorner(), 2);
