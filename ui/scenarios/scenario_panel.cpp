@@ -232,9 +232,9 @@ ScenarioPanel::ScenarioPanel(ProjectDocument *document, QWidget *parent)
     connect(sortModel_, &QAbstractItemModel::modelReset, this, &ScenarioPanel::updateChart);
     connect(sortModel_, &QAbstractItemModel::layoutChanged, this, &ScenarioPanel::updateChart);
     connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &ScenarioPanel::onSelectionChanged);
-    connect(document_, &ProjectDocument::settingsChanged, this, &ScenarioPanel::onParameterChanged);
+    connect(document_, &ProjectDocument::settingsChanged, this, &ScenarioPanel::updateHint);
 
-    onParameterChanged();
+    updateHint();
     updateButtons();
     updateChart();
 }
@@ -263,10 +263,19 @@ void ScenarioPanel::onComparisonChanged()
     secondParameter_->setEnabled(own);
     secondValues_->setEnabled(own && secondParameter_->currentData().toInt() != kNone);
     valuesProblem_->hide();
-    onParameterChanged();
+    updateHint();
 }
 
 void ScenarioPanel::onParameterChanged()
+{
+    // A fresh parameter starts from a sensible list the user can edit.
+    const auto parameter = ScenarioParameter(parameter_->currentData().toInt());
+    values_->setText(ScenarioText::defaultValues(parameter, QLocale()));
+    valuesProblem_->hide();
+    updateHint();
+}
+
+void ScenarioPanel::updateHint()
 {
     const QLocale locale;
     const int index = comparison_->currentIndex();
@@ -285,9 +294,6 @@ void ScenarioPanel::onParameterChanged()
         hint += QLatin1Char(' ')
             + tr("With the current method (%1) this changes nothing.").arg(ScenarioText::methodName(document_->settings().method));
     valuesHint_->setText(hint);
-    // A fresh parameter starts from a sensible list the user can edit.
-    if (sender() == parameter_)
-        values_->setText(ScenarioText::defaultValues(parameter, locale));
 }
 
 void ScenarioPanel::onSecondParameterChanged()
@@ -296,7 +302,8 @@ void ScenarioPanel::onSecondParameterChanged()
     secondValues_->setEnabled(comparison_->currentIndex() == kCurrentSetup && second != kNone);
     secondValues_->setText(second == kNone ? QString()
                                            : ScenarioText::defaultValues(ScenarioParameter(second), QLocale()));
-    onParameterChanged();
+    valuesProblem_->hide();
+    updateHint();
 }
 
 std::optional<std::vector<Scenario>> ScenarioPanel::scenariosToRun()
@@ -350,8 +357,11 @@ bool ScenarioPanel::run()
             return false;
         list = std::move(*made);
         runField_ = document_->field();
-        runTitle_ = tr("%1 on “%2”").arg(ScenarioText::parameterLabel(ScenarioParameter(parameter_->currentData().toInt())),
-                                         document_->displayName());
+        QString varied = ScenarioText::parameterLabel(ScenarioParameter(parameter_->currentData().toInt()));
+        const int second = secondParameter_->currentData().toInt();
+        if (second != kNone)
+            varied = tr("%1 × %2").arg(varied, ScenarioText::parameterLabel(ScenarioParameter(second)));
+        runTitle_ = tr("%1 on “%2”").arg(varied, document_->displayName());
     } else {
         const Comparison &comparison = readyMade_.at(std::size_t(index - 1));
         list = comparison.scenarios;

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 class QChart;
@@ -67,6 +68,8 @@ private:
     void fillParameterCombo(QComboBox *combo, bool withNone);
     void onComparisonChanged();
     void onParameterChanged();
+    /// What to type, and whether the parameter matters for the project's method.
+    void updateHint();
     void onSecondParameterChanged();
     void onResult(const ScenarioResult &result);
     void onFinished(bool cancelled);
