@@ -43,7 +43,7 @@ constexpr int kControlsMaximumWidth = 320; // [px] the form stays compact beside
 constexpr int kNameColumnWidth = 220;      // [px] the scenario column, before the user widens it
 constexpr int kUprightLabelsUpTo = 4;      // bars whose names fit upright; more are slanted
 constexpr int kUprightLabelCharacters = 3; // names this short fit upright however many bars
-constexpr int kSlantedLabelAngle = -45;    // [deg]
+constexpr int kSlantedLabelAngle = -90;    // [deg] upright text is cut to the bar's width
 constexpr double kAxisLabelScale = 0.85;   // bar names a little smaller than the text, to fit
 constexpr int kChartMargin = 4;            // [px] around the plot: the dock is small
 
@@ -86,6 +86,9 @@ ScenarioPanel::ScenarioPanel(ProjectDocument *document, QWidget *parent)
       table_(new QTableView(this)),
       chartColumn_(new QComboBox(this)),
       chartView_(new QChartView(new QChart, this)),
+      barSet_(new QBarSet(QString(), chartView_->chart())),
+      categoryAxis_(new QBarCategoryAxis(chartView_->chart())),
+      valueAxis_(new QValueAxis(chartView_->chart())),
       exportButton_(new QPushButton(tr("Export CSV…"), this)),
       status_(new QLabel(this))
 {
@@ -154,6 +157,16 @@ ScenarioPanel::ScenarioPanel(ProjectDocument *document, QWidget *parent)
     chartView_->setRenderHint(QPainter::Antialiasing);
     chartView_->setMinimumWidth(kChartMinimumWidth);
     chart()->legend()->hide();
+    auto *series = new QBarSeries(chart());
+    series->append(barSet_);
+    chart()->addSeries(series);
+    QFont small = categoryAxis_->labelsFont();
+    small.setPointSizeF(small.pointSizeF() * kAxisLabelScale);
+    categoryAxis_->setLabelsFont(small);
+    chart()->addAxis(categoryAxis_, Qt::AlignBottom);
+    chart()->addAxis(valueAxis_, Qt::AlignLeft);
+    series->attachAxis(categoryAxis_);
+    series->attachAxis(valueAxis_);
     chart()->setLocalizeNumbers(true);
     chart()->setMargins(QMargins(kChartMargin, kChartMargin, kChartMargin, kChartMargin));
     status_->setWordWrap(true);
@@ -430,14 +443,10 @@ void ScenarioPanel::loadRow(int row)
 
 void ScenarioPanel::updateChart()
 {
-    QChart *c = chart();
-    c->removeAllSeries();
-    for (QAbstractAxis *axis : c->axes())
-        c->removeAxis(axis);
     const auto column = ScenarioTableModel::Column(chartColumn_->currentData().toInt());
     const bool ratio = column == ScenarioTableModel::CoverageColumn || column == ScenarioTableModel::EfficiencyColumn;
     const QLocale locale;
-    auto *set = new QBarSet(ScenarioTableModel::headerText(column));
+    QList<qreal> values;
     QStringList categories;
     double largest = 0.0;
     for (int row = 0; row < sortModel_->rowCount(); ++row) {
@@ -446,39 +455,28 @@ void ScenarioPanel::updateChart()
         const std::optional<double> figure = ScenarioTableModel::value(result, column);
         // A scenario that could not be planned keeps its place, with no bar.
         const double shown = figure ? *figure * (ratio ? kPercent : 1.0) : 0.0;
-        set->append(shown);
+        values << shown;
         largest = std::max(largest, shown);
         const QString name = ScenarioText::shortName(result.scenario, locale);
         categories << (figure ? name : tr("%1 (not plannable)").arg(name));
     }
-    auto *series = new QBarSeries;
-    series->append(set);
-    c->addSeries(series);
-    auto *x = new QBarCategoryAxis;
-    x->append(categories);
-    bool paper = false;
-    for (const ScenarioResult &result : model_->results())
-        paper = paper || result.scenario.paperExample > 0;
-    x->setTitleText(paper ? tr("Example") : QString());
-    auto *y = new QValueAxis;
-    y->setTitleText(ScenarioTableModel::axisTitle(column));
-    y->setMin(0.0);
-    y->setMax(largest > 0.0 ? largest : 1.0);
-    y->applyNiceNumbers();
+    // The same series and axes, refilled: the chart never holds a removed axis.
+    barSet_->remove(0, barSet_->count());
+    barSet_->setLabel(ScenarioTableModel::headerText(column));
+    barSet_->append(values);
+    categoryAxis_->clear();
+    categoryAxis_->append(categories);
+    categoryAxis_->setTitleText(model_->rowCount() > 0 ? ScenarioText::axisTitle(model_->result(0).scenario) : QString());
     qsizetype longest = 0;
     for (const QString &category : categories)
         longest = std::max(longest, category.size());
     const bool crowded = categories.size() > kUprightLabelsUpTo && longest > kUprightLabelCharacters;
-    x->setLabelsAngle(crowded ? kSlantedLabelAngle : 0);
-    QFont small = x->labelsFont();
-    small.setPointSizeF(small.pointSizeF() * kAxisLabelScale);
-    x->setLabelsFont(small);
-    y->setLabelFormat(ratio ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
-    c->addAxis(x, Qt::AlignBottom);
-    c->addAxis(y, Qt::AlignLeft);
-    series->attachAxis(x);
-    series->attachAxis(y);
-    c->setTitle(categories.isEmpty() ? tr("No scenarios yet") : ScenarioTableModel::headerText(column));
+    categoryAxis_->setLabelsAngle(crowded ? kSlantedLabelAngle : 0);
+    valueAxis_->setTitleText(ScenarioTableModel::axisTitle(column));
+    valueAxis_->setLabelFormat(ratio ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
+    valueAxis_->setRange(0.0, largest > 0.0 ? largest : 1.0);
+    valueAxis_->applyNiceNumbers();
+    chart()->setTitle(categories.isEmpty() ? tr("No scenarios yet") : ScenarioTableModel::headerText(column));
 }
 
 void ScenarioPanel::chooseCsvFile()

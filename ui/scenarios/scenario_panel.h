@@ -10,6 +10,8 @@
 #include <optional>
 #include <vector>
 
+class QBarCategoryAxis;
+class QBarSet;
 class QChart;
 class QChartView;
 class QComboBox;
@@ -18,6 +20,7 @@ class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QTableView;
+class QValueAxis;
 
 namespace furrow {
 
@@ -101,6 +104,9 @@ private:
     QTableView *table_;
     QComboBox *chartColumn_;
     QChartView *chartView_;
+    QBarSet *barSet_;
+    QBarCategoryAxis *categoryAxis_;
+    QValueAxis *valueAxis_;
     QPushButton *exportButton_;
     QLabel *status_;
 };

@@ -217,9 +217,36 @@ QString ScenarioText::shortName(const Scenario &scenario, const QLocale &locale)
     if (scenario.paperExample > 0)
         return locale.toString(scenario.paperExample);
     QStringList values;
-    for (const ScenarioChange &change : scenario.changes)
-        values << valueText(change.parameter, change.value, locale);
+    for (const ScenarioChange &change : scenario.changes) {
+        if (const auto *number = std::get_if<double>(&change.value))
+            values << locale.toString(*number, 'g', kValueDigits);
+        else
+            values << valueText(change.parameter, change.value, locale);
+    }
     return values.join(QStringLiteral(" / "));
+}
+
+QString ScenarioText::axisTitle(const Scenario &scenario)
+{
+    if (scenario.paperExample > 0)
+        return tr("Example");
+    QStringList titles;
+    for (const ScenarioChange &change : scenario.changes) {
+        const QString label = parameterLabel(change.parameter);
+        switch (change.parameter) {
+        case ScenarioParameter::HeadlandWidth:
+        case ScenarioParameter::BandWidth:
+        case ScenarioParameter::TurningRadius:
+            titles << tr("%1 [m]").arg(label);
+            break;
+        case ScenarioParameter::Direction:
+            titles << tr("%1 [°]").arg(label);
+            break;
+        default:
+            titles << label;
+        }
+    }
+    return titles.join(QStringLiteral(" / "));
 }
 
 Expected<std::vector<ScenarioValue>, QString> ScenarioText::parseValues(ScenarioParameter parameter,

@@ -33,8 +33,10 @@ public:
     static QString scenarioName(const Scenario &scenario, const QLocale &locale);
     /// The table's name: the values only, "12 m; fastest", or "Ex. 4: node 1; 15 m".
     static QString tableName(const Scenario &scenario, const QLocale &locale);
-    /// The chart's short name: "12 m / 1.4 m", or a paper's example number "4".
+    /// The chart's short name, numbers without their unit: "12 / 1.4", or a paper's example "4".
     static QString shortName(const Scenario &scenario, const QLocale &locale);
+    /// The chart's title for the short names: "Headland width [m] / Turn policy", "Example".
+    static QString axisTitle(const Scenario &scenario);
 
     static QString zoneMethodName(ZoneMethod zone);
     static QString methodName(Method method);
