@@ -14,6 +14,8 @@
 #include "scenarios/scenario_text.h"
 #include "widgets/project_document.h"
 
+#include <QBarSeries>
+#include <QBarSet>
 #include <QChart>
 #include <QComboBox>
 #include <QFile>
@@ -184,8 +186,22 @@ void ScenarioPanelTest::scenarioRowsEqualPlanFieldRunDirectly()
         }
     }
     QCOMPARE(failed, 2);
-    // The bar chart has a bar per row.
+    // The bar chart has a bar per row, in the table's order, of the chosen column.
     QCOMPARE(panel.chart()->series().size(), 1);
+    auto *bars = qobject_cast<QBarSeries *>(panel.chart()->series().front());
+    QVERIFY(bars);
+    auto *table = child<QTableView>(panel, "scenarioTable");
+    table->sortByColumn(ScenarioTableModel::EfficiencyColumn, Qt::AscendingOrder);
+    choose(child<QComboBox>(panel, "chartColumnCombo"), ScenarioTableModel::headerText(ScenarioTableModel::EfficiencyColumn));
+    QBarSet *set = bars->barSets().front();
+    QCOMPARE(set->count(), model->rowCount());
+    for (int row = 0; row < set->count(); ++row) {
+        const QModelIndex index = panel.sortModel()->index(row, ScenarioTableModel::EfficiencyColumn);
+        const double expected = index.data(ScenarioTableModel::ValueRole).toDouble() * 100.0; // per cent
+        QVERIFY2(std::abs(set->at(row) - expected) < 1e-9, qPrintable(QString::number(row)));
+    }
+    QVERIFY(set->at(0) > 0.0 && set->at(0) <= set->at(5)); // the two unplannable rows last, with no bar
+    QCOMPARE(set->at(6), 0.0);
     QVERIFY(panel.statusText().contains(QStringLiteral("8")));
     QVERIFY(panel.statusText().contains(QStringLiteral("2")));
 }
