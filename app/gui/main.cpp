@@ -1,34 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow: the desktop application. Application setup only; the window does the rest.
+#include "preferences/language.h"
+#include "preferences/preferences.h"
 #include "workbench/main_window.h"
 #include "widgets/project_document.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QTimer>
-#include <QTranslator>
-
-namespace {
-
-// Furrow's own strings (bundled) and Qt's (from the system), in the user's language. English
-// is the fallback: its translation holds the plural forms of the "%n ..." strings.
-void installTranslators(QApplication &app)
-{
-    const QLocale locale;
-    auto *qt = new QTranslator(&app);
-    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        QApplication::installTranslator(qt);
-    auto *furrow = new QTranslator(&app);
-    if (furrow->load(locale, QStringLiteral("furrow"), QStringLiteral("_"), QStringLiteral(":/i18n"))
-        || furrow->load(QStringLiteral(":/i18n/furrow_en.qm")))
-        QApplication::installTranslator(furrow);
-}
-
-} // namespace
 
 int main(int argc, char *argv[])
 {
@@ -39,7 +19,8 @@ int main(int argc, char *argv[])
     QApplication::setApplicationVersion(QStringLiteral(FURROW_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("furrow"));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/furrow.svg")));
-    installTranslators(app);
+    // The user's language (Preferences), else the system's; English supplies the plural forms.
+    furrow::installLanguage(app, furrow::PreferencesStore::read().language);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(

@@ -4,6 +4,7 @@
 // stays; the status bar shows the cursor in metres; the window remembers its size.
 #include "io/field_import.h"
 #include "io/project_file.h"
+#include "preferences/preferences.h"
 #include "model/field.h"
 #include "text/problem_text.h"
 #include "widgets/field_view.h"
@@ -16,6 +17,7 @@
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QSettings>
+#include <QStatusBar>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -86,6 +88,8 @@ private slots:
     void revertReadsFileAgain();
     void everyActionHasShortcutOrMenuEntry();
     void rendersWithoutQtWarnings();
+    void snappingFollowsMenuAndPreferences();
+    void unplannableFieldIsNamedInStatusBar();
 };
 
 void MainWindowTest::initTestCase()
@@ -396,6 +400,10 @@ void MainWindowTest::newStartsWithEmptyField()
     // The machine is kept: a new field for the same tractor.
     QVERIFY(window.document()->machine() == machine);
     QCOMPARE(window.document()->undoStack()->count(), 0);
+    // The view waits for the corners, and says how.
+    QVERIFY(window.fieldView()->isDrawing());
+    QVERIFY(window.findChild<QAction *>(QStringLiteral("actionDrawField"))->isChecked());
+    QVERIFY(!window.statusBar()->currentMessage().isEmpty());
 }
 
 void MainWindowTest::saveAndOpenAgain()
@@ -643,6 +651,47 @@ void MainWindowTest::rendersWithoutQtWarnings()
     }
     qInstallMessageHandler(previous);
     QVERIFY2(messages.isEmpty(), qPrintable(messages.join(QLatin1Char('\n'))));
+}
+
+void MainWindowTest::snappingFollowsMenuAndPreferences()
+{
+    MainWindow window;
+    QCOMPARE(window.fieldView()->snapStep(), 0.0);
+    QVERIFY(window.findChild<QAction *>(QStringLiteral("actionSnap0"))->isChecked());
+    window.findChild<QAction *>(QStringLiteral("actionSnap10"))->trigger(); // 1 m
+    QCOMPARE(window.fieldView()->snapStep(), 1.0);
+    QCOMPARE(window.preferences()->preferences().snapStep, 1.0);
+    // The dialog's store and the menu agree.
+    Preferences preferences = window.preferences()->preferences();
+    preferences.snapStep = 10.0;
+    window.preferences()->setPreferences(preferences);
+    QCOMPARE(window.fieldView()->snapStep(), 10.0);
+    QVERIFY(window.findChild<QAction *>(QStringLiteral("actionSnap100"))->isChecked());
+    QVERIFY(!window.findChild<QAction *>(QStringLiteral("actionSnap10"))->isChecked());
+    // Kept for the next start.
+    MainWindow next;
+    QCOMPARE(next.fieldView()->snapStep(), 10.0);
+}
+
+void MainWindowTest::unplannableFieldIsNamedInStatusBar()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto *label = window.findChild<QLabel *>(QStringLiteral("fieldProblem"));
+    QVERIFY(label);
+    QVERIFY(label->isHidden());
+    // Node 3 dragged inside: not convex.
+    Field dented = window.document()->field();
+    dented.boundary[2] = Vec2(60.0, 60.0);
+    window.document()->editField(dented, QStringLiteral("Move corner 3"));
+    const Problems problems = validate(dented);
+    QVERIFY(hasErrors(problems));
+    QTRY_VERIFY(label->isVisible());
+    QVERIFY2(label->text().contains(ProblemText::message(problems.front())), qPrintable(label->text()));
+    window.document()->undoStack()->undo();
+    QTRY_VERIFY(label->isHidden());
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -6,12 +6,17 @@
 #include "model/presets.h"
 #include "text/problem_text.h"
 #include "charts/charts_panel.h"
+#include "editor/corner_table.h"
+#include "preferences/preferences.h"
+#include "preferences/preferences_dialog.h"
 #include "setup/setup_panel.h"
+#include "widgets/field_editing.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -78,7 +83,8 @@ Project builtInExample()
 } // namespace
 
 MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent), document_(new ProjectDocument(this)), fieldView_(new FieldView(document_, this)),
+    : QMainWindow(parent), document_(new ProjectDocument(this)), preferences_(new PreferencesStore(this)),
+      fieldView_(new FieldView(document_, this)),
       statisticsPanel_(new StatisticsPanel(document_, this)), undoView_(new QUndoView(document_->undoStack(), this))
 {
     setObjectName(QStringLiteral("mainWindow"));
@@ -97,9 +103,19 @@ MainWindow::MainWindow(QWidget *parent)
     connect(document_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateFileActions);
     connect(fieldView_, &FieldView::cursorMoved, this, &MainWindow::showCursorPosition);
     connect(fieldView_, &FieldView::cursorLeft, cursorLabel_, &QLabel::clear);
+    connect(fieldView_, &FieldView::statusMessage, this,
+            [this](const QString &message) { statusBar()->showMessage(message, kStatusMessageTimeout); });
+    // The reason a drawn field cannot be planned stays in the bar until it is fixed.
+    connect(fieldView_, &FieldView::fieldProblemChanged, this, [this](const QString &problem) {
+        fieldProblemLabel_->setText(problem);
+        fieldProblemLabel_->setVisible(!problem.isEmpty());
+    });
+    connect(fieldView_, &FieldView::drawingChanged, drawFieldAction_, &QAction::setChecked);
     connect(document_, &ProjectDocument::planStarted, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planReady, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
+    connect(preferences_, &PreferencesStore::changed, this, &MainWindow::applyPreferences);
+    applyPreferences(preferences_->preferences());
     updateTitle();
     updateFileActions();
     readSettings();
@@ -198,6 +214,42 @@ void MainWindow::createActions()
     redoAction_->setShortcuts(QKeySequence::Redo);
     redoAction_->setStatusTip(tr("Redo the edit last undone"));
 
+    drawFieldAction_ = new QAction(tr("&Draw Field"), this);
+    drawFieldAction_->setObjectName(QStringLiteral("actionDrawField"));
+    drawFieldAction_->setCheckable(true);
+    drawFieldAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    drawFieldAction_->setStatusTip(tr("Draw a new field corner by corner (the current one is replaced when it is closed)"));
+    connect(drawFieldAction_, &QAction::triggered, this, [this](bool checked) {
+        if (checked && !fieldView_->isDrawing())
+            fieldView_->startDrawing();
+        else if (!checked && fieldView_->isDrawing())
+            fieldView_->editing()->cancelDrawing();
+    });
+
+    snapGroup_ = new QActionGroup(this);
+    snapGroup_->setExclusive(true);
+    const std::pair<double, QString> snaps[] = {
+        {0.0, tr("&Off")}, {0.1, tr("0.1 m")}, {1.0, tr("&1 m")}, {10.0, tr("10 &m")}};
+    for (const auto &[step, text] : snaps) {
+        QAction *action = snapGroup_->addAction(text);
+        action->setCheckable(true);
+        action->setData(step);
+        action->setObjectName(QStringLiteral("actionSnap%1").arg(int(std::lround(step * 10.0))));
+        action->setStatusTip(step > 0.0 ? tr("Place corners on a %1 m grid").arg(QLocale().toString(step))
+                                        : tr("Place corners where clicked"));
+        connect(action, &QAction::triggered, this, [this, step] { setSnapStep(step); });
+    }
+
+    preferencesAction_ = new QAction(themeIcon(QStringLiteral("preferences-system")), tr("&Preferences…"), this);
+    preferencesAction_->setObjectName(QStringLiteral("actionPreferences"));
+    preferencesAction_->setShortcuts(QKeySequence::Preferences);
+    preferencesAction_->setMenuRole(QAction::PreferencesRole);
+    preferencesAction_->setStatusTip(tr("Language, units of area, snapping"));
+    connect(preferencesAction_, &QAction::triggered, this, [this] {
+        PreferencesDialog dialog(preferences_, this);
+        dialog.exec();
+    });
+
     fitAction_ = new QAction(themeIcon(QStringLiteral("zoom-fit-best")), tr("&Fit Field"), this);
     fitAction_->setObjectName(QStringLiteral("actionFit"));
     fitAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -260,6 +312,13 @@ void MainWindow::createMenus()
     edit->setObjectName(QStringLiteral("menuEdit"));
     edit->addAction(undoAction_);
     edit->addAction(redoAction_);
+    edit->addSeparator();
+    edit->addAction(drawFieldAction_);
+    QMenu *snap = edit->addMenu(tr("&Snap to Grid"));
+    snap->setObjectName(QStringLiteral("menuSnap"));
+    snap->addActions(snapGroup_->actions());
+    edit->addSeparator();
+    edit->addAction(preferencesAction_);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->setObjectName(QStringLiteral("menuView"));
@@ -310,6 +369,12 @@ void MainWindow::createStatusBar()
     // Wide enough for "x −12 345.678 m, y −12 345.678 m" so the bar does not jump.
     cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(
         tr("x %1 m, y %2 m").arg(QStringLiteral("-00000.000"), QStringLiteral("-00000.000"))));
+    fieldProblemLabel_ = new QLabel(this);
+    fieldProblemLabel_->setObjectName(QStringLiteral("fieldProblem"));
+    fieldProblemLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    fieldProblemLabel_->setVisible(false);
+    // Permanent: temporary messages ("Planning…") must not hide it.
+    statusBar()->addPermanentWidget(fieldProblemLabel_, 1);
     statusBar()->addPermanentWidget(cursorLabel_);
 }
 
@@ -332,6 +397,15 @@ void MainWindow::createDocks()
     setupPanel_ = new SetupPanel(document_, this);
     setupPanel_->setObjectName(QStringLiteral("setupPanel"));
     setupDock_ = addDock(setupPanel_, tr("Setup"), QStringLiteral("setupDock"), Qt::LeftDockWidgetArea);
+
+    cornerTable_ = new CornerTable(document_, this);
+    cornerTable_->setObjectName(QStringLiteral("cornerTable"));
+    cornerDock_ = addDock(cornerTable_, tr("Corners"), QStringLiteral("cornerDock"), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(setupDock_, cornerDock_);
+    setupDock_->raise();
+    // A row selects the corner in the view, a corner its row.
+    connect(cornerTable_, &CornerTable::currentCornerChanged, fieldView_, &FieldView::selectCorner);
+    connect(fieldView_, &FieldView::selectedCornerChanged, cornerTable_, &CornerTable::setCurrentCorner);
 
     chartsPanel_ = new ChartsPanel(document_, this);
     chartsPanel_->setObjectName(QStringLiteral("chartsPanel"));
@@ -442,8 +516,7 @@ void MainWindow::newProject()
     project.settings = document_->settings();
     project.settings.startNode = 1;
     document_->setProject(std::move(project), QString());
-    statusBar()->showMessage(tr("Click to place the corners of the field; Enter or a click on the first corner "
-                                "closes it, Escape takes the last corner back."));
+    fieldView_->startDrawing(); // says how in the status bar
 }
 
 bool MainWindow::save()
@@ -563,6 +636,21 @@ void MainWindow::updateRecentMenu()
     recentMenu_->addAction(clearRecentAction_);
     clearRecentAction_->setEnabled(!files.isEmpty());
     recentMenu_->setEnabled(true);
+}
+
+void MainWindow::setSnapStep(double metres)
+{
+    Preferences preferences = preferences_->preferences();
+    preferences.snapStep = metres;
+    preferences_->setPreferences(preferences); // applyPreferences() follows
+}
+
+void MainWindow::applyPreferences(const Preferences &preferences)
+{
+    fieldView_->setSnapStep(preferences.snapStep);
+    for (QAction *action : snapGroup_->actions())
+        action->setChecked(std::abs(action->data().toDouble() - preferences.snapStep) < 1e-9);
+    fieldView_->update(); // areas in the new unit
 }
 
 void MainWindow::updateFileActions()

@@ -8,6 +8,7 @@
 #include <QStringList>
 
 class QAction;
+class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -17,9 +18,12 @@ class QUndoView;
 namespace furrow {
 
 class ChartsPanel;
+class CornerTable;
 class FieldView;
 class SetupPanel;
+class PreferencesStore;
 class ProjectDocument;
+struct Preferences;
 class StatisticsPanel;
 
 /// The desktop application's window: menus, toolbar, the field view with the plan, the
@@ -41,6 +45,10 @@ public:
     StatisticsPanel *statisticsPanel() const { return statisticsPanel_; }
     SetupPanel *setupPanel() const { return setupPanel_; }
     ChartsPanel *chartsPanel() const { return chartsPanel_; }
+    CornerTable *cornerTable() const { return cornerTable_; }
+    /// Corners are placed on a grid of this step (0: off); kept in the preferences.
+    void setSnapStep(double metres);
+    PreferencesStore *preferences() const { return preferences_; }
 
     /// Opens a project (.furrow) or a field (.csv, .geojson). When the file cannot be
     /// opened, a message box says why and the current project stays. Warnings are shown
@@ -96,12 +104,21 @@ private:
     void showSaveProblems(const QString &path, const Problems &problems);
     void showPlanStatus();
 
+    void applyPreferences(const Preferences &preferences);
+
     ProjectDocument *document_;
+    PreferencesStore *preferences_;
     FieldView *fieldView_;
     StatisticsPanel *statisticsPanel_;
     QUndoView *undoView_;
     SetupPanel *setupPanel_ {nullptr};
     ChartsPanel *chartsPanel_ {nullptr};
+    CornerTable *cornerTable_ {nullptr};
+    QDockWidget *cornerDock_ {nullptr};
+    QLabel *fieldProblemLabel_ {nullptr};
+    QActionGroup *snapGroup_ {nullptr};
+    QAction *drawFieldAction_ {nullptr};
+    QAction *preferencesAction_ {nullptr};
     QDockWidget *setupDock_ {nullptr};
     QDockWidget *chartsDock_ {nullptr};
     QDockWidget *statisticsDock_ {nullptr};
