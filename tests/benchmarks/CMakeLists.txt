@@ -3,3 +3,8 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE furrow_core benchmark::benchmark)
+# Re-plan and redraw after one corner is moved: needs the GUI's drawing code.
+if(FURROW_BUILD_GUI)
+    add_executable(bench_redraw bench_redraw.cpp)
+    target_link_libraries(bench_redraw PRIVATE furrow_ui benchmark::benchmark)
+endif()

@@ -4,6 +4,7 @@
 // stroke of its kind and gear, consecutive pieces join, a 5 000-piece plan is held whole,
 // and bad numbers are skipped rather than drawn.
 #include "geometry/path_piece.h"
+#include "geometry/piece_distance.h"
 #include "widgets/plan_drawing.h"
 
 #include <QTest>
@@ -59,6 +60,8 @@ private slots:
     void holdsFiveThousandPieces();
     void skipsBadNumbers();
     void unworkedAreasAreFilled();
+    void linesAreChordsOfThePieces_data();
+    void linesAreChordsOfThePieces();
 };
 
 void PlanDrawingTest::arcsAreThePiecesCircles_data()
@@ -209,6 +212,46 @@ void PlanDrawingTest::unworkedAreasAreFilled()
     QCOMPARE(drawing.unworked().boundingRect(), QRectF(0.0, 0.0, 2.0, 1.0));
     QVERIFY(drawing.unworked().contains(QPointF(0.5, 0.25)));
     QVERIFY(!drawing.unworked().contains(QPointF(1.5, 0.9)));
+}
+
+void PlanDrawingTest::linesAreChordsOfThePieces_data()
+{
+    QTest::addColumn<double>("curvature"); // [1/m]
+    QTest::addColumn<double>("sweep");     // [rad] absolute
+    QTest::newRow("straight") << 0.0 << 0.0;
+    QTest::newRow("tight left half turn") << 1.0 / 1.4 << kPi;
+    QTest::newRow("wide right quarter") << -1.0 / 40.0 << kPi / 2;
+}
+
+void PlanDrawingTest::linesAreChordsOfThePieces()
+{
+    QFETCH(double, curvature);
+    QFETCH(double, sweep);
+    PathPiece piece;
+    piece.start = {10.0, 5.0};
+    piece.heading = 0.4;
+    piece.curvature = curvature;
+    piece.length = curvature == 0.0 ? 25.0 : sweep / std::abs(curvature);
+    for (const PieceKind kind : {PieceKind::Work, PieceKind::Turn}) {
+        piece.kind = kind;
+        const PlanDrawing drawing(planOf({piece}));
+        const QList<QLineF> &lines = drawing.lines(PlanDrawing::strokeOf(piece));
+        QVERIFY(!lines.isEmpty());
+        // From the piece's start to its end, each chord starting where the last ended...
+        QVERIFY(distance(lines.front().p1(), piece.start) <= 1e-9);
+        QVERIFY(distance(lines.back().p2(), piece.end()) <= 1e-9);
+        for (qsizetype i = 1; i < lines.size(); ++i)
+            QCOMPARE(lines[i].p1(), lines[i - 1].p2());
+        // ... and never farther from the arc than the tolerance (its middle is the farthest).
+        for (const QLineF &line : lines) {
+            const NearestOnPiece nearest = nearestOnPiece(piece, Vec2(line.center().x(), line.center().y()));
+            QVERIFY2(nearest.distance <= PlanDrawing::kChordTolerance + 1e-9, qPrintable(QString::number(nearest.distance)));
+        }
+        QCOMPARE(lines.size() > 1, curvature != 0.0);
+    }
+    // Dashed strokes are drawn as paths only.
+    piece.gear = Gear::Reverse;
+    QVERIFY(PlanDrawing(planOf({piece})).lines(PlanDrawing::strokeOf(piece)).isEmpty());
 }
 
 QTEST_MAIN(PlanDrawingTest)

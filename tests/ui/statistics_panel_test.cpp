@@ -4,6 +4,7 @@
 // planning it says so; a project that cannot be planned shows why, keeps the last figures
 // greyed, and the window stays usable.
 #include "io/project_file.h"
+#include "model/presets.h"
 #include "planning/planner.h"
 #include "text/problem_text.h"
 #include "widgets/field_painter.h"
@@ -18,7 +19,10 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStyle>
 #include <QTest>
+#include <QTreeWidget>
+#include <QHeaderView>
 
 #include <map>
 
@@ -46,6 +50,8 @@ private slots:
     void saysWhilePlanning();
     void failureShowsWhyAndKeepsLastFigures();
     void showPathIsRemembered();
+    void longTextsWrapWhole_data();
+    void longTextsWrapWhole();
 };
 
 void StatisticsPanelTest::initTestCase()
@@ -245,6 +251,59 @@ void StatisticsPanelTest::showPathIsRemembered()
     MainWindow again;
     QVERIFY(!again.findChild<QAction *>(QStringLiteral("actionShowPath"))->isChecked());
     QVERIFY(!again.fieldView()->isPathVisible());
+}
+
+void StatisticsPanelTest::longTextsWrapWhole_data()
+{
+    QTest::addColumn<int>("width"); // [px] of the panel
+    QTest::newRow("dock's default width") << 400;
+    QTest::newRow("narrow") << 240;
+}
+
+void StatisticsPanelTest::longTextsWrapWhole()
+{
+    QFETCH(int, width);
+    // A fixed headland too narrow for any turn: the plan warns, in a long sentence.
+    ProjectDocument document;
+    Project project;
+    const Preset preset = shiehPreset();
+    project.machine = preset.machine;
+    project.settings = preset.settings;
+    project.settings.method = Method::Return;
+    project.settings.headlandWidth = 2.0;
+    project.field.boundary = {{25, 25}, {205, 25}, {205, 145}, {25, 145}};
+    document.setProject(project, QString());
+    StatisticsPanel panel(&document);
+    panel.resize(width, 900);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(waitForPlan(document));
+    QVERIFY(document.plan());
+    QVERIFY(!document.plan()->warnings.empty());
+    QVERIFY(panel.keys().contains(QStringLiteral("warnings/0")));
+    // Every label and every warning is shown whole: its row is as high as the text needs
+    // wrapped at its column's width, and no value is cut.
+    auto *tree = panel.findChild<QTreeWidget *>(QStringLiteral("statisticsTree"));
+    QVERIFY(tree);
+    QTRY_VERIFY(tree->header()->sectionSize(0) > 0);
+    const QFontMetrics metrics(tree->font());
+    int wrapped = 0;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+        QTreeWidgetItem *item = *it;
+        const QRect row = tree->visualItemRect(item);
+        const bool spanned = item->isFirstColumnSpanned();
+        const int column = spanned ? tree->viewport()->width() - row.left() : tree->header()->sectionSize(0) - row.left();
+        // The item views' text margin, as QCommonStyle lays a cell's text out.
+        const int margins = 2 * (tree->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, tree) + 1);
+        const QRect needed = metrics.boundingRect(QRect(0, 0, column - margins, 10'000), Qt::TextWordWrap,
+                                                  item->text(0));
+        QVERIFY2(needed.height() <= row.height(),
+                 qPrintable(QStringLiteral("%1: %2 px needed, %3 px shown").arg(item->text(0)).arg(needed.height())
+                                .arg(row.height())));
+        wrapped += row.height() > metrics.height() + 6 ? 1 : 0;
+        QVERIFY(metrics.horizontalAdvance(item->text(1)) <= tree->header()->sectionSize(1));
+    }
+    QVERIFY(wrapped > 0); // the warning at least takes more than a line
 }
 
 QTEST_MAIN(StatisticsPanelTest)

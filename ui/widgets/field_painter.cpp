@@ -149,6 +149,33 @@ QPen FieldPainter::strokePen(PlanDrawing::Stroke stroke) const
     return pen;
 }
 
+namespace {
+
+// Lines in metres drawn in pixels: the painter's fast path for wide antialiased lines takes
+// device coordinates only (a path through the view's transform paints ~30 times slower).
+// Clipped first, so that deep zoom hands the rasteriser no coordinates it cannot hold.
+void drawLinesInPixels(QPainter &painter, const QList<QLineF> &lines, const QPen &pen, const ViewTransform &view,
+                       const QRectF &viewport)
+{
+    const QRectF limit = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+    QList<QLineF> screen;
+    screen.reserve(lines.size());
+    for (const QLineF &line : lines) {
+        QPointF from = view.toScreen(line.p1());
+        QPointF to = view.toScreen(line.p2());
+        if (clipSegment(limit, from, to))
+            screen << QLineF(from, to);
+    }
+    painter.save();
+    // Undo the view's transform that the caller set: back to the picture's own pixels.
+    painter.setTransform(view.toQTransform().inverted(), true);
+    painter.setPen(pen);
+    painter.drawLines(screen);
+    painter.restore();
+}
+
+} // namespace
+
 void FieldPainter::paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
                              const QRectF &viewport, FieldPicture &picture) const
 {
@@ -181,8 +208,12 @@ void FieldPainter::paintPlan(QPainter &painter, const PlanDrawing &plan, bool ou
                                 Stroke::WorkReverse}) {
         if (plan.stroke(stroke).isEmpty())
             continue;
-        painter.setPen(strokePen(stroke));
-        painter.drawPath(plan.stroke(stroke));
+        if (plan.lines(stroke).isEmpty()) {
+            painter.setPen(strokePen(stroke));
+            painter.drawPath(plan.stroke(stroke));
+        } else {
+            drawLinesInPixels(painter, plan.lines(stroke), strokePen(stroke), view, viewport);
+        }
         picture.strokes << stroke;
     }
     painter.restore();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/plan_drawing.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace furrow {
@@ -14,6 +15,8 @@ constexpr double kJoinTolerance = 1e-6;
 // box that large would lose the arc in rounding, and the chord is within 1e-4 m of it. [rad], [m]
 constexpr double kSmallestSweep = 1e-9;
 constexpr double kLargestArcRadius = 1e6;
+// Chords of one arc at most (a full circle of 1 km radius within 1 cm needs ~700).
+constexpr int kMaximumChords = 1024;
 
 bool isFinite(const Vec2 &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
@@ -44,6 +47,28 @@ void PlanDrawing::addPiece(QPainterPath &path, const PathPiece &piece)
     path.arcTo(circle, -degrees(startAngle), -degrees(sweep));
 }
 
+namespace {
+
+// The piece as chords within kChordTolerance of it.
+void addChords(QList<QLineF> &lines, const PathPiece &piece)
+{
+    const double radius = piece.isArc() ? 1.0 / std::abs(piece.curvature) : 0.0;
+    int count = 1;
+    if (piece.isArc() && radius > PlanDrawing::kChordTolerance) {
+        // A chord of angle a strays r (1 - cos(a/2)) from its arc.
+        const double step = 2.0 * std::acos(1.0 - PlanDrawing::kChordTolerance / radius);
+        count = std::clamp(int(std::ceil(std::abs(piece.sweep()) / step)), 1, kMaximumChords);
+    }
+    QPointF from = toQPointF(piece.start);
+    for (int i = 1; i <= count; ++i) {
+        const QPointF to = toQPointF(piece.pointAt(piece.length * double(i) / double(count)));
+        lines << QLineF(from, to);
+        from = to;
+    }
+}
+
+} // namespace
+
 bool PlanDrawing::isDrawable(const PathPiece &piece)
 {
     return isFinite(piece.start) && std::isfinite(piece.heading) && std::isfinite(piece.length)
@@ -70,7 +95,10 @@ PlanDrawing::PlanDrawing(const Plan &plan)
         const PathPiece &piece = plan.pieces[i];
         if (!isDrawable(piece))
             continue;
-        addPiece(strokes_[std::size_t(strokeOf(piece))], piece);
+        const Stroke stroke = strokeOf(piece);
+        addPiece(strokes_[std::size_t(stroke)], piece);
+        if (stroke == Stroke::WorkForward || stroke == Stroke::TurnForward)
+            addChords(lines_[std::size_t(stroke)], piece);
         drawnPieces_.push_back(int(i));
         ++pieceCount_;
     }

@@ -3,6 +3,8 @@
 
 #include "planning/plan.h"
 
+#include <QLineF>
+#include <QList>
 #include <QPainterPath>
 #include <QRectF>
 
@@ -33,6 +35,13 @@ public:
     explicit PlanDrawing(const Plan &plan);
 
     const QPainterPath &stroke(Stroke stroke) const { return strokes_[std::size_t(stroke)]; }
+    /// A solid stroke (work and turns forward) also as straight segments, its arcs as chords
+    /// within kChordTolerance: mapped to pixels and drawn with QPainter::drawLines they paint
+    /// some 30 times faster than the path, which a corner drag needs. Empty for the dashed
+    /// and dotted strokes, whose dashes must run on across pieces.
+    const QList<QLineF> &lines(Stroke stroke) const { return lines_[std::size_t(stroke)]; }
+    /// How far a chord of lines() strays from its arc at most. [m]
+    static constexpr double kChordTolerance = 0.01;
     /// The unworked areas, all reasons together (a hatched fill).
     const QPainterPath &unworked() const { return unworked_; }
     /// How many pieces the strokes hold.
@@ -54,6 +63,7 @@ public:
 private:
     std::vector<int> drawnPieces_;
     std::array<QPainterPath, kStrokeCount> strokes_;
+    std::array<QList<QLineF>, kStrokeCount> lines_;
     QPainterPath unworked_;
     int pieceCount_ {0};
     QRectF pathBounds_;

@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QStyledItemDelegate>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -27,6 +28,34 @@ constexpr double kSmallestAreaShown = 0.01;
 
 constexpr int kKeyRole = Qt::UserRole;
 constexpr int kItemRole = Qt::UserRole + 1;
+
+// Wraps the first column's text at its width. QTreeView asks its delegate for a row's size
+// without the column's width, so the default delegate never wraps and elides instead.
+class WrappingDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        // Only the stretched first column wraps: the others are sized to their contents,
+        // which must not depend on their width.
+        const auto *view = qobject_cast<const QTreeView *>(option.widget);
+        if (!view || index.column() != 0)
+            return QStyledItemDelegate::sizeHint(option, index);
+        int depth = view->rootIsDecorated() ? 1 : 0;
+        for (QModelIndex parent = index.parent(); parent.isValid(); parent = parent.parent())
+            ++depth;
+        const bool spanned = view->isFirstColumnSpanned(index.row(), index.parent());
+        const int width = (spanned ? view->viewport()->width() : view->header()->sectionSize(0))
+            - depth * view->indentation();
+        QStyleOptionViewItem wrapped(option);
+        // The style wraps only within a valid rectangle; the height is what it measures.
+        wrapped.rect = QRect(0, 0, std::max(width, 1), QWIDGETSIZE_MAX);
+        wrapped.features |= QStyleOptionViewItem::WrapText;
+        return QStyledItemDelegate::sizeHint(wrapped, index);
+    }
+};
+
 // The figures take this share of the panel's height, the list of passes and turns the rest.
 constexpr int kFiguresStretch = 3;
 constexpr int kItemsStretch = 2;
@@ -72,6 +101,12 @@ StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
     items_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     items_->setAccessibleName(tr("Passes and turns"));
     connect(items_, &QTreeWidget::itemSelectionChanged, this, &StatisticsPanel::onItemSelectionChanged);
+    // A wrapped row's height depends on its column's width: lay the rows out again when the
+    // dock (and so the stretched column) is resized.
+    for (QTreeWidget *tree : {tree_, items_}) {
+        tree->setItemDelegate(new WrappingDelegate(tree));
+        connect(tree->header(), &QHeaderView::sectionResized, tree, [tree] { tree->doItemsLayout(); });
+    }
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
