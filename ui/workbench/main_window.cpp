@@ -9,6 +9,7 @@
 #include "editor/corner_table.h"
 #include "preferences/preferences.h"
 #include "preferences/preferences_dialog.h"
+#include "scenarios/scenario_panel.h"
 #include "setup/setup_panel.h"
 #include "widgets/field_editing.h"
 #include "widgets/field_view.h"
@@ -410,6 +411,12 @@ void MainWindow::createDocks()
     chartsPanel_ = new ChartsPanel(document_, this);
     chartsPanel_->setObjectName(QStringLiteral("chartsPanel"));
     chartsDock_ = addDock(chartsPanel_, tr("Charts"), QStringLiteral("chartsDock"), Qt::BottomDockWidgetArea);
+
+    scenarioPanel_ = new ScenarioPanel(document_, this);
+    scenarioPanel_->setObjectName(QStringLiteral("scenarioPanel"));
+    scenarioDock_ = addDock(scenarioPanel_, tr("Scenarios"), QStringLiteral("scenarioDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(chartsDock_, scenarioDock_);
+    chartsDock_->raise();
 
     statisticsPanel_->setObjectName(QStringLiteral("statisticsPanel"));
     statisticsDock_ = addDock(statisticsPanel_, tr("Plan Figures"), QStringLiteral("statisticsDock"),

@@ -20,6 +20,7 @@ namespace furrow {
 class ChartsPanel;
 class CornerTable;
 class FieldView;
+class ScenarioPanel;
 class SetupPanel;
 class PreferencesStore;
 class ProjectDocument;
@@ -46,6 +47,7 @@ public:
     SetupPanel *setupPanel() const { return setupPanel_; }
     ChartsPanel *chartsPanel() const { return chartsPanel_; }
     CornerTable *cornerTable() const { return cornerTable_; }
+    ScenarioPanel *scenarioPanel() const { return scenarioPanel_; }
     /// Corners are placed on a grid of this step (0: off); kept in the preferences.
     void setSnapStep(double metres);
     PreferencesStore *preferences() const { return preferences_; }
@@ -114,6 +116,8 @@ private:
     SetupPanel *setupPanel_ {nullptr};
     ChartsPanel *chartsPanel_ {nullptr};
     CornerTable *cornerTable_ {nullptr};
+    ScenarioPanel *scenarioPanel_ {nullptr};
+    QDockWidget *scenarioDock_ {nullptr};
     QDockWidget *cornerDock_ {nullptr};
     QLabel *fieldProblemLabel_ {nullptr};
     QActionGroup *snapGroup_ {nullptr};
