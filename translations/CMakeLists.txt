@@ -46,7 +46,7 @@ qt_add_lupdate(furrow
     TS_FILES ${FURROW_TS_FILES}
     SOURCES ${furrow_sources}
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/ui
-    OPTIONS -locations none
+    OPTIONS -locations none -no-obsolete
 )
 qt_add_lrelease(furrow
     TS_FILES ${FURROW_TS_FILES}

@@ -2,6 +2,28 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>CornerEdits</name>
+    <message>
+        <source>Insert corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s)</source>
+        <translation>
+            <numerusform>Delete %n corner</numerusform>
+            <numerusform>Delete %n corners</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Start at corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>FieldPainter</name>
     <message>
         <source>Unnamed field</source>
@@ -23,14 +45,6 @@
     </message>
     <message>
         <source>guiding edge (corner 1 → 2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 ha (%2 m²)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -284,6 +298,89 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     </message>
     <message>
         <source>furrow-cli: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>PathOverlay</name>
+    <message>
+        <source>Working: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Working: headland loop %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Working</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Why: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The whole turn: %1, %2 (with gear shifts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transit between parts of the field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>arc of radius %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>straight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reversing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This piece: %1, %2, %3 long, %4 to drive</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Driven from %1 to %2 after the start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shifting into reverse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shifting into forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Working %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Working headland loop %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moving to the next part of the field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, reversing</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -709,6 +806,597 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <source>Internal planner error (%1, by %2); please report it with this field.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>At some pass ends no turn of the papers fits the %1 headland; the passes are joined by a plain move there. A wider headland (or “auto”) gives proper turns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1); please report it with this field.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ScenarioText</name>
+    <message>
+        <source>Headland width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1), or “auto”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner numbers separated by “;”, or a range such as %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degrees separated by “;”, ranges as first:last:step, “edge” (the guiding edge) or “auto”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone plans separated by “;”, each a list of %1, %2 or %3 separated by “,”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and/or %2, separated by “;”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gathering</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>casting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sequencing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>continuous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>return</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fastest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>guiding edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Example %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ex. %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Example</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a number or a range first:last:step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The range “%1” gives no numbers, or more than %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a corner number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a zone method: use %2, %3 or %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a turn policy: use %2 or %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a method: use %2 or %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>More than %1 values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type at least one value.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ChartsPanel</name>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;Chart…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the chart shown as a PNG image or an SVG drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland widths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass ends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time budget</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Turn:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Chart…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save this chart as a PNG image or an SVG drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland width [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass %1: α = %2° (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 at α = %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: none for this machine: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: none above α = %2°: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: none below α = %2°: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: none at α = %2°: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total length l_T</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>curved part l_c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>straight part l_s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length of the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dashed: Shieh&apos;s turns at the same machine, total length.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, k·B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland width each turn needs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Solid: the least headland width E (Trendafilov 2018, Table 1). Dashed: that headland in whole passes, k·B (eq. 1), in the turn&apos;s colour.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time of a turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curved parts at %1 km/h, straight parts at %2 km/h. Dashed: Shieh&apos;s turns at the same machine.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Of the last plan that could be made: the current inputs cannot be planned.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland angle α at every pass end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This plan has no pass ends: its loops turn at corners.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α is positive when the boundary&apos;s corner is on the unit&apos;s right as it enters the headland (Trendafilov 2018, Fig. 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the time goes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2, %3 of the total time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Total time %1. Turns are booked by the turn their pieces belong to; reversing and gear shifts are shown on their own, whichever manoeuvre they are part of.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no such chart.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file cannot be written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not save the chart to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTable</name>
+    <message>
+        <source>Add corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type coordinates in metres. Ctrl+V pastes x/y columns from a spreadsheet over the corners from the current row on; Delete removes the selected corners.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a corner after the current one, halfway to the next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected corners</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line %1 is not a pair of numbers x and y: “%2”. Nothing was pasted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 corners are more than the %2 a field can have. Nothing was pasted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The clipboard holds no x and y columns to paste.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Paste %n corner(s)</source>
+        <translation>
+            <numerusform>Paste %n corner</numerusform>
+            <numerusform>Paste %n corners</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTableModel</name>
+    <message>
+        <source>Corner %1, x %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner %1, y %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a coordinate; type metres, such as %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start node: the plan starts at this corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::DisplayUnits</name>
+    <message>
+        <source>square metres (m²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hectares (ha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::FieldEditing</name>
+    <message>
+        <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drawing cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>A field needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>A field needs at least three corners; %n placed so far.</numerusform>
+            <numerusform>A field needs at least three corners; %n placed so far.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Draw field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Field drawn with %n corner(s).</source>
+        <translation>
+            <numerusform>Field drawn with %n corner.</numerusform>
+            <numerusform>Field drawn with %n corners.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Move corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove last corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set corner %1 as start node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Insert corner here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw a new field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drawing a field: click to place corners; Enter, a double click or a click on the first corner closes it; Esc removes the last corner.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid lines every %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corners snap to a %1 grid.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -719,6 +1407,21 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     <message>
         <source>No field yet.
 Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Furrow: the field and the plan&apos;s path</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::Language</name>
+    <message>
+        <source>System language</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -879,11 +1582,1027 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>This project cannot be planned; the plan&apos;s figures say why.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a project with an empty field to draw, keeping the machine and the plan settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import Field…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replace the field of this project by one from a CSV or GeoJSON file (undoable)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the project to another file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drop the unsaved changes and read the project&apos;s file again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drop every change since the project was saved and read “%1” again?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the last edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo the edit last undone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Draw Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw a new field corner by corner (the current one is replaced when it is closed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>0.1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>10 &amp;m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place corners on a %1 m grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place corners where clicked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language, units of area, snapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom in on the middle of the view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom out from the middle of the view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Snap to Grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Toolbar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the dock “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” has changes that are not saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Furrow projects (*.furrow)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reverted to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import field “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project could not be saved to “%1”:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was lost: the project is still open, and the file as it was before.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PlaybackBar</name>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the plan (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time in the plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elapsed time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the tractor does</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan to play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause the plan (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PreferencesDialog</name>
+    <message>
+        <source>The language changes when Furrow is restarted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Area unit:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Snap corners to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PresetStore</name>
+    <message>
+        <source>Give the preset a name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is the name of a built-in preset; choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
     <message>
         <source>Untitled</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioPanel</name>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters of the current setup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenarios planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%v of %m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenario figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenario chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid with</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper&apos;s examples, planned on “%1”. Selecting a row loads its machine and settings onto your field.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With the current method (%1) this changes nothing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Values: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid values: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A grid needs two different parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>More than %1 scenarios: use fewer values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>These values do not fit the parameter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 × %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 on “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cancelled after %2 of %3 scenarios.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: scenarios planned: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not plannable: %1 (see the row&apos;s tooltip).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load scenario “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded “%1”. It was planned on “%2”; your field is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (not plannable)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No scenarios yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export scenarios as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write “%1”: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported to “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioTableModel</name>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+Not plannable: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+Warnings: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not plannable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Net path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Net time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Total time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Efficiency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::SetupPanel</name>
+    <message>
+        <source>Tractor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Implement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Presets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tractor length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change tractor length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tractor width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change tractor width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change turning radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gear-shift time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change gear-shift time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Implement width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change implement width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change pass spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Implement-to-tractor distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change implement-to-tractor distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mounted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trailed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change hitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kinematic length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change kinematic length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trailed units: the distance l_a from the tractor&apos;s rear axle to the implement&apos;s working point (Trendafilov 2018).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forward speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change forward speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reverse speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change reverse speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change turning speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed on turn curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same as turning speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change speed on turn curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed on turn straights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same as forward speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change speed on turn straights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continuous plowing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Return plowing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tillage method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change tillage method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change headland width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change band width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The least headland width in which every turn fits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loops all the way in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Strips of equal width parallel to the guiding edge, numbered from it (Shieh 1993).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change number of zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field corner where the rotation starts and which edge guides the passes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change start node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Work the last strip with an overlapping pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change working of the last strip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gathering</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From the zone&apos;s centre outwards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From the outside towards the zone&apos;s centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sequencing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From one side of the zone to the other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change method of zone %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Any</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L turn (leaves the corner unworked)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Δ turn (with reversing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α turn (forward loop)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner turns (continuous)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change corner turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>▽ turn (with reversing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure-8 turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ω turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Oblong pear-shaped turn (trailed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shortened pear-shaped turn (trailed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eight-shaped turn (trailed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass-end turns (return)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change pass-end turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rules</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fastest turn that fits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn choice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change turn choice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Along the guiding edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At an angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic (fastest plan)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Driving direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change driving direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Counter-clockwise from the field&apos;s x axis (east).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (built-in)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply preset “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied preset “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name of the preset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replace Preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists. Replace it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved preset “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename Preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New name of the preset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists already; choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renamed preset “%1” to “%2”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete Preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the preset “%1”?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Deleted preset “%1”.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1086,6 +2805,78 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>No plan yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass or turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passes and turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan settings restrict the turns to this one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: the turning radius is at most half the pass spacing, so a U turn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is wide enough for an Ω turn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is too narrow for an Ω turn, so a reverse turn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: there is room for the α turn&apos;s loop on both sides of the corner.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: no room for the α turn&apos;s loop, so a Δ turn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: the corners of the outermost loop use the sequence of Fig. 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fastest of the turns that fit (turn policy “fastest”).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rule&apos;s turn leaves the field here; this is the quickest turn that stays inside.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A corner under 3°: a plain curve; the sliver it leaves is reported as unworked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 at the end of pass %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 on loop %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
