@@ -59,6 +59,7 @@ public:
 // The figures take this share of the panel's height, the list of passes and turns the rest.
 constexpr int kFiguresStretch = 3;
 constexpr int kItemsStretch = 2;
+constexpr int kItemsMeasured = 64;
 
 } // namespace
 
@@ -91,22 +92,23 @@ StatisticsPanel::StatisticsPanel(ProjectDocument *document, QWidget *parent)
     items_->setColumnCount(3);
     items_->setHeaderLabels({tr("Pass or turn"), tr("Length"), tr("Time")});
     items_->setRootIsDecorated(false);
-    items_->setUniformRowHeights(false);
-    items_->setWordWrap(true);
-    items_->setTextElideMode(Qt::ElideNone);
+    // Hundreds of rows, refilled at every re-plan of a drag: one line each (uniform rows
+    // are laid out without asking every row), the whole title and reason in its tooltip.
+    items_->setUniformRowHeights(true);
+    items_->setTextElideMode(Qt::ElideRight);
     items_->setSelectionMode(QAbstractItemView::SingleSelection);
     items_->header()->setStretchLastSection(false);
     items_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     items_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     items_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    // Sized to the rows in view and this many more, not to every one of hundreds.
+    items_->header()->setResizeContentsPrecision(kItemsMeasured);
     items_->setAccessibleName(tr("Passes and turns"));
     connect(items_, &QTreeWidget::itemSelectionChanged, this, &StatisticsPanel::onItemSelectionChanged);
     // A wrapped row's height depends on its column's width: lay the rows out again when the
     // dock (and so the stretched column) is resized.
-    for (QTreeWidget *tree : {tree_, items_}) {
-        tree->setItemDelegate(new WrappingDelegate(tree));
-        connect(tree->header(), &QHeaderView::sectionResized, tree, [tree] { tree->doItemsLayout(); });
-    }
+    tree_->setItemDelegate(new WrappingDelegate(tree_));
+    connect(tree_->header(), &QHeaderView::sectionResized, tree_, [this] { tree_->doItemsLayout(); });
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
