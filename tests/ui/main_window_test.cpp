@@ -8,6 +8,9 @@
 #include "model/field.h"
 #include "text/problem_text.h"
 #include "widgets/field_view.h"
+#include "widgets/path_overlay.h"
+#include "widgets/playback_bar.h"
+#include "widgets/statistics_panel.h"
 #include "workbench/main_window.h"
 #include "widgets/project_document.h"
 
@@ -28,6 +31,7 @@
 #include <QUndoStack>
 #include <QUndoView>
 #include <QWindow>
+#include <QXmlStreamReader>
 
 #include <cmath>
 
@@ -90,6 +94,7 @@ private slots:
     void rendersWithoutQtWarnings();
     void snappingFollowsMenuAndPreferences();
     void unplannableFieldIsNamedInStatusBar();
+    void pathViewTogglesAndExports();
 };
 
 void MainWindowTest::initTestCase()
@@ -692,6 +697,58 @@ void MainWindowTest::unplannableFieldIsNamedInStatusBar()
     QVERIFY2(label->text().contains(ProblemText::message(problems.front())), qPrintable(label->text()));
     window.document()->undoStack()->undo();
     QTRY_VERIFY(label->isHidden());
+}
+
+void MainWindowTest::pathViewTogglesAndExports()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    FieldView *view = window.fieldView();
+    const auto action = [&](const char *name) { return window.findChild<QAction *>(QLatin1String(name)); };
+
+    action("actionPassNumbers")->setChecked(true);
+    action("actionDirectionArrows")->setChecked(true);
+    QVERIFY(view->pathOverlay().passNumbersVisible());
+    QVERIFY(view->pathOverlay().directionArrowsVisible());
+    action("actionPassNumbers")->setChecked(false);
+    QVERIFY(!view->pathOverlay().passNumbersVisible());
+
+    // The playback bar under the view shows and hides from the View menu.
+    QVERIFY(window.playbackBar()->isVisible());
+    action("actionPlaybackBar")->setChecked(false);
+    QVERIFY(!window.playbackBar()->isVisible());
+
+    // A turn picked in the figures is marked on the path.
+    const PlanHighlight second = PlanHighlight::turn(1);
+    emit window.statisticsPanel()->highlightRequested(second);
+    QVERIFY(view->pathOverlay().highlight() == second);
+
+    // The view exported as it is shown, read back.
+    const QString png = dir.filePath(QStringLiteral("view.png"));
+    QVERIFY(window.exportView(png));
+    const QImage image(png);
+    QVERIFY(!image.isNull());
+    QVERIFY(image.width() >= view->width());
+    const QString svg = dir.filePath(QStringLiteral("view.svg"));
+    QVERIFY(window.exportView(svg));
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&file);
+    int paths = 0;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("path"))
+            ++paths;
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(paths > 10);
+    // A folder that does not exist: said, nothing written.
+    QVERIFY(!window.exportView(dir.filePath(QStringLiteral("missing/view.png"))));
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("exportProblemBox"));
+    QVERIFY(box);
+    box->close();
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -13,6 +13,7 @@
 #include "setup/setup_panel.h"
 #include "widgets/field_editing.h"
 #include "widgets/field_view.h"
+#include "widgets/playback_bar.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 
@@ -37,6 +38,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +61,9 @@ const char *const kStateKey = "mainWindow/state";
 const char *const kLastDirectoryKey = "files/lastDirectory";
 const char *const kShowPathKey = "view/showPath";
 const char *const kRecentFilesKey = "files/recent";
+const char *const kPassNumbersKey = "view/passNumbers";
+const char *const kArrowsKey = "view/directionArrows";
+const char *const kPlaybackKey = "view/playbackBar";
 const char *const kProjectSuffix = "furrow";
 // Bumped when the docks change, so an old layout is not restored over new docks.
 constexpr int kStateVersion = 2;
@@ -91,7 +96,17 @@ MainWindow::MainWindow(QWidget *parent)
     setObjectName(QStringLiteral("mainWindow"));
     fieldView_->setObjectName(QStringLiteral("fieldView"));
     fieldView_->setStatusTip(tr("Wheel: zoom around the cursor · drag: pan · double-click: whole field"));
-    setCentralWidget(fieldView_);
+    // The field view with the playback bar under it.
+    auto *central = new QWidget(this);
+    central->setObjectName(QStringLiteral("centralArea"));
+    auto *centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    centralLayout->addWidget(fieldView_, 1);
+    playbackBar_ = new PlaybackBar(fieldView_, central);
+    playbackBar_->setObjectName(QStringLiteral("playbackBar"));
+    centralLayout->addWidget(playbackBar_);
+    setCentralWidget(central);
     createActions();
     createDocks();
     createMenus();
@@ -112,6 +127,8 @@ MainWindow::MainWindow(QWidget *parent)
         fieldProblemLabel_->setVisible(!problem.isEmpty());
     });
     connect(fieldView_, &FieldView::drawingChanged, drawFieldAction_, &QAction::setChecked);
+    // A pass or turn chosen in the figures is marked on the path.
+    connect(statisticsPanel_, &StatisticsPanel::highlightRequested, fieldView_, &FieldView::setHighlight);
     connect(document_, &ProjectDocument::planStarted, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planReady, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
@@ -277,6 +294,37 @@ void MainWindow::createActions()
     showPathAction_->setStatusTip(tr("Draw the planned path and the unworked areas on the field"));
     connect(showPathAction_, &QAction::toggled, fieldView_, &FieldView::setPathVisible);
 
+    passNumbersAction_ = new QAction(tr("Pass &Numbers"), this);
+    passNumbersAction_->setObjectName(QStringLiteral("actionPassNumbers"));
+    passNumbersAction_->setCheckable(true);
+    passNumbersAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    passNumbersAction_->setStatusTip(tr("Number the working passes in the order they are driven"));
+    connect(passNumbersAction_, &QAction::toggled, fieldView_, &FieldView::setPassNumbersVisible);
+
+    arrowsAction_ = new QAction(tr("Driving &Direction Arrows"), this);
+    arrowsAction_->setObjectName(QStringLiteral("actionDirectionArrows"));
+    arrowsAction_->setCheckable(true);
+    arrowsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    arrowsAction_->setStatusTip(tr("Mark each pass with the direction it is driven"));
+    connect(arrowsAction_, &QAction::toggled, fieldView_, &FieldView::setDirectionArrowsVisible);
+
+    playbackAction_ = new QAction(tr("Play&back Bar"), this);
+    playbackAction_->setObjectName(QStringLiteral("actionPlaybackBar"));
+    playbackAction_->setCheckable(true);
+    playbackAction_->setChecked(true);
+    playbackAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
+    playbackAction_->setStatusTip(tr("Show the bar that drives the tractor along the path"));
+    connect(playbackAction_, &QAction::toggled, playbackBar_, &QWidget::setVisible);
+
+    exportPngAction_ = new QAction(tr("View as &PNG…"), this);
+    exportPngAction_->setObjectName(QStringLiteral("actionExportPng"));
+    exportPngAction_->setStatusTip(tr("Save the field and its path as shown, as a picture"));
+    connect(exportPngAction_, &QAction::triggered, this, [this] { chooseAndExportView(false); });
+    exportSvgAction_ = new QAction(tr("View as &SVG…"), this);
+    exportSvgAction_->setObjectName(QStringLiteral("actionExportSvg"));
+    exportSvgAction_->setStatusTip(tr("Save the field and its path as shown, as a vector drawing"));
+    connect(exportSvgAction_, &QAction::triggered, this, [this] { chooseAndExportView(true); });
+
     aboutAction_ = new QAction(themeIcon(QStringLiteral("help-about")), tr("&About Furrow"), this);
     aboutAction_->setObjectName(QStringLiteral("actionAbout"));
     aboutAction_->setMenuRole(QAction::AboutRole);
@@ -305,6 +353,8 @@ void MainWindow::createMenus()
     file->addAction(importFieldAction_);
     exportMenu_ = file->addMenu(themeIcon(QStringLiteral("document-export")), tr("&Export"));
     exportMenu_->setObjectName(QStringLiteral("menuExport"));
+    exportMenu_->addAction(exportPngAction_);
+    exportMenu_->addAction(exportSvgAction_);
     exportMenu_->addAction(chartsPanel_->saveChartAction());
     file->addSeparator();
     file->addAction(quitAction_);
@@ -328,6 +378,10 @@ void MainWindow::createMenus()
     viewMenu_->addAction(zoomOutAction_);
     viewMenu_->addSeparator();
     viewMenu_->addAction(showPathAction_);
+    viewMenu_->addAction(passNumbersAction_);
+    viewMenu_->addAction(arrowsAction_);
+    viewMenu_->addAction(playbackAction_);
+    viewMenu_->addAction(playbackBar_->playAction());
     docksSeparator_ = viewMenu_->addSeparator();
     // The docks' own toggles, named for the menu.
     QAction *statisticsToggle = statisticsDock_->toggleViewAction();
@@ -444,6 +498,9 @@ void MainWindow::readSettings()
         resizeDocks({chartsDock_}, {int(height() * kChartsDockShare)}, Qt::Vertical);
     }
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
+    passNumbersAction_->setChecked(settings.value(kPassNumbersKey, false).toBool());
+    arrowsAction_->setChecked(settings.value(kArrowsKey, false).toBool());
+    playbackAction_->setChecked(settings.value(kPlaybackKey, true).toBool());
 }
 
 void MainWindow::writeSettings() const
@@ -452,6 +509,43 @@ void MainWindow::writeSettings() const
     settings.setValue(kGeometryKey, saveGeometry());
     settings.setValue(kStateKey, saveState(kStateVersion));
     settings.setValue(kShowPathKey, showPathAction_->isChecked());
+    settings.setValue(kPassNumbersKey, passNumbersAction_->isChecked());
+    settings.setValue(kArrowsKey, arrowsAction_->isChecked());
+    settings.setValue(kPlaybackKey, playbackAction_->isChecked());
+}
+
+void MainWindow::chooseAndExportView(bool svg)
+{
+    QSettings settings;
+    const QString suffix = svg ? QStringLiteral("svg") : QStringLiteral("png");
+    const QString suggested = QDir(settings.value(kLastDirectoryKey, QDir::homePath()).toString())
+                                  .filePath(document_->displayName() + QLatin1Char('.') + suffix);
+    const QString path = QFileDialog::getSaveFileName(
+        this, svg ? tr("Export View as SVG") : tr("Export View as PNG"), suggested,
+        svg ? tr("SVG drawings (*.svg)") : tr("PNG pictures (*.png)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+    exportView(path);
+}
+
+bool MainWindow::exportView(const QString &path)
+{
+    const bool svg = QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0;
+    const bool saved = svg ? fieldView_->exportSvg(path) : fieldView_->exportPng(path);
+    if (saved) {
+        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
+    } else {
+        auto *box = new QMessageBox(QMessageBox::Critical, tr("Cannot Export"),
+                                    tr("The view could not be written to “%1”. Check that the folder exists "
+                                       "and can be written to.")
+                                        .arg(QDir::toNativeSeparators(path)),
+                                    QMessageBox::Ok, this);
+        box->setObjectName(QStringLiteral("exportProblemBox"));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    }
+    return saved;
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

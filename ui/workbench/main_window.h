@@ -20,6 +20,7 @@ namespace furrow {
 class ChartsPanel;
 class CornerTable;
 class FieldView;
+class PlaybackBar;
 class ScenarioPanel;
 class SetupPanel;
 class PreferencesStore;
@@ -48,6 +49,10 @@ public:
     ChartsPanel *chartsPanel() const { return chartsPanel_; }
     CornerTable *cornerTable() const { return cornerTable_; }
     ScenarioPanel *scenarioPanel() const { return scenarioPanel_; }
+    PlaybackBar *playbackBar() const { return playbackBar_; }
+    /// Saves the view as shown: SVG for a .svg file, else PNG. On failure a message box says
+    /// so and returns false.
+    bool exportView(const QString &path);
     /// Corners are placed on a grid of this step (0: off); kept in the preferences.
     void setSnapStep(double metres);
     PreferencesStore *preferences() const { return preferences_; }
@@ -107,6 +112,7 @@ private:
     void showPlanStatus();
 
     void applyPreferences(const Preferences &preferences);
+    void chooseAndExportView(bool svg);
 
     ProjectDocument *document_;
     PreferencesStore *preferences_;
@@ -123,6 +129,12 @@ private:
     QActionGroup *snapGroup_ {nullptr};
     QAction *drawFieldAction_ {nullptr};
     QAction *preferencesAction_ {nullptr};
+    QAction *passNumbersAction_ {nullptr};
+    QAction *arrowsAction_ {nullptr};
+    QAction *playbackAction_ {nullptr};
+    QAction *exportPngAction_ {nullptr};
+    QAction *exportSvgAction_ {nullptr};
+    PlaybackBar *playbackBar_ {nullptr};
     QDockWidget *setupDock_ {nullptr};
     QDockWidget *chartsDock_ {nullptr};
     QDockWidget *statisticsDock_ {nullptr};
