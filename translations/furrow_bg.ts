@@ -2,6 +2,28 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="bg_BG">
 <context>
+    <name>CornerEdits</name>
+    <message>
+        <source>Insert corner %1</source>
+        <translation>Вмъкване на ъгъл %1</translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation>Изтриване на ъгъл %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s)</source>
+        <translation>
+            <numerusform>Изтриване на %n ъгъл</numerusform>
+            <numerusform>Изтриване на %n ъгъла</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Start at corner %1</source>
+        <translation>Начало от ъгъл %1</translation>
+    </message>
+</context>
+<context>
     <name>FieldPainter</name>
     <message>
         <source>Unnamed field</source>
@@ -24,14 +46,6 @@
     <message>
         <source>guiding edge (corner 1 → 2)</source>
         <translation>водеща страна (ъгъл 1 → 2)</translation>
-    </message>
-    <message>
-        <source>%1 ha (%2 m²)</source>
-        <translation>%1 ха (%2 м²)</translation>
-    </message>
-    <message>
-        <source>%1 m²</source>
-        <translation>%1 м²</translation>
     </message>
     <message>
         <source>%1 km</source>
@@ -82,39 +96,55 @@ Options:
 
 Exit status: 0 success, 2 invalid input, 1 other failure.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Употреба: furrow-cli КОМАНДА [ОПЦИИ]
+
+Планира пътя на трактора при обработка на нива (Shieh 1993, Trendafilov 2018).
+
+Команди:
+  validate ФАЙЛ...   проверка на ниви (.csv, .geojson) и проекти (.furrow); извежда
+                     всеки проблем и завършва с код 2, ако някой файл съдържа грешка
+  turns              CSV с всички завои в ивицата за завиване за диапазон от ъгли
+                     спрямо ивицата (furrow-cli turns --help)
+  plan               планиране на пътя в нива (furrow-cli plan --help)
+
+Опции:
+  --help             показване на тази помощ
+  --version          показване на версията
+
+Код на изход: 0 успех, 2 невалидни входни данни, 1 друга грешка.
+</translation>
     </message>
     <message>
         <source>unknown command “%1”; try furrow-cli --help</source>
-        <translation type="unfinished"></translation>
+        <translation>непозната команда „%1“; опитайте furrow-cli --help</translation>
     </message>
     <message>
         <source>%1 takes no value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 не приема стойност</translation>
     </message>
     <message>
         <source>%1 needs a value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 изисква стойност</translation>
     </message>
     <message>
         <source>unknown option %1</source>
-        <translation type="unfinished"></translation>
+        <translation>непозната опция %1</translation>
     </message>
     <message>
         <source>%1 expects a number (with a decimal point), not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 очаква число (с десетична точка), а не „%2“</translation>
     </message>
     <message>
         <source>%1 expects a whole number, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 очаква цяло число, а не „%2“</translation>
     </message>
     <message>
         <source>unknown preset “%1”; known presets: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>непознат шаблон „%1“; известни шаблони: %2</translation>
     </message>
     <message>
         <source>--hitch expects one of %1, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>--hitch очаква едно от %1, а не „%2“</translation>
     </message>
     <message>
         <source>Usage: furrow-cli validate FILE...
@@ -129,19 +159,33 @@ Options:
 
 Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Употреба: furrow-cli validate ФАЙЛ...
+
+Проверява файлове на ниви (.csv с x,y в метри; .geojson или .json с географска
+дължина/ширина в WGS 84) и проекти (.furrow). Всеки проблем се извежда в
+стандартния изход за грешки като
+ФАЙЛ:РЕД:КОЛОНА в JSON-ПЪТ: грешка|предупреждение: СЪОБЩЕНИЕ; за валиден файл
+в стандартния изход се извежда ред
+ФАЙЛ: OK (нива ИМЕ, N ъгъла, ПЛОЩ ха).
+
+Опции:
+  --help   показване на тази помощ
+
+Код на изход: 0, ако всички файлове са валидни (предупреждения са допустими),
+2, ако някой файл съдържа грешка.
+</translation>
     </message>
     <message>
         <source>validate needs at least one file; try furrow-cli validate --help</source>
-        <translation type="unfinished"></translation>
+        <translation>validate изисква поне един файл; опитайте furrow-cli validate --help</translation>
     </message>
     <message>
         <source>without a name</source>
-        <translation type="unfinished"></translation>
+        <translation>без име</translation>
     </message>
     <message>
         <source>%1: OK (field %2, %3 corners, %4 ha)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: OK (нива %2, %3 ъгъла, %4 ха)</translation>
     </message>
     <message>
         <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
@@ -184,43 +228,88 @@ headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C loc
 
 Exit status: 0 success, 2 invalid option or machine.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Употреба: furrow-cli turns [ОПЦИИ] --alpha ОТ:ДО:СТЪПКА
+
+Извежда CSV с по един ред за всеки ъгъл α спрямо ивицата за завиване и всеки завой
+от библиотеката със завои: криволинейните и праволинейните участъци и участъците на
+заден ход, дължината, превключванията на предавка, най-малката ширина на ивицата за
+завиване, която завоят изисква, броя ходове k (най-малкото цяло число, за което
+k·B ≥ този минимум), действителната ширина k·B и времето. Завой, който не може да
+се построи за агрегата, има feasible=0 и празни стойности; причината се извежда в
+stderr веднъж за всеки завой.
+
+  --alpha ОТ:ДО:СТЪПКА  ъгли спрямо ивицата за завиване в градуси, напр. 20:90:10
+                        (или един ъгъл, 60); всеки ъгъл трябва да е в [-90, 90] и
+                        различен от 0. α е ъгълът между границата на ивицата за
+                        завиване и ходовете (90 за правоъгълна нива); отрицателен
+                        ъгъл α дава огледални завои.
+  --preset ИМЕ          начален шаблон (shieh1993, trendafilov2018);
+                        по подразбиране trendafilov2018
+  --implement-width M   работна ширина B
+  --kinematic-length M  кинематична дължина l_a на прикачен агрегат
+  --radius M            радиус на завой R
+  --spacing M           разстояние s между съседните ходове
+  --curve-speed KMH     скорост по дъгите на завоя
+  --straight-speed KMH  скорост по праволинейните участъци напред на завоя
+  --reverse-speed KMH   скорост на заден ход
+  --shift-time S        време за едно превключване между преден и заден ход
+  също: --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+        --implement-offset M, --hitch mounted|trailed
+  --help                показване на тази помощ
+
+Как всеки завой използва α:
+  u, reverse, figure8, omega (завои в края на ходовете, Shieh 1993): двата хода
+    стигат до граница, наклонена под ъгъл α, затова краищата им са на s/tan α
+    един от друг; по-късото рамо се удължава с тази права (правило 5). При 90
+    това са завоите при граница под прав ъгъл.
+  l, delta, alpha, outer_corner (завои в ъглите, Shieh 1993): строят се при
+    външния ъгъл φ = α при върха на обиколката; при 90 това са ъглите от 90° при
+    Shieh.
+  oblong_pear, shortened_pear, eight (прикачен агрегат, Trendafilov 2018): при α,
+    в двете посоки (лява и дясна); при останалите завои двете посоки са огледални
+    и посоката е &apos;any&apos;.
+
+Колони: alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible (дължини в м, време в с, локал C).
+
+Код на изход: 0 успех, 2 невалидна опция или агрегат.
+</translation>
     </message>
     <message>
         <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha очаква ОТ:ДО:СТЪПКА в градуси (например 20:90:10) или един ъгъл, а не „%1“</translation>
     </message>
     <message>
         <source>--alpha: the step must be greater than 0; it is %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha: стъпката трябва да е по-голяма от 0; сега е %1</translation>
     </message>
     <message>
         <source>--alpha: FROM (%1) is greater than TO (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha: ОТ (%1) е по-голямо от ДО (%2)</translation>
     </message>
     <message>
         <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha: ъглите спрямо ивицата за завиване са между -90 и 90 градуса; %1:%2 излиза извън тези граници</translation>
     </message>
     <message>
         <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha: %1 дава %2 ъгъла; позволени са най-много %3</translation>
     </message>
     <message>
         <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha: %1 включва 0, което не е ъгъл спрямо ивицата за завиване (ходовете биха вървели по границата); изключете го, например -90:-10:10 и 10:90:10</translation>
     </message>
     <message>
         <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <translation>turns не приема файл или друг аргумент: „%1“; опитайте furrow-cli turns --help</translation>
     </message>
     <message>
         <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <translation>turns изисква --alpha ОТ:ДО:СТЪПКА (в градуси); опитайте furrow-cli turns --help</translation>
     </message>
     <message>
         <source>%1 %2 is not feasible (first at α = %3°): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>завоят %1 %2 не може да се изпълни (за първи път при α = %3°): %4</translation>
     </message>
     <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
@@ -252,39 +341,156 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 
 Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
+
+Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
+ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
+2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
+вземат от --preset (по подразбиране shieh1993).
+
+  --field ФАЙЛ               нивата (.csv с x,y в метри или .geojson)
+  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
+                             на плана
+  --method continuous|return
+  --headland M|auto          при return: ширината на ивицата за завиване; auto =
+                             най-малкото k·B, в което се побира всеки избран завой;
+                             при continuous: лентата от обиколки около централната
+                             част, обработвана совалково (auto: само обиколки)
+  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
+  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
+  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
+                             ъгъл
+  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
+                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
+                             както в таблица 1)
+  --summary json             извеждане на показателите на плана като един JSON обект
+  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
+  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл,
+или когато план не е възможен.
+</translation>
     </message>
     <message>
         <source>%1 expects one of %2, not “%3”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 очаква едно от %2, а не „%3“</translation>
     </message>
     <message>
         <source>%1 expects metres or “auto”, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 очаква метри или „auto“, а не „%2“</translation>
     </message>
     <message>
         <source>plan takes one project file; got %1 files</source>
-        <translation type="unfinished"></translation>
+        <translation>plan приема един файл на проект; подадени са %1 файла</translation>
     </message>
     <message>
         <source>plan needs a field: give a project file or --field FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>plan изисква нива: подайте файл на проект или --field ФАЙЛ</translation>
     </message>
     <message>
         <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--direction очаква edge, auto или ъгъл в градуси, а не „%1“</translation>
     </message>
     <message>
         <source>--cover-remainder expects yes or no, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--cover-remainder очаква yes или no, а не „%1“</translation>
     </message>
     <message>
         <source>--summary expects json, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--summary очаква json, а не „%1“</translation>
     </message>
     <message>
         <source>furrow-cli: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>furrow-cli: %1 не може да бъде записан</translation>
+    </message>
+</context>
+<context>
+    <name>PathOverlay</name>
+    <message>
+        <source>Working: %1</source>
+        <translation>Обработка: %1</translation>
+    </message>
+    <message>
+        <source>Working: headland loop %1</source>
+        <translation>Обработка: обиколка %1</translation>
+    </message>
+    <message>
+        <source>Working</source>
+        <translation>Обработка</translation>
+    </message>
+    <message>
+        <source>Why: %1</source>
+        <translation>Причина: %1</translation>
+    </message>
+    <message>
+        <source>The whole turn: %1, %2 (with gear shifts)</source>
+        <translation>Целият завой: %1, %2 (с превключванията)</translation>
+    </message>
+    <message>
+        <source>Turning</source>
+        <translation>Завиване</translation>
+    </message>
+    <message>
+        <source>Transit between parts of the field</source>
+        <translation>Преход между частите на нивата</translation>
+    </message>
+    <message>
+        <source>arc of radius %1</source>
+        <translation>дъга с радиус %1</translation>
+    </message>
+    <message>
+        <source>straight</source>
+        <translation>прав участък</translation>
+    </message>
+    <message>
+        <source>reversing</source>
+        <translation>заден ход</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>напред</translation>
+    </message>
+    <message>
+        <source>This piece: %1, %2, %3 long, %4 to drive</source>
+        <translation>Този участък: %1, %2, дължина %3, %4 за изминаване</translation>
+    </message>
+    <message>
+        <source>Driven from %1 to %2 after the start</source>
+        <translation>Изминава се от %1 до %2 след началото</translation>
+    </message>
+    <message>
+        <source>No plan</source>
+        <translation>Няма план</translation>
+    </message>
+    <message>
+        <source>Shifting into reverse</source>
+        <translation>Превключване на заден ход</translation>
+    </message>
+    <message>
+        <source>Shifting into forward</source>
+        <translation>Превключване на преден ход</translation>
+    </message>
+    <message>
+        <source>Working %1</source>
+        <translation>Обработка: %1</translation>
+    </message>
+    <message>
+        <source>Working headland loop %1</source>
+        <translation>Обработка на обиколка %1</translation>
+    </message>
+    <message>
+        <source>Moving to the next part of the field</source>
+        <translation>Преминаване към следващата част на нивата</translation>
+    </message>
+    <message>
+        <source>%1, reversing</source>
+        <translation>%1, заден ход</translation>
     </message>
 </context>
 <context>
@@ -686,14 +892,6 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <translation>Никой завой не се побира в ивицата за завиване от %1 в края на ход %2 (опитани: %3); разширете ивицата.</translation>
     </message>
     <message>
-        <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
-        <translation type="vanished">Избраният завой (%1) не може да се изпълни в нивата при завой %2; там е използван %3.</translation>
-    </message>
-    <message>
-        <source>A move between two parts of the plan leaves the field by %1.</source>
-        <translation type="vanished">Преходът между две части на плана излиза от нивата с %1.</translation>
-    </message>
-    <message>
         <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
         <translation>Никоя ивица за завиване до %1 не побира всички завои на този план; изберете завоите или ивицата ръчно.</translation>
     </message>
@@ -717,6 +915,597 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <source>Internal planner error (%1, by %2); please report it with this field.</source>
         <translation>Вътрешна грешка на планировчика (%1, с %2); моля, съобщете за нея заедно с тази нива.</translation>
     </message>
+    <message>
+        <source>At some pass ends no turn of the papers fits the %1 headland; the passes are joined by a plain move there. A wider headland (or “auto”) gives proper turns.</source>
+        <translation>В някои краища на ходовете никой от завоите в статиите не се побира в ивицата за завиване от %1; там ходовете са свързани с обикновен преход. По-широка ивица за завиване (или автоматична ширина) дава пълноценни завои.</translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1); please report it with this field.</source>
+        <translation>Вътрешна грешка на планировчика (%1); моля, съобщете за нея заедно с тази нива.</translation>
+    </message>
+</context>
+<context>
+    <name>ScenarioText</name>
+    <message>
+        <source>Headland width</source>
+        <translation>Ширина на ивицата за завиване</translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation>Ширина на лентата от обиколки</translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation>Начален ъгъл</translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation>Зони</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Посока</translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation>Избор на завой</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Начин на обработка</translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation>Радиус на завой</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>авто</translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1), or “auto”.</source>
+        <translation>Метри, разделени с „;“, диапазони като първо:последно:стъпка (%1) или „авто“.</translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1).</source>
+        <translation>Метри, разделени с „;“, диапазони като първо:последно:стъпка (%1).</translation>
+    </message>
+    <message>
+        <source>Corner numbers separated by “;”, or a range such as %1.</source>
+        <translation>Номера на ъгли, разделени с „;“, или диапазон, например %1.</translation>
+    </message>
+    <message>
+        <source>Degrees separated by “;”, ranges as first:last:step, “edge” (the guiding edge) or “auto”.</source>
+        <translation>Градуси, разделени с „;“, диапазони като първо:последно:стъпка, „страна“ (водещата страна) или „авто“.</translation>
+    </message>
+    <message>
+        <source>Zone plans separated by “;”, each a list of %1, %2 or %3 separated by “,”.</source>
+        <translation>Планове на зоните, разделени с „;“; всеки е списък от %1, %2 или %3, разделени с „,“.</translation>
+    </message>
+    <message>
+        <source>%1 and/or %2, separated by “;”.</source>
+        <translation>%1 и/или %2, разделени с „;“.</translation>
+    </message>
+    <message>
+        <source>gathering</source>
+        <translation>всвал</translation>
+    </message>
+    <message>
+        <source>casting</source>
+        <translation>разсвал</translation>
+    </message>
+    <message>
+        <source>sequencing</source>
+        <translation>последователно</translation>
+    </message>
+    <message>
+        <source>continuous</source>
+        <translation>кръгов</translation>
+    </message>
+    <message>
+        <source>return</source>
+        <translation>совалков</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>по статията</translation>
+    </message>
+    <message>
+        <source>fastest</source>
+        <translation>най-бърз</translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 1</source>
+        <translation>Shieh 1993, таблица 1</translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 2</source>
+        <translation>Shieh 1993, таблица 2</translation>
+    </message>
+    <message>
+        <source>guiding edge</source>
+        <translation>водеща страна</translation>
+    </message>
+    <message>
+        <source>node %1</source>
+        <translation>ъгъл %1</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Example %1 (%2)</source>
+        <translation>Пример %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Ex. %1: %2</source>
+        <translation>Пр. %1: %2</translation>
+    </message>
+    <message>
+        <source>Example</source>
+        <translation>Пример</translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation>%1 [м]</translation>
+    </message>
+    <message>
+        <source>%1 [°]</source>
+        <translation>%1 [°]</translation>
+    </message>
+    <message>
+        <source>edge</source>
+        <translation>страна</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number or a range first:last:step.</source>
+        <translation>„%1“ не е число или диапазон първо:последно:стъпка.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number.</source>
+        <translation>„%1“ не е число.</translation>
+    </message>
+    <message>
+        <source>The range “%1” gives no numbers, or more than %2.</source>
+        <translation>Диапазонът „%1“ не дава нито едно число или дава повече от %2.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a corner number.</source>
+        <translation>„%1“ не е номер на ъгъл.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a zone method: use %2, %3 or %4.</source>
+        <translation>„%1“ не е начин на обработка на зона: използвайте %2, %3 или %4.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a turn policy: use %2 or %3.</source>
+        <translation>„%1“ не е начин на избор на завой: използвайте %2 или %3.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a method: use %2 or %3.</source>
+        <translation>„%1“ не е начин на обработка: използвайте %2 или %3.</translation>
+    </message>
+    <message>
+        <source>More than %1 values.</source>
+        <translation>Повече от %1 стойности.</translation>
+    </message>
+    <message>
+        <source>Type at least one value.</source>
+        <translation>Въведете поне една стойност.</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ChartsPanel</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 с</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <source>Save &amp;Chart…</source>
+        <translation>Запазване на &amp;диаграмата…</translation>
+    </message>
+    <message>
+        <source>Save the chart shown as a PNG image or an SVG drawing</source>
+        <translation>Запазване на показаната диаграма като изображение PNG или рисунка SVG</translation>
+    </message>
+    <message>
+        <source>Turn lengths</source>
+        <translation>Дължини на завоите</translation>
+    </message>
+    <message>
+        <source>Headland widths</source>
+        <translation>Ширина на ивицата за завиване</translation>
+    </message>
+    <message>
+        <source>Turn times</source>
+        <translation>Време на завоите</translation>
+    </message>
+    <message>
+        <source>Pass ends</source>
+        <translation>Краища на ходовете</translation>
+    </message>
+    <message>
+        <source>Time budget</source>
+        <translation>Разпределение на времето</translation>
+    </message>
+    <message>
+        <source>&amp;Turn:</source>
+        <translation>&amp;Завой:</translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation>Завой:</translation>
+    </message>
+    <message>
+        <source>Save Chart…</source>
+        <translation>Запазване на диаграмата…</translation>
+    </message>
+    <message>
+        <source>Save this chart as a PNG image or an SVG drawing</source>
+        <translation>Запазване на тази диаграма като изображение PNG или рисунка SVG</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Време [с]</translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation>Ход</translation>
+    </message>
+    <message>
+        <source>α [°]</source>
+        <translation>α [°]</translation>
+    </message>
+    <message>
+        <source>Headland width [m]</source>
+        <translation>Ширина на ивицата за завиване [м]</translation>
+    </message>
+    <message>
+        <source>Length [m]</source>
+        <translation>Дължина [м]</translation>
+    </message>
+    <message>
+        <source>%1, left</source>
+        <translation>%1, ляв</translation>
+    </message>
+    <message>
+        <source>%1, right</source>
+        <translation>%1, десен</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>Работа</translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation>Заден ход</translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation>Превключвания</translation>
+    </message>
+    <message>
+        <source>Transits</source>
+        <translation>Преходи</translation>
+    </message>
+    <message>
+        <source>Pass %1: α = %2° (%3)</source>
+        <translation>Ход %1: α = %2° (%3)</translation>
+    </message>
+    <message>
+        <source>%1: %2 at α = %3°</source>
+        <translation>%1: %2 при α = %3°</translation>
+    </message>
+    <message>
+        <source>%1: none for this machine: %2</source>
+        <translation>%1: невъзможен за този агрегат: %2</translation>
+    </message>
+    <message>
+        <source>%1: none above α = %2°: %3</source>
+        <translation>%1: невъзможен при α над %2°: %3</translation>
+    </message>
+    <message>
+        <source>%1: none below α = %2°: %3</source>
+        <translation>%1: невъзможен при α под %2°: %3</translation>
+    </message>
+    <message>
+        <source>%1: none at α = %2°: %3</source>
+        <translation>%1: невъзможен при α = %2°: %3</translation>
+    </message>
+    <message>
+        <source>total length l_T</source>
+        <translation>обща дължина l_T</translation>
+    </message>
+    <message>
+        <source>curved part l_c</source>
+        <translation>криволинейна част l_c</translation>
+    </message>
+    <message>
+        <source>straight part l_s</source>
+        <translation>праволинейна част l_s</translation>
+    </message>
+    <message>
+        <source>Length of the %1</source>
+        <translation>Дължина на %1</translation>
+    </message>
+    <message>
+        <source>Dashed: Shieh&apos;s turns at the same machine, total length.</source>
+        <translation>Прекъснати линии: завоите на Shieh при същия агрегат, обща дължина.</translation>
+    </message>
+    <message>
+        <source>%1, E</source>
+        <translation>%1, E</translation>
+    </message>
+    <message>
+        <source>%1, k·B</source>
+        <translation>%1, k·B</translation>
+    </message>
+    <message>
+        <source>Headland width each turn needs</source>
+        <translation>Ширина на ивицата за завиване, необходима за всеки завой</translation>
+    </message>
+    <message>
+        <source>Solid: the least headland width E (Trendafilov 2018, Table 1). Dashed: that headland in whole passes, k·B (eq. 1), in the turn&apos;s colour.</source>
+        <translation>Плътни линии: най-малката ширина на ивицата за завиване E (Trendafilov 2018, таблица 1). Прекъснати линии: същата ивица, закръглена до цял брой ходове, k·B (зависимост 1), в цвета на завоя.</translation>
+    </message>
+    <message>
+        <source>Time of a turn</source>
+        <translation>Време за извършване на завоя</translation>
+    </message>
+    <message>
+        <source>Curved parts at %1 km/h, straight parts at %2 km/h. Dashed: Shieh&apos;s turns at the same machine.</source>
+        <translation>Криволинейни участъци при %1 км/ч, праволинейни участъци при %2 км/ч. Прекъснати линии: завоите на Shieh при същия агрегат.</translation>
+    </message>
+    <message>
+        <source>Of the last plan that could be made: the current inputs cannot be planned.</source>
+        <translation>От последния план, който можа да бъде съставен: с текущите данни не може да се планира.</translation>
+    </message>
+    <message>
+        <source>Headland angle α at every pass end</source>
+        <translation>Ъгъл α спрямо ивицата за завиване във всеки край на ход</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>Все още няма план.</translation>
+    </message>
+    <message>
+        <source>This plan has no pass ends: its loops turn at corners.</source>
+        <translation>Този план няма краища на ходове: обиколките му завиват при ъглите.</translation>
+    </message>
+    <message>
+        <source>α is positive when the boundary&apos;s corner is on the unit&apos;s right as it enters the headland (Trendafilov 2018, Fig. 1).</source>
+        <translation>α е положителен, когато ъгълът на границата е от дясната страна на агрегата при влизането му в ивицата за завиване (Trendafilov 2018, фиг. 1).</translation>
+    </message>
+    <message>
+        <source>Where the time goes</source>
+        <translation>За какво се изразходва времето</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3 of the total time</source>
+        <translation>%1: %2, %3 от общото време</translation>
+    </message>
+    <message>
+        <source>Total time %1. Turns are booked by the turn their pieces belong to; reversing and gear shifts are shown on their own, whichever manoeuvre they are part of.</source>
+        <translation>Общо време %1. Всеки участък на завой се отчита към завоя, на който принадлежи; заденият ход и превключванията на предавки са показани отделно, независимо от коя маневра са част.</translation>
+    </message>
+    <message>
+        <source>There is no such chart.</source>
+        <translation>Няма такава диаграма.</translation>
+    </message>
+    <message>
+        <source>the file cannot be written</source>
+        <translation>файлът не може да бъде записан</translation>
+    </message>
+    <message>
+        <source>Could not save the chart to %1: %2</source>
+        <translation>Диаграмата не можа да бъде запазена в %1: %2</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>Изображение PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>Рисунка SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>chart</source>
+        <translation>диаграма</translation>
+    </message>
+    <message>
+        <source>Save Chart</source>
+        <translation>Запазване на диаграмата</translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation>Запазено в %1.</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTable</name>
+    <message>
+        <source>Add corner</source>
+        <translation>Добавяне на ъгъл</translation>
+    </message>
+    <message>
+        <source>Remove corner</source>
+        <translation>Премахване на ъгъл</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Ъгли</translation>
+    </message>
+    <message>
+        <source>Type coordinates in metres. Ctrl+V pastes x/y columns from a spreadsheet over the corners from the current row on; Delete removes the selected corners.</source>
+        <translation>Въвеждайте координатите в метри. Ctrl+V поставя колони x/y от електронна таблица върху ъглите от текущия ред нататък; Delete премахва избраните ъгли.</translation>
+    </message>
+    <message>
+        <source>Add a corner after the current one, halfway to the next</source>
+        <translation>Добавяне на ъгъл след текущия, по средата до следващия</translation>
+    </message>
+    <message>
+        <source>Remove the selected corners</source>
+        <translation>Премахване на избраните ъгли</translation>
+    </message>
+    <message>
+        <source>Line %1 is not a pair of numbers x and y: “%2”. Nothing was pasted.</source>
+        <translation>Ред %1 не е двойка числа x и y: „%2“. Нищо не е поставено.</translation>
+    </message>
+    <message>
+        <source>%1 corners are more than the %2 a field can have. Nothing was pasted.</source>
+        <translation>%1 ъгъла са повече от %2, колкото може да има една нива. Нищо не е поставено.</translation>
+    </message>
+    <message>
+        <source>The clipboard holds no x and y columns to paste.</source>
+        <translation>В буфера няма колони x и y за поставяне.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Paste %n corner(s)</source>
+        <translation>
+            <numerusform>Поставяне на %n ъгъл</numerusform>
+            <numerusform>Поставяне на %n ъгъла</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTableModel</name>
+    <message>
+        <source>Corner %1, x %2 m</source>
+        <translation>Ъгъл %1, x %2 м</translation>
+    </message>
+    <message>
+        <source>Corner %1, y %2 m</source>
+        <translation>Ъгъл %1, y %2 м</translation>
+    </message>
+    <message>
+        <source>“%1” is not a coordinate; type metres, such as %2.</source>
+        <translation>„%1“ не е координата; въведете метри, например %2.</translation>
+    </message>
+    <message>
+        <source>Edit corner %1</source>
+        <translation>Редактиране на ъгъл %1</translation>
+    </message>
+    <message>
+        <source>x [m]</source>
+        <translation>x [м]</translation>
+    </message>
+    <message>
+        <source>y [m]</source>
+        <translation>y [м]</translation>
+    </message>
+    <message>
+        <source>Start node: the plan starts at this corner</source>
+        <translation>Начален ъгъл: планът започва от този ъгъл</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::DisplayUnits</name>
+    <message>
+        <source>square metres (m²)</source>
+        <translation>квадратни метри (м²)</translation>
+    </message>
+    <message>
+        <source>hectares (ha)</source>
+        <translation>хектари (ха)</translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation>%1 ха</translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation>%1 м²</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::FieldEditing</name>
+    <message>
+        <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
+        <translation>Щракнете, за да поставите ъглите на нивата; Enter, двукратно щракване или щракване върху първия ъгъл затваря нивата; Esc премахва последния ъгъл.</translation>
+    </message>
+    <message>
+        <source>Drawing cancelled.</source>
+        <translation>Чертаенето е отменено.</translation>
+    </message>
+    <message numerus="yes">
+        <source>A field needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>Нивата трябва да има поне три ъгъла; досега е поставен %n.</numerusform>
+            <numerusform>Нивата трябва да има поне три ъгъла; досега са поставени %n.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Draw field</source>
+        <translation>Чертаене на нива</translation>
+    </message>
+    <message numerus="yes">
+        <source>Field drawn with %n corner(s).</source>
+        <translation>
+            <numerusform>Нивата е начертана с %n ъгъл.</numerusform>
+            <numerusform>Нивата е начертана с %n ъгъла.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Move corner %1</source>
+        <translation>Преместване на ъгъл %1</translation>
+    </message>
+    <message>
+        <source>Close field</source>
+        <translation>Затваряне на нивата</translation>
+    </message>
+    <message>
+        <source>Remove last corner</source>
+        <translation>Премахване на последния ъгъл</translation>
+    </message>
+    <message>
+        <source>Cancel drawing</source>
+        <translation>Отказ от чертаенето</translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation>Изтриване на ъгъл %1</translation>
+    </message>
+    <message>
+        <source>Set corner %1 as start node</source>
+        <translation>Задаване на ъгъл %1 като начален</translation>
+    </message>
+    <message>
+        <source>Insert corner here</source>
+        <translation>Вмъкване на ъгъл тук</translation>
+    </message>
+    <message>
+        <source>Draw a new field</source>
+        <translation>Чертаене на нова нива</translation>
+    </message>
+    <message>
+        <source>Drawing a field: click to place corners; Enter, a double click or a click on the first corner closes it; Esc removes the last corner.</source>
+        <translation>Чертаене на нива: щракнете, за да поставите ъгли; Enter, двукратно щракване или щракване върху първия ъгъл я затваря; Esc премахва последния ъгъл.</translation>
+    </message>
+    <message>
+        <source>Grid lines every %1.</source>
+        <translation>Линии на мрежата през %1.</translation>
+    </message>
+    <message>
+        <source>Corners snap to a %1 grid.</source>
+        <translation>Ъглите се прилепват към мрежа през %1.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -729,6 +1518,21 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
 Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source>
         <translation>Все още няма нива.
 Отворете нива (.csv, .geojson) или проект (.furrow) с Файл ▸ Отваряне.</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Нива</translation>
+    </message>
+    <message>
+        <source>Furrow: the field and the plan&apos;s path</source>
+        <translation>Furrow: нивата и пътят по плана</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>Системен език</translation>
     </message>
 </context>
 <context>
@@ -869,10 +1673,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>Показване на планирания път и необработените участъци върху нивата</translation>
     </message>
     <message>
-        <source>Plan &amp;Figures</source>
-        <translation>&amp;Показатели на плана</translation>
-    </message>
-    <message>
         <source>Show or hide the plan&apos;s figures</source>
         <translation>Показване или скриване на показателите на плана</translation>
     </message>
@@ -888,12 +1688,1102 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>This project cannot be planned; the plan&apos;s figures say why.</source>
         <translation>Този проект не може да се планира; причината е посочена в показателите на плана.</translation>
     </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Нов</translation>
+    </message>
+    <message>
+        <source>Start a project with an empty field to draw, keeping the machine and the plan settings</source>
+        <translation>Започване на проект с празна нива за начертаване, като машината и настройките на плана се запазват</translation>
+    </message>
+    <message>
+        <source>&amp;Import Field…</source>
+        <translation>Вн&amp;асяне на нива…</translation>
+    </message>
+    <message>
+        <source>Replace the field of this project by one from a CSV or GeoJSON file (undoable)</source>
+        <translation>Замяна на нивата в проекта с нива от файл CSV или GeoJSON (може да се отмени)</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Запазване</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Запазване на проекта</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Запазване &amp;като…</translation>
+    </message>
+    <message>
+        <source>Save the project to another file</source>
+        <translation>Запазване на проекта в друг файл</translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation>&amp;Възстановяване</translation>
+    </message>
+    <message>
+        <source>Drop the unsaved changes and read the project&apos;s file again</source>
+        <translation>Отхвърляне на незапазените промени и повторно прочитане на файла на проекта</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Възстановяване</translation>
+    </message>
+    <message>
+        <source>Drop every change since the project was saved and read “%1” again?</source>
+        <translation>Да се отхвърлят ли всички промени след запазването на проекта и „%1“ да се прочете отново?</translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation>&amp;Изчистване на списъка</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Отмяна</translation>
+    </message>
+    <message>
+        <source>Undo the last edit</source>
+        <translation>Отмяна на последната промяна</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повтаряне</translation>
+    </message>
+    <message>
+        <source>Redo the edit last undone</source>
+        <translation>Повтаряне на последната отменена промяна</translation>
+    </message>
+    <message>
+        <source>&amp;Draw Field</source>
+        <translation>&amp;Чертане на нива</translation>
+    </message>
+    <message>
+        <source>Draw a new field corner by corner (the current one is replaced when it is closed)</source>
+        <translation>Начертаване на нова нива ъгъл по ъгъл (текущата се заменя, когато контурът се затвори)</translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation>&amp;Изключено</translation>
+    </message>
+    <message>
+        <source>0.1 m</source>
+        <translation>0,1 м</translation>
+    </message>
+    <message>
+        <source>&amp;1 m</source>
+        <translation>&amp;1 м</translation>
+    </message>
+    <message>
+        <source>10 &amp;m</source>
+        <translation>10 &amp;м</translation>
+    </message>
+    <message>
+        <source>Place corners on a %1 m grid</source>
+        <translation>Поставяне на ъглите в мрежа през %1 м</translation>
+    </message>
+    <message>
+        <source>Place corners where clicked</source>
+        <translation>Поставяне на ъглите точно там, където е щракнато</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Настройки…</translation>
+    </message>
+    <message>
+        <source>Language, units of area, snapping</source>
+        <translation>Език, мерни единици за площ, прилепване</translation>
+    </message>
+    <message>
+        <source>Zoom in on the middle of the view</source>
+        <translation>Увеличаване около средата на изгледа</translation>
+    </message>
+    <message>
+        <source>Zoom out from the middle of the view</source>
+        <translation>Намаляване около средата на изгледа</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Последно о&amp;тваряни</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>Изна&amp;сяне</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Редактиране</translation>
+    </message>
+    <message>
+        <source>&amp;Snap to Grid</source>
+        <translation>При&amp;лепване към мрежа</translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation>Основна лента с инструменти</translation>
+    </message>
+    <message>
+        <source>&amp;Toolbar</source>
+        <translation>&amp;Лента с инструменти</translation>
+    </message>
+    <message>
+        <source>Show or hide the dock “%1”</source>
+        <translation>Показване или скриване на панела „%1“</translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation>Параметри</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Ъгли</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Диаграми</translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation>Сценарии</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;при отваряне&gt;</translation>
+    </message>
+    <message>
+        <source>Edit history</source>
+        <translation>История на промените</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>История</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Незапазени промени</translation>
+    </message>
+    <message>
+        <source>“%1” has changes that are not saved.</source>
+        <translation>„%1“ има незапазени промени.</translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation>Да се запазят ли преди продължаване?</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Запазен е %1</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Запазване на проекта</translation>
+    </message>
+    <message>
+        <source>Furrow projects (*.furrow)</source>
+        <translation>Проекти на Furrow (*.furrow)</translation>
+    </message>
+    <message>
+        <source>Reverted to %1</source>
+        <translation>Възстановен е %1</translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation>Внасяне на нива</translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
+        <translation>Ниви (*.csv *.geojson *.json);;Всички файлове (*)</translation>
+    </message>
+    <message>
+        <source>Import field “%1”</source>
+        <translation>Внасяне на нива „%1“</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>Cannot Save</source>
+        <translation>Проектът не може да бъде запазен</translation>
+    </message>
+    <message>
+        <source>The project could not be saved to “%1”:</source>
+        <translation>Проектът не можа да бъде запазен в „%1“:</translation>
+    </message>
+    <message>
+        <source>Nothing was lost: the project is still open, and the file as it was before.</source>
+        <translation>Нищо не е загубено: проектът е все още отворен, а файлът е такъв, какъвто беше преди.</translation>
+    </message>
+    <message>
+        <source>Pass &amp;Numbers</source>
+        <translation>Номера на &amp;ходовете</translation>
+    </message>
+    <message>
+        <source>Number the working passes in the order they are driven</source>
+        <translation>Номериране на работните ходове в реда, в който се изминават</translation>
+    </message>
+    <message>
+        <source>Driving &amp;Direction Arrows</source>
+        <translation>&amp;Стрелки за посоката на движение</translation>
+    </message>
+    <message>
+        <source>Mark each pass with the direction it is driven</source>
+        <translation>Отбелязване на посоката на движение при всеки ход</translation>
+    </message>
+    <message>
+        <source>Play&amp;back Bar</source>
+        <translation>Лента за &amp;възпроизвеждане</translation>
+    </message>
+    <message>
+        <source>Show the bar that drives the tractor along the path</source>
+        <translation>Показване на лентата, която води трактора по пътя</translation>
+    </message>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation>Изгледът като &amp;PNG…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation>Запазване на нивата и пътя както са показани, като изображение</translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation>Изгледът като &amp;SVG…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation>Запазване на нивата и пътя както са показани, като векторна рисунка</translation>
+    </message>
+    <message>
+        <source>Export View as SVG</source>
+        <translation>Изнасяне на изгледа като SVG</translation>
+    </message>
+    <message>
+        <source>Export View as PNG</source>
+        <translation>Изнасяне на изгледа като PNG</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>Рисунки SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>Изображения PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Изнесено: %1</translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation>Изнасянето е невъзможно</translation>
+    </message>
+    <message>
+        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
+        <translation>Изгледът не можа да бъде записан в „%1“. Проверете дали папката съществува и може да се записва в нея.</translation>
+    </message>
+    <message>
+        <source>Plan Fi&amp;gures</source>
+        <translation>Пока&amp;затели на плана</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PlaybackBar</name>
+    <message>
+        <source>Play</source>
+        <translation>Възпроизвеждане</translation>
+    </message>
+    <message>
+        <source>Play the plan (Space)</source>
+        <translation>Възпроизвеждане на плана (Интервал)</translation>
+    </message>
+    <message>
+        <source>&amp;Speed</source>
+        <translation>&amp;Скорост</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Скорост</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Time in the plan</source>
+        <translation>Време в плана</translation>
+    </message>
+    <message>
+        <source>Elapsed time</source>
+        <translation>Изминало време</translation>
+    </message>
+    <message>
+        <source>What the tractor does</source>
+        <translation>Какво прави тракторът</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 от %2</translation>
+    </message>
+    <message>
+        <source>No plan to play</source>
+        <translation>Няма план за възпроизвеждане</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Пауза</translation>
+    </message>
+    <message>
+        <source>Pause the plan (Space)</source>
+        <translation>Пауза на възпроизвеждането (Интервал)</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PreferencesDialog</name>
+    <message>
+        <source>The language changes when Furrow is restarted.</source>
+        <translation>Езикът се сменя след рестартиране на Furrow.</translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation>Настройки</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Изключено</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Език:</translation>
+    </message>
+    <message>
+        <source>&amp;Area unit:</source>
+        <translation>Мерна &amp;единица за площ:</translation>
+    </message>
+    <message>
+        <source>&amp;Snap corners to:</source>
+        <translation>&amp;Прилепване на ъглите:</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PresetStore</name>
+    <message>
+        <source>Give the preset a name.</source>
+        <translation>Дайте име на шаблона.</translation>
+    </message>
+    <message>
+        <source>“%1” is the name of a built-in preset; choose another name.</source>
+        <translation>„%1“ е име на вграден шаблон; изберете друго име.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
     <message>
         <source>Untitled</source>
         <translation>Без име</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioPanel</name>
+    <message>
+        <source>Run</source>
+        <translation>Изпълнение</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отказ</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Експортиране в CSV…</translation>
+    </message>
+    <message>
+        <source>Parameters of the current setup</source>
+        <translation>Параметри на текущата настройка</translation>
+    </message>
+    <message>
+        <source>Scenarios planned</source>
+        <translation>Планирани сценарии</translation>
+    </message>
+    <message>
+        <source>%v of %m</source>
+        <translation>%v от %m</translation>
+    </message>
+    <message>
+        <source>Scenario figures</source>
+        <translation>Показатели на сценариите</translation>
+    </message>
+    <message>
+        <source>Scenario chart</source>
+        <translation>Диаграма на сценариите</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>Сравнение</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Параметър</translation>
+    </message>
+    <message>
+        <source>Values</source>
+        <translation>Стойности</translation>
+    </message>
+    <message>
+        <source>Grid with</source>
+        <translation>Комбиниране с</translation>
+    </message>
+    <message>
+        <source>Grid values</source>
+        <translation>Стойности за комбиниране</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>Диаграма</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Няма</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s examples, planned on “%1”. Selecting a row loads its machine and settings onto your field.</source>
+        <translation>Примерите от статията, планирани за „%1“. Избирането на ред зарежда агрегата и настройките на примера за вашата нива.</translation>
+    </message>
+    <message>
+        <source>With the current method (%1) this changes nothing.</source>
+        <translation>При текущия начин на обработка (%1) това не променя нищо.</translation>
+    </message>
+    <message>
+        <source>Values: %1</source>
+        <translation>Стойности: %1</translation>
+    </message>
+    <message>
+        <source>Grid values: %1</source>
+        <translation>Стойности за комбиниране: %1</translation>
+    </message>
+    <message>
+        <source>A grid needs two different parameters.</source>
+        <translation>За комбиниране са нужни два различни параметъра.</translation>
+    </message>
+    <message>
+        <source>More than %1 scenarios: use fewer values.</source>
+        <translation>Повече от %1 сценария: използвайте по-малко стойности.</translation>
+    </message>
+    <message>
+        <source>These values do not fit the parameter.</source>
+        <translation>Тези стойности не са подходящи за параметъра.</translation>
+    </message>
+    <message>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+    <message>
+        <source>%1 on “%2”</source>
+        <translation>%1 за „%2“</translation>
+    </message>
+    <message>
+        <source>Planning %1…</source>
+        <translation>Планиране: %1…</translation>
+    </message>
+    <message>
+        <source>%1: cancelled after %2 of %3 scenarios.</source>
+        <translation>%1: отменено след %2 от %3 сценария.</translation>
+    </message>
+    <message>
+        <source>%1: scenarios planned: %2.</source>
+        <translation>%1: планирани сценарии: %2.</translation>
+    </message>
+    <message>
+        <source>Not plannable: %1 (see the row&apos;s tooltip).</source>
+        <translation>Не могат да се планират: %1 (вижте подсказката на реда).</translation>
+    </message>
+    <message>
+        <source>Load scenario “%1”</source>
+        <translation>Зареждане на сценарий „%1“</translation>
+    </message>
+    <message>
+        <source>Loaded “%1”. It was planned on “%2”; your field is kept.</source>
+        <translation>Зареден е сценарий „%1“. Той е планиран за „%2“; нивата ви остава непроменена.</translation>
+    </message>
+    <message>
+        <source>Loaded “%1”.</source>
+        <translation>Зареден е сценарий „%1“.</translation>
+    </message>
+    <message>
+        <source>%1 (not plannable)</source>
+        <translation>%1 (не може да се планира)</translation>
+    </message>
+    <message>
+        <source>No scenarios yet</source>
+        <translation>Все още няма сценарии</translation>
+    </message>
+    <message>
+        <source>Export scenarios as CSV</source>
+        <translation>Експортиране на сценариите в CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Файлове CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not write “%1”: %2</source>
+        <translation>„%1“ не можа да бъде записан: %2</translation>
+    </message>
+    <message>
+        <source>Exported to “%1”.</source>
+        <translation>Експортирано в „%1“.</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioTableModel</name>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1
+Not plannable: %2</source>
+        <translation>%1
+Не може да се планира: %2</translation>
+    </message>
+    <message>
+        <source>%1
+Warnings: %2</source>
+        <translation>%1
+Предупреждения: %2</translation>
+    </message>
+    <message>
+        <source>Not plannable: %1</source>
+        <translation>Не може да се планира: %1</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Сценарий</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>Ходове</translation>
+    </message>
+    <message>
+        <source>Loops</source>
+        <translation>Обиколки</translation>
+    </message>
+    <message>
+        <source>Net path</source>
+        <translation>Чист път</translation>
+    </message>
+    <message>
+        <source>Net time</source>
+        <translation>Чисто време</translation>
+    </message>
+    <message>
+        <source>Turning path</source>
+        <translation>Път при завиване</translation>
+    </message>
+    <message>
+        <source>Turning time</source>
+        <translation>Време за завиване</translation>
+    </message>
+    <message>
+        <source>Total time</source>
+        <translation>Общо време</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Покритие</translation>
+    </message>
+    <message>
+        <source>Efficiency</source>
+        <translation>Ефективност</translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation>%1 [м]</translation>
+    </message>
+    <message>
+        <source>%1 [s]</source>
+        <translation>%1 [с]</translation>
+    </message>
+    <message>
+        <source>%1 [%]</source>
+        <translation>%1 [%]</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::SetupPanel</name>
+    <message>
+        <source>Tractor</source>
+        <translation>Трактор</translation>
+    </message>
+    <message>
+        <source>Implement</source>
+        <translation>Машина</translation>
+    </message>
+    <message>
+        <source>Speeds</source>
+        <translation>Скорости</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>План</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>Завои</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Посока</translation>
+    </message>
+    <message>
+        <source>Presets</source>
+        <translation>Шаблони</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> км/ч</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <source>Tractor length</source>
+        <translation>Дължина на трактора</translation>
+    </message>
+    <message>
+        <source>Change tractor length</source>
+        <translation>Промяна на дължината на трактора</translation>
+    </message>
+    <message>
+        <source>Tractor width</source>
+        <translation>Ширина на трактора</translation>
+    </message>
+    <message>
+        <source>Change tractor width</source>
+        <translation>Промяна на ширината на трактора</translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation>Радиус на завой</translation>
+    </message>
+    <message>
+        <source>Change turning radius</source>
+        <translation>Промяна на радиуса на завой</translation>
+    </message>
+    <message>
+        <source>Gear-shift time</source>
+        <translation>Време за превключване на предавка</translation>
+    </message>
+    <message>
+        <source>Change gear-shift time</source>
+        <translation>Промяна на времето за превключване на предавка</translation>
+    </message>
+    <message>
+        <source>Implement width</source>
+        <translation>Работна ширина</translation>
+    </message>
+    <message>
+        <source>Change implement width</source>
+        <translation>Промяна на работната ширина</translation>
+    </message>
+    <message>
+        <source>Pass spacing</source>
+        <translation>Разстояние между ходовете</translation>
+    </message>
+    <message>
+        <source>Change pass spacing</source>
+        <translation>Промяна на разстоянието между ходовете</translation>
+    </message>
+    <message>
+        <source>Implement-to-tractor distance</source>
+        <translation>Разстояние от машината до трактора</translation>
+    </message>
+    <message>
+        <source>Change implement-to-tractor distance</source>
+        <translation>Промяна на разстоянието от машината до трактора</translation>
+    </message>
+    <message>
+        <source>Mounted</source>
+        <translation>Навесна машина</translation>
+    </message>
+    <message>
+        <source>Trailed</source>
+        <translation>Прикачна машина</translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation>Агрегатиране</translation>
+    </message>
+    <message>
+        <source>Change hitch</source>
+        <translation>Промяна на агрегатирането</translation>
+    </message>
+    <message>
+        <source>Kinematic length</source>
+        <translation>Кинематична дължина</translation>
+    </message>
+    <message>
+        <source>Change kinematic length</source>
+        <translation>Промяна на кинематичната дължина</translation>
+    </message>
+    <message>
+        <source>Trailed units: the distance l_a from the tractor&apos;s rear axle to the implement&apos;s working point (Trendafilov 2018).</source>
+        <translation>При прикачни агрегати: разстоянието l_a от задния мост на трактора до работната точка на машината (Trendafilov 2018).</translation>
+    </message>
+    <message>
+        <source>Forward speed</source>
+        <translation>Работна скорост</translation>
+    </message>
+    <message>
+        <source>Change forward speed</source>
+        <translation>Промяна на работната скорост</translation>
+    </message>
+    <message>
+        <source>Reverse speed</source>
+        <translation>Скорост на заден ход</translation>
+    </message>
+    <message>
+        <source>Change reverse speed</source>
+        <translation>Промяна на скоростта на заден ход</translation>
+    </message>
+    <message>
+        <source>Turning speed</source>
+        <translation>Скорост при завиване</translation>
+    </message>
+    <message>
+        <source>Change turning speed</source>
+        <translation>Промяна на скоростта при завиване</translation>
+    </message>
+    <message>
+        <source>Speed on turn curves</source>
+        <translation>Скорост по криволинейните участъци на завоя</translation>
+    </message>
+    <message>
+        <source>Same as turning speed</source>
+        <translation>Като скоростта при завиване</translation>
+    </message>
+    <message>
+        <source>Change speed on turn curves</source>
+        <translation>Промяна на скоростта по криволинейните участъци на завоя</translation>
+    </message>
+    <message>
+        <source>Speed on turn straights</source>
+        <translation>Скорост по праволинейните участъци на завоя</translation>
+    </message>
+    <message>
+        <source>Same as forward speed</source>
+        <translation>Като работната скорост</translation>
+    </message>
+    <message>
+        <source>Change speed on turn straights</source>
+        <translation>Промяна на скоростта по праволинейните участъци на завоя</translation>
+    </message>
+    <message>
+        <source>Continuous plowing</source>
+        <translation>Кръгова обработка</translation>
+    </message>
+    <message>
+        <source>Return plowing</source>
+        <translation>Совалкова обработка</translation>
+    </message>
+    <message>
+        <source>Tillage method</source>
+        <translation>Начин на обработка</translation>
+    </message>
+    <message>
+        <source>Change tillage method</source>
+        <translation>Промяна на начина на обработка</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Автоматично</translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation>Ширина на ивицата за завиване</translation>
+    </message>
+    <message>
+        <source>Change headland width</source>
+        <translation>Промяна на ширината на ивицата за завиване</translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation>Ширина на лентата от обиколки</translation>
+    </message>
+    <message>
+        <source>Change band width</source>
+        <translation>Промяна на ширината на лентата от обиколки</translation>
+    </message>
+    <message>
+        <source>The least headland width in which every turn fits</source>
+        <translation>Най-малката ширина на ивицата за завиване, в която се побира всеки завой</translation>
+    </message>
+    <message>
+        <source>Loops all the way in</source>
+        <translation>Обиколки чак до средата</translation>
+    </message>
+    <message>
+        <source>Number of zones</source>
+        <translation>Брой зони</translation>
+    </message>
+    <message>
+        <source>Strips of equal width parallel to the guiding edge, numbered from it (Shieh 1993).</source>
+        <translation>Ивици с еднаква ширина, успоредни на водещата страна и номерирани от нея (Shieh 1993).</translation>
+    </message>
+    <message>
+        <source>Change number of zones</source>
+        <translation>Промяна на броя зони</translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation>Начален ъгъл</translation>
+    </message>
+    <message>
+        <source>The field corner where the rotation starts and which edge guides the passes.</source>
+        <translation>Ъгълът на нивата, от който започва обикалянето и чиято страна задава посоката на ходовете.</translation>
+    </message>
+    <message>
+        <source>Change start node</source>
+        <translation>Промяна на началния ъгъл</translation>
+    </message>
+    <message>
+        <source>Work the last strip with an overlapping pass</source>
+        <translation>Обработване на последната ивица с припокриващ се ход</translation>
+    </message>
+    <message>
+        <source>Change working of the last strip</source>
+        <translation>Промяна на обработването на последната ивица</translation>
+    </message>
+    <message>
+        <source>Gathering</source>
+        <translation>Всвал</translation>
+    </message>
+    <message>
+        <source>From the zone&apos;s centre outwards</source>
+        <translation>От средата на зоната навън</translation>
+    </message>
+    <message>
+        <source>Casting</source>
+        <translation>Разсвал</translation>
+    </message>
+    <message>
+        <source>From the outside towards the zone&apos;s centre</source>
+        <translation>От краищата към средата на зоната</translation>
+    </message>
+    <message>
+        <source>Sequencing</source>
+        <translation>Последователно</translation>
+    </message>
+    <message>
+        <source>From one side of the zone to the other</source>
+        <translation>От едната страна на зоната до другата</translation>
+    </message>
+    <message>
+        <source>Zone %1</source>
+        <translation>Зона %1</translation>
+    </message>
+    <message>
+        <source>Change method of zone %1</source>
+        <translation>Промяна на начина на обработка на зона %1</translation>
+    </message>
+    <message>
+        <source>Any</source>
+        <translation>Всеки подходящ</translation>
+    </message>
+    <message>
+        <source>L turn (leaves the corner unworked)</source>
+        <translation>L-образен завой (оставя ъгъла необработен)</translation>
+    </message>
+    <message>
+        <source>Δ turn (with reversing)</source>
+        <translation>Δ-образен завой (със заден ход)</translation>
+    </message>
+    <message>
+        <source>α turn (forward loop)</source>
+        <translation>α-образен завой (примка само напред)</translation>
+    </message>
+    <message>
+        <source>Corner turns (continuous)</source>
+        <translation>Завои в ъглите (кръгова обработка)</translation>
+    </message>
+    <message>
+        <source>Change corner turns</source>
+        <translation>Промяна на завоите в ъглите</translation>
+    </message>
+    <message>
+        <source>U turn</source>
+        <translation>U-образен завой</translation>
+    </message>
+    <message>
+        <source>▽ turn (with reversing)</source>
+        <translation>▽-образен завой (със заден ход)</translation>
+    </message>
+    <message>
+        <source>Figure-8 turn</source>
+        <translation>Завой във форма на осмица</translation>
+    </message>
+    <message>
+        <source>Ω turn</source>
+        <translation>Ω-образен завой</translation>
+    </message>
+    <message>
+        <source>Oblong pear-shaped turn (trailed)</source>
+        <translation>Удължен крушовиден завой (прикачни агрегати)</translation>
+    </message>
+    <message>
+        <source>Shortened pear-shaped turn (trailed)</source>
+        <translation>Скъсен крушовиден завой (прикачни агрегати)</translation>
+    </message>
+    <message>
+        <source>Eight-shaped turn (trailed)</source>
+        <translation>Осморкообразен завой (прикачни агрегати)</translation>
+    </message>
+    <message>
+        <source>Pass-end turns (return)</source>
+        <translation>Завои в края на ходовете (совалкова обработка)</translation>
+    </message>
+    <message>
+        <source>Change pass-end turns</source>
+        <translation>Промяна на завоите в края на ходовете</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rules</source>
+        <translation>Правилата на Shieh</translation>
+    </message>
+    <message>
+        <source>Fastest turn that fits</source>
+        <translation>Най-бързият завой, който се побира</translation>
+    </message>
+    <message>
+        <source>Turn choice</source>
+        <translation>Избор на завой</translation>
+    </message>
+    <message>
+        <source>Change turn choice</source>
+        <translation>Промяна на избора на завой</translation>
+    </message>
+    <message>
+        <source>Along the guiding edge</source>
+        <translation>По водещата страна</translation>
+    </message>
+    <message>
+        <source>At an angle</source>
+        <translation>Под ъгъл</translation>
+    </message>
+    <message>
+        <source>Automatic (fastest plan)</source>
+        <translation>Автоматично (най-бърз план)</translation>
+    </message>
+    <message>
+        <source>Driving direction</source>
+        <translation>Посока на движение</translation>
+    </message>
+    <message>
+        <source>Change driving direction</source>
+        <translation>Промяна на посоката на движение</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>Counter-clockwise from the field&apos;s x axis (east).</source>
+        <translation>Обратно на часовниковата стрелка от оста x на нивата (изток).</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Ъгъл</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Шаблон</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Прилагане</translation>
+    </message>
+    <message>
+        <source>Save As…</source>
+        <translation>Запазване като…</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Преименуване…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Изтриване</translation>
+    </message>
+    <message>
+        <source>%1 (built-in)</source>
+        <translation>%1 (вграден)</translation>
+    </message>
+    <message>
+        <source>Apply preset “%1”</source>
+        <translation>Прилагане на шаблона „%1“</translation>
+    </message>
+    <message>
+        <source>Applied preset “%1”.</source>
+        <translation>Приложен е шаблонът „%1“.</translation>
+    </message>
+    <message>
+        <source>Save Preset</source>
+        <translation>Запазване на шаблон</translation>
+    </message>
+    <message>
+        <source>Name of the preset:</source>
+        <translation>Име на шаблона:</translation>
+    </message>
+    <message>
+        <source>Replace Preset</source>
+        <translation>Замяна на шаблон</translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists. Replace it?</source>
+        <translation>Вече има шаблон с име „%1“. Да бъде ли заменен?</translation>
+    </message>
+    <message>
+        <source>Saved preset “%1”.</source>
+        <translation>Запазен е шаблонът „%1“.</translation>
+    </message>
+    <message>
+        <source>Rename Preset</source>
+        <translation>Преименуване на шаблон</translation>
+    </message>
+    <message>
+        <source>New name of the preset:</source>
+        <translation>Ново име на шаблона:</translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists already; choose another name.</source>
+        <translation>Вече има шаблон с име „%1“; изберете друго име.</translation>
+    </message>
+    <message>
+        <source>Renamed preset “%1” to “%2”.</source>
+        <translation>Шаблонът „%1“ е преименуван на „%2“.</translation>
+    </message>
+    <message>
+        <source>Delete Preset</source>
+        <translation>Изтриване на шаблон</translation>
+    </message>
+    <message>
+        <source>Delete the preset “%1”?</source>
+        <translation>Да бъде ли изтрит шаблонът „%1“?</translation>
+    </message>
+    <message>
+        <source>Deleted preset “%1”.</source>
+        <translation>Изтрит е шаблонът „%1“.</translation>
     </message>
 </context>
 <context>
@@ -1096,6 +2986,78 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>No plan yet.</source>
         <translation>Все още няма план.</translation>
+    </message>
+    <message>
+        <source>Pass or turn</source>
+        <translation>Ход или завой</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Дължина</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Време</translation>
+    </message>
+    <message>
+        <source>Passes and turns</source>
+        <translation>Ходове и завои</translation>
+    </message>
+    <message>
+        <source>The plan settings restrict the turns to this one.</source>
+        <translation>Настройките на плана ограничават завоите до този.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: the turning radius is at most half the pass spacing, so a U turn.</source>
+        <translation>Правило 4 на Shieh: радиусът на завой е най-много половината от разстоянието между ходовете, затова U-образен завой.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is wide enough for an Ω turn.</source>
+        <translation>Правило 4 на Shieh: U-образен завой не се побира между ходовете, а ивицата за завиване е достатъчно широка за Ω-образен завой.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is too narrow for an Ω turn, so a reverse turn.</source>
+        <translation>Правило 4 на Shieh: U-образен завой не се побира между ходовете, а ивицата за завиване е твърде тясна за Ω-образен завой, затова завой със заден ход.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: there is room for the α turn&apos;s loop on both sides of the corner.</source>
+        <translation>Правило 3 на Shieh: от двете страни на ъгъла има място за примката на α-образния завой.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: no room for the α turn&apos;s loop, so a Δ turn.</source>
+        <translation>Правило 3 на Shieh: няма място за примката на α-образния завой, затова Δ-образен завой.</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: the corners of the outermost loop use the sequence of Fig. 1.</source>
+        <translation>Правило 3 на Shieh: ъглите на най-външната обиколка използват последователността от фиг. 1.</translation>
+    </message>
+    <message>
+        <source>The fastest of the turns that fit (turn policy “fastest”).</source>
+        <translation>Най-бързият от завоите, които се побират (избор на завой „най-бърз“).</translation>
+    </message>
+    <message>
+        <source>The rule&apos;s turn leaves the field here; this is the quickest turn that stays inside.</source>
+        <translation>Завоят по правилото излиза от нивата тук; това е най-бързият завой, който остава в нея.</translation>
+    </message>
+    <message>
+        <source>A corner under 3°: a plain curve; the sliver it leaves is reported as unworked.</source>
+        <translation>Ъгъл под 3°: обикновена дъга; тясната ивица, която остава, се отчита като необработена.</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 at the end of pass %3</source>
+        <translation>Завой %1: %2 в края на ход %3</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 on loop %3</source>
+        <translation>Завой %1: %2 на обиколка %3</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2</source>
+        <translation>Завой %1: %2</translation>
+    </message>
+    <message>
+        <source>Pass %1 of %2</source>
+        <translation>Ход %1 от %2</translation>
     </message>
 </context>
 <context>

@@ -1563,10 +1563,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Plan &amp;Figures</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Show or hide the plan&apos;s figures</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1808,6 +1804,78 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>Nothing was lost: the project is still open, and the file as it was before.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass &amp;Numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number the working passes in the order they are driven</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Driving &amp;Direction Arrows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark each pass with the direction it is driven</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play&amp;back Bar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the bar that drives the tractor along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export View as SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export View as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan Fi&amp;gures</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2,6 +2,27 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_TW">
 <context>
+    <name>CornerEdits</name>
+    <message>
+        <source>Insert corner %1</source>
+        <translation>插入節點 %1</translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation>刪除節點 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s)</source>
+        <translation>
+            <numerusform>刪除 %n 個節點</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Start at corner %1</source>
+        <translation>從節點 %1 開始</translation>
+    </message>
+</context>
+<context>
     <name>FieldPainter</name>
     <message>
         <source>Unnamed field</source>
@@ -22,14 +43,6 @@
     <message>
         <source>guiding edge (corner 1 → 2)</source>
         <translation>基準邊（節點 1 → 2）</translation>
-    </message>
-    <message>
-        <source>%1 ha (%2 m²)</source>
-        <translation>%1 公頃（%2 平方公尺）</translation>
-    </message>
-    <message>
-        <source>%1 m²</source>
-        <translation>%1 平方公尺</translation>
     </message>
     <message>
         <source>%1 km</source>
@@ -80,39 +93,55 @@ Options:
 
 Exit status: 0 success, 2 invalid input, 1 other failure.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：furrow-cli COMMAND [OPTIONS]
+
+規劃曳引機在田區中的整地作業路徑（Shieh 1993、Trendafilov 2018）。
+
+命令：
+  validate FILE...   檢查田區（.csv、.geojson）與專案（.furrow）；列出每個
+                     問題，任一檔案有錯誤時以 2 結束
+  turns              以 CSV 列出一段頭地夾角範圍內的每一種頭地轉彎
+                     （furrow-cli turns --help）
+  plan               規劃田區上的路徑（furrow-cli plan --help）
+
+選項：
+  --help             顯示此說明
+  --version          顯示版本
+
+結束狀態：0 成功，2 輸入無效，1 其他失敗。
+</translation>
     </message>
     <message>
         <source>unknown command “%1”; try furrow-cli --help</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的命令「%1」；請試試 furrow-cli --help</translation>
     </message>
     <message>
         <source>%1 takes no value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不接受值</translation>
     </message>
     <message>
         <source>%1 needs a value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要一個值</translation>
     </message>
     <message>
         <source>unknown option %1</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的選項 %1</translation>
     </message>
     <message>
         <source>%1 expects a number (with a decimal point), not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要數字（小數請用小數點），而非「%2」</translation>
     </message>
     <message>
         <source>%1 expects a whole number, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要整數，而非「%2」</translation>
     </message>
     <message>
         <source>unknown preset “%1”; known presets: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的預設集「%1」；已知的預設集：%2</translation>
     </message>
     <message>
         <source>--hitch expects one of %1, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>--hitch 需要 %1 其中之一，而非「%2」</translation>
     </message>
     <message>
         <source>Usage: furrow-cli validate FILE...
@@ -127,19 +156,30 @@ Options:
 
 Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：furrow-cli validate FILE...
+
+檢查田區檔案（.csv：x,y 以公尺為單位；.geojson 或 .json：WGS 84 經度／
+緯度）與專案（.furrow）。每個問題都輸出到標準錯誤，格式為
+FILE:LINE:COLUMN 的 JSON-PATH: 錯誤|警告: MESSAGE；有效的檔案則在標準輸出
+印出一行 FILE: OK（田區：NAME，N 個節點，AREA 公頃）。
+
+選項：
+  --help   顯示此說明
+
+結束狀態：所有檔案都有效時（可有警告）為 0，任一檔案有錯誤時為 2。
+</translation>
     </message>
     <message>
         <source>validate needs at least one file; try furrow-cli validate --help</source>
-        <translation type="unfinished"></translation>
+        <translation>validate 至少需要一個檔案；請試試 furrow-cli validate --help</translation>
     </message>
     <message>
         <source>without a name</source>
-        <translation type="unfinished"></translation>
+        <translation>未命名</translation>
     </message>
     <message>
         <source>%1: OK (field %2, %3 corners, %4 ha)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: OK（田區：%2，%3 個節點，%4 公頃）</translation>
     </message>
     <message>
         <source>Usage: furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
@@ -182,43 +222,81 @@ headland_min_m,passes,headland_m,time_s,feasible (lengths in m, time in s, C loc
 
 Exit status: 0 success, 2 invalid option or machine.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：furrow-cli turns [OPTIONS] --alpha FROM:TO:STEP
+
+輸出 CSV：每個頭地夾角 α 與轉彎庫中的每一種轉彎各佔一列，內容包括曲線段、
+直線段與倒車段、長度、換檔次數、所需的最小頭地、迴路數 k（使 k·B ≥ 該最小值
+的最小整數）、實際頭地 k·B 與時間。無法以此機具產生的轉彎，feasible=0 且數值
+留空；原因每種轉彎只輸出一次到 stderr。
+
+  --alpha FROM:TO:STEP  頭地夾角（度），例如 20:90:10（或單一角度，60）；
+                        每個角度都須在 [-90, 90] 之內且不為 0。α 為頭地邊界
+                        與迴路之間的夾角（矩形田區為 90）；α 為負值時轉彎
+                        左右鏡射。
+  --preset NAME         以預設集為起點（shieh1993、trendafilov2018）；
+                        預設為 trendafilov2018
+  --implement-width M   作業寬度 B
+  --kinematic-length M  拖曳式機組的運動學長度 l_a
+  --radius M            迴轉半徑 R
+  --spacing M           相鄰迴路的間距 s
+  --curve-speed KMH     轉彎圓弧段的速度
+  --straight-speed KMH  轉彎前進直線段的速度
+  --reverse-speed KMH   倒車速度
+  --shift-time S        前進與倒車之間一次換檔的時間
+  另有：--tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
+        --implement-offset M、--hitch mounted|trailed
+  --help                顯示此說明
+
+各種轉彎如何使用 α：
+  u、reverse、figure8、omega（迴路端轉彎，Shieh 1993）：兩條迴路與傾斜 α 的
+    邊界相交，因此兩端相距 s/tan α；較短的一邊以這段直線延長（規則 5）。
+    α 為 90 時即為直角的轉彎。
+  l、delta、alpha、outer_corner（角落轉彎，Shieh 1993）：以繞圈角落的外角
+    φ = α 建構；α 為 90 時即為 Shieh 的 90 度角落。
+  oblong_pear、shortened_pear、eight（拖曳式機組，Trendafilov 2018）：在 α 下
+    計算兩個方向（左與右）；其餘轉彎左右互為鏡像，方向欄為 &apos;any&apos;。
+
+欄位：alpha_deg,turn,direction,curved_m,straight_m,reverse_m,length_m,gear_shifts,
+headland_min_m,passes,headland_m,time_s,feasible（長度單位 m，時間單位 s，C 地區設定）。
+
+結束狀態：0 成功，2 選項或機具無效。
+</translation>
     </message>
     <message>
         <source>--alpha expects FROM:TO:STEP in degrees (for example 20:90:10) or one angle, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha 需要以度為單位的 FROM:TO:STEP（例如 20:90:10）或單一角度，而非「%1」</translation>
     </message>
     <message>
         <source>--alpha: the step must be greater than 0; it is %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha：STEP 必須大於 0；目前為 %1</translation>
     </message>
     <message>
         <source>--alpha: FROM (%1) is greater than TO (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha：FROM（%1）大於 TO（%2）</translation>
     </message>
     <message>
         <source>--alpha: headland angles lie between -90 and 90 degrees; %1:%2 goes beyond</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha：頭地夾角介於 -90 與 90 度之間；%1:%2 超出此範圍</translation>
     </message>
     <message>
         <source>--alpha: %1 gives %2 angles; at most %3 are allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha：%1 產生 %2 個角度；最多只允許 %3 個</translation>
     </message>
     <message>
         <source>--alpha: %1 includes 0, which is not a headland angle (the passes would run along the boundary); leave it out, e.g. -90:-10:10 and 10:90:10</source>
-        <translation type="unfinished"></translation>
+        <translation>--alpha：%1 包含 0，但 0 不是頭地夾角（迴路會沿著邊界行進）；請排除 0，例如分成 -90:-10:10 與 10:90:10</translation>
     </message>
     <message>
         <source>turns takes no file or other argument: “%1”; try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <translation>turns 不接受檔案或其他引數：「%1」；請試試 furrow-cli turns --help</translation>
     </message>
     <message>
         <source>turns needs --alpha FROM:TO:STEP (degrees); try furrow-cli turns --help</source>
-        <translation type="unfinished"></translation>
+        <translation>turns 需要 --alpha FROM:TO:STEP（度）；請試試 furrow-cli turns --help</translation>
     </message>
     <message>
         <source>%1 %2 is not feasible (first at α = %3°): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 無法執行（最早於 α = %3°）：%4</translation>
     </message>
     <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
@@ -250,39 +328,150 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 
 Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
+Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
+未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
+
+  --field FILE               田區（.csv：x,y 以公尺為單位，或 .geojson）
+  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
+  --method continuous|return
+  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
+                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
+                             寬度（auto：全部繞圈）
+  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
+  --start-node N             迴轉起始的節點（從 1 起算）
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
+  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
+  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
+                             （預設 yes；shieh1993 預設集：no，同表 1）
+  --summary json             以一個 JSON 物件輸出規劃數據
+  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
+  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
+    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
+    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
+    --implement-offset M、--hitch mounted|trailed
+
+結束狀態：0 已規劃，2 田區、機具、選項或檔案無效，或無法規劃。
+</translation>
     </message>
     <message>
         <source>%1 expects one of %2, not “%3”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要 %2 其中之一，而非「%3」</translation>
     </message>
     <message>
         <source>%1 expects metres or “auto”, not “%2”</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要公尺數或「auto」，而非「%2」</translation>
     </message>
     <message>
         <source>plan takes one project file; got %1 files</source>
-        <translation type="unfinished"></translation>
+        <translation>plan 只接受一個專案檔案；卻收到 %1 個檔案</translation>
     </message>
     <message>
         <source>plan needs a field: give a project file or --field FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>plan 需要田區：請提供專案檔案或 --field FILE</translation>
     </message>
     <message>
         <source>--direction expects edge, auto or an angle in degrees, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--direction 需要 edge、auto 或以度為單位的角度，而非「%1」</translation>
     </message>
     <message>
         <source>--cover-remainder expects yes or no, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--cover-remainder 需要 yes 或 no，而非「%1」</translation>
     </message>
     <message>
         <source>--summary expects json, not “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>--summary 需要 json，而非「%1」</translation>
     </message>
     <message>
         <source>furrow-cli: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>furrow-cli：無法寫入 %1</translation>
+    </message>
+</context>
+<context>
+    <name>PathOverlay</name>
+    <message>
+        <source>Working: %1</source>
+        <translation>作業中：%1</translation>
+    </message>
+    <message>
+        <source>Working: headland loop %1</source>
+        <translation>作業中：頭地第 %1 圈</translation>
+    </message>
+    <message>
+        <source>Working</source>
+        <translation>作業中</translation>
+    </message>
+    <message>
+        <source>Why: %1</source>
+        <translation>原因：%1</translation>
+    </message>
+    <message>
+        <source>The whole turn: %1, %2 (with gear shifts)</source>
+        <translation>整個轉彎：%1，%2（含換檔）</translation>
+    </message>
+    <message>
+        <source>Turning</source>
+        <translation>轉彎中</translation>
+    </message>
+    <message>
+        <source>Transit between parts of the field</source>
+        <translation>在田區各區段之間移動</translation>
+    </message>
+    <message>
+        <source>arc of radius %1</source>
+        <translation>半徑 %1 的圓弧</translation>
+    </message>
+    <message>
+        <source>straight</source>
+        <translation>直線</translation>
+    </message>
+    <message>
+        <source>reversing</source>
+        <translation>倒車</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>前進</translation>
+    </message>
+    <message>
+        <source>This piece: %1, %2, %3 long, %4 to drive</source>
+        <translation>此段：%1，%2，長 %3，行駛 %4</translation>
+    </message>
+    <message>
+        <source>Driven from %1 to %2 after the start</source>
+        <translation>於開始後 %1 至 %2 行駛</translation>
+    </message>
+    <message>
+        <source>No plan</source>
+        <translation>無規劃</translation>
+    </message>
+    <message>
+        <source>Shifting into reverse</source>
+        <translation>正在換入倒檔</translation>
+    </message>
+    <message>
+        <source>Shifting into forward</source>
+        <translation>正在換入前進檔</translation>
+    </message>
+    <message>
+        <source>Working %1</source>
+        <translation>正在作業%1</translation>
+    </message>
+    <message>
+        <source>Working headland loop %1</source>
+        <translation>正在作業頭地第 %1 圈</translation>
+    </message>
+    <message>
+        <source>Moving to the next part of the field</source>
+        <translation>正在移往田區的下一個區段</translation>
+    </message>
+    <message>
+        <source>%1, reversing</source>
+        <translation>%1，倒車中</translation>
     </message>
 </context>
 <context>
@@ -680,14 +869,6 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <translation>在第 %2 條迴路末端，%1 的頭地容納不下任何轉彎（已嘗試：%3）；請加寬頭地。</translation>
     </message>
     <message>
-        <source>The chosen turn (%1) cannot be driven at turn %2 inside the field; used %3 there.</source>
-        <translation type="vanished">所選轉彎（%1）無法在田區內完成第 %2 次轉彎；該處改用%3。</translation>
-    </message>
-    <message>
-        <source>A move between two parts of the plan leaves the field by %1.</source>
-        <translation type="vanished">規劃中兩部分之間的移動超出田區 %1。</translation>
-    </message>
-    <message>
         <source>No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.</source>
         <translation>寬度在 %1 以內的頭地都無法容納此規劃的所有轉彎；請手動選擇轉彎方式或頭地寬度。</translation>
     </message>
@@ -711,6 +892,594 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <source>Internal planner error (%1, by %2); please report it with this field.</source>
         <translation>規劃器內部錯誤（%1，差 %2）；請連同此田區一併回報。</translation>
     </message>
+    <message>
+        <source>At some pass ends no turn of the papers fits the %1 headland; the passes are joined by a plain move there. A wider headland (or “auto”) gives proper turns.</source>
+        <translation>在部分迴路末端，%1 的頭地容納不下論文中的任何轉彎；這些地方改以一般移動連接迴路。加寬頭地（或選「自動」）即可得到正規的轉彎。</translation>
+    </message>
+    <message>
+        <source>Internal planner error (%1); please report it with this field.</source>
+        <translation>規劃器內部錯誤（%1）；請連同此田區一併回報。</translation>
+    </message>
+</context>
+<context>
+    <name>ScenarioText</name>
+    <message>
+        <source>Headland width</source>
+        <translation>頭地寬度</translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation>迴路帶寬度</translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation>起始節點</translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation>分區</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>行駛方向</translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation>轉彎策略</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>耕犁工作法</translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation>迴轉半徑</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1), or “auto”.</source>
+        <translation>以「;」分隔的公尺數，範圍寫成 起:迄:間隔（%1），或「自動」。</translation>
+    </message>
+    <message>
+        <source>Metres separated by “;”, ranges as first:last:step (%1).</source>
+        <translation>以「;」分隔的公尺數，範圍寫成 起:迄:間隔（%1）。</translation>
+    </message>
+    <message>
+        <source>Corner numbers separated by “;”, or a range such as %1.</source>
+        <translation>以「;」分隔的節點編號，或像 %1 這樣的範圍。</translation>
+    </message>
+    <message>
+        <source>Degrees separated by “;”, ranges as first:last:step, “edge” (the guiding edge) or “auto”.</source>
+        <translation>以「;」分隔的度數，範圍寫成 起:迄:間隔，「邊」（基準邊）或「自動」。</translation>
+    </message>
+    <message>
+        <source>Zone plans separated by “;”, each a list of %1, %2 or %3 separated by “,”.</source>
+        <translation>以「;」分隔的分區方案，每個方案是以「,」分隔的 %1、%2 或 %3 清單。</translation>
+    </message>
+    <message>
+        <source>%1 and/or %2, separated by “;”.</source>
+        <translation>%1 和／或 %2，以「;」分隔。</translation>
+    </message>
+    <message>
+        <source>gathering</source>
+        <translation>內轉耕法</translation>
+    </message>
+    <message>
+        <source>casting</source>
+        <translation>外轉耕法</translation>
+    </message>
+    <message>
+        <source>sequencing</source>
+        <translation>單向耕法</translation>
+    </message>
+    <message>
+        <source>continuous</source>
+        <translation>連續耕法</translation>
+    </message>
+    <message>
+        <source>return</source>
+        <translation>來回耕法</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>Shieh 規則</translation>
+    </message>
+    <message>
+        <source>fastest</source>
+        <translation>最快</translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 1</source>
+        <translation>Shieh 1993 表 1</translation>
+    </message>
+    <message>
+        <source>Shieh 1993 Table 2</source>
+        <translation>Shieh 1993 表 2</translation>
+    </message>
+    <message>
+        <source>guiding edge</source>
+        <translation>基準邊</translation>
+    </message>
+    <message>
+        <source>node %1</source>
+        <translation>節點 %1</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 公尺</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Example %1 (%2)</source>
+        <translation>範例 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Ex. %1: %2</source>
+        <translation>例 %1：%2</translation>
+    </message>
+    <message>
+        <source>Example</source>
+        <translation>範例</translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation>%1（公尺）</translation>
+    </message>
+    <message>
+        <source>%1 [°]</source>
+        <translation>%1（°）</translation>
+    </message>
+    <message>
+        <source>edge</source>
+        <translation>邊</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number or a range first:last:step.</source>
+        <translation>「%1」不是數字，也不是 起:迄:間隔 形式的範圍。</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number.</source>
+        <translation>「%1」不是數字。</translation>
+    </message>
+    <message>
+        <source>The range “%1” gives no numbers, or more than %2.</source>
+        <translation>範圍「%1」沒有產生任何數值，或超過 %2 個。</translation>
+    </message>
+    <message>
+        <source>“%1” is not a corner number.</source>
+        <translation>「%1」不是節點編號。</translation>
+    </message>
+    <message>
+        <source>“%1” is not a zone method: use %2, %3 or %4.</source>
+        <translation>「%1」不是分區耕法：請使用 %2、%3 或 %4。</translation>
+    </message>
+    <message>
+        <source>“%1” is not a turn policy: use %2 or %3.</source>
+        <translation>「%1」不是轉彎策略：請使用 %2 或 %3。</translation>
+    </message>
+    <message>
+        <source>“%1” is not a method: use %2 or %3.</source>
+        <translation>「%1」不是耕犁工作法：請使用 %2 或 %3。</translation>
+    </message>
+    <message>
+        <source>More than %1 values.</source>
+        <translation>超過 %1 個值。</translation>
+    </message>
+    <message>
+        <source>Type at least one value.</source>
+        <translation>請輸入至少一個值。</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ChartsPanel</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 公尺</translation>
+    </message>
+    <message>
+        <source>Save &amp;Chart…</source>
+        <translation>儲存圖表(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Save the chart shown as a PNG image or an SVG drawing</source>
+        <translation>將目前顯示的圖表儲存為 PNG 影像或 SVG 向量圖</translation>
+    </message>
+    <message>
+        <source>Turn lengths</source>
+        <translation>轉彎長度</translation>
+    </message>
+    <message>
+        <source>Headland widths</source>
+        <translation>頭地寬度</translation>
+    </message>
+    <message>
+        <source>Turn times</source>
+        <translation>轉彎時間</translation>
+    </message>
+    <message>
+        <source>Pass ends</source>
+        <translation>迴路末端</translation>
+    </message>
+    <message>
+        <source>Time budget</source>
+        <translation>時間分配</translation>
+    </message>
+    <message>
+        <source>&amp;Turn:</source>
+        <translation>轉彎(&amp;T)：</translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation>轉彎：</translation>
+    </message>
+    <message>
+        <source>Save Chart…</source>
+        <translation>儲存圖表…</translation>
+    </message>
+    <message>
+        <source>Save this chart as a PNG image or an SVG drawing</source>
+        <translation>將此圖表儲存為 PNG 影像或 SVG 向量圖</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>時間（秒）</translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation>迴路</translation>
+    </message>
+    <message>
+        <source>α [°]</source>
+        <translation>α（°）</translation>
+    </message>
+    <message>
+        <source>Headland width [m]</source>
+        <translation>頭地寬度（公尺）</translation>
+    </message>
+    <message>
+        <source>Length [m]</source>
+        <translation>長度（公尺）</translation>
+    </message>
+    <message>
+        <source>%1, left</source>
+        <translation>%1，向左</translation>
+    </message>
+    <message>
+        <source>%1, right</source>
+        <translation>%1，向右</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>作業</translation>
+    </message>
+    <message>
+        <source>Reversing</source>
+        <translation>倒車</translation>
+    </message>
+    <message>
+        <source>Gear shifts</source>
+        <translation>換檔</translation>
+    </message>
+    <message>
+        <source>Transits</source>
+        <translation>區段間移動</translation>
+    </message>
+    <message>
+        <source>Pass %1: α = %2° (%3)</source>
+        <translation>第 %1 條迴路：α = %2°（%3）</translation>
+    </message>
+    <message>
+        <source>%1: %2 at α = %3°</source>
+        <translation>%1：α = %3° 時為 %2</translation>
+    </message>
+    <message>
+        <source>%1: none for this machine: %2</source>
+        <translation>%1：此機具無法使用：%2</translation>
+    </message>
+    <message>
+        <source>%1: none above α = %2°: %3</source>
+        <translation>%1：α 大於 %2° 時無法使用：%3</translation>
+    </message>
+    <message>
+        <source>%1: none below α = %2°: %3</source>
+        <translation>%1：α 小於 %2° 時無法使用：%3</translation>
+    </message>
+    <message>
+        <source>%1: none at α = %2°: %3</source>
+        <translation>%1：α = %2° 時無法使用：%3</translation>
+    </message>
+    <message>
+        <source>total length l_T</source>
+        <translation>總長度 l_T</translation>
+    </message>
+    <message>
+        <source>curved part l_c</source>
+        <translation>曲線段 l_c</translation>
+    </message>
+    <message>
+        <source>straight part l_s</source>
+        <translation>直線段 l_s</translation>
+    </message>
+    <message>
+        <source>Length of the %1</source>
+        <translation>%1的長度</translation>
+    </message>
+    <message>
+        <source>Dashed: Shieh&apos;s turns at the same machine, total length.</source>
+        <translation>虛線：相同機具下 Shieh 的各種轉彎，總長度。</translation>
+    </message>
+    <message>
+        <source>%1, E</source>
+        <translation>%1，E</translation>
+    </message>
+    <message>
+        <source>%1, k·B</source>
+        <translation>%1，k·B</translation>
+    </message>
+    <message>
+        <source>Headland width each turn needs</source>
+        <translation>各轉彎所需的頭地寬度</translation>
+    </message>
+    <message>
+        <source>Solid: the least headland width E (Trendafilov 2018, Table 1). Dashed: that headland in whole passes, k·B (eq. 1), in the turn&apos;s colour.</source>
+        <translation>實線：最小頭地寬度 E（Trendafilov 2018，表 1）。虛線：以整數條迴路計的該頭地寬度 k·B（式 1），顏色與該轉彎相同。</translation>
+    </message>
+    <message>
+        <source>Time of a turn</source>
+        <translation>一次轉彎的時間</translation>
+    </message>
+    <message>
+        <source>Curved parts at %1 km/h, straight parts at %2 km/h. Dashed: Shieh&apos;s turns at the same machine.</source>
+        <translation>曲線段以 %1 公里/小時、直線段以 %2 公里/小時行駛。虛線：相同機具下 Shieh 的各種轉彎。</translation>
+    </message>
+    <message>
+        <source>Of the last plan that could be made: the current inputs cannot be planned.</source>
+        <translation>此為最後一次成功的規劃：目前的輸入無法規劃。</translation>
+    </message>
+    <message>
+        <source>Headland angle α at every pass end</source>
+        <translation>各迴路末端的頭地夾角 α</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>尚無規劃。</translation>
+    </message>
+    <message>
+        <source>This plan has no pass ends: its loops turn at corners.</source>
+        <translation>此規劃沒有迴路末端：各圈都在角落轉彎。</translation>
+    </message>
+    <message>
+        <source>α is positive when the boundary&apos;s corner is on the unit&apos;s right as it enters the headland (Trendafilov 2018, Fig. 1).</source>
+        <translation>機組進入頭地時，若邊界的角落位於其右側，則 α 為正值（Trendafilov 2018，圖 1）。</translation>
+    </message>
+    <message>
+        <source>Where the time goes</source>
+        <translation>時間花在哪裡</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3 of the total time</source>
+        <translation>%1：%2，占總時間的 %3</translation>
+    </message>
+    <message>
+        <source>Total time %1. Turns are booked by the turn their pieces belong to; reversing and gear shifts are shown on their own, whichever manoeuvre they are part of.</source>
+        <translation>總時間 %1。轉彎時間依各段所屬的轉彎方式歸類；倒車與換檔則不論屬於哪種操作，都單獨列出。</translation>
+    </message>
+    <message>
+        <source>There is no such chart.</source>
+        <translation>沒有這個圖表。</translation>
+    </message>
+    <message>
+        <source>the file cannot be written</source>
+        <translation>無法寫入檔案</translation>
+    </message>
+    <message>
+        <source>Could not save the chart to %1: %2</source>
+        <translation>無法將圖表儲存到 %1：%2</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG 影像 (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG 向量圖 (*.svg)</translation>
+    </message>
+    <message>
+        <source>chart</source>
+        <translation>圖表</translation>
+    </message>
+    <message>
+        <source>Save Chart</source>
+        <translation>儲存圖表</translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation>已儲存到 %1。</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTable</name>
+    <message>
+        <source>Add corner</source>
+        <translation>新增節點</translation>
+    </message>
+    <message>
+        <source>Remove corner</source>
+        <translation>移除節點</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>節點</translation>
+    </message>
+    <message>
+        <source>Type coordinates in metres. Ctrl+V pastes x/y columns from a spreadsheet over the corners from the current row on; Delete removes the selected corners.</source>
+        <translation>以公尺為單位輸入座標。Ctrl+V 會將試算表中的 x/y 欄從目前這一列起貼上並覆蓋節點；Delete 會移除選取的節點。</translation>
+    </message>
+    <message>
+        <source>Add a corner after the current one, halfway to the next</source>
+        <translation>在目前節點之後新增一個節點，位於與下一個節點的中點</translation>
+    </message>
+    <message>
+        <source>Remove the selected corners</source>
+        <translation>移除選取的節點</translation>
+    </message>
+    <message>
+        <source>Line %1 is not a pair of numbers x and y: “%2”. Nothing was pasted.</source>
+        <translation>第 %1 行不是一對 x 與 y 數值：「%2」。未貼上任何內容。</translation>
+    </message>
+    <message>
+        <source>%1 corners are more than the %2 a field can have. Nothing was pasted.</source>
+        <translation>%1 個節點超過田區可有的 %2 個。未貼上任何內容。</translation>
+    </message>
+    <message>
+        <source>The clipboard holds no x and y columns to paste.</source>
+        <translation>剪貼簿中沒有可貼上的 x 與 y 欄。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Paste %n corner(s)</source>
+        <translation>
+            <numerusform>貼上 %n 個節點</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>furrow::CornerTableModel</name>
+    <message>
+        <source>Corner %1, x %2 m</source>
+        <translation>節點 %1，x %2 公尺</translation>
+    </message>
+    <message>
+        <source>Corner %1, y %2 m</source>
+        <translation>節點 %1，y %2 公尺</translation>
+    </message>
+    <message>
+        <source>“%1” is not a coordinate; type metres, such as %2.</source>
+        <translation>「%1」不是座標；請輸入公尺數，例如 %2。</translation>
+    </message>
+    <message>
+        <source>Edit corner %1</source>
+        <translation>編輯節點 %1</translation>
+    </message>
+    <message>
+        <source>x [m]</source>
+        <translation>x（公尺）</translation>
+    </message>
+    <message>
+        <source>y [m]</source>
+        <translation>y（公尺）</translation>
+    </message>
+    <message>
+        <source>Start node: the plan starts at this corner</source>
+        <translation>起始節點：規劃從此節點開始</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::DisplayUnits</name>
+    <message>
+        <source>square metres (m²)</source>
+        <translation>平方公尺（m²）</translation>
+    </message>
+    <message>
+        <source>hectares (ha)</source>
+        <translation>公頃（ha）</translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation>%1 公頃</translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation>%1 平方公尺</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::FieldEditing</name>
+    <message>
+        <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
+        <translation>按一下以放置田區節點；按 Enter、按兩下或按一下第一個節點即可封閉田區；按 Esc 移除最後一個節點。</translation>
+    </message>
+    <message>
+        <source>Drawing cancelled.</source>
+        <translation>已取消繪製。</translation>
+    </message>
+    <message numerus="yes">
+        <source>A field needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>田區至少需要三個節點；目前已放置 %n 個。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Draw field</source>
+        <translation>繪製田區</translation>
+    </message>
+    <message numerus="yes">
+        <source>Field drawn with %n corner(s).</source>
+        <translation>
+            <numerusform>已繪製含 %n 個節點的田區。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Move corner %1</source>
+        <translation>移動節點 %1</translation>
+    </message>
+    <message>
+        <source>Close field</source>
+        <translation>封閉田區</translation>
+    </message>
+    <message>
+        <source>Remove last corner</source>
+        <translation>移除最後一個節點</translation>
+    </message>
+    <message>
+        <source>Cancel drawing</source>
+        <translation>取消繪製</translation>
+    </message>
+    <message>
+        <source>Delete corner %1</source>
+        <translation>刪除節點 %1</translation>
+    </message>
+    <message>
+        <source>Set corner %1 as start node</source>
+        <translation>將節點 %1 設為起始節點</translation>
+    </message>
+    <message>
+        <source>Insert corner here</source>
+        <translation>在此插入節點</translation>
+    </message>
+    <message>
+        <source>Draw a new field</source>
+        <translation>繪製新田區</translation>
+    </message>
+    <message>
+        <source>Drawing a field: click to place corners; Enter, a double click or a click on the first corner closes it; Esc removes the last corner.</source>
+        <translation>正在繪製田區：按一下以放置節點；按 Enter、按兩下或按一下第一個節點即可封閉田區；按 Esc 移除最後一個節點。</translation>
+    </message>
+    <message>
+        <source>Grid lines every %1.</source>
+        <translation>格線間距 %1。</translation>
+    </message>
+    <message>
+        <source>Corners snap to a %1 grid.</source>
+        <translation>節點會貼齊 %1 的格線。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -723,6 +1492,21 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
 Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source>
         <translation>尚無田區。
 請用「檔案 ▸ 開啟」開啟田區（.csv、.geojson）或專案（.furrow）。</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>田區</translation>
+    </message>
+    <message>
+        <source>Furrow: the field and the plan&apos;s path</source>
+        <translation>Furrow：田區與規劃路徑</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>系統語言</translation>
     </message>
 </context>
 <context>
@@ -862,10 +1646,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>在田區上繪製規劃路徑與未作業區域</translation>
     </message>
     <message>
-        <source>Plan &amp;Figures</source>
-        <translation>規劃數據(&amp;F)</translation>
-    </message>
-    <message>
         <source>Show or hide the plan&apos;s figures</source>
         <translation>顯示或隱藏規劃數據</translation>
     </message>
@@ -881,12 +1661,1102 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>This project cannot be planned; the plan&apos;s figures say why.</source>
         <translation>此專案無法規劃；原因請見規劃數據。</translation>
     </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>新增(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Start a project with an empty field to draw, keeping the machine and the plan settings</source>
+        <translation>以空白田區開始新專案以便繪製，並保留機具與規劃設定</translation>
+    </message>
+    <message>
+        <source>&amp;Import Field…</source>
+        <translation>匯入田區(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Replace the field of this project by one from a CSV or GeoJSON file (undoable)</source>
+        <translation>以 CSV 或 GeoJSON 檔案中的田區取代此專案的田區（可復原）</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>儲存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>儲存專案</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存新檔(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Save the project to another file</source>
+        <translation>將專案儲存至其他檔案</translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation>還原(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Drop the unsaved changes and read the project&apos;s file again</source>
+        <translation>捨棄未儲存的變更，重新讀取專案檔案</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>還原</translation>
+    </message>
+    <message>
+        <source>Drop every change since the project was saved and read “%1” again?</source>
+        <translation>要捨棄專案上次儲存後的所有變更，並重新讀取「%1」嗎？</translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation>清除清單(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>復原(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Undo the last edit</source>
+        <translation>復原上一次編輯</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Redo the edit last undone</source>
+        <translation>重做上一次復原的編輯</translation>
+    </message>
+    <message>
+        <source>&amp;Draw Field</source>
+        <translation>繪製田區(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Draw a new field corner by corner (the current one is replaced when it is closed)</source>
+        <translation>逐一點出節點繪製新田區（封閉後即取代目前的田區）</translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation>關閉(&amp;O)</translation>
+    </message>
+    <message>
+        <source>0.1 m</source>
+        <translation>0.1 公尺</translation>
+    </message>
+    <message>
+        <source>&amp;1 m</source>
+        <translation>1 公尺(&amp;1)</translation>
+    </message>
+    <message>
+        <source>10 &amp;m</source>
+        <translation>10 公尺(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Place corners on a %1 m grid</source>
+        <translation>將節點放在 %1 公尺的格線上</translation>
+    </message>
+    <message>
+        <source>Place corners where clicked</source>
+        <translation>將節點放在點按的位置</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>偏好設定(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Language, units of area, snapping</source>
+        <translation>語言、面積單位、貼齊格線</translation>
+    </message>
+    <message>
+        <source>Zoom in on the middle of the view</source>
+        <translation>以檢視中央為中心放大</translation>
+    </message>
+    <message>
+        <source>Zoom out from the middle of the view</source>
+        <translation>以檢視中央為中心縮小</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>開啟最近的檔案(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>匯出(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編輯(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Snap to Grid</source>
+        <translation>貼齊格線(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation>主工具列</translation>
+    </message>
+    <message>
+        <source>&amp;Toolbar</source>
+        <translation>工具列(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Show or hide the dock “%1”</source>
+        <translation>顯示或隱藏「%1」面板</translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>節點</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>圖表</translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation>情境</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;開啟時&gt;</translation>
+    </message>
+    <message>
+        <source>Edit history</source>
+        <translation>編輯記錄</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>記錄</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>未儲存的變更</translation>
+    </message>
+    <message>
+        <source>“%1” has changes that are not saved.</source>
+        <translation>「%1」有尚未儲存的變更。</translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation>要先儲存再繼續嗎？</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已儲存 %1</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>儲存專案</translation>
+    </message>
+    <message>
+        <source>Furrow projects (*.furrow)</source>
+        <translation>Furrow 專案 (*.furrow)</translation>
+    </message>
+    <message>
+        <source>Reverted to %1</source>
+        <translation>已還原為 %1</translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation>匯入田區</translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
+        <translation>田區 (*.csv *.geojson *.json);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Import field “%1”</source>
+        <translation>匯入田區「%1」</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>Cannot Save</source>
+        <translation>無法儲存</translation>
+    </message>
+    <message>
+        <source>The project could not be saved to “%1”:</source>
+        <translation>無法將專案儲存至「%1」：</translation>
+    </message>
+    <message>
+        <source>Nothing was lost: the project is still open, and the file as it was before.</source>
+        <translation>沒有任何資料遺失：專案仍然開啟，檔案也維持原狀。</translation>
+    </message>
+    <message>
+        <source>Pass &amp;Numbers</source>
+        <translation>迴路編號(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Number the working passes in the order they are driven</source>
+        <translation>依行駛順序為作業迴路編號</translation>
+    </message>
+    <message>
+        <source>Driving &amp;Direction Arrows</source>
+        <translation>行駛方向箭頭(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Mark each pass with the direction it is driven</source>
+        <translation>在每條迴路上標示行駛方向</translation>
+    </message>
+    <message>
+        <source>Play&amp;back Bar</source>
+        <translation>播放列(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Show the bar that drives the tractor along the path</source>
+        <translation>顯示讓曳引機沿路徑行駛的播放列</translation>
+    </message>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation>檢視畫面存為 PNG(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation>將目前顯示的田區與路徑存為圖片</translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation>檢視畫面存為 SVG(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation>將目前顯示的田區與路徑存為向量圖</translation>
+    </message>
+    <message>
+        <source>Export View as SVG</source>
+        <translation>將檢視畫面匯出為 SVG</translation>
+    </message>
+    <message>
+        <source>Export View as PNG</source>
+        <translation>將檢視畫面匯出為 PNG</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>SVG 向量圖 (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>PNG 圖片 (*.png)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已匯出 %1</translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation>無法匯出</translation>
+    </message>
+    <message>
+        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
+        <translation>無法將檢視畫面寫入「%1」。請確認資料夾存在且可以寫入。</translation>
+    </message>
+    <message>
+        <source>Plan Fi&amp;gures</source>
+        <translation>規劃數據(&amp;G)</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PlaybackBar</name>
+    <message>
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <source>Play the plan (Space)</source>
+        <translation>播放規劃（空白鍵）</translation>
+    </message>
+    <message>
+        <source>&amp;Speed</source>
+        <translation>速度(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Time in the plan</source>
+        <translation>規劃中的時間</translation>
+    </message>
+    <message>
+        <source>Elapsed time</source>
+        <translation>經過時間</translation>
+    </message>
+    <message>
+        <source>What the tractor does</source>
+        <translation>曳引機的動作</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>No plan to play</source>
+        <translation>沒有可播放的規劃</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暫停</translation>
+    </message>
+    <message>
+        <source>Pause the plan (Space)</source>
+        <translation>暫停播放規劃（空白鍵）</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PreferencesDialog</name>
+    <message>
+        <source>The language changes when Furrow is restarted.</source>
+        <translation>重新啟動 Furrow 後才會變更語言。</translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation>偏好設定</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 公尺</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>關閉</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>語言(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>&amp;Area unit:</source>
+        <translation>面積單位(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>&amp;Snap corners to:</source>
+        <translation>節點貼齊格線(&amp;S)：</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::PresetStore</name>
+    <message>
+        <source>Give the preset a name.</source>
+        <translation>請為預設集命名。</translation>
+    </message>
+    <message>
+        <source>“%1” is the name of a built-in preset; choose another name.</source>
+        <translation>「%1」是內建預設集的名稱；請選擇其他名稱。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::ProjectDocument</name>
     <message>
         <source>Untitled</source>
         <translation>未命名</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioPanel</name>
+    <message>
+        <source>Run</source>
+        <translation>執行</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>匯出 CSV…</translation>
+    </message>
+    <message>
+        <source>Parameters of the current setup</source>
+        <translation>目前設定的參數</translation>
+    </message>
+    <message>
+        <source>Scenarios planned</source>
+        <translation>已規劃的情境</translation>
+    </message>
+    <message>
+        <source>%v of %m</source>
+        <translation>%v / %m</translation>
+    </message>
+    <message>
+        <source>Scenario figures</source>
+        <translation>情境數據</translation>
+    </message>
+    <message>
+        <source>Scenario chart</source>
+        <translation>情境圖表</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>比較</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>參數</translation>
+    </message>
+    <message>
+        <source>Values</source>
+        <translation>數值</translation>
+    </message>
+    <message>
+        <source>Grid with</source>
+        <translation>交叉參數</translation>
+    </message>
+    <message>
+        <source>Grid values</source>
+        <translation>交叉數值</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>圖表</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s examples, planned on “%1”. Selecting a row loads its machine and settings onto your field.</source>
+        <translation>論文中的範例，於「%1」上規劃。選取一列即可將其機具與設定載入您的田區。</translation>
+    </message>
+    <message>
+        <source>With the current method (%1) this changes nothing.</source>
+        <translation>在目前的耕犁工作法（%1）下，此參數不會造成任何改變。</translation>
+    </message>
+    <message>
+        <source>Values: %1</source>
+        <translation>數值：%1</translation>
+    </message>
+    <message>
+        <source>Grid values: %1</source>
+        <translation>交叉數值：%1</translation>
+    </message>
+    <message>
+        <source>A grid needs two different parameters.</source>
+        <translation>交叉比較需要兩個不同的參數。</translation>
+    </message>
+    <message>
+        <source>More than %1 scenarios: use fewer values.</source>
+        <translation>情境超過 %1 個：請減少數值。</translation>
+    </message>
+    <message>
+        <source>These values do not fit the parameter.</source>
+        <translation>這些數值不適用於此參數。</translation>
+    </message>
+    <message>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+    <message>
+        <source>%1 on “%2”</source>
+        <translation>%1（「%2」）</translation>
+    </message>
+    <message>
+        <source>Planning %1…</source>
+        <translation>正在規劃 %1…</translation>
+    </message>
+    <message>
+        <source>%1: cancelled after %2 of %3 scenarios.</source>
+        <translation>%1：在 %3 個情境中規劃了 %2 個後取消。</translation>
+    </message>
+    <message>
+        <source>%1: scenarios planned: %2.</source>
+        <translation>%1：已規劃 %2 個情境。</translation>
+    </message>
+    <message>
+        <source>Not plannable: %1 (see the row&apos;s tooltip).</source>
+        <translation>無法規劃：%1 個（請見該列的工具提示）。</translation>
+    </message>
+    <message>
+        <source>Load scenario “%1”</source>
+        <translation>載入情境「%1」</translation>
+    </message>
+    <message>
+        <source>Loaded “%1”. It was planned on “%2”; your field is kept.</source>
+        <translation>已載入「%1」。此情境是在「%2」上規劃的；您的田區保持不變。</translation>
+    </message>
+    <message>
+        <source>Loaded “%1”.</source>
+        <translation>已載入「%1」。</translation>
+    </message>
+    <message>
+        <source>%1 (not plannable)</source>
+        <translation>%1（無法規劃）</translation>
+    </message>
+    <message>
+        <source>No scenarios yet</source>
+        <translation>尚無情境</translation>
+    </message>
+    <message>
+        <source>Export scenarios as CSV</source>
+        <translation>將情境匯出為 CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 檔案 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not write “%1”: %2</source>
+        <translation>無法寫入「%1」：%2</translation>
+    </message>
+    <message>
+        <source>Exported to “%1”.</source>
+        <translation>已匯出到「%1」。</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::ScenarioTableModel</name>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1
+Not plannable: %2</source>
+        <translation>%1
+無法規劃：%2</translation>
+    </message>
+    <message>
+        <source>%1
+Warnings: %2</source>
+        <translation>%1
+警告：%2</translation>
+    </message>
+    <message>
+        <source>Not plannable: %1</source>
+        <translation>無法規劃：%1</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>情境</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>迴路數</translation>
+    </message>
+    <message>
+        <source>Loops</source>
+        <translation>繞圈數</translation>
+    </message>
+    <message>
+        <source>Net path</source>
+        <translation>淨作業路徑</translation>
+    </message>
+    <message>
+        <source>Net time</source>
+        <translation>淨作業時間</translation>
+    </message>
+    <message>
+        <source>Turning path</source>
+        <translation>轉彎路徑</translation>
+    </message>
+    <message>
+        <source>Turning time</source>
+        <translation>轉彎時間</translation>
+    </message>
+    <message>
+        <source>Total time</source>
+        <translation>總時間</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>覆蓋率</translation>
+    </message>
+    <message>
+        <source>Efficiency</source>
+        <translation>田間效率</translation>
+    </message>
+    <message>
+        <source>%1 [m]</source>
+        <translation>%1（公尺）</translation>
+    </message>
+    <message>
+        <source>%1 [s]</source>
+        <translation>%1（秒）</translation>
+    </message>
+    <message>
+        <source>%1 [%]</source>
+        <translation>%1（%）</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::SetupPanel</name>
+    <message>
+        <source>Tractor</source>
+        <translation>曳引機</translation>
+    </message>
+    <message>
+        <source>Implement</source>
+        <translation>作業機</translation>
+    </message>
+    <message>
+        <source>Speeds</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>規劃</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>轉彎方式</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>方向</translation>
+    </message>
+    <message>
+        <source>Presets</source>
+        <translation>預設集</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> 公尺</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> 公里/小時</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>Tractor length</source>
+        <translation>曳引機長度</translation>
+    </message>
+    <message>
+        <source>Change tractor length</source>
+        <translation>變更曳引機長度</translation>
+    </message>
+    <message>
+        <source>Tractor width</source>
+        <translation>曳引機寬度</translation>
+    </message>
+    <message>
+        <source>Change tractor width</source>
+        <translation>變更曳引機寬度</translation>
+    </message>
+    <message>
+        <source>Turning radius</source>
+        <translation>迴轉半徑</translation>
+    </message>
+    <message>
+        <source>Change turning radius</source>
+        <translation>變更迴轉半徑</translation>
+    </message>
+    <message>
+        <source>Gear-shift time</source>
+        <translation>換檔時間</translation>
+    </message>
+    <message>
+        <source>Change gear-shift time</source>
+        <translation>變更換檔時間</translation>
+    </message>
+    <message>
+        <source>Implement width</source>
+        <translation>作業機寬度</translation>
+    </message>
+    <message>
+        <source>Change implement width</source>
+        <translation>變更作業機寬度</translation>
+    </message>
+    <message>
+        <source>Pass spacing</source>
+        <translation>迴路間距</translation>
+    </message>
+    <message>
+        <source>Change pass spacing</source>
+        <translation>變更迴路間距</translation>
+    </message>
+    <message>
+        <source>Implement-to-tractor distance</source>
+        <translation>作業機與曳引機距離</translation>
+    </message>
+    <message>
+        <source>Change implement-to-tractor distance</source>
+        <translation>變更作業機與曳引機距離</translation>
+    </message>
+    <message>
+        <source>Mounted</source>
+        <translation>懸掛式</translation>
+    </message>
+    <message>
+        <source>Trailed</source>
+        <translation>拖曳式</translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation>附掛方式</translation>
+    </message>
+    <message>
+        <source>Change hitch</source>
+        <translation>變更附掛方式</translation>
+    </message>
+    <message>
+        <source>Kinematic length</source>
+        <translation>運動學長度</translation>
+    </message>
+    <message>
+        <source>Change kinematic length</source>
+        <translation>變更運動學長度</translation>
+    </message>
+    <message>
+        <source>Trailed units: the distance l_a from the tractor&apos;s rear axle to the implement&apos;s working point (Trendafilov 2018).</source>
+        <translation>拖曳式機組：曳引機後軸至作業機作業點的距離 l_a（Trendafilov 2018）。</translation>
+    </message>
+    <message>
+        <source>Forward speed</source>
+        <translation>前進速度</translation>
+    </message>
+    <message>
+        <source>Change forward speed</source>
+        <translation>變更前進速度</translation>
+    </message>
+    <message>
+        <source>Reverse speed</source>
+        <translation>倒車速度</translation>
+    </message>
+    <message>
+        <source>Change reverse speed</source>
+        <translation>變更倒車速度</translation>
+    </message>
+    <message>
+        <source>Turning speed</source>
+        <translation>迴轉速度</translation>
+    </message>
+    <message>
+        <source>Change turning speed</source>
+        <translation>變更迴轉速度</translation>
+    </message>
+    <message>
+        <source>Speed on turn curves</source>
+        <translation>轉彎曲線段速度</translation>
+    </message>
+    <message>
+        <source>Same as turning speed</source>
+        <translation>與迴轉速度相同</translation>
+    </message>
+    <message>
+        <source>Change speed on turn curves</source>
+        <translation>變更轉彎曲線段速度</translation>
+    </message>
+    <message>
+        <source>Speed on turn straights</source>
+        <translation>轉彎直線段速度</translation>
+    </message>
+    <message>
+        <source>Same as forward speed</source>
+        <translation>與前進速度相同</translation>
+    </message>
+    <message>
+        <source>Change speed on turn straights</source>
+        <translation>變更轉彎直線段速度</translation>
+    </message>
+    <message>
+        <source>Continuous plowing</source>
+        <translation>連續耕法</translation>
+    </message>
+    <message>
+        <source>Return plowing</source>
+        <translation>來回耕法</translation>
+    </message>
+    <message>
+        <source>Tillage method</source>
+        <translation>耕犁工作法</translation>
+    </message>
+    <message>
+        <source>Change tillage method</source>
+        <translation>變更耕犁工作法</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <source>Headland width</source>
+        <translation>頭地寬度</translation>
+    </message>
+    <message>
+        <source>Change headland width</source>
+        <translation>變更頭地寬度</translation>
+    </message>
+    <message>
+        <source>Band width</source>
+        <translation>迴路帶寬度</translation>
+    </message>
+    <message>
+        <source>Change band width</source>
+        <translation>變更迴路帶寬度</translation>
+    </message>
+    <message>
+        <source>The least headland width in which every turn fits</source>
+        <translation>能容納所有轉彎的最小頭地寬度</translation>
+    </message>
+    <message>
+        <source>Loops all the way in</source>
+        <translation>一路繞圈到中央</translation>
+    </message>
+    <message>
+        <source>Number of zones</source>
+        <translation>分區數目</translation>
+    </message>
+    <message>
+        <source>Strips of equal width parallel to the guiding edge, numbered from it (Shieh 1993).</source>
+        <translation>平行於基準邊的等寬條帶，自基準邊起依序編號（Shieh 1993）。</translation>
+    </message>
+    <message>
+        <source>Change number of zones</source>
+        <translation>變更分區數目</translation>
+    </message>
+    <message>
+        <source>Start node</source>
+        <translation>起始節點</translation>
+    </message>
+    <message>
+        <source>The field corner where the rotation starts and which edge guides the passes.</source>
+        <translation>繞行起始的田區節點，並決定由哪一條邊引導迴路方向。</translation>
+    </message>
+    <message>
+        <source>Change start node</source>
+        <translation>變更起始節點</translation>
+    </message>
+    <message>
+        <source>Work the last strip with an overlapping pass</source>
+        <translation>以一條重疊的迴路作業最後的條帶</translation>
+    </message>
+    <message>
+        <source>Change working of the last strip</source>
+        <translation>變更最後條帶的作業方式</translation>
+    </message>
+    <message>
+        <source>Gathering</source>
+        <translation>內轉耕法</translation>
+    </message>
+    <message>
+        <source>From the zone&apos;s centre outwards</source>
+        <translation>由分區中央向外</translation>
+    </message>
+    <message>
+        <source>Casting</source>
+        <translation>外轉耕法</translation>
+    </message>
+    <message>
+        <source>From the outside towards the zone&apos;s centre</source>
+        <translation>由外側向分區中央</translation>
+    </message>
+    <message>
+        <source>Sequencing</source>
+        <translation>單向耕法</translation>
+    </message>
+    <message>
+        <source>From one side of the zone to the other</source>
+        <translation>由分區的一側到另一側</translation>
+    </message>
+    <message>
+        <source>Zone %1</source>
+        <translation>分區 %1</translation>
+    </message>
+    <message>
+        <source>Change method of zone %1</source>
+        <translation>變更分區 %1 的耕法</translation>
+    </message>
+    <message>
+        <source>Any</source>
+        <translation>不限</translation>
+    </message>
+    <message>
+        <source>L turn (leaves the corner unworked)</source>
+        <translation>L 形轉彎（角落未作業）</translation>
+    </message>
+    <message>
+        <source>Δ turn (with reversing)</source>
+        <translation>Δ 形轉彎（含倒車）</translation>
+    </message>
+    <message>
+        <source>α turn (forward loop)</source>
+        <translation>α 形轉彎（前進繞圈）</translation>
+    </message>
+    <message>
+        <source>Corner turns (continuous)</source>
+        <translation>角落轉彎（連續耕法）</translation>
+    </message>
+    <message>
+        <source>Change corner turns</source>
+        <translation>變更角落轉彎</translation>
+    </message>
+    <message>
+        <source>U turn</source>
+        <translation>U 形轉彎</translation>
+    </message>
+    <message>
+        <source>▽ turn (with reversing)</source>
+        <translation>▽ 形轉彎（含倒車）</translation>
+    </message>
+    <message>
+        <source>Figure-8 turn</source>
+        <translation>8 字形轉彎</translation>
+    </message>
+    <message>
+        <source>Ω turn</source>
+        <translation>Ω 形轉彎</translation>
+    </message>
+    <message>
+        <source>Oblong pear-shaped turn (trailed)</source>
+        <translation>長梨形轉彎（拖曳式）</translation>
+    </message>
+    <message>
+        <source>Shortened pear-shaped turn (trailed)</source>
+        <translation>短梨形轉彎（拖曳式）</translation>
+    </message>
+    <message>
+        <source>Eight-shaped turn (trailed)</source>
+        <translation>8 字形轉彎（拖曳式）</translation>
+    </message>
+    <message>
+        <source>Pass-end turns (return)</source>
+        <translation>迴路端轉彎（來回耕法）</translation>
+    </message>
+    <message>
+        <source>Change pass-end turns</source>
+        <translation>變更迴路端轉彎</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rules</source>
+        <translation>Shieh 的規則</translation>
+    </message>
+    <message>
+        <source>Fastest turn that fits</source>
+        <translation>可容納的最快轉彎</translation>
+    </message>
+    <message>
+        <source>Turn choice</source>
+        <translation>轉彎策略</translation>
+    </message>
+    <message>
+        <source>Change turn choice</source>
+        <translation>變更轉彎策略</translation>
+    </message>
+    <message>
+        <source>Along the guiding edge</source>
+        <translation>沿基準邊</translation>
+    </message>
+    <message>
+        <source>At an angle</source>
+        <translation>指定角度</translation>
+    </message>
+    <message>
+        <source>Automatic (fastest plan)</source>
+        <translation>自動（最快的規劃）</translation>
+    </message>
+    <message>
+        <source>Driving direction</source>
+        <translation>行駛方向</translation>
+    </message>
+    <message>
+        <source>Change driving direction</source>
+        <translation>變更行駛方向</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>Counter-clockwise from the field&apos;s x axis (east).</source>
+        <translation>自田區 x 軸（東）起逆時針計算。</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>預設集</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>套用</translation>
+    </message>
+    <message>
+        <source>Save As…</source>
+        <translation>另存為…</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>重新命名…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>刪除</translation>
+    </message>
+    <message>
+        <source>%1 (built-in)</source>
+        <translation>%1（內建）</translation>
+    </message>
+    <message>
+        <source>Apply preset “%1”</source>
+        <translation>套用預設集「%1」</translation>
+    </message>
+    <message>
+        <source>Applied preset “%1”.</source>
+        <translation>已套用預設集「%1」。</translation>
+    </message>
+    <message>
+        <source>Save Preset</source>
+        <translation>儲存預設集</translation>
+    </message>
+    <message>
+        <source>Name of the preset:</source>
+        <translation>預設集名稱：</translation>
+    </message>
+    <message>
+        <source>Replace Preset</source>
+        <translation>取代預設集</translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists. Replace it?</source>
+        <translation>已有名為「%1」的預設集。要取代嗎？</translation>
+    </message>
+    <message>
+        <source>Saved preset “%1”.</source>
+        <translation>已儲存預設集「%1」。</translation>
+    </message>
+    <message>
+        <source>Rename Preset</source>
+        <translation>重新命名預設集</translation>
+    </message>
+    <message>
+        <source>New name of the preset:</source>
+        <translation>預設集的新名稱：</translation>
+    </message>
+    <message>
+        <source>A preset named “%1” exists already; choose another name.</source>
+        <translation>已有名為「%1」的預設集；請選擇其他名稱。</translation>
+    </message>
+    <message>
+        <source>Renamed preset “%1” to “%2”.</source>
+        <translation>已將預設集「%1」重新命名為「%2」。</translation>
+    </message>
+    <message>
+        <source>Delete Preset</source>
+        <translation>刪除預設集</translation>
+    </message>
+    <message>
+        <source>Delete the preset “%1”?</source>
+        <translation>要刪除預設集「%1」嗎？</translation>
+    </message>
+    <message>
+        <source>Deleted preset “%1”.</source>
+        <translation>已刪除預設集「%1」。</translation>
     </message>
 </context>
 <context>
@@ -1088,6 +2958,78 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>No plan yet.</source>
         <translation>尚無規劃。</translation>
+    </message>
+    <message>
+        <source>Pass or turn</source>
+        <translation>迴路或轉彎</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>長度</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>Passes and turns</source>
+        <translation>迴路與轉彎</translation>
+    </message>
+    <message>
+        <source>The plan settings restrict the turns to this one.</source>
+        <translation>規劃設定限定只能使用此轉彎方式。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: the turning radius is at most half the pass spacing, so a U turn.</source>
+        <translation>Shieh 規則 4：迴轉半徑不超過迴路間距的一半，因此採用 U 形轉彎。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is wide enough for an Ω turn.</source>
+        <translation>Shieh 規則 4：迴路之間容納不下 U 形轉彎，而頭地寬度足以進行 Ω 形轉彎。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 4: no U turn fits between the passes and the headland is too narrow for an Ω turn, so a reverse turn.</source>
+        <translation>Shieh 規則 4：迴路之間容納不下 U 形轉彎，且頭地太窄無法進行 Ω 形轉彎，因此採用倒車轉彎。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: there is room for the α turn&apos;s loop on both sides of the corner.</source>
+        <translation>Shieh 規則 3：角落兩側都有足夠空間容納 α 形轉彎的迴圈。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: no room for the α turn&apos;s loop, so a Δ turn.</source>
+        <translation>Shieh 規則 3：沒有足夠空間容納 α 形轉彎的迴圈，因此採用 Δ 形轉彎。</translation>
+    </message>
+    <message>
+        <source>Shieh&apos;s rule 3: the corners of the outermost loop use the sequence of Fig. 1.</source>
+        <translation>Shieh 規則 3：最外圈的角落採用圖 1 的步驟。</translation>
+    </message>
+    <message>
+        <source>The fastest of the turns that fit (turn policy “fastest”).</source>
+        <translation>可容納的轉彎中最快的一種（轉彎策略「最快」）。</translation>
+    </message>
+    <message>
+        <source>The rule&apos;s turn leaves the field here; this is the quickest turn that stays inside.</source>
+        <translation>規則所定的轉彎在此處會超出田區；這是留在田區內最快的轉彎。</translation>
+    </message>
+    <message>
+        <source>A corner under 3°: a plain curve; the sliver it leaves is reported as unworked.</source>
+        <translation>小於 3° 的角落：以簡單曲線通過；留下的狹條列為未作業。</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 at the end of pass %3</source>
+        <translation>第 %1 次轉彎：%2（第 %3 條迴路末端）</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2 on loop %3</source>
+        <translation>第 %1 次轉彎：%2（第 %3 圈）</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2</source>
+        <translation>第 %1 次轉彎：%2</translation>
+    </message>
+    <message>
+        <source>Pass %1 of %2</source>
+        <translation>第 %1 條迴路（共 %2 條）</translation>
     </message>
 </context>
 <context>

@@ -386,7 +386,7 @@ void MainWindow::createMenus()
     // The docks' own toggles, named for the menu.
     QAction *statisticsToggle = statisticsDock_->toggleViewAction();
     statisticsToggle->setObjectName(QStringLiteral("actionShowStatistics"));
-    statisticsToggle->setText(tr("Plan &Figures"));
+    statisticsToggle->setText(tr("Plan Fi&gures"));
     statisticsToggle->setStatusTip(tr("Show or hide the plan's figures"));
     for (QDockWidget *dock : std::as_const(docks_))
         viewMenu_->addAction(dock->toggleViewAction());
