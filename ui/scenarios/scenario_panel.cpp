@@ -132,6 +132,7 @@ ScenarioPanel::ScenarioPanel(ProjectDocument *document, QWidget *parent)
     progress_->setAccessibleName(tr("Scenarios planned"));
     progress_->setFormat(tr("%v of %m"));
     progress_->setValue(0);
+    progress_->setTextVisible(false); // "0 of 100" means nothing before the first run
 
     sortModel_->setSourceModel(model_);
     table_->setModel(sortModel_);
@@ -237,6 +238,7 @@ ScenarioPanel::ScenarioPanel(ProjectDocument *document, QWidget *parent)
     connect(runner_, &ScenarioRunner::resultReady, this, &ScenarioPanel::onResult);
     connect(runner_, &ScenarioRunner::finished, this, &ScenarioPanel::onFinished);
     connect(runner_, &ScenarioRunner::progressChanged, this, [this](int done, int total) {
+        progress_->setTextVisible(true);
         progress_->setMaximum(std::max(total, 1));
         progress_->setValue(done);
     });
@@ -476,6 +478,9 @@ void ScenarioPanel::updateChart()
     valueAxis_->setLabelFormat(ratio ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
     valueAxis_->setRange(0.0, largest > 0.0 ? largest : 1.0);
     valueAxis_->applyNiceNumbers();
+    // No axes without bars: an empty 0–1 scale rounded to whole numbers reads "0 0 0 1 1 1".
+    valueAxis_->setVisible(!categories.isEmpty());
+    categoryAxis_->setVisible(!categories.isEmpty());
     chart()->setTitle(categories.isEmpty() ? tr("No scenarios yet") : ScenarioTableModel::headerText(column));
 }
 

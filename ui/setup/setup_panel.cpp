@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QInputDialog>
@@ -18,6 +19,7 @@
 #include <QPalette>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -199,6 +201,15 @@ QDoubleSpinBox *SetupPanel::makeSpinBox(const QString &objectName, Quantity quan
     return spinBox;
 }
 
+int SetupPanel::fittingWidth() const
+{
+    const auto *scroll = findChild<QScrollArea *>(QStringLiteral("setupScrollArea"));
+    if (!scroll || !scroll->widget())
+        return sizeHint().width();
+    return scroll->widget()->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width()
+        + 2 * scroll->frameWidth();
+}
+
 void SetupPanel::endSessionOnFinish(QDoubleSpinBox *spinBox)
 {
     connect(spinBox, &QDoubleSpinBox::editingFinished, document_, &ProjectDocument::endEditSession);
@@ -238,6 +249,10 @@ SetupPanel::Row &SetupPanel::addRow(QFormLayout *form, const std::string &parame
         row.label->setObjectName(control->objectName() + QStringLiteral("Label"));
         row.label->setBuddy(control);
         control->setAccessibleName(labelText);
+        // Long labels (Bulgarian) wrap, and a row too wide for the dock puts its field
+        // under the label, rather than the panel growing a horizontal scroll bar.
+        row.label->setWordWrap(true);
+        form->setRowWrapPolicy(QFormLayout::WrapLongRows);
         form->addRow(row.label, fieldColumn);
     }
     rowOrder_.push_back(parameter);
@@ -565,9 +580,12 @@ void SetupPanel::buildPresets(QGroupBox *box)
     savePreset_ = button(QStringLiteral("savePreset"), tr("Save As…"));
     renamePreset_ = button(QStringLiteral("renamePreset"), tr("Rename…"));
     deletePreset_ = button(QStringLiteral("deletePreset"), tr("Delete"));
-    auto *buttons = new QHBoxLayout;
-    for (QPushButton *pushButton : {applyPreset_, savePreset_, renamePreset_, deletePreset_})
-        buttons->addWidget(pushButton);
+    // Two by two, so that the panel stays narrow in every language.
+    auto *buttons = new QGridLayout;
+    buttons->addWidget(applyPreset_, 0, 0);
+    buttons->addWidget(savePreset_, 0, 1);
+    buttons->addWidget(renamePreset_, 1, 0);
+    buttons->addWidget(deletePreset_, 1, 1);
     form->addRow(buttons);
     presetStatus_ = new QLabel;
     presetStatus_->setObjectName(QStringLiteral("presetStatus"));

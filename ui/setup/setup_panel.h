@@ -47,6 +47,10 @@ public:
     using Confirmation = std::function<bool(const QString &, const QString &)>;
 
     explicit SetupPanel(ProjectDocument *document, QWidget *parent = nullptr);
+
+    /// The width at which every row fits without a horizontal scroll bar (in the language
+    /// shown), with room for the vertical one. [px]
+    int fittingWidth() const;
     ~SetupPanel() override;
 
     /// The control of a parameter named as in project files: "turning_radius_m", "hitch",

@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
@@ -60,22 +61,27 @@ PlaybackBar::PlaybackBar(FieldView *view, QWidget *parent)
     scrubber_->setSingleStep(1);
     scrubber_->setPageStep(kScrubberPageSteps);
     scrubber_->setFocusPolicy(Qt::StrongFocus);
-    scrubber_->setMinimumWidth(160);
+    scrubber_->setMinimumWidth(120);
     elapsed_->setObjectName(QStringLiteral("playbackElapsed"));
     elapsed_->setAccessibleName(tr("Elapsed time"));
     activity_->setObjectName(QStringLiteral("playbackActivity"));
     activity_->setAccessibleName(tr("What the tractor does"));
     activity_->setWordWrap(true);
-    activity_->setMinimumWidth(160);
+    // On a line of its own under the controls, as wide as the view: the bar never makes the
+    // window's docks narrower than they ask, and long activities (Bulgarian) stay readable.
+    activity_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    activity_->setMinimumWidth(0);
 
-    auto *layout = new QHBoxLayout(this);
+    auto *layout = new QGridLayout(this);
     layout->setContentsMargins(4, 2, 4, 2);
-    layout->addWidget(playButton_);
-    layout->addWidget(speedLabel);
-    layout->addWidget(speed_);
-    layout->addWidget(scrubber_, 2);
-    layout->addWidget(elapsed_);
-    layout->addWidget(activity_, 1);
+    layout->setVerticalSpacing(0);
+    layout->addWidget(playButton_, 0, 0);
+    layout->addWidget(speedLabel, 0, 1);
+    layout->addWidget(speed_, 0, 2);
+    layout->addWidget(scrubber_, 0, 3);
+    layout->addWidget(elapsed_, 0, 4);
+    layout->setColumnStretch(3, 1);
+    layout->addWidget(activity_, 1, 0, 1, 5);
     setTabOrder(playButton_, speed_);
     setTabOrder(speed_, scrubber_);
 
@@ -158,6 +164,7 @@ void PlaybackBar::showTime()
     settingScrubber_ = false;
     elapsed_->setText(tr("%1 of %2").arg(clockText(time_), clockText(duration_)));
     activity_->setText(duration_ > 0.0 ? view_->pathOverlay().activityText(time_) : tr("No plan to play"));
+    activity_->setToolTip(activity_->text());
     if (isVisible() && duration_ > 0.0)
         view_->setPlaybackTime(time_);
 }

@@ -35,6 +35,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
@@ -494,8 +495,13 @@ void MainWindow::readSettings()
         move(available.center() - rect().center());
     }
     if (!restoreState(settings.value(kStateKey).toByteArray(), kStateVersion)) {
-        resizeDocks({setupDock_, statisticsDock_}, {kSetupDockWidth, kStatisticsDockWidth}, Qt::Horizontal);
-        resizeDocks({chartsDock_}, {int(height() * kChartsDockShare)}, Qt::Vertical);
+        // Once the window has its size (the docks share what is there then): the setup as
+        // wide as its widest row needs in the language shown.
+        QTimer::singleShot(0, this, [this] {
+            const int setupWidth = std::max(kSetupDockWidth, setupPanel_->fittingWidth());
+            resizeDocks({setupDock_, statisticsDock_}, {setupWidth, kStatisticsDockWidth}, Qt::Horizontal);
+            resizeDocks({chartsDock_}, {int(height() * kChartsDockShare)}, Qt::Vertical);
+        });
     }
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
     passNumbersAction_->setChecked(settings.value(kPassNumbersKey, false).toBool());
