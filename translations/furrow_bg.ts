@@ -2861,10 +2861,6 @@ Warnings: %2</source>
         <translation>Външният ъгъл на обработена ивица, до който излизането напред при α- или Δ-образен завой не достига.</translation>
     </message>
     <message>
-        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
-        <translation>Правило 7 завършва ходовете до едно разстояние между ходовете преди най-далечния ъгъл; ивицата след последния ход остава (вижте „обработване на остатъка“ в настройките на плана).</translation>
-    </message>
-    <message>
         <source>Inside the innermost loop the machine can turn in.</source>
         <translation>Вътре в най-вътрешната обиколка, в която агрегатът може да завие.</translation>
     </message>
@@ -3058,6 +3054,10 @@ Warnings: %2</source>
     <message>
         <source>Pass %1 of %2</source>
         <translation>Ход %1 от %2</translation>
+    </message>
+    <message>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
+        <translation>Правило 7 завършва ходовете до едно разстояние между ходовете преди най-далечния ъгъл; ивицата след последния ход остава необработена (вижте „Обработване на последната ивица с припокриващ се ход“ в параметрите).</translation>
     </message>
 </context>
 <context>

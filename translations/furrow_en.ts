@@ -2749,10 +2749,6 @@ Warnings: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Inside the innermost loop the machine can turn in.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2945,6 +2941,10 @@ Warnings: %2</source>
     </message>
     <message>
         <source>Pass %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2834,10 +2834,6 @@ Warnings: %2</source>
         <translation>α 或 Δ 形轉彎的前衝到不了的作業帶外角。</translation>
     </message>
     <message>
-        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “cover remainder” in the plan settings).</source>
-        <translation>規則 7 讓迴路在距最遠節點不到一個間距處結束；最後一條迴路外的條帶未作業（見規劃設定中的「作業剩餘部分」）。</translation>
-    </message>
-    <message>
         <source>Inside the innermost loop the machine can turn in.</source>
         <translation>機具能轉彎的最內圈以內的區域。</translation>
     </message>
@@ -3030,6 +3026,10 @@ Warnings: %2</source>
     <message>
         <source>Pass %1 of %2</source>
         <translation>第 %1 條迴路（共 %2 條）</translation>
+    </message>
+    <message>
+        <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
+        <translation>規則 7 讓迴路在距最遠節點不到一個間距處結束；最後一條迴路外的條帶未作業（見「設定」中的「以一條重疊的迴路作業最後的條帶」）。</translation>
     </message>
 </context>
 <context>

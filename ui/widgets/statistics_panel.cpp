@@ -189,7 +189,7 @@ QString StatisticsPanel::unworkedReasonExplanation(UnworkedArea::Reason reason)
         return tr("The outer corner of a swath that the overshoot of an α or Δ turn does not reach.");
     case UnworkedArea::Reason::SequencingRemainder:
         return tr("Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond "
-                  "the last pass is left (see “cover remainder” in the plan settings).");
+                  "the last pass is left (see “Work the last strip with an overlapping pass” in the setup).");
     case UnworkedArea::Reason::TooTightForLoops:
         return tr("Inside the innermost loop the machine can turn in.");
     case UnworkedArea::Reason::Unexplained:
