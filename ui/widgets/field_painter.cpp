@@ -17,6 +17,9 @@ namespace furrow {
 
 namespace {
 
+constexpr double kLegendSample = 24.0; // [px] length of a legend's line
+constexpr double kLegendGap = 6.0;     // [px] between the line and its text
+
 constexpr double kMetresPerKilometre = 1000.0;
 // The scale bar is at most this long, and the grid lines at least this far apart. [px]
 constexpr double kScaleBarMaximumLength = 160.0;
@@ -452,26 +455,26 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
     if (picture.guidingEdgeDrawn) {
         QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
         edge.setCapStyle(Qt::RoundCap);
-        entries.push_back({tr("guiding edge (corner 1 → 2)"), edge, false});
+        entries.push_back({legendText(LegendEntry::GuidingEdge), edge, false});
     }
     using Stroke = PlanDrawing::Stroke;
     const auto drawn = [&picture](Stroke stroke) { return picture.strokes.contains(stroke); };
     if (drawn(Stroke::WorkForward) || drawn(Stroke::WorkReverse))
-        entries.push_back({tr("working path"), strokePen(Stroke::WorkForward), false});
+        entries.push_back({legendText(LegendEntry::Work), strokePen(Stroke::WorkForward), false});
     if (drawn(Stroke::TurnForward) || drawn(Stroke::TurnReverse))
-        entries.push_back({tr("turn"), strokePen(Stroke::TurnForward), false});
+        entries.push_back({legendText(LegendEntry::Turn), strokePen(Stroke::TurnForward), false});
     if (drawn(Stroke::WorkReverse) || drawn(Stroke::TurnReverse)) {
         QPen reverse = strokePen(Stroke::TurnReverse);
         reverse.setColor(style_.text);
-        entries.push_back({tr("reversing (dashed)"), reverse, false});
+        entries.push_back({legendText(LegendEntry::Reversing), reverse, false});
     }
     if (drawn(Stroke::Transit))
-        entries.push_back({tr("transit between parts"), strokePen(Stroke::Transit), false});
+        entries.push_back({legendText(LegendEntry::Transit), strokePen(Stroke::Transit), false});
     if (picture.unworkedDrawn)
-        entries.push_back({tr("unworked"), QPen(style_.unworked, 1.0), true});
+        entries.push_back({legendText(LegendEntry::Unworked), QPen(style_.unworked, 1.0), true});
     if (!entries.isEmpty()) {
-        const double sample = 24.0; // [px] length of a legend's line
-        const double gap = 6.0;     // [px] between the line and its text
+        const double sample = kLegendSample;
+        const double gap = kLegendGap;
         double textWidth = 0.0;
         for (const Entry &entry : entries)
             textWidth = std::max(textWidth, baseMetrics.horizontalAdvance(entry.text));
@@ -513,6 +516,34 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
     painter.restore();
 }
 
+QString FieldPainter::legendText(LegendEntry entry)
+{
+    switch (entry) {
+    case LegendEntry::GuidingEdge:
+        return tr("guiding edge (corner 1 → 2)");
+    case LegendEntry::Work:
+        return tr("working path");
+    case LegendEntry::Turn:
+        return tr("turn");
+    case LegendEntry::Reversing:
+        return tr("reversing (dashed)");
+    case LegendEntry::Transit:
+        return tr("transit between parts");
+    case LegendEntry::Unworked:
+        return tr("unworked");
+    }
+    return {};
+}
+
+double FieldPainter::legendWidth(const QFont &font) const
+{
+    const QFontMetricsF metrics(font);
+    double textWidth = 0.0;
+    for (int entry = 0; entry < kLegendEntryCount; ++entry)
+        textWidth = std::max(textWidth, metrics.horizontalAdvance(legendText(LegendEntry(entry))));
+    return kLegendSample + kLegendGap + textWidth + 4 * kLabelPadding;
+}
+
 QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font) const
 {
     const QFontMetricsF metrics(font);
@@ -523,8 +554,12 @@ QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font) const
         + 2 * kLabelPadding;
     const double top = style_.margin + QFontMetricsF(titleFont).height() + metrics.height() + 2 * kLabelPadding;
     const double bottom = style_.margin + kScaleBarHeight + metrics.height() + 2 * kLabelPadding;
+    // The legend has a strip of its own on the right, so that it never covers the field, unless
+    // that would leave the field less than half the picture's width.
+    const double legend = legendWidth(font) + style_.margin;
+    const double right = legend < viewport.width() / 2.0 ? legend : 0.0;
     QRectF area = viewport.adjusted(style_.margin + labelRoom, top + labelRoom / 2.0,
-                                    -(style_.margin + labelRoom), -(bottom + labelRoom / 2.0));
+                                    -(style_.margin + labelRoom + right), -(bottom + labelRoom / 2.0));
     if (area.width() < 1.0 || area.height() < 1.0) {
         area = QRectF(QPointF(), QSizeF(std::max(area.width(), 1.0), std::max(area.height(), 1.0)));
         area.moveCenter(viewport.center());

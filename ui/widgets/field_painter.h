@@ -108,6 +108,13 @@ public:
     /// `text` in a box at the top right of `viewport`, edged in `accent`; returns the box.
     QRectF paintMessage(QPainter &painter, const QString &text, const QColor &accent, const QRectF &viewport) const;
 
+    /// The legend's entries, top to bottom (only those drawn are shown).
+    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked };
+    static constexpr int kLegendEntryCount = 6;
+    static QString legendText(LegendEntry entry);
+    /// How wide the legend is with every entry. [px]
+    double legendWidth(const QFont &font) const;
+
     /// The part of `viewport` the field itself should be fitted into: without the title band,
     /// the scale bar band and room for the node numbers.
     QRectF fieldArea(const QRectF &viewport, const QFont &font) const;
