@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "turns/turn.h"
 
+#include "model/field.h"
 #include "model/timing.h"
 #include "turns/turn_checks.h"
 
@@ -144,9 +145,21 @@ namespace turn_checks {
 
 std::optional<Problem> machineError(const Machine &machine)
 {
-    for (const Problem &problem : validate(machine))
-        if (problem.isError() && problem.code != ProblemCode::SpacingWiderThanImplement)
-            return problem;
+    for (const Problem &problem : validate(machine)) {
+        if (!problem.isError() || problem.code == ProblemCode::SpacingWiderThanImplement)
+            continue;
+        // A turn's spacing is the distance between the two passes it joins: in a gathering
+        // or casting zone that is up to the field's width, not a size of the machine.
+        const bool wideSpacing = problem.code == ProblemCode::ParameterTooLarge && problem.subject == "pass_spacing_m";
+        if (wideSpacing && machine.passSpacing <= kMaximumFieldExtent)
+            continue;
+        if (wideSpacing) {
+            Problem tooWide = problem;
+            tooWide.values = {machine.passSpacing, kMaximumFieldExtent};
+            return tooWide;
+        }
+        return problem;
+    }
     return std::nullopt;
 }
 

@@ -17,7 +17,9 @@ inline constexpr double kLengthTolerance = 1e-9;
 
 /// The first error validate(Machine) finds, except Shieh's rule 1 (spacing no wider than
 /// the implement): that is a rule for planning passes, and the turn library builds its
-/// turns for any spacing.
+/// turns for any spacing. For the same reason the spacing may exceed the machine's size
+/// limit (a gathering or casting zone turns across most of the field), up to
+/// kMaximumFieldExtent.
 std::optional<Problem> machineError(const Machine &machine);
 
 /// AngleOutOfRange for `subject` ("alpha_deg", "exterior_angle_deg"): the angle's size must be

@@ -2,6 +2,7 @@
 // The planner against Shieh (1993): Table 1 (the hexagon, continuous method with a sequencing
 // centre) and the invariants of Table 2 (the rectangle, return method), and the paper's rules
 // for choosing turns.
+#include "geometry/convex_polygon.h"
 #include "geometry/path_piece.h"
 #include "model/presets.h"
 #include "planning/planner.h"
@@ -48,6 +49,7 @@ private slots:
     void autoHeadlandIsTheLeastThatFits();
     void clockwiseFieldMirrorsTheTurns();
     void connectorsWhereNoTurnFits();
+    void gatheringZoneTurnsAcrossTheField();
     void badInputIsRefused();
 };
 
@@ -317,6 +319,50 @@ void TestPlannerShieh::connectorsWhereNoTurnFits()
     QVERIFY(automatic.headlandWidth > 9.0);
     for (const Problem &p : automatic.warnings)
         QVERIFY(p.code != ProblemCode::PlanConnectorUsed);
+}
+
+void TestPlannerShieh::gatheringZoneTurnsAcrossTheField()
+{
+    // Furrow issue 9: the rectangle with R 1.6 m, a 6 m headland and one gathering zone. Its
+    // last two pass ends join passes 102 m and 105 m apart; the wide U turn (two quarter
+    // arcs and the straight between) needs only R + max(w/2, tractor width/2) of headland,
+    // so it is used there, not a plain move.
+    Machine machine = shiehPreset().machine;
+    machine.turningRadius = 1.6;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 6.0;
+    settings.zones = {ZoneMethod::Gathering};
+    const Field field = shiehRectangleField();
+    const Plan plan = planOrFail(field, machine, settings);
+    for (const Problem &p : plan.warnings)
+        QVERIFY2(p.code != ProblemCode::PlanConnectorUsed, "a plain move joins two passes");
+    const int passes = plan.statistics.passes;
+    QCOMPARE(passes, 36);
+    // Every pass end but the last is a turn: U turns where R <= spacing / 2 (rule 4), one
+    // reverse turn at the zone's centre, where the neighbouring passes are 3 m < 2R apart.
+    QCOMPARE(countOf(plan, "u"), passes - 2);
+    QCOMPARE(countOf(plan, "reverse"), 1);
+    int passEndTurns = 0;
+    double widest = 0.0;
+    for (const PlanTurn &turn : plan.turns)
+        if (turn.pass >= 0) {
+            ++passEndTurns;
+            widest = std::max(widest, turn.spacing);
+        }
+    QCOMPARE(passEndTurns, passes - 1);
+    QCOMPARE(widest, 105.0);
+    // Every turn's pieces stay inside the field; at pass ends by the machine's half width.
+    const ConvexPolygon polygon = makeConvexPolygon(field.boundary);
+    const double halfWidth = 0.5 * std::max(machine.implementWidth, machine.tractorWidth);
+    for (const PlanTurn &turn : plan.turns) {
+        const std::vector<PathPiece> pieces(plan.pieces.begin() + turn.firstPiece,
+                                            plan.pieces.begin() + turn.firstPiece + turn.pieceCount);
+        QVERIFY(!pieces.empty());
+        const double margin = turn.pass >= 0 ? halfWidth : 0.0;
+        QVERIFY2(insideMargin(polygon, pieces) >= margin - 1e-6,
+                 qPrintable(QStringLiteral("turn at pass %1 leaves the field").arg(turn.pass + 1)));
+    }
 }
 
 void TestPlannerShieh::badInputIsRefused()

@@ -2,6 +2,7 @@
 // Pass-end turns of return plowing against Shieh (1993): U = pi R + s - 2R, the figure-8
 // length, the reference values of the paper, feasibility, slanted headlands (rule 5).
 #include "core/turns/turn_invariants.h"
+#include "model/field.h"
 #include "model/machine.h"
 #include "model/presets.h"
 #include "model/timing.h"
@@ -67,6 +68,7 @@ private slots:
     void slantedHeadland_data();
     void slantedHeadland();
     void rightMirrorsLeft();
+    void zoneSpacingWiderThanAMachine();
 };
 
 void TestPassEndTurns::shiehReferenceValues_data()
@@ -278,6 +280,26 @@ void TestPassEndTurns::rightMirrorsLeft()
         const QString failure = invariantAt(right, m, TurnSide::Right, 0.0);
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
+}
+
+void TestPassEndTurns::zoneSpacingWiderThanAMachine()
+{
+    // A gathering zone's last turn joins passes farther apart than any machine is wide
+    // (Furrow issue 9: 105 m): the turn is built all the same, as Shieh's U turn.
+    Machine m = shieh(1.6, 105.0);
+    QVERIFY(m.passSpacing > kMaximumMachineDimension);
+    const Turn turn = build(TurnType::U, m, TurnSide::Right);
+    QVERIFY(std::abs(turn.length - (kPi * 1.6 + 105.0 - 2 * 1.6)) < 1e-9);
+    QVERIFY(std::abs(turn.headlandDepth - (1.6 + halfWidth(m))) < 1e-9);
+    const QString failure = invariantAt(turn, m, TurnSide::Right, 0.0);
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    // Beyond the widest field there is no such pair of passes.
+    m.passSpacing = 2.0 * kMaximumFieldExtent;
+    const auto refused = passEndTurn(TurnType::U, m, TurnSide::Left);
+    QVERIFY(!refused.ok());
+    QCOMPARE(refused.error().code, ProblemCode::ParameterTooLarge);
+    QCOMPARE(refused.error().subject, std::string("pass_spacing_m"));
+    QCOMPARE(refused.error().values.at(1), kMaximumFieldExtent);
 }
 
 QTEST_GUILESS_MAIN(TestPassEndTurns)
