@@ -544,7 +544,7 @@ double FieldPainter::legendWidth(const QFont &font) const
     return kLegendSample + kLegendGap + textWidth + 4 * kLabelPadding;
 }
 
-QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font) const
+QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font, const QSizeF &fieldSize) const
 {
     const QFontMetricsF metrics(font);
     QFont titleFont = font;
@@ -554,17 +554,26 @@ QRectF FieldPainter::fieldArea(const QRectF &viewport, const QFont &font) const
         + 2 * kLabelPadding;
     const double top = style_.margin + QFontMetricsF(titleFont).height() + metrics.height() + 2 * kLabelPadding;
     const double bottom = style_.margin + kScaleBarHeight + metrics.height() + 2 * kLabelPadding;
-    // The legend has a strip of its own on the right, so that it never covers the field, unless
-    // that would leave the field less than half the picture's width.
-    const double legend = legendWidth(font) + style_.margin;
-    const double right = legend < viewport.width() / 2.0 ? legend : 0.0;
-    QRectF area = viewport.adjusted(style_.margin + labelRoom, top + labelRoom / 2.0,
-                                    -(style_.margin + labelRoom + right), -(bottom + labelRoom / 2.0));
-    if (area.width() < 1.0 || area.height() < 1.0) {
-        area = QRectF(QPointF(), QSizeF(std::max(area.width(), 1.0), std::max(area.height(), 1.0)));
-        area.moveCenter(viewport.center());
-    }
-    return area;
+    const auto fitted = [&](double right, double bottomBand) {
+        QRectF area = viewport.adjusted(style_.margin + labelRoom, top + labelRoom / 2.0,
+                                        -(style_.margin + labelRoom + right), -(bottomBand + labelRoom / 2.0));
+        if (area.width() < 1.0 || area.height() < 1.0) {
+            area = QRectF(QPointF(), QSizeF(std::max(area.width(), 1.0), std::max(area.height(), 1.0)));
+            area.moveCenter(viewport.center());
+        }
+        return area;
+    };
+    // The legend (bottom right) must not cover the field: it gets a strip on the right or a
+    // band at the bottom, whichever leaves the field drawn larger.
+    const QRectF besideLegend = fitted(legendWidth(font) + style_.margin, bottom);
+    const double legendHeight = metrics.height() * kLegendEntryCount + 2 * kLabelPadding + style_.margin;
+    const QRectF aboveLegend = fitted(0.0, std::max(bottom, legendHeight));
+    if (fieldSize.isEmpty())
+        return besideLegend.width() >= viewport.width() / 2.0 ? besideLegend : aboveLegend;
+    const auto scale = [&fieldSize](const QRectF &area) {
+        return std::min(area.width() / fieldSize.width(), area.height() / fieldSize.height());
+    };
+    return scale(besideLegend) >= scale(aboveLegend) ? besideLegend : aboveLegend;
 }
 
 QRectF FieldPainter::bounds(const Field &field)

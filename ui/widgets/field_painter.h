@@ -117,7 +117,8 @@ public:
 
     /// The part of `viewport` the field itself should be fitted into: without the title band,
     /// the scale bar band and room for the node numbers.
-    QRectF fieldArea(const QRectF &viewport, const QFont &font) const;
+    /// `fieldSize` [m], when known, chooses where the legend goes (beside or below the field).
+    QRectF fieldArea(const QRectF &viewport, const QFont &font, const QSizeF &fieldSize = QSizeF()) const;
 
     /// Bounding box of the finite vertices [m]; null when there are none.
     static QRectF bounds(const Field &field);

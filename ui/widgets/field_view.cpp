@@ -53,7 +53,11 @@ FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(paren
     onPlanChanged();
 }
 
-QRectF FieldView::fieldArea() const { return painter_.fieldArea(QRectF(rect()), font()); }
+QRectF FieldView::fieldArea() const
+{
+    const QRectF extent = FieldEditing::extentToFit(FieldPainter::bounds(document_->field()));
+    return painter_.fieldArea(QRectF(rect()), font(), extent.size());
+}
 
 QSize FieldView::sizeHint() const { return {800, 600}; }
 
