@@ -1,6 +1,7 @@
 target_sources(furrow_core PRIVATE
     plan.h
     planner.h planner.cpp
+    direction_search.h direction_search.cpp
     plan_building.h plan_building.cpp
     headland_loops.h headland_loops.cpp
     loop_driving.h loop_driving.cpp

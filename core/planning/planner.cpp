@@ -8,6 +8,8 @@
 
 #include "geometry/convex_polygon.h"
 #include "model/names.h"
+#include "model/timing.h"
+#include "planning/direction_search.h"
 #include "planning/loop_driving.h"
 #include "planning/pass_end_choice.h"
 #include "planning/transitions.h"
@@ -16,9 +18,11 @@
 #include "stats/statistics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace furrow {
@@ -162,6 +166,70 @@ void driveCore(Context &ctx, Assembler &path, Built &built)
         built.passes.push_back(pass);
 }
 
+// The loops outside-in, into their own path: the first starts backed into the start
+// corner, so the implement works it (as Fig. 1's reverse does at the other corners).
+// With `mayEndEarly`, inner loops too tight for the machine end the spiral with the last
+// loop that can be driven, and what lies inside it is reported unworked.
+Expected<Assembler, Problem> driveLoopsOutsideIn(Context &ctx, std::vector<LoopPolygon> &loops, Built &built, bool mayEndEarly)
+{
+    const ConvexPolygon &field = ctx.field;
+    const double outermost = loops.front().offset;
+    const ConvexPolygon &outer = loops.front().polygon;
+    const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
+    const double phi0 = outer.exteriorAngle(0);
+    const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
+    // Never past the boundary behind (the loop's corner may stand for two of the field's).
+    const double room = roomAlong(field, outer.vertex(0), -u0);
+    const Vec2 start = outer.vertex(0)
+        - std::min({back, 0.9 * room, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()}) * u0;
+    for (;;) {
+        Assembler attempt;
+        attempt.begin(start, std::atan2(u0.y(), u0.x()));
+        const Problems warningsBefore = ctx.warnings;
+        auto problem = driveLoops(ctx, attempt, loops, outermost);
+        if (!problem)
+            return attempt;
+        ctx.warnings = warningsBefore;
+        if (!mayEndEarly || problem->index < 1 || problem->index >= int(loops.size()))
+            return *problem;
+        loops.resize(std::size_t(problem->index));
+        built.loops = loops;
+        const double inner = loops.back().offset + 0.5 * ctx.w;
+        built.tooTight = offsetInward(field, inner - 1e-3).vertices;
+    }
+}
+
+// The order the passes are worked in, zone by zone, and the zone of each.
+struct PassOrder {
+    std::vector<int> order;       ///< indices into the pass lines
+    std::vector<int> zoneOfOrder; ///< the zone of order[k]
+};
+
+PassOrder passOrder(const Context &ctx, const std::vector<PassLine> &lines, const ConvexPolygon &central)
+{
+    PassOrder out;
+    std::vector<int> &order = out.order;
+    std::vector<int> &zoneOfOrder = out.zoneOfOrder;
+    const int zoneCount = std::max<int>(1, int(ctx.settings.zones.size()));
+    std::vector<double> ys;
+    for (const PassLine &line : lines)
+        ys.push_back(line.y);
+    const std::vector<int> zoneOf = zoneOfPasses(ys, central.minY(), central.maxY(), zoneCount);
+    for (int z = 0; z < zoneCount; ++z) {
+        std::vector<int> members;
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (zoneOf[i] == z)
+                members.push_back(int(i));
+        const ZoneMethod method = ctx.settings.zones.empty() ? ZoneMethod::Sequencing
+                                                             : ctx.settings.zones[std::size_t(z)];
+        for (int k : zonePassOrder(method, int(members.size()))) {
+            order.push_back(members[std::size_t(k)]);
+            zoneOfOrder.push_back(z);
+        }
+    }
+    return out;
+}
+
 Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
 {
     Built built;
@@ -184,7 +252,6 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
         return Problems {p};
     }
     built.loops = loops;
-    const double outermost = loops.front().offset;
 
     // The central region and its passes.
     ConvexPolygon central;
@@ -215,57 +282,11 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
         return std::nullopt;
     };
 
-    // The loops outside-in, into their own path: the first starts backed into the start
-    // corner, so the implement works it (as Fig. 1's reverse does at the other corners).
-    // With `mayEndEarly`, inner loops too tight for the machine end the spiral with the last
-    // loop that can be driven, and what lies inside it is reported unworked.
-    auto loopsOutsideIn = [&](bool mayEndEarly) -> Expected<Assembler, Problem> {
-        const ConvexPolygon &outer = loops.front().polygon;
-        const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
-        const double phi0 = outer.exteriorAngle(0);
-        const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
-        // Never past the boundary behind (the loop's corner may stand for two of the field's).
-        const double room = roomAlong(field, outer.vertex(0), -u0);
-        const Vec2 start = outer.vertex(0)
-            - std::min({back, 0.9 * room, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()}) * u0;
-        for (;;) {
-            Assembler attempt;
-            attempt.begin(start, std::atan2(u0.y(), u0.x()));
-            const Problems warningsBefore = ctx.warnings;
-            auto problem = driveLoops(ctx, attempt, loops, outermost);
-            if (!problem)
-                return attempt;
-            ctx.warnings = warningsBefore;
-            if (!mayEndEarly || problem->index < 1 || problem->index >= int(loops.size()))
-                return *problem;
-            loops.resize(std::size_t(problem->index));
-            built.loops = loops;
-            const double inner = loops.back().offset + 0.5 * ctx.w;
-            built.tooTight = offsetInward(field, inner - 1e-3).vertices;
-        }
-    };
+    auto loopsOutsideIn = [&](bool mayEndEarly) { return driveLoopsOutsideIn(ctx, loops, built, mayEndEarly); };
 
     // The passes, zone by zone.
     auto drivePasses = [&](bool begin) -> std::optional<Problem> {
-        const int zoneCount = std::max<int>(1, int(ctx.settings.zones.size()));
-        std::vector<double> ys;
-        for (const PassLine &line : lines)
-            ys.push_back(line.y);
-        const std::vector<int> zoneOf = zoneOfPasses(ys, central.minY(), central.maxY(), zoneCount);
-        std::vector<int> order;
-        std::vector<int> zoneOfOrder;
-        for (int z = 0; z < zoneCount; ++z) {
-            std::vector<int> members;
-            for (std::size_t i = 0; i < lines.size(); ++i)
-                if (zoneOf[i] == z)
-                    members.push_back(int(i));
-            const ZoneMethod method = ctx.settings.zones.empty() ? ZoneMethod::Sequencing
-                                                                 : ctx.settings.zones[std::size_t(z)];
-            for (int k : zonePassOrder(method, int(members.size()))) {
-                order.push_back(members[std::size_t(k)]);
-                zoneOfOrder.push_back(z);
-            }
-        }
+        const auto [order, zoneOfOrder] = passOrder(ctx, lines, central);
         // The first pass starts at whichever end is nearer (the continuous method comes to the
         // passes from the loops); then the directions alternate.
         double dir = 1.0;
@@ -416,10 +437,9 @@ Prepared prepare(const Field &field, const PlanSettings &settings)
     return prepared;
 }
 
-Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, const PlanSettings &settings,
-                                const Prepared &prepared, double direction, double headland, const PlanOptions &options)
+void configure(Context &ctx, double headland, const PlanOptions &options)
 {
-    Context ctx(machine, settings);
+    const Machine &machine = ctx.machine;
     ctx.w = machine.implementWidth;
     ctx.s = machine.passSpacing;
     ctx.R = machine.turningRadius;
@@ -429,7 +449,14 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     ctx.headland = headland;
     ctx.explain = options.explain;
     // A headland the user chose is kept even where no turn fits it; an automatic one grows.
-    ctx.connectors = settings.method == Method::Continuous || settings.headlandWidth.has_value();
+    ctx.connectors = ctx.settings.method == Method::Continuous || ctx.settings.headlandWidth.has_value();
+}
+
+Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                const Prepared &prepared, double direction, double headland, const PlanOptions &options)
+{
+    Context ctx(machine, settings);
+    configure(ctx, headland, options);
     Frame frame = prepared.frame;
     frame.rotation = direction;
     auto built = buildInFrame(ctx, frame);
@@ -500,6 +527,406 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     return plan;
 }
 
+// A lower bound of what the direction search minimises, a quick plan's total time, at a
+// direction, without building the path: the passes' work and the turn at each pass end as
+// the plan chooses them (choosePassEnd, which weighs the turns' fit), the loops' own time
+// (the same in every direction, but for the corner the return headland starts from), and
+// every move between them at no less than the straight line at the highest speed.
+class TimeBound {
+public:
+    TimeBound(const Machine &machine, const PlanSettings &settings, const Prepared &prepared, double headland)
+        : ctx_(machine, settings), prepared_(prepared)
+    {
+        configure(ctx_, headland, PlanOptions {false, false});
+        fastest_ = std::max({machine.forwardSpeed, machine.effectiveCurveSpeed(), machine.effectiveStraightSpeed(),
+                             machine.turningSpeed, machine.reverseSpeed});
+    }
+
+    // [s] +infinity when the plan surely fails.
+    double at(double direction)
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        Context &ctx = ctx_;
+        const bool returnMethod = ctx.settings.method == Method::Return;
+        if (!returnMethod && ctx.headland <= 0.0)
+            return 0.0; // no passes; the search does not need a bound there
+        ctx.field = rotated(prepared_.frame.normalised, -direction);
+        const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
+        const std::vector<LoopPolygon> loops
+            = loopPolygons(ctx.field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
+        if (loops.empty())
+            return kInfinity;
+        const ConvexPolygon central = offsetInward(ctx.field, ctx.headland);
+        if (central.empty() && returnMethod)
+            return kInfinity;
+        ctx.central = central;
+        std::vector<PassLine> lines;
+        if (!central.empty())
+            lines = passLines(ctx, central, loops.back().polygon);
+        auto toFrame = [&](const Vec2 &p) { return turned(p, -direction); };
+
+        double total = 0.0;
+        if (returnMethod) {
+            Vec2 end(0, 0);
+            const double passes = lines.empty() ? 0.0 : passTime(lines, central, 1.0, end);
+            int source = -1; // no passes: the headland as computed
+            if (!lines.empty()) {
+                const ConvexPolygon &innermost = loops.back().polygon;
+                std::size_t nearest = 0;
+                for (std::size_t i = 1; i < innermost.size(); ++i)
+                    if ((innermost.vertex(i) - end).norm() < (innermost.vertex(nearest) - end).norm())
+                        nearest = i;
+                source = innermost.edgeSource[nearest];
+            }
+            const std::optional<Loops> &headland = loopsFrom(source, direction, loops);
+            if (!headland || !std::isfinite(passes))
+                return kInfinity;
+            total = passes + headland->time;
+            if (!lines.empty())
+                total += (toFrame(headland->start) - end).norm() / fastest_;
+        } else {
+            const std::optional<Loops> &band = loopsFrom(-1, direction, loops);
+            if (!band)
+                return kInfinity;
+            total = band->time;
+            if (!lines.empty()) {
+                // The first pass starts at its end nearer to where the loops end.
+                const Vec2 from = toFrame(band->end);
+                const PassLine &first = lines[std::size_t(passOrder(ctx, lines, central).order.front())];
+                const double fromLo = (Vec2(first.workLo, first.y) - from).norm();
+                const double fromHi = (Vec2(first.workHi, first.y) - from).norm();
+                Vec2 end(0, 0);
+                double passes = kInfinity;
+                for (double dir : {1.0, -1.0})
+                    if (std::abs(fromLo - fromHi) < kNearTie || (dir > 0) == (fromLo <= fromHi))
+                        passes = std::min(passes, passTime(lines, central, dir, end));
+                total += passes + std::max(0.0, std::min(fromLo, fromHi) - ctx.trail) / fastest_;
+            }
+        }
+        // The plan adds the same times in another order.
+        return total - kRounding * total;
+    }
+
+    // A cheaper and looser bound, where it holds (mounted turns, the passes in order): the
+    // passes' work between the innermost loop's sides, each pass end's run to the farther
+    // of its passes' ends (rule 5) with the quickest turn there or a plain move, and the
+    // quickest headland, without weighing a single turn. NaN where it does not hold.
+    double quick(double direction)
+    {
+        if (!quickSetUp_)
+            setUpQuick();
+        if (!quickHolds_)
+            return std::numeric_limits<double>::quiet_NaN();
+        if (!std::isfinite(quickLoops_))
+            return std::numeric_limits<double>::infinity();
+        Context &ctx = ctx_;
+        const ConvexPolygon field = rotated(prepared_.frame.normalised, -direction);
+        ctx.central = rotated(central0_, -direction);
+        const std::vector<PassLine> lines = quickLines(ctx.central, rotated(innermost0_, -direction));
+        const double v = ctx.machine.forwardSpeed;
+        const double connector = kPi * ctx.R / ctx.machine.effectiveCurveSpeed();
+        // Whether a turn surely fits at the pass end: one of them inside by its circle.
+        auto surelyFits = [&](const Placement &at, int side) {
+            for (const Circle &circle : quickCircles_[std::size_t(side)])
+                if (field.insideMargin(at.apply(circle.centre)) >= circle.radius + ctx.halfWidth + kFitSafety)
+                    return true;
+            return false;
+        };
+        double best = std::numeric_limits<double>::infinity();
+        for (double firstDir : {1.0, -1.0}) {
+            if (ctx.settings.method == Method::Return && firstDir < 0)
+                continue;
+            double work = 0.0, turns = 0.0, x = 0.0, dir = firstDir;
+            // After a pass end where a plain move may join the passes, where the path is
+            // on the next pass is known only to be no further than the move's end.
+            bool lost = false;
+            for (std::size_t k = 0; k < lines.size(); ++k, dir = -dir) {
+                const PassLine &a = lines[k];
+                if (k == 0)
+                    x = dir > 0 ? a.workLo : a.workHi;
+                const double endA = dir > 0 ? a.workHi : a.workLo;
+                if (k + 1 == lines.size()) {
+                    work += std::max(0.0, (endA - x) * dir);
+                    break;
+                }
+                const PassLine &b = lines[k + 1];
+                const double startB = dir > 0 ? b.workHi : b.workLo;
+                // Rule 5: both passes run to the farther of their ends.
+                const double aligned = dir > 0 ? std::max({a.workHi, b.workHi, x}) : std::min({a.workLo, b.workLo, x});
+                const double turn = quickestTurn_[dir > 0 ? 0 : 1];
+                if (!ctx.connectors || (!lost && surelyFits({Vec2(aligned, a.y), dir > 0 ? 0.0 : kPi, false}, dir > 0 ? 0 : 1))) {
+                    work += std::max(0.0, (aligned - x) * dir);
+                    turns += turn;
+                    x = aligned;
+                    continue;
+                }
+                lost = true;
+                work += std::max(0.0, (endA - x) * dir);
+                turns += std::min(turn + std::abs(2.0 * aligned - endA - startB) / v, connector);
+                x = startB;
+            }
+            best = std::min(best, work / v + turns);
+        }
+        const double total = best + quickLoops_;
+        return total - kRounding * total;
+    }
+
+    // A y-monotone side of a convex polygon, read at increasing y.
+    struct Side {
+        std::vector<Vec2> points; ///< from the lowest vertex to the highest
+        std::size_t at {0};
+
+        double x(double y)
+        {
+            while (at + 2 < points.size() && points[at + 1].y() < y)
+                ++at;
+            const Vec2 &a = points[at];
+            const Vec2 &b = points[std::min(at + 1, points.size() - 1)];
+            if (b.y() <= a.y())
+                return a.x();
+            return a.x() + std::clamp((y - a.y()) / (b.y() - a.y()), 0.0, 1.0) * (b.x() - a.x());
+        }
+        // The y of its vertex farthest out (the side is concave outwards).
+        double peak(double sign) const
+        {
+            std::size_t best = 0;
+            for (std::size_t i = 1; i < points.size(); ++i)
+                if (sign * points[i].x() > sign * points[best].x())
+                    best = i;
+            return points[best].y();
+        }
+    };
+
+    // Counter-clockwise: up the right side from the lowest vertex, up the left backwards.
+    static std::array<Side, 2> sides(const ConvexPolygon &polygon)
+    {
+        const std::size_t n = polygon.size();
+        std::size_t bottom = 0, top = 0;
+        for (std::size_t i = 1; i < n; ++i) {
+            if (polygon.vertices[i].y() < polygon.vertices[bottom].y())
+                bottom = i;
+            if (polygon.vertices[i].y() > polygon.vertices[top].y())
+                top = i;
+        }
+        std::array<Side, 2> out;
+        for (std::size_t i = bottom;; i = (i + 1) % n) {
+            out[0].points.push_back(polygon.vertices[i]);
+            if (i == top)
+                break;
+        }
+        for (std::size_t i = bottom;; i = (i + n - 1) % n) {
+            out[1].points.push_back(polygon.vertices[i]);
+            if (i == top)
+                break;
+        }
+        return out;
+    }
+
+    // The pass lines' ends as passLines gives them (the swath's extent in the central region,
+    // widened to the innermost loop), walking the polygons' sides once; the passes rule 7
+    // lays but the one that covers the remainder, one fewer where rounding could tell.
+    std::vector<PassLine> quickLines(const ConvexPolygon &central, const ConvexPolygon &innermost) const
+    {
+        const Context &ctx = ctx_;
+        const double minY = central.minY(), maxY = central.maxY();
+        const double first = minY + 0.5 * ctx.w;
+        if (first > maxY || central.size() < 3 || innermost.size() < 3)
+            return passLines(ctx, central, innermost);
+        constexpr double kCountMargin = 1e-7; // [m]
+        auto [right, left] = sides(central);
+        auto [loopRight, loopLeft] = sides(innermost);
+        const double peakRight = right.peak(1.0), peakLeft = left.peak(-1.0);
+        std::vector<PassLine> lines;
+        for (double y = first; maxY - y >= 0.5 * ctx.s - 1e-9 + kCountMargin; y += ctx.s) {
+            PassLine line;
+            line.y = y;
+            const double y0 = y - 0.5 * ctx.w, y1 = y + 0.5 * ctx.w;
+            line.coverHi = right.x(std::clamp(peakRight, y0, y1));
+            line.coverLo = left.x(std::clamp(peakLeft, y0, y1));
+            line.workHi = std::max(line.coverHi, loopRight.x(y));
+            line.workLo = std::min(line.coverLo, loopLeft.x(y));
+            lines.push_back(line);
+            if (lines.size() > 1000000)
+                break;
+        }
+        return lines;
+    }
+
+    bool quickHolds()
+    {
+        if (!quickSetUp_)
+            setUpQuick();
+        return quickHolds_;
+    }
+
+private:
+    static constexpr double kNearTie = 1e-6; // [m]
+    static constexpr double kRounding = 1e-9; // relative
+    static constexpr double kFitSafety = 1e-6; // [m] the quick bound's rotated polygons round otherwise
+
+    struct Loops {
+        double time {0.0}; // [s] with the gear shifts inside
+        Vec2 start;        ///< where the path over them starts, normalised frame
+        Vec2 end;          ///< where it ends, normalised frame
+    };
+
+    static Vec2 turned(const Vec2 &p, double angle)
+    {
+        const double c = std::cos(angle), s = std::sin(angle);
+        return {c * p.x() - s * p.y(), s * p.x() + c * p.y()};
+    }
+
+    // The work and the turns of the passes as drivePasses drives them; the moves between
+    // zones count nothing. `end`: where the last pass ends.
+    double passTime(const std::vector<PassLine> &lines, const ConvexPolygon &central, double dir, Vec2 &end)
+    {
+        Context &ctx = ctx_;
+        const auto [order, zoneOfOrder] = passOrder(ctx, lines, central);
+        double work = 0.0, turns = 0.0, x = 0.0;
+        auto workTo = [&](double to) {
+            work += std::max(0.0, (to - x) * dir);
+            x = to;
+        };
+        // A move that reverses the heading turns half a turn on arcs of radius R at least.
+        const double connector = kPi * ctx.R / ctx.machine.effectiveCurveSpeed();
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const PassLine &a = lines[std::size_t(order[k])];
+            if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1])
+                x = (dir > 0 ? a.workLo : a.workHi) + dir * ctx.trail;
+            const bool turnNext = k + 1 < order.size() && zoneOfOrder[k + 1] == zoneOfOrder[k];
+            if (!turnNext) {
+                workTo((dir > 0 ? a.workHi : a.workLo) + dir * ctx.trail);
+                end = Vec2(x, a.y);
+                dir = -dir;
+                continue;
+            }
+            const PassLine &b = lines[std::size_t(order[k + 1])];
+            const PassEndChoice choice = choosePassEnd(ctx, a, b, dir, x);
+            if (!choice.option && ctx.connectors) {
+                const double endA = (dir > 0 ? a.workHi : a.workLo) + dir * ctx.trail;
+                const double startB = (dir > 0 ? b.workHi : b.workLo) - dir * ctx.trail;
+                if ((endA - x) * dir >= 0.0) {
+                    workTo(endA);
+                    turns += connector;
+                    x = startB;
+                    dir = -dir;
+                    continue;
+                }
+            }
+            if (!choice.option)
+                return std::numeric_limits<double>::infinity();
+            workTo(choice.option->endA);
+            turns += choice.option->turn->time;
+            x = choice.option->startB;
+            dir = -dir;
+        }
+        return work / ctx.machine.forwardSpeed + turns;
+    }
+
+    // The loops' time: the return headland from that source corner (-1: as computed), or
+    // the continuous method's band. Computed once, in the first direction that needs it.
+    const std::optional<Loops> &loopsFrom(int source, double direction, std::vector<LoopPolygon> loops)
+    {
+        if (auto it = loops_.find(source); it != loops_.end())
+            return it->second;
+        std::optional<Loops> out;
+        Context &ctx = ctx_;
+        const bool returnMethod = ctx.settings.method == Method::Return;
+        if (source >= 0)
+            for (LoopPolygon &loop : loops)
+                loop.polygon = rotatedToSource(loop.polygon, source, int(prepared_.frame.normalised.size()));
+        Built scratch;
+        const Problems warnings = ctx.warnings;
+        auto path = driveLoopsOutsideIn(ctx, loops, scratch, !returnMethod && ctx.headland <= 0.0);
+        ctx.warnings = warnings;
+        if (path.ok() && !path.value().pieces.empty()) {
+            const Assembler driven = returnMethod ? reversedInTime(path.value()) : path.value();
+            Loops found;
+            found.time = travelTime(driven.pieces, ctx.machine);
+            found.start = turned(driven.pieces.front().start, direction);
+            found.end = turned(driven.position, direction);
+            out = found;
+        }
+        return loops_.emplace(source, out).first->second;
+    }
+
+    void setUpQuick()
+    {
+        quickSetUp_ = true;
+        Context &ctx = ctx_;
+        const ReturnTurns restriction = ctx.settings.returnTurns;
+        const bool trailedTurns = ctx.trailed || restriction == ReturnTurns::OblongPear
+            || restriction == ReturnTurns::ShortenedPear || restriction == ReturnTurns::Eight;
+        const std::vector<ZoneMethod> &zones = ctx.settings.zones;
+        const bool inOrder = zones.empty() || (zones.size() == 1 && zones.front() == ZoneMethod::Sequencing);
+        const bool returnMethod = ctx.settings.method == Method::Return;
+        quickHolds_ = !trailedTurns && inOrder && (returnMethod || ctx.headland > 0.0);
+        if (!quickHolds_)
+            return;
+        ctx.field = prepared_.frame.normalised;
+        const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
+        const std::vector<LoopPolygon> loops
+            = loopPolygons(ctx.field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
+        central0_ = offsetInward(ctx.field, ctx.headland);
+        if (loops.empty() || (central0_.empty() && returnMethod))
+            return; // no plan in any direction: quickLoops_ stays infinite
+        if (central0_.empty()) {
+            quickHolds_ = false;
+            return;
+        }
+        innermost0_ = loops.back().polygon;
+        int index = 0;
+        for (TurnSide side : {TurnSide::Left, TurnSide::Right}) {
+            for (TurnType type : {TurnType::U, TurnType::Reverse, TurnType::Figure8, TurnType::Omega})
+                if (const auto &turn = ctx.cache.passEnd(type, side, ctx.s, -2.0 * ctx.trail); turn.ok()) {
+                    quickestTurn_[index] = std::min(quickestTurn_[index], turn.value().time);
+                    // turnFits keeps the turn's enclosing circle in the context.
+                    turnFits(ctx, turn.value(), Placement {}, ctx.halfWidth);
+                    quickCircles_[std::size_t(index)].push_back(ctx.circles.at(&turn.value()));
+                }
+            ++index;
+        }
+        std::vector<int> sources {-1};
+        if (returnMethod)
+            sources.insert(sources.end(), innermost0_.edgeSource.begin(), innermost0_.edgeSource.end());
+        for (int source : sources)
+            if (const std::optional<Loops> &found = loopsFrom(source, 0.0, loops))
+                quickLoops_ = std::min(quickLoops_, found->time);
+    }
+
+    Context ctx_;
+    const Prepared &prepared_;
+    double fastest_ {1.0}; // [m/s]
+    std::map<int, std::optional<Loops>> loops_;
+    // The quick bound's: the direction's only effect on the loops is their rotation.
+    bool quickSetUp_ {false};
+    bool quickHolds_ {false};
+    ConvexPolygon central0_;   ///< the central region, normalised frame
+    ConvexPolygon innermost0_; ///< the innermost loop, normalised frame
+    std::array<double, 2> quickestTurn_ {std::numeric_limits<double>::infinity(),
+                                         std::numeric_limits<double>::infinity()}; ///< [s] left, right
+    double quickLoops_ {std::numeric_limits<double>::infinity()}; ///< [s] the quickest headland or band
+    std::array<std::vector<Circle>, 2> quickCircles_; ///< the pass-end turns' circles, left, right
+};
+
+// The headlands planField tries, the least first.
+std::vector<double> headlandsToTry(const Field &field, const Machine &machine, const PlanSettings &settings)
+{
+    std::vector<double> headlands;
+    if (settings.method == Method::Return) {
+        if (settings.headlandWidth) {
+            headlands.push_back(*settings.headlandWidth);
+        } else {
+            const double limit = 0.5 * field.extent();
+            for (int k = 1; k * machine.implementWidth < limit && k <= 200; ++k)
+                headlands.push_back(k * machine.implementWidth);
+        }
+    } else {
+        headlands.push_back(settings.bandWidth.value_or(0.0));
+    }
+    return headlands;
+}
+
 } // namespace
 
 Expected<Plan, Problems> planField(const Field &field, const Machine &machine, const PlanSettings &settings,
@@ -518,18 +945,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     const bool autoHeadland = returnMethod && !settings.headlandWidth;
 
     // The headlands to try: the given one, or kB for k = 1, 2, ... (the least that fits).
-    std::vector<double> headlands;
-    if (returnMethod) {
-        if (settings.headlandWidth) {
-            headlands.push_back(*settings.headlandWidth);
-        } else {
-            const double limit = 0.5 * field.extent();
-            for (int k = 1; k * machine.implementWidth < limit && k <= 200; ++k)
-                headlands.push_back(k * machine.implementWidth);
-        }
-    } else {
-        headlands.push_back(settings.bandWidth.value_or(0.0));
-    }
+    const std::vector<double> headlands = headlandsToTry(field, machine, settings);
 
     auto directionIn = [&](double worldAngle) {
         return prepared.frame.mirrored ? -worldAngle : worldAngle;
@@ -559,34 +975,43 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         };
         const PlanOptions quick {false, false};
         if (searchDirection) {
-            // Every degree over half a turn, then refined around the best to 0.01 degree.
-            double bestDirection = prepared.guidingDirection;
-            double bestTime = std::numeric_limits<double>::infinity();
-            auto probe = [&](double direction) {
-                if (const auto time = consider(direction, quick); time && *time < bestTime) {
-                    bestTime = *time;
-                    bestDirection = direction;
-                }
-            };
-            probe(prepared.guidingDirection);
+            // The continuous method without a band has no passes: its loops and core are the
+            // same in every direction.
+            const bool noPasses = !returnMethod && headland <= 0.0;
+            TimeBound bound(machine, settings, prepared, headland);
+            DirectionCosts costs;
+            costs.bound = [&](double direction) { return bound.at(direction); };
+            if (bound.quickHolds())
+                costs.quickBound = [&](double direction) { return bound.quick(direction); };
+            costs.plan = [&](double direction) { return consider(direction, quick); };
             // The headland loops do not depend on the direction: when they cannot be driven
             // (or leave no room for passes), no direction will do, so do not try them all.
-            const bool hopeless = !std::isfinite(bestTime) && !lastProblems.empty()
-                && (lastProblems.front().code == ProblemCode::PlanCornerDoesNotFit
-                    || lastProblems.front().code == ProblemCode::PlanHeadlandTooWide);
-            for (int degree = 1; degree < 180 && !hopeless; ++degree)
-                probe(prepared.guidingDirection + degree * kPi / 180.0);
-            for (double step : {0.1, 0.01}) {
-                if (!std::isfinite(bestTime))
-                    break;
-                const double centre = bestDirection;
-                for (int i = -9; i <= 9; ++i)
-                    if (i != 0)
-                        probe(centre + i * step * kPi / 180.0);
+            costs.hopeless = [&] {
+                return !lastProblems.empty()
+                    && (lastProblems.front().code == ProblemCode::PlanCornerDoesNotFit
+                        || lastProblems.front().code == ProblemCode::PlanHeadlandTooWide);
+            };
+            DirectionSearchStats stats;
+            DirectionSearchResult found;
+            if (noPasses && !options.exhaustiveDirectionSearch) {
+                ++stats.directions;
+                ++stats.fullPlans;
+                if (const auto time = costs.plan(prepared.guidingDirection))
+                    found = {prepared.guidingDirection, *time};
+            } else {
+                found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
             }
             best.reset();
-            if (std::isfinite(bestTime))
-                consider(bestDirection, options);
+            if (found.direction) {
+                ++stats.fullPlans;
+                consider(*found.direction, options);
+            }
+            if (options.directionStats) {
+                options.directionStats->fullPlans += stats.fullPlans;
+                options.directionStats->bounds += stats.bounds;
+                options.directionStats->quickBounds += stats.quickBounds;
+                options.directionStats->directions += stats.directions;
+            }
         } else {
             consider(fixedDirection, options);
         }
@@ -601,6 +1026,34 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         lastProblems.push_back(p);
     }
     return lastProblems;
+}
+
+} // namespace furrow
+
+namespace furrow {
+
+double planTimeLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
+{
+    if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
+        return std::numeric_limits<double>::infinity();
+    const std::vector<double> headlands = headlandsToTry(field, machine, settings);
+    if (headlands.empty())
+        return std::numeric_limits<double>::infinity();
+    const Prepared prepared = prepare(field, settings);
+    TimeBound bound(machine, settings, prepared, headlands.front());
+    return bound.at(prepared.frame.mirrored ? -direction : direction);
+}
+
+double planTimeQuickBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
+{
+    if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
+        return std::numeric_limits<double>::quiet_NaN();
+    const std::vector<double> headlands = headlandsToTry(field, machine, settings);
+    if (headlands.empty())
+        return std::numeric_limits<double>::quiet_NaN();
+    const Prepared prepared = prepare(field, settings);
+    TimeBound bound(machine, settings, prepared, headlands.front());
+    return bound.quick(prepared.frame.mirrored ? -direction : direction);
 }
 
 } // namespace furrow

@@ -10,6 +10,10 @@
 
 namespace furrow {
 
+namespace planning {
+struct DirectionSearchStats;
+}
+
 struct PlanOptions {
     /// Compute the worked, double-worked and unworked areas (the union of the footprints).
     /// The direction and headland searches leave it off for the plans they only compare.
@@ -17,6 +21,11 @@ struct PlanOptions {
     /// Weigh every candidate turn and keep them in the plan (PlanTurn::candidates), so it
     /// can say why each turn was chosen. Off for the plans a search only compares.
     bool explain {true};
+    /// `--direction auto`: plan every direction the search weighs instead of only those whose
+    /// lower bound could beat the best (the same plan; kept to check the bound against).
+    bool exhaustiveDirectionSearch {false};
+    /// If set, `--direction auto` adds what it did here (plans built, bounds computed).
+    planning::DirectionSearchStats *directionStats {nullptr};
 };
 
 /// Plans the tractor's path over a convex field (Shieh 1993, with the trailed turns of
@@ -24,5 +33,15 @@ struct PlanOptions {
 /// cannot be driven (no turn fits the headland) gives the problems instead.
 Expected<Plan, Problems> planField(const Field &field, const Machine &machine, const PlanSettings &settings,
                                    const PlanOptions &options = {});
+
+/// What `--direction auto` orders and prunes its directions by: a lower bound of the total
+/// time [s] of planField's plan with the passes at `direction` [rad, on the field's plane],
+/// for the settings' headland or band (the least automatic headland if none is given).
+/// +infinity when no plan can be had there.
+double planTimeLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction);
+
+/// The cheaper and looser lower bound the search orders its directions by first, where it
+/// holds (mounted turns, the passes in order across the field); NaN where it does not.
+double planTimeQuickBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction);
 
 } // namespace furrow

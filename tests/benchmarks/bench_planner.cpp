@@ -3,10 +3,12 @@
 // (0,0) (1000,0) (1140,590) (500,1090) (-140,590), 3 m implement and spacing, R 5 m, return
 // method, 12 m headland.
 #include "model/presets.h"
+#include "planning/direction_search.h"
 #include "planning/planner.h"
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 
 using namespace furrow;
@@ -73,12 +75,61 @@ void BM_PentagonPlanWithCoverage(benchmark::State &state)
 }
 BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
 
-// --direction auto: every degree over 180, refined to 0.01 degree; the best plan in full.
+// --direction auto: every degree over 180, refined to 0.01 degree, planned in the order of a
+// lower bound of their time until it exceeds the best; the best plan in full. Counters: the
+// plans it built, the bounds it computed, and its time in plans of the guiding direction
+// (plans_worth, timed in the same run).
 void BM_PentagonAutoDirection(benchmark::State &state)
 {
-    run(state, pentagon(), settings(DrivingDirection::Mode::Auto), false);
+    using Clock = std::chrono::steady_clock;
+    const Machine m = machine();
+    const Field field = pentagon();
+    planning::DirectionSearchStats stats;
+    double searchSeconds = 0.0, planSeconds = 0.0;
+    for (auto _ : state) {
+        stats = {};
+        PlanOptions options {false};
+        options.directionStats = &stats;
+        const auto start = Clock::now();
+        auto plan = planField(field, m, settings(DrivingDirection::Mode::Auto), options);
+        const auto searched = Clock::now();
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        benchmark::DoNotOptimize(plan);
+        state.PauseTiming();
+        const auto one = Clock::now();
+        auto single = planField(field, m, settings(DrivingDirection::Mode::GuidingEdge), PlanOptions {false});
+        planSeconds += std::chrono::duration<double>(Clock::now() - one).count();
+        benchmark::DoNotOptimize(single);
+        state.ResumeTiming();
+        searchSeconds += std::chrono::duration<double>(searched - start).count();
+    }
+    state.counters["full_plans"] = stats.fullPlans;
+    state.counters["bounds"] = stats.bounds;
+    state.counters["quick_bounds"] = stats.quickBounds;
+    state.counters["plans_worth"] = planSeconds > 0.0 ? searchSeconds / planSeconds : 0.0;
 }
 BENCHMARK(BM_PentagonAutoDirection)->Unit(benchmark::kMillisecond);
+
+// The same with every direction planned (the search before the bound; what it must match).
+void BM_PentagonAutoDirectionExhaustive(benchmark::State &state)
+{
+    const Machine m = machine();
+    const Field field = pentagon();
+    planning::DirectionSearchStats stats;
+    for (auto _ : state) {
+        stats = {};
+        PlanOptions options {false};
+        options.exhaustiveDirectionSearch = true;
+        options.directionStats = &stats;
+        auto plan = planField(field, m, settings(DrivingDirection::Mode::Auto), options);
+        benchmark::DoNotOptimize(plan);
+    }
+    state.counters["full_plans"] = stats.fullPlans;
+}
+BENCHMARK(BM_PentagonAutoDirectionExhaustive)->Unit(benchmark::kMillisecond);
 
 // Plan time against field size, 1 ha to 1 000 ha: the pentagon scaled.
 void BM_PlanBySize(benchmark::State &state)

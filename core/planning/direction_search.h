@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The search for the pass direction of `--direction auto`: every degree over half a turn,
+// then refined around the best to 0.1 and to 0.01 degree. Branch and bound: each stage's
+// directions are planned in full in the order of a cheap lower bound of their time, and the
+// stage ends when the bound exceeds the best time found, so it finds the plan the
+// exhaustive search finds (same objective, same ties) while building few plans.
+
+#include <functional>
+#include <optional>
+
+namespace furrow::planning {
+
+/// What a direction search did.
+struct DirectionSearchStats {
+    int fullPlans {0};  ///< plans built (and timed) in full, the final one included
+    int bounds {0};     ///< directions whose lower bound was computed
+    int quickBounds {0}; ///< directions whose cheaper bound was computed
+    int directions {0}; ///< directions the search weighed (the exhaustive search plans them all)
+};
+
+/// The search's two views of a direction [rad]: a lower bound of its plan's total time
+/// (+infinity when the plan surely cannot be built), and the plan's time itself (none when
+/// it cannot be built).
+struct DirectionCosts {
+    std::function<double(double direction)> bound;
+    /// Optional: a cheaper bound no greater than `bound`, to order and prune by before it.
+    std::function<double(double direction)> quickBound;
+    std::function<std::optional<double>(double direction)> plan;
+    /// After the first direction's plan: whether no direction can do (the search stops).
+    std::function<bool()> hopeless;
+};
+
+struct DirectionSearchResult {
+    std::optional<double> direction; ///< none when no direction gives a plan
+    double time {0.0};               // [s] its plan's total time
+};
+
+/// The best direction: the least time over the stages' directions, ties to the one tried
+/// first (`start` first, then start + 1, 2, ... 179 degrees). With `exhaustive`, every
+/// direction is planned and the bound is not used.
+DirectionSearchResult searchDirection(double start, const DirectionCosts &costs, bool exhaustive,
+                                      DirectionSearchStats &stats);
+
+} // namespace furrow::planning

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `--direction auto` (planning/direction_search): the branch-and-bound search finds a plan as
+// quick as the exhaustive search's (every direction planned) over random convex fields (fixed
+// seed, both methods, both policies, mounted and trailed), its lower bounds never exceed the
+// plan's total time, and on the pentagon it builds at most 20 plans.
+#include "model/presets.h"
+#include "planning/direction_search.h"
+#include "planning/planner.h"
+#include "random_fields.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace furrow;
+
+namespace {
+
+constexpr double kRelativeTolerance = 1e-9; // the same plan, its times added in another order
+constexpr int kMostPlans = 20;              // the budget for the pentagon
+
+Field pentagon()
+{
+    Field field;
+    field.name = "pentagon";
+    for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
+        field.boundary.push_back(p);
+    return field;
+}
+
+Machine pentagonMachine()
+{
+    Machine m = shiehPreset().machine;
+    m.implementWidth = 3.0;
+    m.passSpacing = 3.0;
+    m.turningRadius = 5.0;
+    return m;
+}
+
+// The settings of one combination: 0 continuous without band, 1 continuous with a band,
+// 2 return with an automatic headland; odd policies fastest.
+PlanSettings combination(int method, bool fastest, const Machine &machine)
+{
+    PlanSettings settings;
+    settings.method = method < 2 ? Method::Continuous : Method::Return;
+    settings.bandWidth.reset();
+    settings.headlandWidth.reset();
+    if (method == 1)
+        settings.bandWidth = 2.0 * machine.implementWidth;
+    settings.policy = fastest ? TurnPolicy::Fastest : TurnPolicy::Paper;
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    return settings;
+}
+
+} // namespace
+
+class TestDirectionSearch : public QObject {
+    Q_OBJECT
+
+private slots:
+    void pentagonWithinBudget();
+    void sameAsExhaustive();
+    void boundsBelowPlans();
+};
+
+void TestDirectionSearch::pentagonWithinBudget()
+{
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    planning::DirectionSearchStats fast, every;
+    PlanOptions options {false, false};
+    options.directionStats = &fast;
+    const auto plan = planField(pentagon(), pentagonMachine(), settings, options);
+    options.exhaustiveDirectionSearch = true;
+    options.directionStats = &every;
+    const auto exhaustive = planField(pentagon(), pentagonMachine(), settings, options);
+    QVERIFY(plan.ok() && exhaustive.ok());
+    QCOMPARE(plan.value().statistics.totalTime, exhaustive.value().statistics.totalTime);
+    QCOMPARE(plan.value().direction, exhaustive.value().direction);
+    QVERIFY2(fast.fullPlans <= kMostPlans, QByteArray::number(fast.fullPlans).constData());
+    QCOMPARE(fast.directions, every.directions);
+    QCOMPARE(every.fullPlans, every.directions + 1); // the last one with its explanations
+}
+
+void TestDirectionSearch::sameAsExhaustive()
+{
+    constexpr int kFields = 12;
+    constexpr unsigned kSeed = 2026;
+    std::mt19937 random(kSeed);
+    int compared = 0, trailed = 0, pruned = 0;
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 60.0, 300.0);
+        Machine machine = testing::randomMachine(random);
+        if (i % 2 == 1 && machine.hitch != Hitch::Trailed) {
+            machine.hitch = Hitch::Trailed;
+            machine.kinematicLength = 0.5 * machine.turningRadius;
+        } else if (i % 2 == 0) {
+            machine.hitch = Hitch::Mounted;
+        }
+        for (int method = 0; method < 3; ++method) {
+            for (bool fastest : {false, true}) {
+                const PlanSettings settings = combination(method, fastest, machine);
+                planning::DirectionSearchStats fast, every;
+                PlanOptions options {false, false};
+                options.directionStats = &fast;
+                const auto plan = planField(field, machine, settings, options);
+                options.exhaustiveDirectionSearch = true;
+                options.directionStats = &every;
+                const auto exhaustive = planField(field, machine, settings, options);
+                const QByteArray where = "field " + QByteArray::number(i) + " method " + QByteArray::number(method)
+                    + (fastest ? " fastest" : " paper");
+                QVERIFY2(plan.ok() == exhaustive.ok(), where.constData());
+                if (!plan.ok())
+                    continue;
+                const double best = exhaustive.value().statistics.totalTime;
+                QVERIFY2(std::abs(plan.value().statistics.totalTime - best) <= kRelativeTolerance * best,
+                         (where + " " + QByteArray::number(plan.value().statistics.totalTime, 'f', 6) + " vs "
+                          + QByteArray::number(best, 'f', 6))
+                             .constData());
+                QVERIFY2(fast.fullPlans <= every.fullPlans, where.constData());
+                ++compared;
+                trailed += machine.hitch == Hitch::Trailed ? 1 : 0;
+                pruned += fast.fullPlans < every.fullPlans ? 1 : 0;
+            }
+        }
+    }
+    // Not vacuous: plans of both hitches compared, and the bound saved plans.
+    QVERIFY(compared >= kFields * 3);
+    QVERIFY(trailed >= 6);
+    QVERIFY(pruned >= compared / 2);
+}
+
+void TestDirectionSearch::boundsBelowPlans()
+{
+    constexpr int kFields = 16;
+    constexpr unsigned kSeed = 1993;
+    constexpr int kDirections = 36; // every 5 degrees
+    std::mt19937 random(kSeed);
+    int checked = 0, quickChecked = 0;
+    auto check = [&](const Field &field, const Machine &machine, PlanSettings settings, const QByteArray &where) {
+        settings.direction.mode = DrivingDirection::Mode::Angle;
+        for (int d = 0; d < kDirections; ++d) {
+            settings.direction.angle = d * kPi / kDirections + 0.001;
+            const auto plan = planField(field, machine, settings, PlanOptions {false, false});
+            if (!plan.ok())
+                continue;
+            const double time = plan.value().statistics.totalTime;
+            const double bound = planTimeLowerBound(field, machine, settings, settings.direction.angle);
+            QVERIFY2(bound <= time, (where + " direction " + QByteArray::number(d) + " bound "
+                                     + QByteArray::number(bound, 'f', 6) + " plan " + QByteArray::number(time, 'f', 6))
+                                        .constData());
+            ++checked;
+            const double quick = planTimeQuickBound(field, machine, settings, settings.direction.angle);
+            if (!std::isnan(quick)) {
+                QVERIFY2(quick <= time, (where + " direction " + QByteArray::number(d) + " quick "
+                                         + QByteArray::number(quick, 'f', 6) + " plan " + QByteArray::number(time, 'f', 6))
+                                            .constData());
+                ++quickChecked;
+            }
+        }
+    };
+    PlanSettings pentagonSettings;
+    pentagonSettings.method = Method::Return;
+    pentagonSettings.headlandWidth = 12.0;
+    check(pentagon(), pentagonMachine(), pentagonSettings, "pentagon");
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 60.0, 300.0);
+        Machine machine = testing::randomMachine(random);
+        if (i % 2 == 0)
+            machine.hitch = Hitch::Mounted;
+        for (int method = 1; method < 3; ++method)
+            for (bool fastest : {false, true}) {
+                PlanSettings settings = combination(method, fastest, machine);
+                if (method == 2)
+                    settings.headlandWidth = 2.0 * machine.implementWidth; // the bound's headland
+                check(field, machine, settings,
+                      "field " + QByteArray::number(i) + " method " + QByteArray::number(method)
+                          + (fastest ? " fastest" : " paper"));
+            }
+    }
+    QVERIFY(checked >= 200);
+    QVERIFY(quickChecked >= 100);
+}
+
+QTEST_GUILESS_MAIN(TestDirectionSearch)
+#include "test_direction_search.moc"
