@@ -11,3 +11,7 @@ target_sources(furrow_core PRIVATE
     field_import.h field_import.cpp
     plan_export.h plan_export.cpp
 )
+# The JSON reading is nlohmann/json's (Debian: nlohmann-json3-dev), header-only; json.cpp
+# alone includes it.
+find_package(nlohmann_json 3.11 REQUIRED CONFIG GLOBAL) # GLOBAL: furrow_core's users see it too
+target_link_libraries(furrow_core PRIVATE nlohmann_json::nlohmann_json)

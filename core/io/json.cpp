@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// The reading is nlohmann/json's (its SAX parser); this file builds Furrow's values from its
+// events and words its refusals in Furrow's terms. The writer is Furrow's own, because the
+// files must look exactly as they do ("[175, 75]" on one line, shortest round-trip numbers).
 #include "io/json.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <system_error>
 #include <unordered_set>
 
@@ -17,6 +24,7 @@ constexpr std::string_view kReplacementCharacter = "\xEF\xBF\xBD"; // U+FFFD
 
 bool isDigit(unsigned char c) { return c >= '0' && c <= '9'; }
 bool isContinuation(unsigned char c) { return (c & 0xC0) == 0x80; }
+bool isWhitespace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 // Length of the well-formed UTF-8 sequence at text[i] (Unicode 15, table 3-7), 0 if broken.
 std::size_t sequenceLength(std::string_view text, std::size_t i)
@@ -41,25 +49,6 @@ std::size_t sequenceLength(std::string_view text, std::size_t i)
         return inRange(byte(1), low, high) && inRange(byte(2), 0x80, 0xBF) && inRange(byte(3), 0x80, 0xBF) ? 4 : 0;
     }
     return 0;
-}
-
-void appendUtf8(std::string &out, char32_t c)
-{
-    if (c < 0x80) {
-        out += char(c);
-    } else if (c < 0x800) {
-        out += char(0xC0 | (c >> 6));
-        out += char(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-        out += char(0xE0 | (c >> 12));
-        out += char(0x80 | ((c >> 6) & 0x3F));
-        out += char(0x80 | (c & 0x3F));
-    } else {
-        out += char(0xF0 | (c >> 18));
-        out += char(0x80 | ((c >> 12) & 0x3F));
-        out += char(0x80 | ((c >> 6) & 0x3F));
-        out += char(0x80 | (c & 0x3F));
-    }
 }
 
 // Length of `text`'s longest prefix that is a JSON number (RFC 8259, section 6), or 0 when
@@ -104,50 +93,169 @@ std::size_t scanNumber(std::string_view text, const char **failure, std::size_t 
     return i;
 }
 
-class Parser {
-public:
-    Parser(std::string_view text, const Limits &limits) : text_(text), limits_(limits) {}
+// The double a JSON number's text means; false when it is beyond the range of a double
+// (std::from_chars reports underflow too, which the library would round to zero).
+bool toDouble(std::string_view text, double &value)
+{
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return ec == std::errc() && ptr == text.data() + text.size();
+}
 
-    Expected<Value, Problem> run()
+// Line and column of byte offsets asked for in increasing order. Columns count characters:
+// UTF-8 continuation bytes do not move them.
+class Cursor {
+public:
+    Cursor(std::string_view text, std::size_t offset) : text_(text), offset_(offset) {}
+
+    Position at(std::size_t offset)
     {
-        if (text_.substr(0, kByteOrderMark.size()) == kByteOrderMark)
-            pos_ = kByteOrderMark.size();
-        Value root;
-        skipWhitespace();
-        if (parseValue(root)) {
-            skipWhitespace();
-            if (!atEnd())
-                expected("the end of the file after the value");
+        for (; offset_ < offset && offset_ < text_.size(); ++offset_) {
+            const unsigned char c = text_[offset_];
+            if (c == '\n') {
+                ++line_;
+                column_ = 1;
+            } else if (!isContinuation(c)) {
+                ++column_;
+            }
         }
-        if (error_)
-            return *error_;
-        return root;
+        return {line_, column_};
     }
 
 private:
-    bool atEnd() const { return pos_ >= text_.size(); }
-    unsigned char peek() const { return atEnd() ? '\0' : (unsigned char)text_[pos_]; }
-    Position here() const { return {line_, column_}; }
+    std::string_view text_;
+    std::size_t offset_;
+    int line_ {1};
+    int column_ {1};
+};
 
-    void advance()
+// Hands the library the text byte by byte and counts what it has taken: the SAX interface
+// gives events no position, but each event comes right after the library read its token.
+class CountingIterator {
+public:
+    using iterator_category = std::input_iterator_tag;
+    using value_type = char;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const char *;
+    using reference = const char &;
+
+    CountingIterator(const char *at, std::size_t *taken) : at_(at), taken_(taken) {}
+    reference operator*() const { return *at_; }
+    CountingIterator &operator++()
     {
-        const unsigned char c = text_[pos_++];
-        if (c == '\n') {
-            ++line_;
-            column_ = 1;
-        } else if (!isContinuation(c)) {
-            ++column_;
-        }
+        ++at_;
+        ++*taken_;
+        return *this;
+    }
+    CountingIterator operator++(int)
+    {
+        CountingIterator before = *this;
+        ++*this;
+        return before;
+    }
+    bool operator==(const CountingIterator &other) const { return at_ == other.at_; }
+
+private:
+    const char *at_;
+    std::size_t *taken_;
+};
+
+// What the grammar allows after the last event: where the diagnosis of a refusal starts.
+enum class Expect { Value, FirstItem, ItemSeparator, FirstKey, MemberSeparator, Colon, End };
+
+// The SAX handler (nlohmann::json::sax_parse's interface): builds the Values with their
+// positions and JSON paths, and applies what the library does not: the limits, the refusal
+// of repeated keys, numbers beyond a double, and RFC 8259's "01" (the library reads 0, 1).
+class Reader {
+public:
+    Reader(std::string_view text, const Limits &limits) : text_(text), limits_(limits)
+    {
+        if (text_.substr(0, kByteOrderMark.size()) == kByteOrderMark)
+            taken_ = end_ = kByteOrderMark.size();
+        cursor_ = Cursor(text_, end_);
     }
 
-    void skipWhitespace()
+    Expected<Value, Problem> run()
     {
-        while (!atEnd()) {
-            const unsigned char c = peek();
-            if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
-                return;
-            advance();
-        }
+        // The library ends a text at a NUL byte and skips a byte order mark of its own; Furrow
+        // refuses a NUL and a second mark, so the library gets the text up to the first NUL,
+        // and none that starts with 0xEF (no JSON value does).
+        const std::size_t nul = std::min(text_.find('\0', end_), text_.size());
+        bool accepted = false;
+        if (at(end_) != '\xEF')
+            accepted = nlohmann::json::sax_parse(CountingIterator(text_.data() + end_, &taken_),
+                                                 CountingIterator(text_.data() + nul, &taken_), this);
+        if (problem_)
+            return *problem_;
+        if (accepted && nul == text_.size())
+            return std::move(root_);
+        diagnose();
+        return *problem_;
+    }
+
+    // The SAX events.
+    bool null() { return literal(Value(), "null"); }
+    bool boolean(bool value) { return literal(Value(value), value ? "true" : "false"); }
+    bool number_integer(std::int64_t) { return number(); }
+    bool number_unsigned(std::uint64_t) { return number(); }
+    bool number_float(double, const std::string &) { return number(); }
+    bool string(std::string &text)
+    {
+        const std::size_t start = tokenStart();
+        end_ = taken_;
+        Position position;
+        return beginValue(start, position) && endValue(Value(std::move(text)), position);
+    }
+    bool binary(nlohmann::json::binary_t &) { return false; } // only in binary formats
+    bool start_object(std::size_t) { return open(Value::object(), Expect::FirstKey); }
+    bool start_array(std::size_t) { return open(Value::array(), Expect::FirstItem); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+    bool key(std::string &key)
+    {
+        const std::size_t start = tokenStart();
+        end_ = taken_;
+        Frame &object = frames_.back();
+        object.keyPosition = cursor_.at(start);
+        path_.push_back(pointer(std::string(), key).substr(1));
+        if (!object.keys.insert(key).second)
+            return fail(ProblemCode::JsonDuplicateKey, {}, object.keyPosition, {}, key);
+        object.key = std::move(key);
+        expect_ = Expect::Colon;
+        return true;
+    }
+    bool parse_error(std::size_t taken, const std::string &, const nlohmann::json::exception &error)
+    {
+        libraryTaken_ = taken;
+        libraryMessage_ = error.what();
+        return false;
+    }
+
+private:
+    struct Frame {
+        Value value; ///< the array or object being filled
+        Position position;
+        std::string key; ///< of the member whose value comes next
+        Position keyPosition;
+        std::unordered_set<std::string> keys;
+    };
+
+    char at(std::size_t i) const { return i < text_.size() ? text_[i] : '\0'; }
+
+    // Between two events the text holds only white space and the ',' or ':' the library
+    // has checked, so the next token starts after them.
+    std::size_t tokenStart() const
+    {
+        std::size_t i = end_;
+        while (i < text_.size() && (isWhitespace(text_[i]) || text_[i] == ',' || text_[i] == ':'))
+            ++i;
+        return i;
+    }
+
+    std::size_t skipWhitespace(std::size_t i) const
+    {
+        while (i < text_.size() && isWhitespace(text_[i]))
+            ++i;
+        return i;
     }
 
     std::string currentPath() const
@@ -167,132 +275,205 @@ private:
         p.line = at.line;
         p.column = at.column;
         p.jsonPath = currentPath();
-        error_ = std::move(p);
+        problem_ = std::move(p);
         return false;
     }
 
-    std::string found() const
+    std::string found(std::size_t i) const
     {
-        if (atEnd())
+        if (i >= text_.size())
             return "the end of the file";
-        const unsigned char c = peek();
+        const unsigned char c = text_[i];
         if (c < 0x20 || c == 0x7F)
             return "a control character";
         if (c >= 0x80)
-            return sequenceLength(text_, pos_) ? "a non-ASCII character" : "bytes that are not UTF-8 text";
+            return sequenceLength(text_, i) ? "a non-ASCII character" : "bytes that are not UTF-8 text";
         return std::string("'") + char(c) + "'";
     }
 
-    bool expected(const std::string &what) { return fail(ProblemCode::JsonSyntax, "expected " + what + ", found " + found(), here()); }
-
-    bool parseValue(Value &out)
+    bool expected(std::size_t i, const std::string &what)
     {
-        if (++values_ > limits_.maximumValues)
-            return fail(ProblemCode::JsonTooManyValues, {}, here(), {double(limits_.maximumValues)});
-        const Position start = here();
-        bool ok = false;
-        switch (peek()) {
-        case '{': ok = parseObject(out); break;
-        case '[': ok = parseArray(out); break;
-        case '"': {
-            std::string text;
-            ok = parseString(text);
-            out = Value(std::move(text));
-            break;
-        }
-        case 't': ok = parseLiteral("true", Value(true), out); break;
-        case 'f': ok = parseLiteral("false", Value(false), out); break;
-        case 'n': ok = parseLiteral("null", Value(), out); break;
-        case '+':
-        case '.':
-            return expected("a number starting with a digit or '-'");
-        default:
-            if (peek() == '-' || isDigit(peek()))
-                ok = parseNumberValue(out);
-            else
-                return expected("a value (an object, array, string, number, true, false or null)");
-        }
-        out.setPosition(start);
-        return ok;
+        return fail(ProblemCode::JsonSyntax, "expected " + what + ", found " + found(i), cursor_.at(i));
     }
 
-    bool parseLiteral(std::string_view word, Value value, Value &out)
+    void pushIndex() { path_.push_back(std::to_string(frames_.back().value.items().size())); }
+
+    // Every value takes its place in the path and counts against the limit.
+    bool beginValue(std::size_t start, Position &position)
     {
-        if (text_.substr(pos_, word.size()) != word)
-            return expected(std::string(word));
-        for (std::size_t i = 0; i < word.size(); ++i)
-            advance();
-        out = std::move(value);
+        position = cursor_.at(start);
+        if (!frames_.empty() && frames_.back().value.isArray())
+            pushIndex();
+        if (++values_ > limits_.maximumValues)
+            return fail(ProblemCode::JsonTooManyValues, {}, position, {double(limits_.maximumValues)});
         return true;
     }
 
-    bool parseNumberValue(Value &out)
+    bool endValue(Value value, Position position)
     {
-        const Position start = here();
+        value.setPosition(position);
+        if (frames_.empty()) {
+            root_ = std::move(value);
+            expect_ = Expect::End;
+            return true;
+        }
+        Frame &parent = frames_.back();
+        if (parent.value.isArray()) {
+            parent.value.append(std::move(value));
+            expect_ = Expect::ItemSeparator;
+        } else {
+            parent.value.insert(std::move(parent.key), std::move(value), parent.keyPosition);
+            expect_ = Expect::MemberSeparator;
+        }
+        path_.pop_back();
+        return true;
+    }
+
+    bool literal(Value value, std::string_view word)
+    {
+        const std::size_t start = tokenStart();
+        end_ = start + word.size();
+        Position position;
+        return beginValue(start, position) && endValue(std::move(value), position);
+    }
+
+    // The number's own text, for an exact round trip (the library gives integers without it).
+    bool readNumber(std::size_t start, Position position, std::string_view &text, double &value)
+    {
         const char *failure = nullptr;
         std::size_t failedAt = 0;
-        const std::size_t length = scanNumber(text_.substr(pos_), &failure, &failedAt);
-        if (length == 0) {
-            for (std::size_t i = 0; i < failedAt; ++i)
-                advance();
-            return expected(failure);
-        }
-        const std::string_view text = text_.substr(pos_, length);
-        double value = 0.0;
-        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (ec != std::errc() || ptr != text.data() + text.size())
-            return fail(ProblemCode::JsonNumberOutOfRange, printable(text), start);
-        for (std::size_t i = 0; i < length; ++i)
-            advance();
-        out = Value::numberWithText(value, std::string(text));
+        const std::size_t length = scanNumber(text_.substr(start), &failure, &failedAt);
+        if (length == 0)
+            return expected(start + failedAt, failure);
+        text = text_.substr(start, length);
+        if (!toDouble(text, value))
+            return fail(ProblemCode::JsonNumberOutOfRange, printable(text), position);
         return true;
     }
 
-    bool parseString(std::string &out)
+    bool number()
     {
-        const Position start = here();
-        advance(); // opening quote
-        while (true) {
-            if (atEnd())
-                return fail(ProblemCode::JsonSyntax,
-                            "expected '\"' to close the string that starts at line " + std::to_string(start.line)
-                                + ", column " + std::to_string(start.column) + ", found the end of the file",
-                            here());
-            const unsigned char c = peek();
-            if (c == '"') {
-                advance();
-                return true;
-            }
-            if (c < 0x20)
-                return fail(ProblemCode::JsonSyntax,
-                            "expected '\"' or more text in the string, found a control character "
-                            "(a line break or tab in a string must be written \\n or \\t)",
-                            here());
-            if (c == '\\') {
-                if (!parseEscape(out))
-                    return false;
-                continue;
-            }
-            if (c >= 0x80) {
-                const std::size_t n = sequenceLength(text_, pos_);
-                if (n == 0)
-                    return fail(ProblemCode::JsonSyntax, "expected UTF-8 text in the string, found bytes that are not UTF-8",
-                                here());
-                out.append(text_.substr(pos_, n));
-                for (std::size_t i = 0; i < n; ++i)
-                    advance();
-                continue;
-            }
-            out += char(c);
-            advance();
-        }
+        const std::size_t start = tokenStart();
+        Position position;
+        std::string_view text;
+        double value = 0.0;
+        if (!beginValue(start, position) || !readNumber(start, position, text, value))
+            return false;
+        end_ = start + text.size();
+        return endValue(Value::numberWithText(value, std::string(text)), position);
     }
 
-    bool parseHex4(char32_t &value)
+    bool open(Value container, Expect next)
+    {
+        const std::size_t start = tokenStart();
+        end_ = start + 1;
+        Position position;
+        if (!beginValue(start, position))
+            return false;
+        if (frames_.size() >= std::size_t(limits_.maximumDepth))
+            return fail(ProblemCode::JsonTooDeep, {}, position, {double(limits_.maximumDepth)});
+        frames_.push_back(Frame {std::move(container), position});
+        expect_ = next;
+        return true;
+    }
+
+    bool close()
+    {
+        end_ = tokenStart() + 1;
+        Frame frame = std::move(frames_.back());
+        frames_.pop_back();
+        return endValue(std::move(frame.value), frame.position);
+    }
+
+    // The library refused the text after the last event: one step of RFC 8259's grammar from
+    // there finds what was expected, what was found and where, in Furrow's words.
+    void diagnose()
+    {
+        std::size_t i = skipWhitespace(end_);
+        const char next = at(i);
+        switch (expect_) {
+        case Expect::End: expected(i, "the end of the file after the value"); break;
+        case Expect::Value: valueProblem(i); break;
+        case Expect::FirstItem:
+            if (next != ']') {
+                pushIndex();
+                valueProblem(i);
+            }
+            break;
+        case Expect::ItemSeparator:
+            if (next == ',') {
+                i = skipWhitespace(i + 1);
+                if (at(i) == ']')
+                    return (void)expected(i, "another value after ',' (JSON allows no trailing comma)");
+                pushIndex();
+                valueProblem(i);
+            } else if (next != ']') {
+                expected(i, "',' or ']' after an array item");
+            }
+            break;
+        case Expect::FirstKey:
+            if (next != '}')
+                keyProblem(i, "'\"' to start a key or '}'");
+            break;
+        case Expect::MemberSeparator:
+            if (next == ',') {
+                i = skipWhitespace(i + 1);
+                if (at(i) == '}')
+                    return (void)expected(i, "another key after ',' (JSON allows no trailing comma)");
+                keyProblem(i, "'\"' to start a key");
+            } else if (next != '}') {
+                expected(i, "',' or '}' after a value in an object");
+            }
+            break;
+        case Expect::Colon:
+            if (next != ':')
+                expected(i, "':' after the key");
+            else
+                valueProblem(skipWhitespace(i + 1));
+            break;
+        }
+        if (!problem_)
+            libraryProblem();
+    }
+
+    void valueProblem(std::size_t i)
+    {
+        if (++values_ > limits_.maximumValues)
+            return (void)fail(ProblemCode::JsonTooManyValues, {}, cursor_.at(i), {double(limits_.maximumValues)});
+        const char c = at(i);
+        if (c == '"')
+            return stringProblem(i);
+        for (const std::string_view word : {"true", "false", "null"})
+            if (c == word.front()) {
+                if (text_.substr(i, word.size()) != word)
+                    expected(i, std::string(word));
+                return;
+            }
+        if (c == '+' || c == '.')
+            return (void)expected(i, "a number starting with a digit or '-'");
+        if (c == '-' || isDigit(c)) {
+            std::string_view text;
+            double value = 0.0;
+            readNumber(i, cursor_.at(i), text, value);
+            return;
+        }
+        if (c != '{' && c != '[')
+            expected(i, "a value (an object, array, string, number, true, false or null)");
+    }
+
+    void keyProblem(std::size_t i, const char *what)
+    {
+        if (at(i) == '"')
+            stringProblem(i);
+        else
+            expected(i, what);
+    }
+
+    bool hex4(std::size_t i, char32_t &value)
     {
         value = 0;
-        for (int i = 0; i < 4; ++i) {
-            const unsigned char c = peek();
+        for (std::size_t k = i; k < i + 4; ++k) {
+            const char c = at(k);
             int digit = -1;
             if (isDigit(c))
                 digit = c - '0';
@@ -301,161 +482,94 @@ private:
             else if (c >= 'A' && c <= 'F')
                 digit = c - 'A' + 10;
             if (digit < 0)
-                return expected("four hexadecimal digits after \\u");
+                return expected(k, "four hexadecimal digits after \\u");
             value = value * 16 + char32_t(digit);
-            advance();
         }
         return true;
     }
 
-    bool parseEscape(std::string &out)
+    // The first fault of the string starting at text_[start] (the library's wording names
+    // no place inside the string).
+    void stringProblem(std::size_t start)
     {
-        const Position start = here();
-        advance(); // backslash
-        const unsigned char c = peek();
-        const char *simple = nullptr;
-        switch (c) {
-        case '"': simple = "\""; break;
-        case '\\': simple = "\\"; break;
-        case '/': simple = "/"; break;
-        case 'b': simple = "\b"; break;
-        case 'f': simple = "\f"; break;
-        case 'n': simple = "\n"; break;
-        case 'r': simple = "\r"; break;
-        case 't': simple = "\t"; break;
-        case 'u': break;
-        default:
-            return expected("an escape (\\\" \\\\ \\/ \\b \\f \\n \\r \\t or \\uXXXX) after the backslash");
-        }
-        advance();
-        if (simple) {
-            out += simple;
-            return true;
-        }
-        char32_t unit = 0;
-        if (!parseHex4(unit))
-            return false;
-        if (unit >= 0xDC00 && unit <= 0xDFFF)
-            return fail(ProblemCode::JsonSyntax, "expected a high surrogate (\\uD800 to \\uDBFF) before a low surrogate", start);
-        if (unit >= 0xD800 && unit <= 0xDBFF) {
-            if (text_.substr(pos_, 2) != "\\u")
-                return expected("a low surrogate (\\uDC00 to \\uDFFF) after the high surrogate");
-            advance();
-            advance();
-            char32_t low = 0;
-            if (!parseHex4(low))
-                return false;
-            if (low < 0xDC00 || low > 0xDFFF)
-                return fail(ProblemCode::JsonSyntax, "expected a low surrogate (\\uDC00 to \\uDFFF) after the high surrogate",
-                            start);
-            unit = 0x10000 + ((unit - 0xD800) << 10) + (low - 0xDC00);
-        }
-        appendUtf8(out, unit);
-        return true;
-    }
-
-    bool enter()
-    {
-        if (++depth_ > limits_.maximumDepth)
-            return fail(ProblemCode::JsonTooDeep, {}, here(), {double(limits_.maximumDepth)});
-        return true;
-    }
-
-    bool parseArray(Value &out)
-    {
-        if (!enter())
-            return false;
-        advance(); // [
-        out = Value::array();
-        skipWhitespace();
-        if (peek() == ']') {
-            advance();
-            --depth_;
-            return true;
-        }
-        for (std::size_t index = 0;; ++index) {
-            path_.push_back(std::to_string(index));
-            Value item;
-            if (!parseValue(item))
-                return false;
-            out.append(std::move(item));
-            path_.pop_back();
-            skipWhitespace();
-            if (peek() == ',') {
-                advance();
-                skipWhitespace();
-                if (peek() == ']')
-                    return expected("another value after ',' (JSON allows no trailing comma)");
+        for (std::size_t i = start + 1;;) {
+            if (i >= text_.size()) {
+                const Position opened = cursor_.at(start);
+                return (void)fail(ProblemCode::JsonSyntax,
+                                  "expected '\"' to close the string that starts at line " + std::to_string(opened.line)
+                                      + ", column " + std::to_string(opened.column) + ", found the end of the file",
+                                  cursor_.at(i));
+            }
+            const unsigned char c = text_[i];
+            if (c == '"')
+                return; // a whole string: the fault is not here
+            if (c < 0x20)
+                return (void)fail(ProblemCode::JsonSyntax,
+                                  "expected '\"' or more text in the string, found a control character "
+                                  "(a line break or tab in a string must be written \\n or \\t)",
+                                  cursor_.at(i));
+            if (c >= 0x80) {
+                const std::size_t n = sequenceLength(text_, i);
+                if (n == 0)
+                    return (void)fail(ProblemCode::JsonSyntax,
+                                      "expected UTF-8 text in the string, found bytes that are not UTF-8", cursor_.at(i));
+                i += n;
                 continue;
             }
-            if (peek() == ']') {
-                advance();
-                --depth_;
-                return true;
+            if (c != '\\') {
+                ++i;
+                continue;
             }
-            return expected("',' or ']' after an array item");
+            const std::size_t escape = i++;
+            if (at(i) != 'u') {
+                if (at(i) == '\0' || std::string_view("\"\\/bfnrt").find(at(i)) == std::string_view::npos)
+                    return (void)expected(i, "an escape (\\\" \\\\ \\/ \\b \\f \\n \\r \\t or \\uXXXX) after the backslash");
+                ++i;
+                continue;
+            }
+            char32_t unit = 0;
+            if (!hex4(i + 1, unit))
+                return;
+            i += 5;
+            if (unit >= 0xDC00 && unit <= 0xDFFF)
+                return (void)fail(ProblemCode::JsonSyntax,
+                                  "expected a high surrogate (\\uD800 to \\uDBFF) before a low surrogate", cursor_.at(escape));
+            if (unit >= 0xD800 && unit <= 0xDBFF) {
+                const std::string_view lowSurrogate = "a low surrogate (\\uDC00 to \\uDFFF) after the high surrogate";
+                if (text_.substr(i, 2) != "\\u")
+                    return (void)expected(i, std::string(lowSurrogate));
+                char32_t low = 0;
+                if (!hex4(i + 2, low))
+                    return;
+                i += 6;
+                if (low < 0xDC00 || low > 0xDFFF)
+                    return (void)fail(ProblemCode::JsonSyntax, "expected " + std::string(lowSurrogate), cursor_.at(escape));
+            }
         }
     }
 
-    bool parseObject(Value &out)
+    // Not reached while the library and RFC 8259 agree; if they ever do not, the text is
+    // still refused, at the place the library names.
+    void libraryProblem()
     {
-        if (!enter())
-            return false;
-        advance(); // {
-        out = Value::object();
-        std::unordered_set<std::string> keys;
-        skipWhitespace();
-        if (peek() == '}') {
-            advance();
-            --depth_;
-            return true;
-        }
-        while (true) {
-            if (peek() != '"')
-                return expected(keys.empty() ? "'\"' to start a key or '}'" : "'\"' to start a key");
-            const Position keyPosition = here();
-            std::string key;
-            if (!parseString(key))
-                return false;
-            path_.push_back(pointer(std::string(), key).substr(1));
-            if (!keys.insert(key).second)
-                return fail(ProblemCode::JsonDuplicateKey, {}, keyPosition, {}, key);
-            skipWhitespace();
-            if (peek() != ':')
-                return expected("':' after the key");
-            advance();
-            skipWhitespace();
-            Value value;
-            if (!parseValue(value))
-                return false;
-            out.insert(std::move(key), std::move(value), keyPosition);
-            path_.pop_back();
-            skipWhitespace();
-            if (peek() == ',') {
-                advance();
-                skipWhitespace();
-                if (peek() == '}')
-                    return expected("another key after ',' (JSON allows no trailing comma)");
-                continue;
-            }
-            if (peek() == '}') {
-                advance();
-                --depth_;
-                return true;
-            }
-            return expected("',' or '}' after a value in an object");
-        }
+        const std::size_t base = text_.substr(0, kByteOrderMark.size()) == kByteOrderMark ? kByteOrderMark.size() : 0;
+        const std::size_t offset = base + (libraryTaken_ > 0 ? libraryTaken_ - 1 : 0);
+        fail(ProblemCode::JsonSyntax, libraryMessage_.empty() ? "expected a JSON text" : libraryMessage_, cursor_.at(offset));
     }
 
     std::string_view text_;
     Limits limits_;
-    std::size_t pos_ {0};
-    int line_ {1};
-    int column_ {1};
-    int depth_ {0};
+    std::size_t taken_ {0};  ///< bytes the library has read
+    std::size_t end_ {0};    ///< where the last event's token ends
+    Cursor cursor_ {text_, 0};
+    Expect expect_ {Expect::Value};
     std::size_t values_ {0};
+    std::vector<Frame> frames_;
     std::vector<std::string> path_;
-    std::optional<Problem> error_;
+    Value root_;
+    std::optional<Problem> problem_;
+    std::size_t libraryTaken_ {0};
+    std::string libraryMessage_;
 };
 
 void appendEscaped(std::string &out, std::string_view text)
@@ -610,7 +724,7 @@ Value &Value::insert(std::string key, Value value, Position keyPosition)
     return members.back().value;
 }
 
-Expected<Value, Problem> parse(std::string_view text, const Limits &limits) { return Parser(text, limits).run(); }
+Expected<Value, Problem> parse(std::string_view text, const Limits &limits) { return Reader(text, limits).run(); }
 
 std::string write(const Value &value)
 {
@@ -635,8 +749,7 @@ std::optional<double> parseNumber(std::string_view text)
     if (text.empty() || scanNumber(text, &failure, &failedAt) != text.size())
         return std::nullopt;
     double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size())
+    if (!toDouble(text, value))
         return std::nullopt;
     return value;
 }

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-// A small JSON (RFC 8259) reader and writer for Furrow's own files and GeoJSON. Every value
-// remembers the line and column where it starts, so that a problem found later (a wrong
-// type, a field vertex that repeats) can name the place in the file.
+// JSON (RFC 8259) values for Furrow's own files and GeoJSON, read with nlohmann/json's SAX
+// parser and written by Furrow's own writer. Every value remembers the line and column where
+// it starts, so that a problem found later (a wrong type, a field vertex that repeats) can
+// name the place in the file; nlohmann/json stays an implementation detail of json.cpp.
 
 #include "model/problem.h"
 #include "util/expected.h"

@@ -4,7 +4,9 @@
 #include <QtTest>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <locale>
 #include <random>
 
@@ -41,6 +43,9 @@ private slots:
     void writerIgnoresTheGlobalLocale();
     void writerEscapesAndRepairsText();
     void pointersEscapeKeys();
+    void bytesTheLibraryWouldStopAtAreRefused_data();
+    void bytesTheLibraryWouldStopAtAreRefused();
+    void numbersKeepTheTextTheyWereWrittenIn();
 };
 
 void TestJson::valuesAndPositions()
@@ -318,6 +323,61 @@ void TestJson::pointersEscapeKeys()
     QCOMPARE(json::pointer("/machine", "a/b~c"), std::string("/machine/a~1b~0c"));
     QCOMPARE(json::pointer("/field/boundary", std::size_t(3)), std::string("/field/boundary/3"));
     QCOMPARE(json::printable("ab\x01\xFF" "cdef", 4), std::string("ab\xEF\xBF\xBD\xEF\xBF\xBD\xE2\x80\xA6"));
+}
+
+void TestJson::bytesTheLibraryWouldStopAtAreRefused_data()
+{
+    // nlohmann/json ends a text at a NUL byte, skips a byte order mark at the start and reads
+    // "01" as two numbers; RFC 8259 allows none of these.
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<int>("column");
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("detail");
+    QTest::newRow("NUL after the value") << QByteArray("[1]\0[2]", 7) << 4 << ""
+                                         << "expected the end of the file after the value, found a control character";
+    QTest::newRow("NUL between items") << QByteArray("[1\0]", 4) << 3 << "" << "',' or ']' after an array item";
+    QTest::newRow("NUL in a string") << QByteArray("[\"a\0b\"]", 7) << 4 << "/0" << "found a control character";
+    QTest::newRow("NUL in a key") << QByteArray("{\"a\0\": 1}", 9) << 4 << "" << "found a control character";
+    QTest::newRow("two byte order marks") << QByteArray("\xEF\xBB\xBF\xEF\xBB\xBF[]") << 1 << ""
+                                          << "expected a value (an object, array, string, number, true, false or null), "
+                                             "found a non-ASCII character";
+    QTest::newRow("leading zero in an array") << QByteArray("[1, 01]") << 6 << "/1" << "a number without leading zeros";
+    QTest::newRow("leading zero at the top") << QByteArray("-00") << 3 << "" << "a number without leading zeros";
+}
+
+void TestJson::bytesTheLibraryWouldStopAtAreRefused()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(int, column);
+    QFETCH(QString, path);
+    QFETCH(QString, detail);
+    const auto parsed = json::parse(std::string_view(json.constData(), std::size_t(json.size())));
+    QVERIFY(!parsed.ok());
+    QCOMPARE(parsed.error().code, ProblemCode::JsonSyntax);
+    QCOMPARE(parsed.error().line, 1);
+    QCOMPARE(parsed.error().column, column);
+    QCOMPARE(QString::fromStdString(parsed.error().jsonPath), path);
+    QVERIFY2(QString::fromStdString(parsed.error().detail).contains(detail), parsed.error().detail.c_str());
+}
+
+void TestJson::numbersKeepTheTextTheyWereWrittenIn()
+{
+    // The library hands integers over as int64/uint64 without their text; the file's own
+    // text must survive, "-0" and integers beyond 64 bits included.
+    const std::string text = "[-0, 175, 18446744073709551616, -9223372036854775809, 1.50, 2E+1, 4.9e-324]";
+    const auto parsed = json::parse(text);
+    QVERIFY(parsed.ok());
+    const auto &items = parsed.value().items();
+    const std::vector<std::string> written {"-0", "175", "18446744073709551616", "-9223372036854775809", "1.50", "2E+1",
+                                            "4.9e-324"};
+    QCOMPARE(items.size(), written.size());
+    for (std::size_t i = 0; i < items.size(); ++i)
+        QCOMPARE(items[i].numberText(), written[i]);
+    QVERIFY(std::signbit(items[0].number()));
+    QCOMPARE(items[2].number(), 18446744073709551616.0);
+    QCOMPARE(items[6].number(), std::numeric_limits<double>::denorm_min());
+    QCOMPARE(items[5].position().column, 61);
+    QCOMPARE(json::write(parsed.value()), text + "\n");
 }
 
 QTEST_GUILESS_MAIN(TestJson)
