@@ -75,51 +75,44 @@ void ProjectDocument::push(std::unique_ptr<ProjectEditCommand> command)
     undoStack_->push(command.release()); // the stack owns its commands
 }
 
+void ProjectDocument::edit(ProjectEditCommand::Change after, const QString &text, const QString &mergeKey)
+{
+    // Before: the same parts as the project has them now.
+    ProjectEditCommand::Change before;
+    if (after.field)
+        before.field = project_.field;
+    if (after.machine)
+        before.machine = project_.machine;
+    if (after.settings)
+        before.settings = project_.settings;
+    if (after.name)
+        before.name = project_.name;
+    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+}
+
 void ProjectDocument::editField(Field field, const QString &text, const QString &mergeKey)
 {
-    ProjectEditCommand::Change before;
-    ProjectEditCommand::Change after;
-    before.field = project_.field;
-    after.field = std::move(field);
-    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+    edit({.field = std::move(field)}, text, mergeKey);
 }
 
 void ProjectDocument::editMachine(Machine machine, const QString &text, const QString &mergeKey)
 {
-    ProjectEditCommand::Change before;
-    ProjectEditCommand::Change after;
-    before.machine = project_.machine;
-    after.machine = std::move(machine);
-    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+    edit({.machine = std::move(machine)}, text, mergeKey);
 }
 
 void ProjectDocument::editSettings(PlanSettings settings, const QString &text, const QString &mergeKey)
 {
-    ProjectEditCommand::Change before;
-    ProjectEditCommand::Change after;
-    before.settings = project_.settings;
-    after.settings = std::move(settings);
-    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+    edit({.settings = std::move(settings)}, text, mergeKey);
 }
 
 void ProjectDocument::editMachineAndSettings(Machine machine, PlanSettings settings, const QString &text)
 {
-    ProjectEditCommand::Change before;
-    ProjectEditCommand::Change after;
-    before.machine = project_.machine;
-    before.settings = project_.settings;
-    after.machine = std::move(machine);
-    after.settings = std::move(settings);
-    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, QString(), editSession_));
+    edit({.machine = std::move(machine), .settings = std::move(settings)}, text, QString());
 }
 
 void ProjectDocument::editName(const QString &name, const QString &text, const QString &mergeKey)
 {
-    ProjectEditCommand::Change before;
-    ProjectEditCommand::Change after;
-    before.name = project_.name;
-    after.name = name.toStdString();
-    push(std::make_unique<ProjectEditCommand>(this, std::move(before), std::move(after), text, mergeKey, editSession_));
+    edit({.name = name.toStdString()}, text, mergeKey);
 }
 
 void ProjectDocument::markSaved()

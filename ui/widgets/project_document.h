@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "commands/project_commands.h"
 #include "model/project.h"
 #include "planning/plan.h"
 
@@ -14,7 +15,6 @@ class QUndoStack;
 namespace furrow {
 
 class PlanRunner;
-class ProjectEditCommand;
 
 /// The open project: owns the Field, Machine and PlanSettings and announces every change.
 ///
@@ -105,6 +105,7 @@ signals:
 private:
     void replan();
     void push(std::unique_ptr<ProjectEditCommand> command);
+    void edit(ProjectEditCommand::Change after, const QString &text, const QString &mergeKey);
 
     PlanRunner *planner_;
     QUndoStack *undoStack_;
