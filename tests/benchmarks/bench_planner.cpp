@@ -2,7 +2,7 @@
 // Planner speed (Google Benchmark; not a test). The field: the 99.3 ha pentagon
 // (0,0) (1000,0) (1140,590) (500,1090) (-140,590), 3 m implement and spacing, R 5 m, return
 // method, 12 m headland.
-#include "model/presets.h"
+#include "pentagon.h"
 #include "planning/direction_search.h"
 #include "planning/planner.h"
 
@@ -12,39 +12,14 @@
 #include <cmath>
 
 using namespace furrow;
+using bench::pentagon;
 
 namespace {
 
-Field pentagon(double scale = 1.0)
-{
-    Field field;
-    field.name = "pentagon";
-    for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
-        field.boundary.push_back(p * scale);
-    return field;
-}
-
-Machine machine()
-{
-    Machine m = shiehPreset().machine;
-    m.implementWidth = 3.0;
-    m.passSpacing = 3.0;
-    m.turningRadius = 5.0;
-    return m;
-}
-
-PlanSettings settings(DrivingDirection::Mode mode)
-{
-    PlanSettings s;
-    s.method = Method::Return;
-    s.headlandWidth = 12.0;
-    s.direction.mode = mode;
-    return s;
-}
 
 void run(benchmark::State &state, const Field &field, const PlanSettings &s, bool coverage)
 {
-    const Machine m = machine();
+    const Machine m = bench::pentagonMachine();
     std::size_t pieces = 0;
     int passes = 0;
     for (auto _ : state) {
@@ -64,14 +39,14 @@ void run(benchmark::State &state, const Field &field, const PlanSettings &s, boo
 // The whole plan with its geometry (every piece of the path, every turn, the statistics).
 void BM_PentagonPlan(benchmark::State &state)
 {
-    run(state, pentagon(), settings(DrivingDirection::Mode::GuidingEdge), false);
+    run(state, pentagon(), bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge), false);
 }
 BENCHMARK(BM_PentagonPlan)->Unit(benchmark::kMillisecond);
 
 // The same with the worked, double-worked and unworked areas (union of every footprint).
 void BM_PentagonPlanWithCoverage(benchmark::State &state)
 {
-    run(state, pentagon(), settings(DrivingDirection::Mode::GuidingEdge), true);
+    run(state, pentagon(), bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge), true);
 }
 BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
 
@@ -82,7 +57,7 @@ BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
 void BM_PentagonAutoDirection(benchmark::State &state)
 {
     using Clock = std::chrono::steady_clock;
-    const Machine m = machine();
+    const Machine m = bench::pentagonMachine();
     const Field field = pentagon();
     planning::DirectionSearchStats stats;
     double searchSeconds = 0.0, planSeconds = 0.0;
@@ -91,7 +66,7 @@ void BM_PentagonAutoDirection(benchmark::State &state)
         PlanOptions options {false};
         options.directionStats = &stats;
         const auto start = Clock::now();
-        auto plan = planField(field, m, settings(DrivingDirection::Mode::Auto), options);
+        auto plan = planField(field, m, bench::pentagonSettings(DrivingDirection::Mode::Auto), options);
         const auto searched = Clock::now();
         if (!plan.ok()) {
             state.SkipWithError("planning failed");
@@ -100,7 +75,7 @@ void BM_PentagonAutoDirection(benchmark::State &state)
         benchmark::DoNotOptimize(plan);
         state.PauseTiming();
         const auto one = Clock::now();
-        auto single = planField(field, m, settings(DrivingDirection::Mode::GuidingEdge), PlanOptions {false});
+        auto single = planField(field, m, bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge), PlanOptions {false});
         planSeconds += std::chrono::duration<double>(Clock::now() - one).count();
         benchmark::DoNotOptimize(single);
         state.ResumeTiming();
@@ -116,7 +91,7 @@ BENCHMARK(BM_PentagonAutoDirection)->Unit(benchmark::kMillisecond);
 // The same with every direction planned (the search before the bound; what it must match).
 void BM_PentagonAutoDirectionExhaustive(benchmark::State &state)
 {
-    const Machine m = machine();
+    const Machine m = bench::pentagonMachine();
     const Field field = pentagon();
     planning::DirectionSearchStats stats;
     for (auto _ : state) {
@@ -124,7 +99,7 @@ void BM_PentagonAutoDirectionExhaustive(benchmark::State &state)
         PlanOptions options {false};
         options.exhaustiveDirectionSearch = true;
         options.directionStats = &stats;
-        auto plan = planField(field, m, settings(DrivingDirection::Mode::Auto), options);
+        auto plan = planField(field, m, bench::pentagonSettings(DrivingDirection::Mode::Auto), options);
         benchmark::DoNotOptimize(plan);
     }
     state.counters["full_plans"] = stats.fullPlans;
@@ -136,7 +111,7 @@ void BM_PlanBySize(benchmark::State &state)
 {
     const double hectares = double(state.range(0));
     const double scale = std::sqrt(hectares / 99.3);
-    run(state, pentagon(scale), settings(DrivingDirection::Mode::GuidingEdge), false);
+    run(state, pentagon(scale), bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge), false);
     state.counters["ha"] = hectares;
 }
 BENCHMARK(BM_PlanBySize)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);

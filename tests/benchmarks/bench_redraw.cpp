@@ -4,7 +4,7 @@
 // the window's options, then the path view's drawing (PlanDrawing, PathOverlay with pass
 // numbers and arrows) painted by FieldPainter into a 1600 x 1000 image. The goal is under
 // 30 ms a move, so that a drag follows the mouse.
-#include "model/presets.h"
+#include "pentagon.h"
 #include "planning/planner.h"
 #include "widgets/field_painter.h"
 #include "widgets/path_overlay.h"
@@ -19,6 +19,7 @@
 #include <memory>
 
 using namespace furrow;
+using bench::pentagon;
 
 namespace {
 
@@ -26,30 +27,6 @@ constexpr int kImageWidth = 1600;  // [px]
 constexpr int kImageHeight = 1000; // [px]
 constexpr double kMove = 0.5;      // [m] the corner moves this far and back, alternately
 
-Field pentagon()
-{
-    Field field;
-    field.name = "pentagon";
-    field.boundary = {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}};
-    return field;
-}
-
-Machine machine()
-{
-    Machine m = shiehPreset().machine;
-    m.implementWidth = 3.0;
-    m.passSpacing = 3.0;
-    m.turningRadius = 5.0;
-    return m;
-}
-
-PlanSettings settings()
-{
-    PlanSettings s;
-    s.method = Method::Return;
-    s.headlandWidth = 12.0;
-    return s;
-}
 
 // Corner 3 moved alternately out and back, so that every iteration plans a new field.
 Field moved(int iteration)
@@ -61,7 +38,7 @@ Field moved(int iteration)
 
 std::shared_ptr<const Plan> plan(const Field &field, benchmark::State &state)
 {
-    auto result = planField(field, machine(), settings());
+    auto result = planField(field, bench::pentagonMachine(), bench::pentagonSettings());
     if (!result.ok()) {
         state.SkipWithError("planning failed");
         return nullptr;
