@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -66,8 +67,8 @@ enum class ProblemCode {
     TurnWrongFamily,          ///< a builder was asked for a turn it does not build; subject: its family ("corner")
     AngleOutOfRange,          ///< subject: the angle ("alpha_deg"); values[0]: angle [deg], values[1]: largest size [deg], values[2]: 1 if that size is allowed
     // Planning (core/planning)
-    PlanHeadlandTooWide,      ///< subject: "headland_width_m" or "band_width_m"; values[0]: width [m]
-    PlanTurnDoesNotFit,       ///< index: pass (0-based); values[0]: headland [m]; detail: the turns tried
+    PlanHeadlandTooWide,      ///< subject: "headland_width_m" or "band_width_m"; values[0]: width [m]; values[kLeastHeadlandValue], if present: the least headland that fits [m] (return method, headland fixed)
+    PlanTurnDoesNotFit,       ///< index: pass (0-based); values[0]: headland [m]; values[kLeastHeadlandValue], if present: the least headland that fits [m] (headland fixed); detail: the turns tried
     PlanRestrictedTurnReplaced, ///< warning; index: pass or corner; detail: "restricted,used"
     PlanTransitionLeavesField,///< no move between two parts of the plan stays inside; index: loop or -1
     PlanNoAutoHeadland,       ///< values[0]: the widest headland tried [m]
@@ -75,6 +76,10 @@ enum class ProblemCode {
     PlanConnectorUsed,        ///< warning: no turn fits the headland at some pass ends; values[0]: headland [m]
     PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
 };
+
+/// Where PlanTurnDoesNotFit and PlanHeadlandTooWide keep the least headland that fits the
+/// plan (the automatic headland's answer), when the user fixed one that does not: values[1].
+inline constexpr std::size_t kLeastHeadlandValue = 1;
 
 enum class Severity { Error, Warning };
 

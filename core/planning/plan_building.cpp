@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planning/plan_building.h"
 
+#include "planning/planner.h"
 #include "turns/corner_turns.h"
 #include "turns/pass_end_turns.h"
 #include "turns/trailed_turns.h"
@@ -122,6 +123,29 @@ bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin
     if (ctx.field.insideMargin(at.apply(circle.centre)) >= circle.radius + margin)
         return true;
     return fitsInside(ctx, placed(turn.pieces, at), margin);
+}
+
+void addLeastHeadland(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings)
+{
+    if (settings.method != Method::Return || !settings.headlandWidth)
+        return;
+    const auto refusal = std::find_if(problems.begin(), problems.end(), [](const Problem &p) {
+        return p.code == ProblemCode::PlanTurnDoesNotFit || p.code == ProblemCode::PlanHeadlandTooWide;
+    });
+    if (refusal == problems.end())
+        return;
+    // The planner's own answer, not a guess from the turns' depths: the automatic headland
+    // grows k·B until every pass end and corner has its turn.
+    PlanSettings automatic = settings;
+    automatic.headlandWidth.reset();
+    PlanOptions quick;
+    quick.coverage = false;
+    quick.explain = false;
+    const auto plan = planField(field, machine, automatic, quick);
+    if (!plan.ok())
+        return;
+    refusal->values.resize(kLeastHeadlandValue, *settings.headlandWidth);
+    refusal->values.push_back(plan.value().headlandWidth);
 }
 
 } // namespace furrow::planning

@@ -5,6 +5,7 @@
 // whether a turn stays inside the field.
 
 #include "geometry/convex_polygon.h"
+#include "model/field.h"
 #include "model/machine.h"
 #include "model/plan_settings.h"
 #include "planning/plan.h"
@@ -158,5 +159,10 @@ Assembler reversedInTime(const Assembler &path);
 bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double margin);
 /// Whether a turn placed there stays `margin` inside the field.
 bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin);
+
+/// Where the return method's headland fixed by the user is refused (PlanTurnDoesNotFit,
+/// PlanHeadlandTooWide), the least headland k·B that gives a plan, found by the automatic
+/// headland's own search, as that problem's values[1]; nothing is added if none does.
+void addLeastHeadland(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings);
 
 } // namespace furrow::planning

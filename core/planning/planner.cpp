@@ -1025,6 +1025,8 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         p.values = {headlands.back()};
         lastProblems.push_back(p);
     }
+    // A headland the user fixed and that is refused: which one would do.
+    addLeastHeadland(lastProblems, field, machine, settings);
     return lastProblems;
 }
 

@@ -228,9 +228,18 @@ QString ProblemText::message(const Problem &p)
         return tr("The %1 is %2; its size must be more than 0° and less than %3.")
             .arg(what, valueWithUnit("_deg", valueAt(p, 0)), valueWithUnit("_deg", valueAt(p, 1)));
     case ProblemCode::PlanHeadlandTooWide:
+        if (p.values.size() > kLeastHeadlandValue)
+            return tr("A %1 of %2 leaves nothing of the field to work with passes; the least headland that fits is %3.")
+                .arg(what, valueWithUnit("_m", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, kLeastHeadlandValue)));
         return tr("A %1 of %2 leaves nothing of the field to work with passes.")
             .arg(what, valueWithUnit("_m", valueAt(p, 0)));
     case ProblemCode::PlanTurnDoesNotFit:
+        if (p.values.size() > kLeastHeadlandValue)
+            return tr("No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits "
+                      "is %4.")
+                .arg(valueWithUnit("_m", valueAt(p, 0)))
+                .arg(p.index + 1)
+                .arg(detail, valueWithUnit("_m", valueAt(p, kLeastHeadlandValue)));
         return tr("No turn fits in the %1 headland at the end of pass %2 (tried: %3); make the headland wider.")
             .arg(valueWithUnit("_m", valueAt(p, 0)))
             .arg(p.index + 1)

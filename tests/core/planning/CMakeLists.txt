@@ -6,3 +6,4 @@ furrow_add_test(test_direction_search SOURCES test_direction_search.cpp random_f
 furrow_add_test(test_zones SOURCES test_zones.cpp)
 furrow_add_test(test_trailed_planning SOURCES test_trailed_planning.cpp)
 furrow_add_test(test_scenarios SOURCES test_scenarios.cpp)
+furrow_add_test(test_least_headland SOURCES test_least_headland.cpp LIBRARIES furrow_text)
