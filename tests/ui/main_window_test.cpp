@@ -4,6 +4,7 @@
 // stays; the status bar shows the cursor in metres; the window remembers its size.
 #include "io/field_import.h"
 #include "io/project_file.h"
+#include "planning/planner.h"
 #include "preferences/preferences.h"
 #include "model/field.h"
 #include "text/problem_text.h"
@@ -95,6 +96,7 @@ private slots:
     void snappingFollowsMenuAndPreferences();
     void unplannableFieldIsNamedInStatusBar();
     void pathViewTogglesAndExports();
+    void offersTheLeastHeadlandThatFits();
 };
 
 void MainWindowTest::initTestCase()
@@ -749,6 +751,42 @@ void MainWindowTest::pathViewTogglesAndExports()
     auto *box = window.findChild<QMessageBox *>(QStringLiteral("exportProblemBox"));
     QVERIFY(box);
     box->close();
+}
+
+void MainWindowTest::offersTheLeastHeadlandThatFits()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto *button = window.findChild<QPushButton *>(QStringLiteral("leastHeadlandButton"));
+    QVERIFY(button);
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(button->isHidden());
+    // Return method with a 3 m headland and R 4 m: no turn fits; the planner knows the least.
+    Machine machine = window.document()->machine();
+    machine.turningRadius = 4.0;
+    PlanSettings settings = window.document()->settings();
+    settings.method = Method::Return;
+    settings.headlandWidth = 3.0;
+    settings.policy = TurnPolicy::Fastest;
+    window.document()->editMachineAndSettings(machine, settings, QStringLiteral("Narrow headland"));
+    auto expected = planField(window.document()->field(), machine, settings);
+    QVERIFY(!expected.ok());
+    double least = 0.0;
+    for (const Problem &problem : expected.error())
+        if (problem.values.size() > kLeastHeadlandValue)
+            least = problem.values[kLeastHeadlandValue];
+    QVERIFY(least > 3.0);
+    QTRY_VERIFY(button->isVisible());
+    QVERIFY2(button->text().contains(QLocale().toString(least, 'g', 4)), qPrintable(button->text()));
+    button->click();
+    QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), least);
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(button->isHidden());
+    // One step: undo brings the narrow headland back.
+    window.document()->undoStack()->undo();
+    QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), 3.0);
 }
 
 QTEST_MAIN(MainWindowTest)

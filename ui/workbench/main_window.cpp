@@ -32,6 +32,7 @@
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -133,6 +134,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(document_, &ProjectDocument::planStarted, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planReady, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
+    connect(document_, &ProjectDocument::planStarted, this, &MainWindow::offerLeastHeadland);
+    connect(document_, &ProjectDocument::planFailed, this, &MainWindow::offerLeastHeadland);
     connect(preferences_, &PreferencesStore::changed, this, &MainWindow::applyPreferences);
     applyPreferences(preferences_->preferences());
     updateTitle();
@@ -425,6 +428,18 @@ void MainWindow::createStatusBar()
     // Wide enough for "x −12 345.678 m, y −12 345.678 m" so the bar does not jump.
     cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(
         tr("x %1 m, y %2 m").arg(QStringLiteral("-00000.000"), QStringLiteral("-00000.000"))));
+    // When a fixed headland is too narrow, the planner says the least that fits: one click
+    // applies it (one undo step).
+    leastHeadlandButton_ = new QPushButton(this);
+    leastHeadlandButton_->setObjectName(QStringLiteral("leastHeadlandButton"));
+    leastHeadlandButton_->setVisible(false);
+    connect(leastHeadlandButton_, &QPushButton::clicked, this, [this] {
+        PlanSettings settings = document_->settings();
+        settings.headlandWidth = leastHeadland_;
+        document_->editSettings(settings, tr("Use the least headland that fits"));
+    });
+    statusBar()->addPermanentWidget(leastHeadlandButton_);
+
     fieldProblemLabel_ = new QLabel(this);
     fieldProblemLabel_->setObjectName(QStringLiteral("fieldProblem"));
     fieldProblemLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
@@ -878,6 +893,25 @@ void MainWindow::showPlanStatus()
                                  kStatusMessageTimeout);
     else
         statusBar()->clearMessage();
+}
+
+void MainWindow::offerLeastHeadland()
+{
+    leastHeadland_ = 0.0;
+    if (!document_->isPlanning() && document_->settings().headlandWidth)
+        for (const Problem &problem : document_->planProblems())
+            if ((problem.code == ProblemCode::PlanTurnDoesNotFit || problem.code == ProblemCode::PlanHeadlandTooWide)
+                && problem.values.size() > kLeastHeadlandValue) {
+                leastHeadland_ = problem.values[kLeastHeadlandValue];
+                break;
+            }
+    leastHeadlandButton_->setVisible(leastHeadland_ > 0.0);
+    if (leastHeadland_ > 0.0) {
+        const QString text = tr("Use a %1 m headland").arg(QLocale().toString(leastHeadland_, 'g', 4));
+        leastHeadlandButton_->setText(text);
+        leastHeadlandButton_->setAccessibleName(text);
+        leastHeadlandButton_->setStatusTip(tr("The least headland in which every turn fits, as the planner found it"));
+    }
 }
 
 void MainWindow::updateTitle()

@@ -12,6 +12,7 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QPushButton;
 class QToolBar;
 class QUndoView;
 
@@ -113,6 +114,7 @@ private:
 
     void applyPreferences(const Preferences &preferences);
     void chooseAndExportView(bool svg);
+    void offerLeastHeadland();
 
     ProjectDocument *document_;
     PreferencesStore *preferences_;
@@ -135,6 +137,8 @@ private:
     QAction *exportPngAction_ {nullptr};
     QAction *exportSvgAction_ {nullptr};
     PlaybackBar *playbackBar_ {nullptr};
+    QPushButton *leastHeadlandButton_ {nullptr};
+    double leastHeadland_ {0.0}; // [m] offered by leastHeadlandButton_; 0 when none
     QDockWidget *setupDock_ {nullptr};
     QDockWidget *chartsDock_ {nullptr};
     QDockWidget *statisticsDock_ {nullptr};
