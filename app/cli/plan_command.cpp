@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// furrow-cli plan: plans a field and prints its figures or writes its path. Argument
-// parsing and output only; the plan comes from core/planning.
+// furrow-cli plan: plans a field and prints its figures or writes its path and the report's
+// CSVs. Argument parsing and output only; the plan comes from core/planning.
 #include "cli_common.h"
 
 #include "io/field_import.h"
+#include "io/file_access.h"
 #include "io/plan_export.h"
 #include "io/project_file.h"
+#include "io/report_csv.h"
 #include "model/names.h"
 #include "model/presets.h"
 #include "planning/planner.h"
@@ -15,7 +17,6 @@
 #include <QStringList>
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace furrow::cli {
@@ -49,12 +50,18 @@ void printHelp()
         "                             (default yes; the shieh1993 preset: no, as Table 1)\n"
         "  --summary json             print the plan's figures as one JSON object\n"
         "  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece\n"
+        "  --summary-csv FILE         write the summary as CSV: a name column, the keys of\n"
+        "                             --summary json, the turn counts as turns_<name>\n"
+        "  --pass-csv FILE            write one row per pass: its length, and at each end\n"
+        "                             the headland angle and the turn with its length, time\n"
+        "                             and reason (CSV files: RFC 4180, CRLF, C locale)\n"
         "  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,\n"
         "    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,\n"
         "    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,\n"
         "    --implement-offset M, --hitch mounted|trailed\n"
         "\n"
-        "Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.\n");
+        "Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that\n"
+        "cannot be written, or no plan possible.\n");
     std::fputs(help.toUtf8().constData(), stdout);
 }
 
@@ -79,12 +86,10 @@ std::optional<double> widthOption(const Arguments &args, const std::string &opti
                                .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
 }
 
-bool writeFile(const std::string &path, const std::string &text)
+// Each file replaced whole or not at all; a path that cannot be written is the input's fault.
+bool writeOutput(const std::string &path, const std::string &text)
 {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    return bool(out);
+    return !printProblems(writeFileAtomically(path, text), path);
 }
 
 } // namespace
@@ -93,7 +98,8 @@ int runPlan(const std::vector<std::string> &argv)
 {
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
-                          "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--cover-remainder"})
+                          "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
+                          "--pass-csv", "--cover-remainder"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -183,14 +189,20 @@ int runPlan(const std::vector<std::string> &argv)
         return kExitBadInput;
     }
     printProblems(plan.value().warnings);
-    if (const auto file = args.value("--path-csv")) {
-        if (!writeFile(*file, pathCsv(plan.value()))) {
-            std::fprintf(stderr, "%s\n",
-                         utf8(FurrowCli::tr("furrow-cli: cannot write %1").arg(QString::fromStdString(*file))).c_str());
-            return kExitFailure;
-        }
+    if (const auto file = args.value("--path-csv"); file && !writeOutput(*file, pathCsv(plan.value())))
+        return kExitBadInput;
+    if (const auto file = args.value("--summary-csv")) {
+        // The row is named as the window names the project; a bare field file by its stem.
+        std::string name = !project.name.empty() ? project.name : project.field.name;
+        if (name.empty() && args.value("--field"))
+            name = fileStem(*args.value("--field"));
+        if (!writeOutput(*file, summaryCsv({{name, planFigures(plan.value()), std::string()}})))
+            return kExitBadInput;
     }
-    if (args.value("--summary") || !args.value("--path-csv"))
+    if (const auto file = args.value("--pass-csv"); file && !writeOutput(*file, passTableCsv(plan.value())))
+        return kExitBadInput;
+    const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv");
+    if (args.value("--summary") || !writesFiles)
         std::fputs(planSummaryJson(plan.value()).c_str(), stdout);
     return kExitOk;
 }

@@ -31,32 +31,49 @@ double degreesIn0To360(double radiansValue)
 
 } // namespace
 
+PlanFigures planFigures(const Plan &plan) { return {plan.statistics, plan.direction, plan.headlandWidth}; }
+
+std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
+{
+    const PlanStatistics &s = figures.statistics;
+    return {
+        {"field_area_m2", s.fieldArea},
+        {"passes", s.passes},
+        {"loops", s.loops},
+        {"net_length_m", s.netLength},
+        {"turning_length_m", s.turningLength},
+        {"net_time_s", s.netTime},
+        {"turning_time_s", s.turningTime},
+        {"total_time_s", s.totalTime},
+        {"reverse_length_m", s.reverseLength},
+        {"gear_shifts", s.gearShifts},
+        {"turns", s.turns},
+        {"worked_area_m2", s.workedArea},
+        {"coverage_ratio", s.coverageRatio},
+        {"double_worked_area_m2", s.doubleWorkedArea},
+        {"efficiency", s.efficiency},
+        {"direction_deg", degrees(figures.direction)},
+        {"headland_m", figures.headlandWidth},
+        {"unworked_area_m2", s.unworkedArea},
+        {"unworked_explained_m2", s.unworkedExplained},
+    };
+}
+
 std::string planSummaryJson(const Plan &plan)
 {
-    const PlanStatistics &s = plan.statistics;
     json::Value root = json::Value::object();
-    root.insert("field_area_m2", json::Value(s.fieldArea));
-    root.insert("passes", json::Value(s.passes));
-    root.insert("loops", json::Value(s.loops));
-    root.insert("net_length_m", json::Value(s.netLength));
-    root.insert("turning_length_m", json::Value(s.turningLength));
-    root.insert("net_time_s", json::Value(s.netTime));
-    root.insert("turning_time_s", json::Value(s.turningTime));
-    root.insert("total_time_s", json::Value(s.totalTime));
-    root.insert("reverse_length_m", json::Value(s.reverseLength));
-    root.insert("gear_shifts", json::Value(s.gearShifts));
-    json::Value turns = json::Value::object();
-    for (const auto &[turnName, count] : s.turns)
-        turns.insert(turnName, json::Value(count));
-    root.insert("turns", std::move(turns));
-    root.insert("worked_area_m2", json::Value(s.workedArea));
-    root.insert("coverage_ratio", json::Value(s.coverageRatio));
-    root.insert("double_worked_area_m2", json::Value(s.doubleWorkedArea));
-    root.insert("efficiency", json::Value(s.efficiency));
-    root.insert("direction_deg", json::Value(degrees(plan.direction)));
-    root.insert("headland_m", json::Value(plan.headlandWidth));
-    root.insert("unworked_area_m2", json::Value(s.unworkedArea));
-    root.insert("unworked_explained_m2", json::Value(s.unworkedExplained));
+    for (const SummaryEntry &entry : summaryEntries(planFigures(plan))) {
+        if (const int *count = std::get_if<int>(&entry.value)) {
+            root.insert(entry.key, json::Value(*count));
+        } else if (const double *number = std::get_if<double>(&entry.value)) {
+            root.insert(entry.key, json::Value(*number));
+        } else {
+            json::Value turns = json::Value::object();
+            for (const auto &[turnName, count] : std::get<std::map<std::string, int>>(entry.value))
+                turns.insert(turnName, json::Value(count));
+            root.insert(entry.key, std::move(turns));
+        }
+    }
     return json::write(root);
 }
 

@@ -3,15 +3,39 @@
 
 #include "planning/plan.h"
 
+#include <map>
 #include <string>
+#include <variant>
+#include <vector>
 
 namespace furrow {
+
+/// What the summary says of a plan: its figures, the passes' direction and the headland.
+/// Apart from the Plan so that a scenario comparison can keep these without the path.
+struct PlanFigures {
+    PlanStatistics statistics;
+    double direction {0.0};     // [rad] of the working passes
+    double headlandWidth {0.0}; // [m] headland (return) or band (continuous), 0 if none
+};
+
+PlanFigures planFigures(const Plan &plan);
+
+/// One key of the summary and its value: a count, a number in SI units, or the turn counts
+/// (turn name -> count) under "turns".
+struct SummaryEntry {
+    std::string key;
+    std::variant<int, double, std::map<std::string, int>> value;
+};
+
+/// The summary's keys and values in the order `--summary json` writes them; the JSON and
+/// the summary CSV (io/report_csv.h) are both written from this one list.
+std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures);
 
 /// The plan's figures as one JSON object (C locale), with the keys of `furrow-cli plan
 /// --summary json`: field_area_m2, passes, loops, net_length_m, turning_length_m,
 /// net_time_s, turning_time_s, total_time_s, reverse_length_m, gear_shifts, turns,
 /// worked_area_m2, coverage_ratio, double_worked_area_m2, efficiency, direction_deg,
-/// headland_m.
+/// headland_m, unworked_area_m2, unworked_explained_m2 (summaryEntries()).
 std::string planSummaryJson(const Plan &plan);
 
 /// Largest distance between two points of the path CSV along the path. [m]

@@ -27,6 +27,7 @@ ScenarioResult planScenario(const Field &field, const Scenario &scenario, int in
         if (plan.ok()) {
             result.statistics = plan.value().statistics;
             result.headlandWidth = plan.value().headlandWidth;
+            result.direction = plan.value().direction;
             result.problems = plan.value().warnings;
         } else {
             result.problems = plan.error();

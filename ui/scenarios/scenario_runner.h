@@ -20,6 +20,7 @@ struct ScenarioResult {
     Scenario scenario;
     std::optional<PlanStatistics> statistics; ///< nullopt: not plannable, see problems
     double headlandWidth {0.0};               // [m] the plan's headland (or band), auto resolved
+    double direction {0.0};                   // [rad] the plan's pass direction, auto resolved
     Problems problems;                        ///< errors when not plannable, else the plan's warnings
 };
 

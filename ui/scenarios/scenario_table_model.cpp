@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scenarios/scenario_table_model.h"
 
+#include "io/report_csv.h"
 #include "scenarios/scenario_text.h"
 #include "text/problem_text.h"
 #include "widgets/statistics_panel.h"
@@ -11,21 +12,6 @@
 namespace furrow {
 
 namespace {
-
-// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
-QString csvField(const QString &text)
-{
-    if (!text.contains(QLatin1Char(',')) && !text.contains(QLatin1Char('"')) && !text.contains(QLatin1Char('\n'))
-        && !text.contains(QLatin1Char('\r')))
-        return text;
-    QString quoted = text;
-    quoted.replace(QLatin1String("\""), QLatin1String("\"\""));
-    return QLatin1Char('"') + quoted + QLatin1Char('"');
-}
-
-// C locale, the shortest text that reads back to the same double (QString::number ignores
-// the user's locale).
-QString csvNumber(double value) { return QString::number(value, 'f', QLocale::FloatingPointShortest); }
 
 QString problemsText(const Problems &problems)
 {
@@ -238,28 +224,26 @@ void ScenarioTableModel::addResult(const ScenarioResult &result)
 
 QByteArray ScenarioTableModel::toCsv(const std::vector<int> &rows) const
 {
-    static const QString kLineEnd = QStringLiteral("\r\n");
     const QLocale locale;
-    QStringList header;
-    for (int column = 0; column < ColumnCount; ++column)
-        header << csvKey(Column(column));
-    header << QStringLiteral("problem");
-    QString text = header.join(QLatin1Char(',')) + kLineEnd;
     std::vector<int> order = rows;
     if (order.empty())
         for (int row = 0; row < rowCount(); ++row)
             order.push_back(row);
+    std::vector<SummaryRow> summary;
     for (int row : order) {
         const ScenarioResult &result = results_.at(std::size_t(row));
-        QStringList fields {csvField(ScenarioText::scenarioName(result.scenario, locale))};
-        for (int column = ScenarioColumn + 1; column < ColumnCount; ++column) {
-            const std::optional<double> figure = value(result, Column(column));
-            fields << (figure ? csvNumber(*figure) : QString());
-        }
-        fields << csvField(planned(result) ? QString() : problemsText(result.problems));
-        text += fields.join(QLatin1Char(',')) + kLineEnd;
+        SummaryRow line;
+        line.name = ScenarioText::scenarioName(result.scenario, locale).toStdString();
+        if (planned(result))
+            line.figures = PlanFigures {*result.statistics, result.direction, result.headlandWidth};
+        else
+            line.problem = problemsText(result.problems).toStdString();
+        summary.push_back(std::move(line));
     }
-    return text.toUtf8();
+    SummaryCsvOptions options;
+    options.nameKey = csvKey(ScenarioColumn).toStdString();
+    options.problemColumn = true;
+    return QByteArray::fromStdString(summaryCsv(summary, options));
 }
 
 ScenarioSortModel::ScenarioSortModel(QObject *parent) : QSortFilterProxyModel(parent)

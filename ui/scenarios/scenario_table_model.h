@@ -59,9 +59,10 @@ public:
     /// The column's header with its unit for a chart's axis: "Total time [s]".
     static QString axisTitle(Column column);
 
-    /// The table as CSV (RFC 4180: CRLF line ends, fields quoted where needed), a header row
-    /// of csvKey()s and "problem", numbers in the C locale with every digit needed to read
-    /// back the same value; the rows in `rows` order (model rows), or all in the model's order.
+    /// The table as core's summary CSV (io/report_csv.h: RFC 4180, CRLF, C locale, the keys
+    /// of furrow-cli's summary with turns_<name> columns): a "scenario" column, every
+    /// summary key (csvKey()s among them) and "problem"; the rows in `rows` order (model
+    /// rows), or all in the model's order.
     QByteArray toCsv(const std::vector<int> &rows = {}) const;
 
 private:

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow-cli plan as a user runs it: the summary parses as JSON with every key, the path CSV
-// parses back and is dense enough, and bad input exits 2 with a reason.
+// parses back and is dense enough, the report's CSVs parse back to the plan's figures, and bad
+// input (also an output file that cannot be written) exits 2 with a reason.
+#include "csv_reader.h"
+#include "io/project_file.h"
+#include "planning/planner.h"
+
 #include <QtTest>
 
 #include <QJsonDocument>
@@ -40,6 +45,7 @@ private slots:
     void summaryOfTable1();
     void pathCsv();
     void fieldFileAndOptions();
+    void reportCsvFiles();
     void badInput_data();
     void badInput();
 };
@@ -168,6 +174,88 @@ void TestPlanCommand::fieldFileAndOptions()
     QVERIFY(std::abs(k - std::round(k)) < 1e-9);
 }
 
+void TestPlanCommand::reportCsvFiles()
+{
+    QTemporaryDir dir;
+    const QString summaryFile = dir.filePath(QStringLiteral("summary.csv"));
+    const QString passFile = dir.filePath(QStringLiteral("passes.csv"));
+    // Only files asked for: nothing on stdout.
+    const Run quiet = run({QStringLiteral("plan"), kExample, QStringLiteral("--summary-csv"), summaryFile,
+                           QStringLiteral("--pass-csv"), passFile});
+    QCOMPARE(quiet.exitCode, 0);
+    QVERIFY(quiet.out.isEmpty());
+    // Written again over the files, with the JSON to compare against.
+    const Run r = run({QStringLiteral("plan"), kExample, QStringLiteral("--summary-csv"), summaryFile,
+                       QStringLiteral("--pass-csv"), passFile, QStringLiteral("--summary"), QStringLiteral("json")});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(!json.isEmpty());
+    const auto readFile = [](const QString &path) {
+        QFile file(path);
+        return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+    };
+
+    const QByteArray summaryText = readFile(summaryFile);
+    QVERIFY(summaryText.endsWith("\r\n"));
+    const auto summary = furrow::test::readCsv(QString::fromUtf8(summaryText));
+    QVERIFY(summary);
+    QCOMPARE(summary->size(), 2);
+    const QStringList &header = summary->front();
+    const QStringList &row = summary->back();
+    QCOMPARE(row.size(), header.size());
+    QCOMPARE(header.front(), QStringLiteral("name"));
+    QCOMPARE(row.front(), QStringLiteral("Shieh 1993 example"));
+    // Every key of the JSON summary is a column with the same value; its turn counts are
+    // turns_<name> columns, and there is no other column.
+    qsizetype columns = 1;
+    for (auto it = json.begin(); it != json.end(); ++it) {
+        if (it.key() == QLatin1String("turns")) {
+            const QJsonObject turns = it.value().toObject();
+            QVERIFY(!turns.isEmpty());
+            for (auto turn = turns.begin(); turn != turns.end(); ++turn) {
+                const qsizetype at = header.indexOf(QStringLiteral("turns_") + turn.key());
+                QVERIFY2(at > 0, qPrintable(turn.key()));
+                QCOMPARE(row.at(at).toInt(), turn.value().toInt());
+                ++columns;
+            }
+            continue;
+        }
+        const qsizetype at = header.indexOf(it.key());
+        QVERIFY2(at > 0, qPrintable(it.key()));
+        bool ok = false;
+        QCOMPARE(row.at(at).toDouble(&ok), it.value().toDouble());
+        QVERIFY(ok);
+        ++columns;
+    }
+    QCOMPARE(header.size(), columns);
+
+    // The pass table against the plan made here from the same project.
+    const furrow::Loaded<furrow::Project> project = furrow::loadProject(kExample.toStdString());
+    QVERIFY(project.ok());
+    const auto plan = furrow::planField(project.value->field, project.value->machine, project.value->settings);
+    QVERIFY(plan.ok());
+    const auto passes = furrow::test::readCsv(QString::fromUtf8(readFile(passFile)));
+    QVERIFY(passes);
+    QCOMPARE(passes->size(), qsizetype(plan.value().passes.size()) + 1);
+    QCOMPARE(passes->front().size(), 16);
+    QCOMPARE(passes->front().at(3), QStringLiteral("length_m"));
+    QCOMPARE(json.value(QLatin1String("passes")).toInt(), int(plan.value().passes.size()));
+    int turnsInTable = 0;
+    for (qsizetype i = 1; i < passes->size(); ++i) {
+        const QStringList &record = passes->at(i);
+        QCOMPARE(record.size(), 16);
+        QCOMPARE(record.front().toInt(), int(i));
+        const furrow::PlanPass &pass = plan.value().passes[std::size_t(i - 1)];
+        QCOMPARE(record.at(3).toDouble(), (pass.end - pass.start).norm());
+        turnsInTable += record.at(passes->front().indexOf(QStringLiteral("end_turn"))).isEmpty() ? 0 : 1;
+    }
+    int passEndTurns = 0;
+    for (const furrow::PlanTurn &turn : plan.value().turns)
+        passEndTurns += turn.pass >= 0 ? 1 : 0;
+    QCOMPARE(turnsInTable, passEndTurns);
+    QCOMPARE(passEndTurns, json.value(QLatin1String("turns")).toObject().value(QLatin1String("u")).toInt());
+}
+
 void TestPlanCommand::badInput_data()
 {
     QTest::addColumn<QStringList>("arguments");
@@ -193,6 +281,16 @@ void TestPlanCommand::badInput_data()
                                        << "leaves nothing of the field";
     QTest::newRow("bad summary") << QStringList {"plan", example, "--summary", "xml"} << "--summary expects json";
     QTest::newRow("two projects") << QStringList {"plan", example, example} << "one project file";
+    // Output files that cannot be written: the file named, exit 2.
+    QTest::newRow("summary csv in a missing folder")
+        << QStringList {"plan", example, "--summary-csv", "/nonexistent/folder/summary.csv"}
+        << "/nonexistent/folder/summary.csv: error: The file cannot be written";
+    QTest::newRow("pass csv in a missing folder") << QStringList {"plan", example, "--pass-csv", "/nonexistent/passes.csv"}
+                                                  << "/nonexistent/passes.csv: error: The file cannot be written";
+    QTest::newRow("path csv in a missing folder") << QStringList {"plan", example, "--path-csv", "/nonexistent/path.csv"}
+                                                  << "/nonexistent/path.csv: error: The file cannot be written";
+    QTest::newRow("pass csv is a folder") << QStringList {"plan", example, "--pass-csv", QDir::tempPath()}
+                                          << QDir::tempPath() + ": error:";
 }
 
 void TestPlanCommand::badInput()

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Tests of core/io: JSON, project files, field import, projection, and the bad example files.
+# Tests of core/io: JSON, project files, field import, projection, the bad example files, and
+# the report's CSVs.
 set(FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
 
 furrow_add_test(test_json SOURCES test_json.cpp)
@@ -7,6 +8,7 @@ furrow_add_test(test_project_file SOURCES test_project_file.cpp)
 furrow_add_test(test_field_import SOURCES test_field_import.cpp)
 furrow_add_test(test_projection SOURCES test_projection.cpp LIBRARIES PROJ::proj)
 furrow_add_test(test_file_problems SOURCES test_file_problems.cpp LIBRARIES furrow_text)
+furrow_add_test(test_report_csv SOURCES test_report_csv.cpp)
 foreach(test test_field_import test_file_problems)
     target_compile_definitions(${test} PRIVATE FURROW_EXAMPLES_DIR="${FURROW_EXAMPLES_DIR}")
 endforeach()

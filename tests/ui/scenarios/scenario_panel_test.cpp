@@ -324,16 +324,18 @@ void ScenarioPanelTest::csvExportReadsBack()
     QVERIFY(records);
     QCOMPARE(records->size(), 3);
     QCOMPARE(records->front().front(), QStringLiteral("scenario"));
-    QCOMPARE(records->front().at(ScenarioTableModel::TotalTimeColumn), QStringLiteral("total_time_s"));
+    QVERIFY(records->front().contains(QStringLiteral("total_time_s")));
     for (int row = 0; row < 2; ++row) {
         const QStringList &record = records->at(row + 1);
         const int source = panel.sortModel()->mapToSource(panel.sortModel()->index(row, 0)).row();
         QCOMPARE(record.front(), ScenarioText::scenarioName(panel.model()->result(source).scenario, QLocale()));
         const QStringList keys = records->front();
         for (int column = 1; column < ScenarioTableModel::ColumnCount; ++column) {
+            const qsizetype at = keys.indexOf(ScenarioTableModel::csvKey(ScenarioTableModel::Column(column)));
+            QVERIFY(at > 0);
             bool ok = false;
-            const double read = record.at(column).toDouble(&ok); // C locale
-            QVERIFY2(ok, qPrintable(record.at(column)));
+            const double read = record.at(at).toDouble(&ok); // C locale
+            QVERIFY2(ok, qPrintable(record.at(at)));
             QVERIFY(read == panel.sortModel()->index(row, column).data(ScenarioTableModel::ValueRole).toDouble());
         }
     }

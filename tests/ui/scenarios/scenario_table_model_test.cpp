@@ -35,9 +35,11 @@ std::vector<ScenarioResult> results()
         result.index = int(i);
         result.scenario = made->at(i);
         auto plan = planField(shiehRectangleField(), result.scenario.machine, result.scenario.settings);
-        if (plan.ok())
+        if (plan.ok()) {
             result.statistics = plan.value().statistics;
-        else
+            result.headlandWidth = plan.value().headlandWidth;
+            result.direction = plan.value().direction;
+        } else
             result.problems = plan.error();
         out.push_back(result);
     }
@@ -130,29 +132,38 @@ void ScenarioTableModelTest::csvReadsBack()
     const auto records = test::readCsv(QString::fromUtf8(csv));
     QVERIFY(records);
     QCOMPARE(records->size(), 5);
-    const QStringList header {QStringLiteral("scenario"),       QStringLiteral("passes"),
-                              QStringLiteral("loops"),          QStringLiteral("net_length_m"),
-                              QStringLiteral("net_time_s"),     QStringLiteral("turning_length_m"),
-                              QStringLiteral("turning_time_s"), QStringLiteral("total_time_s"),
-                              QStringLiteral("coverage_ratio"), QStringLiteral("efficiency"),
-                              QStringLiteral("problem")};
-    QCOMPARE(records->front(), header);
+    // The summary's keys as furrow-cli writes them (core's summaryCsv), among them every
+    // column of the table, with the scenario first and the problem last.
+    const QStringList &header = records->front();
+    QCOMPARE(header.front(), QStringLiteral("scenario"));
+    QCOMPARE(header.back(), QStringLiteral("problem"));
+    for (const char *key : {"field_area_m2", "reverse_length_m", "gear_shifts", "turns_u", "worked_area_m2",
+                            "direction_deg", "headland_m"})
+        QVERIFY2(header.contains(QLatin1String(key)), key);
     for (int row = 0; row < 4; ++row) {
         const QStringList &record = records->at(row + 1);
         QCOMPARE(record.size(), header.size());
         QCOMPARE(record.front(), ScenarioText::scenarioName(results_[std::size_t(row)].scenario, QLocale()));
         for (int column = 1; column < ScenarioTableModel::ColumnCount; ++column) {
+            const qsizetype at = header.indexOf(ScenarioTableModel::csvKey(ScenarioTableModel::Column(column)));
+            QVERIFY(at > 0);
             const QVariant value = model.index(row, column).data(ScenarioTableModel::ValueRole);
             if (!value.isValid()) {
-                QVERIFY(record.at(column).isEmpty());
+                QVERIFY(record.at(at).isEmpty());
                 continue;
             }
             bool ok = false;
-            const double read = QLocale::c().toDouble(record.at(column), &ok);
-            QVERIFY2(ok, qPrintable(record.at(column)));
-            QVERIFY2(read == value.toDouble(), qPrintable(record.at(column))); // every digit: the same double
+            const double read = QLocale::c().toDouble(record.at(at), &ok);
+            QVERIFY2(ok, qPrintable(record.at(at)));
+            QVERIFY2(read == value.toDouble(), qPrintable(record.at(at))); // every digit: the same double
         }
         QCOMPARE(record.back().isEmpty(), bool(results_[std::size_t(row)].statistics));
+        // The figures the table does not show are in the file too.
+        if (const ScenarioResult &result = results_[std::size_t(row)]; result.statistics) {
+            QCOMPARE(record.at(header.indexOf(QLatin1String("headland_m"))).toDouble(), result.headlandWidth);
+            QCOMPARE(record.at(header.indexOf(QLatin1String("direction_deg"))).toDouble(), degrees(result.direction));
+            QCOMPARE(record.at(header.indexOf(QLatin1String("turns_u"))).toInt(), result.statistics->turns.at("u"));
+        }
     }
     // The zone plans' names hold commas: quoted, and read back whole.
     QVERIFY(records->at(3).front().contains(QLatin1Char(',')));

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The report's CSV files (io/report_csv.h) and the per-pass table (io/pass_table.h), read back
+// with the tests' own RFC 4180 reader and checked column by column against the plans' own
+// figures; names with commas and quotes; the C locale whatever the user's locale.
+#include "csv_reader.h"
+#include "io/pass_table.h"
+#include "io/report_csv.h"
+#include "model/presets.h"
+#include "planning/planner.h"
+#include "turns/turn_catalogue.h"
+
+#include <QLocale>
+#include <QtTest>
+
+#include <locale>
+#include <set>
+#include <sstream>
+
+using namespace furrow;
+
+namespace {
+
+// A C++ locale with a decimal comma and grouping, as a German user's: the files must not follow it.
+struct GermanNumbers : std::numpunct<char> {
+    char do_decimal_point() const override { return ','; }
+    char do_thousands_sep() const override { return '.'; }
+    std::string do_grouping() const override { return "\3"; }
+};
+
+Plan planOf(const Preset &preset, Method method)
+{
+    PlanSettings settings = preset.settings;
+    settings.method = method;
+    auto plan = planField(shiehHexagonField(), preset.machine, settings);
+    if (!plan.ok())
+        qFatal("the test plan cannot be made");
+    return std::move(plan).value();
+}
+
+// A number as the C locale reads it; fails the test on anything else.
+double number(const QString &text)
+{
+    bool ok = false;
+    const double value = QLocale::c().toDouble(text, &ok);
+    if (!ok)
+        qWarning("not a C-locale number: %s", qPrintable(text));
+    return ok ? value : std::nan("");
+}
+
+QString text(const char *s) { return QString::fromUtf8(s); }
+
+// The summary's keys and values for a plan, written out here from PlanStatistics (not from
+// summaryEntries) so the CSV is checked against the plan itself.
+QList<QPair<QString, double>> expectedFigures(const Plan &plan)
+{
+    const PlanStatistics &s = plan.statistics;
+    return {{"field_area_m2", s.fieldArea},
+            {"passes", double(s.passes)},
+            {"loops", double(s.loops)},
+            {"net_length_m", s.netLength},
+            {"turning_length_m", s.turningLength},
+            {"net_time_s", s.netTime},
+            {"turning_time_s", s.turningTime},
+            {"total_time_s", s.totalTime},
+            {"reverse_length_m", s.reverseLength},
+            {"gear_shifts", double(s.gearShifts)},
+            {"worked_area_m2", s.workedArea},
+            {"coverage_ratio", s.coverageRatio},
+            {"double_worked_area_m2", s.doubleWorkedArea},
+            {"efficiency", s.efficiency},
+            {"direction_deg", plan.direction * 180.0 / kPi},
+            {"headland_m", plan.headlandWidth},
+            {"unworked_area_m2", s.unworkedArea},
+            {"unworked_explained_m2", s.unworkedExplained}};
+}
+
+} // namespace
+
+class TestReportCsv : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void cleanup();
+    void summaryColumnsAreThePlansFigures();
+    void summaryQuotesNamesAndKeepsFailures();
+    void cLocaleUnderGermanLocale();
+    void passTableFollowsThePlan();
+    void passTableCsvColumns();
+    void fieldQuoting_data();
+    void fieldQuoting();
+
+private:
+    Plan continuous_; ///< Shieh's Fig. 10 plan: loops with corner turns, passes with U turns
+    Plan trailed_;    ///< Trendafilov's machine, return method: pear and eight turns
+};
+
+void TestReportCsv::initTestCase()
+{
+    continuous_ = planOf(shiehPreset(), Method::Continuous);
+    trailed_ = planOf(trendafilovPreset(), Method::Return);
+    QVERIFY(continuous_.passes.size() > 2 && trailed_.passes.size() > 2);
+    // The two plans must use different turns, or the union of turns_ columns is not tested.
+    std::set<std::string> a, b;
+    for (const auto &[turnName, count] : continuous_.statistics.turns)
+        a.insert(turnName);
+    for (const auto &[turnName, count] : trailed_.statistics.turns)
+        b.insert(turnName);
+    QVERIFY(a != b);
+}
+
+void TestReportCsv::cleanup()
+{
+    std::locale::global(std::locale::classic());
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestReportCsv::summaryColumnsAreThePlansFigures()
+{
+    const std::vector<const Plan *> plans {&continuous_, &trailed_};
+    const QByteArray csv = QByteArray::fromStdString(
+        summaryCsv({{"continuous", planFigures(continuous_), {}}, {"trailed", planFigures(trailed_), {}}}));
+    QVERIFY(csv.endsWith("\r\n"));
+    const auto records = test::readCsv(QString::fromUtf8(csv));
+    QVERIFY(records);
+    QCOMPARE(records->size(), 3);
+    const QStringList &header = records->front();
+    QCOMPARE(header.front(), text("name"));
+
+    // turns_<name> for every turn type in either plan, in the catalogue's order, where the
+    // JSON has its "turns" object (after gear_shifts).
+    QStringList turnColumns;
+    for (const TurnCatalogueEntry &entry : turnCatalogue())
+        if (continuous_.statistics.turns.count(name(entry.type)) || trailed_.statistics.turns.count(name(entry.type)))
+            turnColumns << text("turns_") + text(name(entry.type));
+    QVERIFY(turnColumns.size() >= 3);
+    const auto figures = expectedFigures(continuous_);
+    QStringList expectedHeader {text("name")};
+    for (const auto &[key, value] : figures) {
+        expectedHeader << key;
+        if (key == text("gear_shifts"))
+            expectedHeader << turnColumns;
+    }
+    QCOMPARE(header, expectedHeader);
+
+    for (std::size_t row = 0; row < plans.size(); ++row) {
+        const Plan &plan = *plans[row];
+        const QStringList &record = records->at(qsizetype(row) + 1);
+        QCOMPARE(record.size(), header.size());
+        QCOMPARE(record.front(), row == 0 ? text("continuous") : text("trailed"));
+        for (const auto &[key, value] : expectedFigures(plan)) {
+            const QString cell = record.at(header.indexOf(key));
+            QVERIFY2(number(cell) == value, qPrintable(key + text(": ") + cell)); // every digit: the same double
+        }
+        QCOMPARE(record.at(header.indexOf(text("passes"))).toInt(), int(plan.passes.size()));
+        for (const QString &column : turnColumns) {
+            const std::string turnName = column.mid(6).toStdString();
+            const auto it = plan.statistics.turns.find(turnName);
+            const int count = it == plan.statistics.turns.end() ? 0 : it->second;
+            QCOMPARE(record.at(header.indexOf(column)), QString::number(count));
+            int counted = 0;
+            for (const PlanTurn &turn : plan.turns)
+                counted += name(turn.type) == turnName ? 1 : 0;
+            QCOMPARE(count, counted);
+        }
+    }
+}
+
+void TestReportCsv::summaryQuotesNamesAndKeepsFailures()
+{
+    const std::string awkward = "North \"big\" field, east";
+    const std::string why = "The headland leaves nothing of the field,\nwiden it";
+    SummaryCsvOptions options;
+    options.nameKey = "scenario";
+    options.problemColumn = true;
+    const std::string csv = summaryCsv({{awkward, planFigures(continuous_), {}}, {"failed", std::nullopt, why}}, options);
+    QVERIFY(csv.find("\"North \"\"big\"\" field, east\"") != std::string::npos);
+    const auto records = test::readCsv(QString::fromStdString(csv));
+    QVERIFY(records);
+    QCOMPARE(records->size(), 3);
+    const QStringList &header = records->front();
+    QCOMPARE(header.front(), text("scenario"));
+    QCOMPARE(header.back(), text("problem"));
+    QCOMPARE(records->at(1).front(), QString::fromStdString(awkward));
+    QVERIFY(records->at(1).back().isEmpty());
+    // The plan that failed: its name, every figure empty, the reason whole.
+    const QStringList &failed = records->at(2);
+    QCOMPARE(failed.size(), header.size());
+    QCOMPARE(failed.front(), text("failed"));
+    for (qsizetype column = 1; column + 1 < failed.size(); ++column)
+        QVERIFY2(failed.at(column).isEmpty(), qPrintable(header.at(column)));
+    QCOMPARE(failed.back(), QString::fromStdString(why));
+    // Only failures: no turns at all, so no turns_ columns, and still a header row.
+    const auto none = test::readCsv(QString::fromStdString(summaryCsv({{"x", std::nullopt, "no"}}, options)));
+    QVERIFY(none);
+    QCOMPARE(none->size(), 2);
+    for (const QString &key : none->front())
+        QVERIFY(!key.startsWith(text("turns")));
+    QCOMPARE(test::readCsv(QString::fromStdString(summaryCsv({})))->size(), 1);
+}
+
+void TestReportCsv::cLocaleUnderGermanLocale()
+{
+    std::locale::global(std::locale(std::locale::classic(), new GermanNumbers));
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    // The locale is in effect: a stream without imbue would write 1.234,5.
+    std::ostringstream probe;
+    probe << 1234.5;
+    QCOMPARE(QString::fromStdString(probe.str()), text("1.234,5"));
+
+    const auto summary = test::readCsv(QString::fromStdString(summaryCsv({{"a", planFigures(trailed_), {}}})));
+    const auto passes = test::readCsv(QString::fromStdString(passTableCsv(trailed_)));
+    QVERIFY(summary && passes);
+    // The same column count in every record: no decimal comma split a number.
+    for (const auto *records : {&*summary, &*passes})
+        for (const QStringList &record : *records)
+            QCOMPARE(record.size(), records->front().size());
+    const QStringList &row = summary->at(1);
+    QCOMPARE(number(row.at(summary->front().indexOf(text("net_length_m")))), trailed_.statistics.netLength);
+    QCOMPARE(number(row.at(summary->front().indexOf(text("total_time_s")))), trailed_.statistics.totalTime);
+    const QString length = passes->at(1).at(passes->front().indexOf(text("length_m")));
+    QVERIFY(!length.contains(QLatin1Char(',')));
+    QCOMPARE(number(length), (trailed_.passes[0].end - trailed_.passes[0].start).norm());
+}
+
+void TestReportCsv::passTableFollowsThePlan()
+{
+    for (const Plan *plan : {&continuous_, &trailed_}) {
+        const std::vector<PassRow> rows = passTable(*plan);
+        QCOMPARE(rows.size(), plan->passes.size());
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            QCOMPARE(rows[i].number, int(i) + 1);
+            QCOMPARE(rows[i].zone, plan->passes[i].zone + 1);
+            QCOMPARE(rows[i].position, plan->passes[i].index);
+            QCOMPARE(rows[i].length, (plan->passes[i].end - plan->passes[i].start).norm());
+            QVERIFY(rows[i].length > 0.0);
+        }
+        QVERIFY(!rows.front().start); // nothing turns into the first pass
+        QVERIFY(!rows.back().end);    // nor out of the last
+        // Every pass-end turn of the plan, and only those, at the end of its pass and the
+        // start of the next; it joins passes of the same zone.
+        int ends = 0;
+        for (const PassRow &row : rows)
+            ends += row.end ? 1 : 0;
+        int passEndTurns = 0;
+        for (std::size_t t = 0; t < plan->turns.size(); ++t) {
+            const PlanTurn &turn = plan->turns[t];
+            if (turn.pass < 0)
+                continue;
+            ++passEndTurns;
+            const PassRow &row = rows.at(std::size_t(turn.pass));
+            QVERIFY(row.end);
+            QCOMPARE(row.end->turnIndex, int(t));
+            QCOMPARE(row.end->type, turn.type);
+            QCOMPARE(row.end->alpha, turn.angle);
+            QCOMPARE(row.end->length, turn.length);
+            QCOMPARE(row.end->time, turn.time);
+            QCOMPARE(row.end->reason, turn.reason);
+            const PassRow &next = rows.at(std::size_t(turn.pass) + 1);
+            QVERIFY(next.start);
+            QCOMPARE(next.start->turnIndex, int(t));
+            QCOMPARE(next.zone, row.zone);
+        }
+        QVERIFY(passEndTurns > 0);
+        QCOMPARE(ends, passEndTurns);
+    }
+}
+
+void TestReportCsv::passTableCsvColumns()
+{
+    const QStringList expectedHeader {
+        "pass", "zone", "position", "length_m",
+        "start_alpha_deg", "start_turn", "start_side", "start_turn_length_m", "start_turn_time_s", "start_reason",
+        "end_alpha_deg", "end_turn", "end_side", "end_turn_length_m", "end_turn_time_s", "end_reason"};
+    for (const Plan *plan : {&continuous_, &trailed_}) {
+        const QByteArray csv = QByteArray::fromStdString(passTableCsv(*plan));
+        QVERIFY(csv.endsWith("\r\n"));
+        const auto records = test::readCsv(QString::fromUtf8(csv));
+        QVERIFY(records);
+        QCOMPARE(records->front(), expectedHeader);
+        QCOMPARE(records->size(), qsizetype(plan->passes.size()) + 1);
+        // The turn that ends pass i, found in the plan here rather than through passTable().
+        std::map<int, const PlanTurn *> endTurn;
+        for (const PlanTurn &turn : plan->turns)
+            if (turn.pass >= 0)
+                endTurn[turn.pass] = &turn;
+        const auto checkEnd = [&](const QStringList &record, const QString &prefix, const PlanTurn *turn) {
+            const auto cell = [&](const char *field) { return record.at(expectedHeader.indexOf(prefix + text(field))); };
+            if (!turn) {
+                for (const char *field : {"alpha_deg", "turn", "side", "turn_length_m", "turn_time_s", "reason"})
+                    QVERIFY(cell(field).isEmpty());
+                return;
+            }
+            QCOMPARE(number(cell("alpha_deg")), turn->angle * 180.0 / kPi);
+            QCOMPARE(cell("turn"), text(name(turn->type)));
+            QCOMPARE(cell("side"), text(name(turn->side)));
+            QCOMPARE(number(cell("turn_length_m")), turn->length);
+            QCOMPARE(number(cell("turn_time_s")), turn->time);
+            QCOMPARE(cell("reason"), text(reasonKey(turn->reason)));
+        };
+        for (int i = 0; i < int(plan->passes.size()); ++i) {
+            const QStringList &record = records->at(i + 1);
+            QCOMPARE(record.size(), expectedHeader.size());
+            const PlanPass &pass = plan->passes[std::size_t(i)];
+            QCOMPARE(record.at(0).toInt(), i + 1);
+            QCOMPARE(record.at(1).toInt(), pass.zone + 1);
+            QCOMPARE(record.at(2).toInt(), pass.index);
+            QCOMPARE(number(record.at(3)), (pass.end - pass.start).norm());
+            const auto before = endTurn.find(i - 1);
+            const auto after = endTurn.find(i);
+            checkEnd(record, text("start_"), before == endTurn.end() ? nullptr : before->second);
+            checkEnd(record, text("end_"), after == endTurn.end() ? nullptr : after->second);
+        }
+    }
+    // Fig. 10's passes turn with U turns: R <= s / 2 (Shieh 1993, rule 4).
+    const auto records = test::readCsv(QString::fromStdString(passTableCsv(continuous_)));
+    QCOMPARE(records->at(1).at(expectedHeader.indexOf(text("end_turn"))), text("u"));
+    QCOMPARE(records->at(1).at(expectedHeader.indexOf(text("end_reason"))), text("rule_u"));
+    // Every reason has its own key.
+    std::set<std::string> keys;
+    for (TurnReason reason : {TurnReason::Restricted, TurnReason::RuleU, TurnReason::RuleOmega, TurnReason::RuleReverse,
+                              TurnReason::RoomForAlpha, TurnReason::NoRoomDelta, TurnReason::OutermostLoop,
+                              TurnReason::Fastest, TurnReason::FallbackFits, TurnReason::ShallowCorner})
+        keys.insert(reasonKey(reason));
+    QCOMPARE(keys.size(), std::size_t(10));
+}
+
+void TestReportCsv::fieldQuoting_data()
+{
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("written");
+    QTest::newRow("plain") << "Hexagon 1" << "Hexagon 1";
+    QTest::newRow("empty") << "" << "";
+    QTest::newRow("comma") << "a,b" << "\"a,b\"";
+    QTest::newRow("quote") << "12\" wide" << "\"12\"\" wide\"";
+    QTest::newRow("line feed") << "a\nb" << "\"a\nb\"";
+    QTest::newRow("carriage return") << "a\rb" << "\"a\rb\"";
+    QTest::newRow("umlaut") << "Äcker Süd" << "Äcker Süd";
+}
+
+void TestReportCsv::fieldQuoting()
+{
+    QFETCH(QString, field);
+    QFETCH(QString, written);
+    QCOMPARE(QString::fromStdString(csvField(field.toStdString())), written);
+    const std::string record = csvRecord({field.toStdString(), "x"});
+    const auto records = test::readCsv(QString::fromStdString(record));
+    QVERIFY(records);
+    QCOMPARE(records->size(), 1);
+    QCOMPARE(records->front(), (QStringList {field, text("x")}));
+}
+
+QTEST_GUILESS_MAIN(TestReportCsv)
+#include "test_report_csv.moc"
