@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Files in and out: the JSON reader/writer, .furrow projects, field import (CSV, GeoJSON)
-# and the projection between WGS 84 and the field's local plane (PROJ).
+# Files in and out: the JSON reader/writer, .furrow projects, field import (CSV, GeoJSON),
+# the projection between WGS 84 and the field's local plane (PROJ), and the plan's exports
+# (summary JSON, path CSV, the report's per-pass table and CSVs).
 target_sources(furrow_core PRIVATE
     loaded.h
     json.h json.cpp
@@ -10,6 +11,8 @@ target_sources(furrow_core PRIVATE
     project_file.h project_file.cpp
     field_import.h field_import.cpp
     plan_export.h plan_export.cpp
+    pass_table.h pass_table.cpp
+    report_csv.h report_csv.cpp
 )
 # The JSON reading is nlohmann/json's (Debian: nlohmann-json3-dev), header-only; json.cpp
 # alone includes it.
