@@ -312,72 +312,6 @@ headland_min_m,passes,headland_m,time_s,feasible (дължини в м, врем
         <translation>завоят %1 %2 не може да се изпълни (за първи път при α = %3°): %4</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field (.csv x,y in metres, or .geojson)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
-</source>
-        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
-
-Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
-ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
-2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
-вземат от --preset (по подразбиране shieh1993).
-
-  --field ФАЙЛ               нивата (.csv с x,y в метри или .geojson)
-  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
-                             на плана
-  --method continuous|return
-  --headland M|auto          при return: ширината на ивицата за завиване; auto =
-                             най-малкото k·B, в което се побира всеки избран завой;
-                             при continuous: лентата от обиколки около централната
-                             част, обработвана совалково (auto: само обиколки)
-  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
-  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
-  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
-                             ъгъл
-  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
-                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
-                             както в таблица 1)
-  --summary json             извеждане на показателите на плана като един JSON обект
-  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
-  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл,
-или когато план не е възможен.
-</translation>
-    </message>
-    <message>
         <source>%1 expects one of %2, not “%3”</source>
         <translation>%1 очаква едно от %2, а не „%3“</translation>
     </message>
@@ -406,8 +340,83 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
         <translation>--summary очаква json, а не „%1“</translation>
     </message>
     <message>
-        <source>furrow-cli: cannot write %1</source>
-        <translation>furrow-cli: %1 не може да бъде записан</translation>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason (CSV files: RFC 4180, CRLF, C locale)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
+
+Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
+ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
+2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
+вземат от --preset (по подразбиране shieh1993).
+
+  --field ФАЙЛ               нивата (.csv с x,y в метри или .geojson)
+  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
+                             на плана
+  --method continuous|return
+  --headland M|auto          при return: ширината на ивицата за завиване; auto =
+                             най-малкото k·B, в което се побира всеки избран завой;
+                             при continuous: лентата от обиколки около централната
+                             част, обработвана совалково (auto: само обиколки)
+  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
+  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
+  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
+                             ъгъл
+  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
+                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
+                             както в таблица 1)
+  --summary json             извеждане на показателите на плана като един JSON обект
+  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv ФАЙЛ         записване на обобщението като CSV: колона с име,
+                             ключовете на --summary json, броят на завоите като
+                             turns_&lt;име&gt;
+  --pass-csv ФАЙЛ            записване на по един ред за всеки ход: дължината му и
+                             за всеки край ъгълът спрямо ивицата за завиване и
+                             завоят с дължината, времето и причината (CSV файлове:
+                             RFC 4180, CRLF, локал C)
+  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
+изходен файл, който не може да бъде записан, или когато план не е възможен.
+</translation>
     </message>
 </context>
 <context>
@@ -922,6 +931,14 @@ Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan pos
     <message>
         <source>Internal planner error (%1); please report it with this field.</source>
         <translation>Вътрешна грешка на планировчика (%1); моля, съобщете за нея заедно с тази нива.</translation>
+    </message>
+    <message>
+        <source>A %1 of %2 leaves nothing of the field to work with passes; the least headland that fits is %3.</source>
+        <translation>При „%1“ %2 от нивата не остава нищо за обработка с работни ходове; най-тясната ивица за завиване, която става, е %3.</translation>
+    </message>
+    <message>
+        <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits is %4.</source>
+        <translation>Никой завой не се побира в ивицата за завиване от %1 в края на ход %2 (опитани: %3); най-тясната ивица, в която се побира всеки завой, е %4.</translation>
     </message>
 </context>
 <context>
@@ -1987,6 +2004,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Plan Fi&amp;gures</source>
         <translation>Пока&amp;затели на плана</translation>
+    </message>
+    <message>
+        <source>Use the least headland that fits</source>
+        <translation>Най-тясната ивица за завиване, която става</translation>
+    </message>
+    <message>
+        <source>Use a %1 m headland</source>
+        <translation>Ивица за завиване от %1 м</translation>
+    </message>
+    <message>
+        <source>The least headland in which every turn fits, as the planner found it</source>
+        <translation>Най-тясната ивица за завиване, в която се побира всеки завой, както я намери планирането</translation>
     </message>
 </context>
 <context>

@@ -299,66 +299,6 @@ headland_min_m,passes,headland_m,time_s,feasible（長度單位 m，時間單位
         <translation>%1 %2 無法執行（最早於 α = %3°）：%4</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field (.csv x,y in metres, or .geojson)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, or no plan possible.
-</source>
-        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
-Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
-未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
-
-  --field FILE               田區（.csv：x,y 以公尺為單位，或 .geojson）
-  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
-  --method continuous|return
-  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
-                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
-                             寬度（auto：全部繞圈）
-  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
-  --start-node N             迴轉起始的節點（從 1 起算）
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
-  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
-  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
-                             （預設 yes；shieh1993 預設集：no，同表 1）
-  --summary json             以一個 JSON 物件輸出規劃數據
-  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
-  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
-    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
-    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
-    --implement-offset M、--hitch mounted|trailed
-
-結束狀態：0 已規劃，2 田區、機具、選項或檔案無效，或無法規劃。
-</translation>
-    </message>
-    <message>
         <source>%1 expects one of %2, not “%3”</source>
         <translation>%1 需要 %2 其中之一，而非「%3」</translation>
     </message>
@@ -387,8 +327,75 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <translation>--summary 需要 json，而非「%1」</translation>
     </message>
     <message>
-        <source>furrow-cli: cannot write %1</source>
-        <translation>furrow-cli：無法寫入 %1</translation>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason (CSV files: RFC 4180, CRLF, C locale)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
+Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
+未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
+
+  --field FILE               田區（.csv：x,y 以公尺為單位，或 .geojson）
+  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
+  --method continuous|return
+  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
+                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
+                             寬度（auto：全部繞圈）
+  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
+  --start-node N             迴轉起始的節點（從 1 起算）
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
+  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
+  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
+                             （預設 yes；shieh1993 預設集：no，同表 1）
+  --summary json             以一個 JSON 物件輸出規劃數據
+  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         以 CSV 寫出摘要：名稱欄、--summary json 的各鍵，
+                             轉彎次數為 turns_&lt;name&gt;
+  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角與轉彎
+                             （含長度、時間與原因）（CSV 檔：RFC 4180、CRLF、
+                             C 地區設定）
+  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
+    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
+    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
+    --implement-offset M、--hitch mounted|trailed
+
+結束狀態：0 已規劃，2 田區、機具、選項或檔案無效、輸出檔無法寫入，或無法規劃。
+</translation>
     </message>
 </context>
 <context>
@@ -899,6 +906,14 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>Internal planner error (%1); please report it with this field.</source>
         <translation>規劃器內部錯誤（%1）；請連同此田區一併回報。</translation>
+    </message>
+    <message>
+        <source>A %1 of %2 leaves nothing of the field to work with passes; the least headland that fits is %3.</source>
+        <translation>「%1」為 %2 時，田區中沒有剩餘部分可用迴路作業；可行的最窄頭地為 %3。</translation>
+    </message>
+    <message>
+        <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits is %4.</source>
+        <translation>在第 %2 條迴路末端，%1 的頭地容納不下任何轉彎（已嘗試：%3）；每個轉彎都容納得下的最窄頭地為 %4。</translation>
     </message>
 </context>
 <context>
@@ -1960,6 +1975,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Plan Fi&amp;gures</source>
         <translation>規劃數據(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Use the least headland that fits</source>
+        <translation>使用可行的最窄頭地</translation>
+    </message>
+    <message>
+        <source>Use a %1 m headland</source>
+        <translation>使用 %1 公尺的頭地</translation>
+    </message>
+    <message>
+        <source>The least headland in which every turn fits, as the planner found it</source>
+        <translation>規劃程式找到的、每個轉彎都容納得下的最窄頭地</translation>
     </message>
 </context>
 <context>
