@@ -2017,6 +2017,38 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The least headland in which every turn fits, as the planner found it</source>
         <translation>Най-тясната ивица за завиване, в която се побира всеки завой, както я намери планирането</translation>
     </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation>Показатели на &amp;плана като CSV…</translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation>Запазване на показателите на плана като един ред CSV за електронна таблица</translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation>&amp;Ходове и завои като CSV…</translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation>Запазване на по един ред за всеки ход: дължината му и за всеки край α и завоят</translation>
+    </message>
+    <message>
+        <source>Export as CSV</source>
+        <translation>Изнасяне като CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Файлове CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation>Все още няма план на текущия проект, който да се изнесе.</translation>
+    </message>
+    <message>
+        <source>The report could not be written to “%1”:</source>
+        <translation>Отчетът не можа да бъде записан в „%1“:</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -1900,6 +1900,38 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The least headland in which every turn fits, as the planner found it</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be written to “%1”:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -1988,6 +1988,38 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The least headland in which every turn fits, as the planner found it</source>
         <translation>規劃程式找到的、每個轉彎都容納得下的最窄頭地</translation>
     </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation>規劃數據存為 CSV(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation>將規劃數據存為一列 CSV，供試算表使用</translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation>迴路與轉彎存為 CSV(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation>每條迴路存為一列：長度，以及兩端的 α 與轉彎</translation>
+    </message>
+    <message>
+        <source>Export as CSV</source>
+        <translation>匯出為 CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 檔案 (*.csv)</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation>目前的專案尚無可匯出的規劃。</translation>
+    </message>
+    <message>
+        <source>The report could not be written to “%1”:</source>
+        <translation>無法將報表寫入「%1」：</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -3,7 +3,9 @@
 // cannot be opened is explained (the exact problem, where it is) and the current project
 // stays; the status bar shows the cursor in metres; the window remembers its size.
 #include "io/field_import.h"
+#include "io/plan_export.h"
 #include "io/project_file.h"
+#include "io/report_csv.h"
 #include "planning/planner.h"
 #include "preferences/preferences.h"
 #include "model/field.h"
@@ -97,6 +99,7 @@ private slots:
     void unplannableFieldIsNamedInStatusBar();
     void pathViewTogglesAndExports();
     void offersTheLeastHeadlandThatFits();
+    void exportsReportCsv();
 };
 
 void MainWindowTest::initTestCase()
@@ -787,6 +790,37 @@ void MainWindowTest::offersTheLeastHeadlandThatFits()
     // One step: undo brings the narrow headland back.
     window.document()->undoStack()->undo();
     QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), 3.0);
+}
+
+void MainWindowTest::exportsReportCsv()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    const Plan &plan = *window.document()->plan();
+    const QString summary = dir.filePath(QStringLiteral("summary.csv"));
+    QVERIFY(window.exportCsv(MainWindow::CsvReport::Summary, summary));
+    QFile file(summary);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    // What the command line writes for the same plan.
+    const QByteArray expected = QByteArray::fromStdString(
+        summaryCsv({SummaryRow {window.document()->displayName().toStdString(), planFigures(plan), {}}}));
+    QCOMPARE(file.readAll(), expected);
+    const QString passes = dir.filePath(QStringLiteral("passes.csv"));
+    QVERIFY(window.exportCsv(MainWindow::CsvReport::Passes, passes));
+    QFile passFile(passes);
+    QVERIFY(passFile.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = passFile.readAll().split('\n');
+    // A header and one row per pass (the file ends with a line break).
+    QCOMPARE(lines.size(), int(plan.passes.size()) + 2);
+    QVERIFY(lines.first().startsWith("pass,"));
+    // An unwritable place is said and nothing is lost.
+    QVERIFY(!window.exportCsv(MainWindow::CsvReport::Summary, dir.filePath(QStringLiteral("missing/summary.csv"))));
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("saveProblemBox"));
+    QVERIFY(box);
+    QVERIFY(box->text().contains(QStringLiteral("report")));
+    box->close();
 }
 
 QTEST_MAIN(MainWindowTest)

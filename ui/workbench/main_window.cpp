@@ -2,7 +2,10 @@
 #include "workbench/main_window.h"
 
 #include "io/field_import.h"
+#include "io/file_access.h"
+#include "io/plan_export.h"
 #include "io/project_file.h"
+#include "io/report_csv.h"
 #include "model/presets.h"
 #include "text/problem_text.h"
 #include "charts/charts_panel.h"
@@ -329,6 +332,15 @@ void MainWindow::createActions()
     exportSvgAction_->setStatusTip(tr("Save the field and its path as shown, as a vector drawing"));
     connect(exportSvgAction_, &QAction::triggered, this, [this] { chooseAndExportView(true); });
 
+    exportSummaryAction_ = new QAction(tr("Plan &Figures as CSV…"), this);
+    exportSummaryAction_->setObjectName(QStringLiteral("actionExportSummaryCsv"));
+    exportSummaryAction_->setStatusTip(tr("Save the plan's figures as one CSV row, for a spreadsheet"));
+    connect(exportSummaryAction_, &QAction::triggered, this, [this] { chooseAndExportCsv(CsvReport::Summary); });
+    exportPassesAction_ = new QAction(tr("P&asses and Turns as CSV…"), this);
+    exportPassesAction_->setObjectName(QStringLiteral("actionExportPassCsv"));
+    exportPassesAction_->setStatusTip(tr("Save one row per pass: its length, and at each end α and the turn"));
+    connect(exportPassesAction_, &QAction::triggered, this, [this] { chooseAndExportCsv(CsvReport::Passes); });
+
     aboutAction_ = new QAction(themeIcon(QStringLiteral("help-about")), tr("&About Furrow"), this);
     aboutAction_->setObjectName(QStringLiteral("actionAbout"));
     aboutAction_->setMenuRole(QAction::AboutRole);
@@ -360,6 +372,9 @@ void MainWindow::createMenus()
     exportMenu_->addAction(exportPngAction_);
     exportMenu_->addAction(exportSvgAction_);
     exportMenu_->addAction(chartsPanel_->saveChartAction());
+    exportMenu_->addSeparator();
+    exportMenu_->addAction(exportSummaryAction_);
+    exportMenu_->addAction(exportPassesAction_);
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -548,6 +563,40 @@ void MainWindow::chooseAndExportView(bool svg)
         return;
     settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
     exportView(path);
+}
+
+void MainWindow::chooseAndExportCsv(CsvReport report)
+{
+    QSettings settings;
+    const QString stem = document_->displayName()
+        + (report == CsvReport::Summary ? QStringLiteral("-summary") : QStringLiteral("-passes"));
+    const QString suggested =
+        QDir(settings.value(kLastDirectoryKey, QDir::homePath()).toString()).filePath(stem + QStringLiteral(".csv"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export as CSV"), suggested, tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+    exportCsv(report, path);
+}
+
+bool MainWindow::exportCsv(CsvReport report, const QString &path)
+{
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    if (!plan || !document_->isPlanCurrent()) {
+        statusBar()->showMessage(tr("There is no plan of the current project to export yet."), kStatusMessageTimeout);
+        return false;
+    }
+    // The same writers as furrow-cli plan --summary-csv / --pass-csv.
+    const std::string text = report == CsvReport::Summary
+        ? summaryCsv({SummaryRow {document_->displayName().toStdString(), planFigures(*plan), {}}})
+        : passTableCsv(*plan);
+    const Problems problems = writeFileAtomically(QFile::encodeName(path).toStdString(), text);
+    if (hasErrors(problems)) {
+        showSaveProblems(path, problems, true);
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
+    return true;
 }
 
 bool MainWindow::exportView(const QString &path)
@@ -798,14 +847,16 @@ void MainWindow::openExample()
     document_->setProject(builtInExample(), QString());
 }
 
-void MainWindow::showSaveProblems(const QString &path, const Problems &problems)
+void MainWindow::showSaveProblems(const QString &path, const Problems &problems, bool report)
 {
     QStringList lines;
     for (const Problem &problem : problems)
         lines << ProblemText::message(problem);
-    auto *box = new QMessageBox(QMessageBox::Critical, tr("Cannot Save"),
-                                tr("The project could not be saved to “%1”:").arg(QDir::toNativeSeparators(path))
-                                    + QLatin1String("\n\n") + lines.join(QLatin1Char('\n')) + QLatin1String("\n\n")
+    const QString where = QDir::toNativeSeparators(path);
+    const QString headline = report ? tr("The report could not be written to “%1”:").arg(where)
+                                    : tr("The project could not be saved to “%1”:").arg(where);
+    auto *box = new QMessageBox(QMessageBox::Critical, report ? tr("Cannot Export") : tr("Cannot Save"),
+                                headline + QLatin1String("\n\n") + lines.join(QLatin1Char('\n')) + QLatin1String("\n\n")
                                     + tr("Nothing was lost: the project is still open, and the file as it was before."),
                                 QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("saveProblemBox"));

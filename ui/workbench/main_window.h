@@ -54,6 +54,11 @@ public:
     /// Saves the view as shown: SVG for a .svg file, else PNG. On failure a message box says
     /// so and returns false.
     bool exportView(const QString &path);
+    /// The plan's figures as one CSV row, or one row per pass (core's report writers).
+    enum class CsvReport { Summary, Passes };
+    /// Writes the current plan's report atomically; false (and a message) when there is no
+    /// current plan or the file cannot be written.
+    bool exportCsv(CsvReport report, const QString &path);
     /// Corners are placed on a grid of this step (0: off); kept in the preferences.
     void setSnapStep(double metres);
     PreferencesStore *preferences() const { return preferences_; }
@@ -109,11 +114,13 @@ private:
     void updateFileActions();
     void showCursorPosition(QPointF metres);
     void showProblems(const QString &path, const Problems &problems, bool opened);
-    void showSaveProblems(const QString &path, const Problems &problems);
+    /// `report`: an exported report, not the project, could not be written.
+    void showSaveProblems(const QString &path, const Problems &problems, bool report = false);
     void showPlanStatus();
 
     void applyPreferences(const Preferences &preferences);
     void chooseAndExportView(bool svg);
+    void chooseAndExportCsv(CsvReport report);
     void offerLeastHeadland();
 
     ProjectDocument *document_;
@@ -136,6 +143,8 @@ private:
     QAction *playbackAction_ {nullptr};
     QAction *exportPngAction_ {nullptr};
     QAction *exportSvgAction_ {nullptr};
+    QAction *exportSummaryAction_ {nullptr};
+    QAction *exportPassesAction_ {nullptr};
     PlaybackBar *playbackBar_ {nullptr};
     QPushButton *leastHeadlandButton_ {nullptr};
     double leastHeadland_ {0.0}; // [m] offered by leastHeadlandButton_; 0 when none
