@@ -2049,6 +2049,30 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The report could not be written to “%1”:</source>
         <translation>Отчетът не можа да бъде записан в „%1“:</translation>
     </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Без име</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Changes</source>
+        <translation>Възстановяване на незапазените промени</translation>
+    </message>
+    <message>
+        <source>Furrow did not close properly. “%1” had changes that were not saved (last kept %2).</source>
+        <translation>Furrow не беше затворен правилно. В „%1“ имаше незапазени промени (последно съхранени %2).</translation>
+    </message>
+    <message>
+        <source>Restore them? Otherwise they are deleted.</source>
+        <translation>Да бъдат ли възстановени? Иначе ще бъдат изтрити.</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>&amp;Възстановяване</translation>
+    </message>
+    <message>
+        <source>Restored the unsaved changes of “%1”.</source>
+        <translation>Незапазените промени в „%1“ са възстановени.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

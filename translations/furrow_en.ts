@@ -1932,6 +1932,30 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The report could not be written to “%1”:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Untitled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Furrow did not close properly. “%1” had changes that were not saved (last kept %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore them? Otherwise they are deleted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restored the unsaved changes of “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -2020,6 +2020,30 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>The report could not be written to “%1”:</source>
         <translation>無法將報表寫入「%1」：</translation>
     </message>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Changes</source>
+        <translation>還原未儲存的變更</translation>
+    </message>
+    <message>
+        <source>Furrow did not close properly. “%1” had changes that were not saved (last kept %2).</source>
+        <translation>Furrow 未正常關閉。「%1」有尚未儲存的變更（最後保留於 %2）。</translation>
+    </message>
+    <message>
+        <source>Restore them? Otherwise they are deleted.</source>
+        <translation>要還原這些變更嗎？否則將會刪除。</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>還原(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Restored the unsaved changes of “%1”.</source>
+        <translation>已還原「%1」未儲存的變更。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

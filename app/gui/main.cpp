@@ -39,10 +39,13 @@ int main(int argc, char *argv[])
     furrow::MainWindow window;
     window.show();
     const QStringList files = parser.positionalArguments();
-    if (files.isEmpty())
-        window.openExample();
-    else
-        window.openFile(files.first());
+    // After a crash the unsaved work comes first; else the file asked for, or the example.
+    if (!window.offerRecovery()) {
+        if (files.isEmpty())
+            window.openExample();
+        else
+            window.openFile(files.first());
+    }
 
     if (parser.isSet(screenshot)) {
         const QString path = parser.value(screenshot);

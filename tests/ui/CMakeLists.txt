@@ -5,6 +5,11 @@ furrow_add_test(view_transform_test SOURCES view_transform_test.cpp LIBRARIES fu
 furrow_add_test(project_document_test SOURCES project_document_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(field_view_test SOURCES field_view_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_workbench)
+# The process main_window_test starts and kills to test crash recovery.
+add_executable(recovery_child recovery_child.cpp)
+target_link_libraries(recovery_child PRIVATE furrow_workbench)
+add_dependencies(main_window_test recovery_child)
+target_compile_definitions(main_window_test PRIVATE FURROW_RECOVERY_CHILD="$<TARGET_FILE:recovery_child>")
 furrow_add_test(plan_runner_test SOURCES plan_runner_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(plan_drawing_test SOURCES plan_drawing_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(path_view_test SOURCES path_view_test.cpp LIBRARIES furrow_ui)

@@ -16,6 +16,7 @@
 #include "widgets/statistics_panel.h"
 #include "workbench/main_window.h"
 #include "widgets/project_document.h"
+#include "workbench/recovery.h"
 
 #include <QFile>
 #include <QLabel>
@@ -29,6 +30,7 @@
 #include <QTest>
 #include <QAbstractItemModel>
 #include <QDockWidget>
+#include <QProcess>
 #include <QPushButton>
 #include <QTimer>
 #include <QUndoStack>
@@ -100,6 +102,8 @@ private slots:
     void pathViewTogglesAndExports();
     void offersTheLeastHeadlandThatFits();
     void exportsReportCsv();
+    void restoresEditsAfterTheProcessIsKilled();
+    void normalCloseLeavesNothingToRecover();
 };
 
 void MainWindowTest::initTestCase()
@@ -111,7 +115,14 @@ void MainWindowTest::initTestCase()
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
 }
 
-void MainWindowTest::init() { QSettings().clear(); }
+void MainWindowTest::init()
+{
+    QSettings().clear();
+    // No recovery copies left by an earlier run of the tests.
+    QDir folder(RecoveryFile::folder());
+    for (const QString &name : folder.entryList({QStringLiteral("recovery-*")}, QDir::Files))
+        folder.remove(name);
+}
 
 void MainWindowTest::showsExampleField()
 {
@@ -369,7 +380,9 @@ void answerNextMessageBox(QMessageBox::StandardButton button, QString *text = nu
         }
         if (text)
             *text = box->text();
-        box->button(button)->click();
+        // A button of our own (such as Restore) is the box's default.
+        QAbstractButton *target = box->button(button);
+        (target ? target : box->defaultButton())->click();
     });
 }
 
@@ -821,6 +834,91 @@ void MainWindowTest::exportsReportCsv()
     QVERIFY(box);
     QVERIFY(box->text().contains(QStringLiteral("report")));
     box->close();
+}
+
+namespace {
+
+// Starts the child with an unsaved edit (turning radius `radius`), waits until its recovery
+// copy is written, and kills it with SIGKILL.
+bool killChildWithUnsavedEdit(double radius)
+{
+    QProcess child;
+    child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    child.setProcessEnvironment(environment);
+    child.start(QStringLiteral(FURROW_RECOVERY_CHILD), {QString::number(radius)});
+    if (!child.waitForStarted())
+        return false;
+    QByteArray output;
+    while (!output.contains("ready") && child.waitForReadyRead(20000))
+        output += child.readAllStandardOutput();
+    if (!output.contains("ready"))
+        return false;
+    child.kill(); // SIGKILL
+    child.waitForFinished();
+    return child.exitStatus() == QProcess::CrashExit;
+}
+
+} // namespace
+
+void MainWindowTest::restoresEditsAfterTheProcessIsKilled()
+{
+    QVERIFY(!RecoveryFile::findLeftOver());
+    QVERIFY(killChildWithUnsavedEdit(2.25));
+    const std::optional<RecoveryFile::Found> found = RecoveryFile::findLeftOver();
+    QVERIFY(found);
+    QCOMPARE(found->project.machine.turningRadius, 2.25);
+
+    // The next start offers it; Restore brings the edit back, unsaved.
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString asked;
+    answerNextMessageBox(QMessageBox::Ok, &asked); // the Restore button (accept role) is the default
+    QVERIFY(window.offerRecovery());
+    QVERIFY(asked.contains(QStringLiteral("did not close properly")));
+    QCOMPARE(window.document()->machine().turningRadius, 2.25);
+    QVERIFY(window.document()->isModified());
+    QVERIFY(window.isWindowModified());
+    // The left-over copy is taken over: none is offered again.
+    QVERIFY(!RecoveryFile::findLeftOver());
+    QVERIFY(QFile::exists(window.recovery()->path()));
+
+    // Discard deletes it.
+    QVERIFY(killChildWithUnsavedEdit(2.5));
+    QVERIFY(RecoveryFile::findLeftOver());
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(!window.offerRecovery());
+    QVERIFY(!RecoveryFile::findLeftOver());
+    QCOMPARE(window.document()->machine().turningRadius, 2.25);
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(window.close());
+    QVERIFY(!QFile::exists(window.recovery()->path()));
+}
+
+void MainWindowTest::normalCloseLeavesNothingToRecover()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    // Written shortly after the edit, not at once (a drag is written once it rests).
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.recovery()->path()), 5000);
+    const Loaded<Project> copy = loadProject(QFile::encodeName(window.recovery()->path()).toStdString());
+    QVERIFY(copy.ok());
+    QVERIFY(copy.value->machine == window.document()->machine());
+    // Saving removes it; the next edit writes it again; closing removes it.
+    QVERIFY(window.saveAs(dir.filePath(QStringLiteral("kept.furrow"))));
+    QVERIFY(!QFile::exists(window.recovery()->path()));
+    window.document()->editMachine(editedMachine(window.document()->machine()), QStringLiteral("Radius"));
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.recovery()->path()), 5000);
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(window.close());
+    QVERIFY(!QFile::exists(window.recovery()->path()));
+    QVERIFY(!RecoveryFile::findLeftOver());
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -15,6 +15,7 @@
 #include "scenarios/scenario_panel.h"
 #include "setup/setup_panel.h"
 #include "widgets/field_editing.h"
+#include "workbench/recovery.h"
 #include "widgets/field_view.h"
 #include "widgets/playback_bar.h"
 #include "widgets/project_document.h"
@@ -139,6 +140,7 @@ MainWindow::MainWindow(QWidget *parent)
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::showPlanStatus);
     connect(document_, &ProjectDocument::planStarted, this, &MainWindow::offerLeastHeadland);
     connect(document_, &ProjectDocument::planFailed, this, &MainWindow::offerLeastHeadland);
+    recovery_ = new RecoveryFile(document_, this);
     connect(preferences_, &PreferencesStore::changed, this, &MainWindow::applyPreferences);
     applyPreferences(preferences_->preferences());
     updateTitle();
@@ -625,7 +627,39 @@ void MainWindow::closeEvent(QCloseEvent *event)
         return;
     }
     writeSettings();
+    recovery_->remove(); // a normal close: nothing to recover next time
     event->accept();
+}
+
+bool MainWindow::offerRecovery()
+{
+    const std::optional<RecoveryFile::Found> found = RecoveryFile::findLeftOver();
+    if (!found)
+        return false;
+    const QString name = !found->project.name.empty() ? QString::fromStdString(found->project.name)
+        : !found->projectFile.isEmpty()               ? QFileInfo(found->projectFile).fileName()
+                                                      : tr("Untitled");
+    QMessageBox box(QMessageBox::Warning, tr("Restore Unsaved Changes"),
+                    tr("Furrow did not close properly. “%1” had changes that were not saved (last kept %2).")
+                        .arg(name, QLocale().toString(found->written, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("recoveryBox"));
+    box.setInformativeText(tr("Restore them? Otherwise they are deleted."));
+    QPushButton *restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Discard);
+    box.setDefaultButton(restore);
+    box.exec();
+    if (box.clickedButton() != restore) {
+        RecoveryFile::discard(*found);
+        return false;
+    }
+    document_->setProject(found->project, found->projectFile);
+    // Unsaved against its file, and no undo step leads back to a saved state.
+    document_->undoStack()->resetClean();
+    RecoveryFile::discard(*found);
+    recovery_->update(); // now kept as this process's copy
+    statusBar()->showMessage(tr("Restored the unsaved changes of “%1”.").arg(name), kStatusMessageTimeout);
+    return true;
 }
 
 bool MainWindow::maybeSave()

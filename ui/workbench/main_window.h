@@ -26,6 +26,7 @@ class ScenarioPanel;
 class SetupPanel;
 class PreferencesStore;
 class ProjectDocument;
+class RecoveryFile;
 struct Preferences;
 class StatisticsPanel;
 
@@ -79,6 +80,11 @@ public:
     bool saveAs(const QString &path);
     /// Reads the project's file again, dropping the unsaved changes.
     bool revert();
+
+    /// After a crash: offers the unsaved project a Furrow that did not close left behind
+    /// (RecoveryFile). Returns whether it was restored.
+    bool offerRecovery();
+    RecoveryFile *recovery() const { return recovery_; }
 
     /// The files File > Open Recent lists, newest first.
     QStringList recentFiles() const;
@@ -147,6 +153,7 @@ private:
     QAction *exportPassesAction_ {nullptr};
     PlaybackBar *playbackBar_ {nullptr};
     QPushButton *leastHeadlandButton_ {nullptr};
+    RecoveryFile *recovery_ {nullptr};
     double leastHeadland_ {0.0}; // [m] offered by leastHeadlandButton_; 0 when none
     QDockWidget *setupDock_ {nullptr};
     QDockWidget *chartsDock_ {nullptr};
