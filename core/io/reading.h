@@ -15,9 +15,10 @@ namespace furrow {
 /// A file reports at most this many problems: a binary file read as CSV would otherwise
 /// give one per line.
 inline constexpr std::size_t kMaximumProblemsPerFile = 100;
-/// More corners than this are refused before validation, whose checks grow with the
-/// square of the count; surveyed field boundaries have hundreds.
-inline constexpr std::size_t kMaximumFieldVertices = 10'000;
+/// More corners than this are refused before validation, against hostile input. Surveyed
+/// boundaries have hundreds; a GPS trace at 10 Hz has 200 000 in 5.5 hours, and validation
+/// (O(n log n)) takes well under a second for this many.
+inline constexpr std::size_t kMaximumFieldVertices = 250'000;
 
 /// The problems of one file, each stamped with the file's name.
 class ProblemList {

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "model/field.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace furrow {
 
@@ -57,6 +62,89 @@ Problem problem(ProblemCode code, int index = -1, int otherIndex = -1, std::vect
     return p;
 }
 
+namespace bg = boost::geometry;
+using BoostPoint = bg::model::d2::point_xy<double>;
+using BoostBox = bg::model::box<BoostPoint>;
+using IndexedBox = std::pair<BoostBox, std::size_t>;
+
+// Largest distance between two points: the hull's diameter by rotating calipers, O(n log n)
+// (the farthest pair is always two hull corners).
+double diameterOf(const std::vector<Vec2> &points)
+{
+    bg::model::multi_point<BoostPoint> cloud;
+    cloud.reserve(points.size());
+    for (const Vec2 &p : points)
+        cloud.emplace_back(p.x(), p.y());
+    bg::model::ring<BoostPoint> hullRing;
+    bg::convex_hull(cloud, hullRing);
+    std::vector<Vec2> hull;
+    hull.reserve(hullRing.size());
+    for (const BoostPoint &p : hullRing)
+        hull.emplace_back(p.x(), p.y());
+    if (hull.size() > 1 && hull.back() == hull.front())
+        hull.pop_back(); // the ring is closed
+    const std::size_t h = hull.size();
+    if (h < 2)
+        return 0.0;
+    if (h == 2)
+        return (hull[1] - hull[0]).norm();
+    double best = 0.0;
+    std::size_t j = 1;
+    for (std::size_t i = 0; i < h; ++i) {
+        const Vec2 &a = hull[i];
+        const Vec2 &b = hull[(i + 1) % h];
+        // Advance the far corner while it gets farther from edge ab.
+        for (std::size_t steps = 0; steps < h; ++steps) {
+            const std::size_t next = (j + 1) % h;
+            if (std::abs(cross(b - a, hull[next] - a)) > std::abs(cross(b - a, hull[j] - a)))
+                j = next;
+            else
+                break;
+        }
+        best = std::max({best, (hull[j] - a).norm(), (hull[j] - b).norm()});
+    }
+    return best;
+}
+
+// Pairs of non-adjacent edges that share a point, as (first edge, second edge) in edge order:
+// an R-tree of the edges' boxes, widened by the vertex tolerance so that every pair
+// segmentsTouch() accepts is a candidate, O(n log n) for a boundary whose edges do not pile up.
+std::vector<std::pair<std::size_t, std::size_t>> touchingEdges(const std::vector<Vec2> &points)
+{
+    const std::size_t n = points.size();
+    // Twice the tolerance, so rounding in the widening never drops a pair at exactly 1 mm.
+    const double margin = 2.0 * kVertexTolerance; // [m]
+    std::vector<IndexedBox> boxes;
+    boxes.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 &a = points[i];
+        const Vec2 &b = points[(i + 1) % n];
+        boxes.emplace_back(BoostBox {BoostPoint {std::min(a.x(), b.x()) - margin, std::min(a.y(), b.y()) - margin},
+                                     BoostPoint {std::max(a.x(), b.x()) + margin, std::max(a.y(), b.y()) + margin}},
+                           i);
+    }
+    // The range constructor packs the tree (sort-tile-recursive), faster than inserting.
+    const bg::index::rtree<IndexedBox, bg::index::rstar<16>> tree(boxes.begin(), boxes.end());
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    std::vector<IndexedBox> near;
+    for (std::size_t i = 0; i < n; ++i) {
+        near.clear();
+        tree.query(bg::index::intersects(boxes[i].first), std::back_inserter(near));
+        std::vector<std::size_t> others;
+        for (const IndexedBox &candidate : near) {
+            const std::size_t j = candidate.second;
+            if (j < i + 2 || (i == 0 && j == n - 1))
+                continue; // each pair once; neighbours share their corner
+            if (segmentsTouch(points[i], points[(i + 1) % n], points[j], points[(j + 1) % n]))
+                others.push_back(j);
+        }
+        std::sort(others.begin(), others.end());
+        for (std::size_t j : others)
+            pairs.emplace_back(i, j);
+    }
+    return pairs;
+}
+
 } // namespace
 
 double Field::signedArea() const { return signedAreaOf(boundary); }
@@ -75,11 +163,7 @@ Orientation Field::orientation() const
 
 double Field::extent() const
 {
-    double best = 0.0;
-    for (std::size_t i = 0; i < boundary.size(); ++i)
-        for (std::size_t j = i + 1; j < boundary.size(); ++j)
-            best = std::max(best, (boundary[i] - boundary[j]).norm());
-    return best;
+    return diameterOf(boundary);
 }
 
 Problems validate(const Field &field)
@@ -124,6 +208,8 @@ Problems validate(const Field &field)
 
     const std::size_t n = points.size();
     bool simple = true;
+    const std::vector<std::pair<std::size_t, std::size_t>> touching = touchingEdges(points);
+    auto nextPair = touching.begin();
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 &a = points[i];
         const Vec2 &b = points[(i + 1) % n];
@@ -135,13 +221,10 @@ Problems validate(const Field &field)
             problems.push_back(problem(ProblemCode::FieldSelfIntersection, origin[(i + n - 1) % n], origin[i]));
             simple = false;
         }
-        for (std::size_t j = i + 2; j < n; ++j) {
-            if (i == 0 && j == n - 1)
-                continue; // adjacent through the closing vertex
-            if (segmentsTouch(a, b, points[j], points[(j + 1) % n])) {
-                problems.push_back(problem(ProblemCode::FieldSelfIntersection, origin[i], origin[j]));
-                simple = false;
-            }
+        // Then the edges edge i touches, in edge order: the order the problems have always had.
+        for (; nextPair != touching.end() && nextPair->first == i; ++nextPair) {
+            problems.push_back(problem(ProblemCode::FieldSelfIntersection, origin[i], origin[nextPair->second]));
+            simple = false;
         }
     }
     if (!simple)

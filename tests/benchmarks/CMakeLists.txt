@@ -3,6 +3,9 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE furrow_core benchmark::benchmark)
+# Field validation of a 200 000-corner ring (issue 10).
+add_executable(bench_validation bench_validation.cpp)
+target_link_libraries(bench_validation PRIVATE furrow_core benchmark::benchmark)
 # Re-plan and redraw after one corner is moved: needs the GUI's drawing code.
 if(FURROW_BUILD_GUI)
     add_executable(bench_redraw bench_redraw.cpp)

@@ -2,8 +2,13 @@
 #include "io/field_import.h"
 
 #include "io/projection.h"
+#include "io/reading.h"
 
 #include <QtTest>
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
 
 using namespace furrow;
 
@@ -12,6 +17,37 @@ namespace {
 const QString kFixtures = QStringLiteral(FURROW_FIXTURES_DIR);
 
 std::vector<Vec2> hexagon() { return shiehHexagonField().boundary; }
+
+// A number as it would be written to a file: C locale, shortest text that reads back exactly.
+std::string text(double value)
+{
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
+}
+
+// A regular polygon's corners, counter-clockwise: centre, radii [m or deg] and count.
+std::vector<Vec2> circle(Vec2 centre, double radiusX, double radiusY, int corners)
+{
+    std::vector<Vec2> points;
+    points.reserve(std::size_t(corners));
+    for (int i = 0; i < corners; ++i) {
+        const double angle = 2.0 * std::numbers::pi * i / corners; // [rad]
+        points.emplace_back(centre.x() + radiusX * std::cos(angle), centre.y() + radiusY * std::sin(angle));
+    }
+    return points;
+}
+
+std::string csvOf(const std::vector<Vec2> &points)
+{
+    std::string csv;
+    for (const Vec2 &p : points)
+        csv += text(p.x()) + "," + text(p.y()) + "\n";
+    return csv;
+}
+
+// A GPS trace at 10 Hz for 5.5 hours (issue 10).
+constexpr int kBigCorners = 200'000;
 
 QVector<double> flat(const std::vector<Vec2> &points)
 {
@@ -34,6 +70,8 @@ private slots:
     void csvErrorsNameLineAndColumn();
     void csvReadingStopsAfterManyProblems();
     void csvRefusesTooManyCorners();
+    void csvLoadsABigTrace();
+    void geoJsonLoadsABigTrace();
     void geoJsonKinds_data();
     void geoJsonKinds();
     void geoJsonHexagonKeepsItsShape();
@@ -131,22 +169,60 @@ void TestFieldImport::csvReadingStopsAfterManyProblems()
 
 void TestFieldImport::csvRefusesTooManyCorners()
 {
-    std::string many;
-    for (int i = 0; i < 10'001; ++i) {
-        const Vec2 p = 1000.0 * unitVector(kTwoPi * i / 10'001);
-        many += std::to_string(p.x()) + "," + std::to_string(p.y()) + "\n";
-    }
+    const int limit = int(kMaximumFieldVertices);
+    QVERIFY(limit >= kBigCorners);
+    std::string many = csvOf(circle(Vec2(0.0, 0.0), 10'000.0, 10'000.0, limit + 1));
     const Loaded<Field> loaded = fieldFromCsv(many, "many.csv");
     QVERIFY(!loaded.ok());
     QCOMPARE(loaded.problems.size(), std::size_t(1));
     QCOMPARE(loaded.problems[0].code, ProblemCode::TooManyVertices);
-    QCOMPARE(loaded.problems[0].line, 10'001);
-    QCOMPARE(loaded.problems[0].values, (std::vector<double> {10'001, 10'000}));
+    QCOMPARE(loaded.problems[0].line, limit + 1);
+    QCOMPARE(loaded.problems[0].values, (std::vector<double> {double(limit + 1), double(limit)}));
     // The limit itself is fine (and validated).
     many.erase(many.rfind('\n', many.size() - 2) + 1);
     const Loaded<Field> atLimit = fieldFromCsv(many, "many.csv");
     QVERIFY(atLimit.ok());
-    QCOMPARE(atLimit.value->boundary.size(), std::size_t(10'000));
+    QCOMPARE(atLimit.value->boundary.size(), std::size_t(limit));
+}
+
+void TestFieldImport::csvLoadsABigTrace()
+{
+    const std::vector<Vec2> points = circle(Vec2(500'000.0, 4'700'000.0), 5'000.0, 5'000.0, kBigCorners);
+    const Loaded<Field> loaded = fieldFromCsv(csvOf(points), "trace.csv");
+    QVERIFY(loaded.ok());
+    QVERIFY(loaded.problems.empty());
+    QCOMPARE(loaded.value->boundary.size(), std::size_t(kBigCorners));
+    QCOMPARE(loaded.value->boundary[123'456], points[123'456]); // read back exactly
+
+    // One crossing in the trace is named by its two edges and their lines in the file.
+    std::vector<Vec2> crossed = points;
+    std::swap(crossed[1000], crossed[1001]);
+    const Loaded<Field> bad = fieldFromCsv(csvOf(crossed), "trace.csv");
+    QVERIFY(!bad.ok());
+    QCOMPARE(bad.problems.size(), std::size_t(1));
+    QCOMPARE(bad.problems[0].code, ProblemCode::FieldSelfIntersection);
+    QCOMPARE(std::pair(bad.problems[0].index, bad.problems[0].otherIndex), std::pair(999, 1001));
+    QCOMPARE(bad.problems[0].line, 1000); // corner 999 is on line 1000
+}
+
+void TestFieldImport::geoJsonLoadsABigTrace()
+{
+    // About 2.2 km across near Yambol: 0.02° of latitude, the same distance in longitude.
+    const double latitude = 42.5; // [deg]
+    const double radius = 0.02;   // [deg] of latitude
+    const std::vector<Vec2> lonLat = circle(Vec2(26.5, latitude), radius / std::cos(latitude * std::numbers::pi / 180.0), radius, kBigCorners);
+    std::string geojson = R"({"type": "Polygon", "coordinates": [[)";
+    for (const Vec2 &p : lonLat)
+        geojson += "[" + text(p.x()) + ", " + text(p.y()) + "], ";
+    geojson += "[" + text(lonLat.front().x()) + ", " + text(lonLat.front().y()) + "]]]}";
+    const Loaded<Field> loaded = fieldFromGeoJson(geojson, "trace.geojson");
+    QVERIFY(loaded.ok());
+    QVERIFY2(loaded.problems.empty(), loaded.problems.empty() ? "" : qPrintable(QString::number(int(loaded.problems[0].code))));
+    QCOMPARE(loaded.value->boundary.size(), std::size_t(kBigCorners)); // the closing corner dropped
+    // The widest is east-west: 0.001° of longitude along 42.5° N is 82.199 m (N cos φ, as in
+    // geoJsonKinds), and the east-west radius is 0.02° / cos 42.5° of longitude.
+    const double acrossEastWest = 2.0 * 82.199 * (radius / std::cos(latitude * std::numbers::pi / 180.0)) / 0.001; // [m]
+    QVERIFY2(std::abs(loaded.value->extent() - acrossEastWest) < 1.0, qPrintable(QString::number(loaded.value->extent())));
 }
 
 void TestFieldImport::geoJsonKinds_data()

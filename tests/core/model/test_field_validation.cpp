@@ -4,7 +4,11 @@
 
 #include <QtTest>
 
+#include <cmath>
 #include <limits>
+#include <numbers>
+#include <random>
+#include <utility>
 
 using namespace furrow;
 
@@ -23,6 +27,22 @@ Field fieldOf(std::vector<Vec2> points)
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
+// A GPS trace at 10 Hz for 5.5 hours (issue 10).
+constexpr int kBigCorners = 200'000;
+constexpr double kBigRadius = 5'000.0; // [m]
+
+// A regular polygon of kBigCorners corners, counter-clockwise: convex and valid.
+Field bigCircle()
+{
+    std::vector<Vec2> points;
+    points.reserve(kBigCorners);
+    for (int i = 0; i < kBigCorners; ++i) {
+        const double angle = 2.0 * std::numbers::pi * i / kBigCorners; // [rad]
+        points.emplace_back(kBigRadius * std::cos(angle), kBigRadius * std::sin(angle));
+    }
+    return fieldOf(std::move(points));
+}
+
 } // namespace
 
 class TestFieldValidation : public QObject {
@@ -35,6 +55,9 @@ private slots:
     void goodFields();
     void orientationIsKnownAndOrderKept();
     void messagesNameTheCorner();
+    void bigConvexRingIsValid();
+    void bigRingWithCrossingsNamesTheEdges();
+    void extentIsTheFarthestPair();
 };
 
 void TestFieldValidation::badFields_data()
@@ -152,6 +175,67 @@ void TestFieldValidation::messagesNameTheCorner()
     const Field bowTie = fieldOf({{0, 0}, {100, 100}, {100, 0}, {0, 100}});
     const QString crossing = ProblemText::message(validate(bowTie).front());
     QVERIFY2(crossing.contains(QLatin1String("corner 1")) && crossing.contains(QLatin1String("corner 3")), qPrintable(crossing));
+}
+
+void TestFieldValidation::bigConvexRingIsValid()
+{
+    const Field field = bigCircle();
+    const Problems problems = validate(field);
+    QVERIFY2(problems.empty(), problems.empty() ? "" : qPrintable(ProblemText::message(problems.front())));
+    // Opposite corners of an even regular polygon are a diameter apart.
+    QVERIFY(std::abs(field.extent() - 2.0 * kBigRadius) < 1e-6);
+    const double expectedArea = 0.5 * kBigCorners * kBigRadius * kBigRadius * std::sin(2.0 * std::numbers::pi / kBigCorners);
+    QVERIFY(std::abs(field.area() - expectedArea) < 1e-6 * expectedArea);
+}
+
+void TestFieldValidation::bigRingWithCrossingsNamesTheEdges()
+{
+    // Swapping corners 1000 and 1001 makes edge 999 (999 to 1001) cross edge 1001 (1000 to 1002);
+    // edge 1000 between them shares a corner with each and crosses neither.
+    Field field = bigCircle();
+    std::swap(field.boundary[1000], field.boundary[1001]);
+    Problems problems = validate(field);
+    QCOMPARE(problems.size(), std::size_t(1));
+    QCOMPARE(problems[0].code, ProblemCode::FieldSelfIntersection);
+    QCOMPARE(std::pair(problems[0].index, problems[0].otherIndex), std::pair(999, 1001));
+
+    // Two crossings far apart come in edge order, each once.
+    std::swap(field.boundary[150'000], field.boundary[150'001]);
+    problems = validate(field);
+    QCOMPARE(problems.size(), std::size_t(2));
+    QCOMPARE(std::pair(problems[0].index, problems[0].otherIndex), std::pair(999, 1001));
+    QCOMPARE(problems[1].code, ProblemCode::FieldSelfIntersection);
+    QCOMPARE(std::pair(problems[1].index, problems[1].otherIndex), std::pair(149'999, 150'001));
+
+    // A spike across the whole field: corner 50 000 pulled through the opposite side crosses
+    // the edges there; its two edges are named with every edge they cross.
+    Field spiked = bigCircle();
+    spiked.boundary[50'000] = Vec2(0.0, -1.5 * kBigRadius);
+    const Problems crossings = validate(spiked);
+    QVERIFY(crossings.size() >= 2);
+    for (const Problem &p : crossings) {
+        QCOMPARE(p.code, ProblemCode::FieldSelfIntersection);
+        QVERIFY2(p.index == 49'999 || p.index == 50'000 || p.otherIndex == 49'999 || p.otherIndex == 50'000,
+                 qPrintable(QString("%1 %2").arg(p.index).arg(p.otherIndex)));
+    }
+    for (std::size_t k = 1; k < crossings.size(); ++k)
+        QVERIFY(std::pair(crossings[k - 1].index, crossings[k - 1].otherIndex) < std::pair(crossings[k].index, crossings[k].otherIndex));
+}
+
+void TestFieldValidation::extentIsTheFarthestPair()
+{
+    std::mt19937 random(10); // fixed seed
+    std::uniform_real_distribution<double> coordinate(-500.0, 500.0);
+    for (int round = 0; round < 20; ++round) {
+        std::vector<Vec2> points;
+        for (int i = 0; i < 300; ++i)
+            points.emplace_back(coordinate(random), 0.1 * round * coordinate(random)); // some nearly flat
+        double farthest = 0.0;
+        for (const Vec2 &a : points)
+            for (const Vec2 &b : points)
+                farthest = std::max(farthest, (a - b).norm());
+        QCOMPARE(fieldOf(points).extent(), farthest);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestFieldValidation)
