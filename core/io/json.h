@@ -31,11 +31,12 @@ struct Member;
 class Value {
 public:
     Value() = default; ///< null
-    explicit Value(bool value) : data_(value) {}
-    explicit Value(double value) : data_(Number {value, std::string()}) {}
-    explicit Value(int value) : Value(double(value)) {}
-    explicit Value(std::string value) : data_(std::move(value)) {}
-    explicit Value(const char *value) : data_(std::string(value)) {}
+    // Defined below Member: building data_ needs Member complete (clang with libstdc++).
+    explicit Value(bool value);
+    explicit Value(double value);
+    explicit Value(int value);
+    explicit Value(std::string value);
+    explicit Value(const char *value);
 
     /// A number written exactly as `text`, which must be a JSON number meaning `value`.
     static Value numberWithText(double value, std::string text);
@@ -84,6 +85,12 @@ struct Member {
     Position keyPosition;
     Value value;
 };
+
+inline Value::Value(bool value) : data_(value) {}
+inline Value::Value(double value) : data_(Number {value, std::string()}) {}
+inline Value::Value(int value) : Value(double(value)) {}
+inline Value::Value(std::string value) : data_(std::move(value)) {}
+inline Value::Value(const char *value) : data_(std::string(value)) {}
 
 /// Guards that let no input hang the reader, exhaust the stack or the memory.
 struct Limits {
