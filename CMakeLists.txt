@@ -16,6 +16,7 @@ endif()
 option(FURROW_BUILD_GUI "Build the desktop application and its tests" ON)
 option(FURROW_BUILD_TESTS "Build the test suite" ON)
 option(FURROW_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(FURROW_BUILD_FUZZERS "Build the libFuzzer targets (clang; README.md: Fuzzing)" OFF)
 
 include(GNUInstallDirs)
 
@@ -34,6 +35,12 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS ${FURROW_QT_COMPONENTS})
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(FURROW_BUILD_FUZZERS)
+    # Everything in this build carries the sanitizers; tests/fuzz links libFuzzer's main().
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(ui)
@@ -44,6 +51,9 @@ add_subdirectory(translations)
 if(FURROW_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(FURROW_BUILD_FUZZERS AND NOT FURROW_BUILD_TESTS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 add_subdirectory(packaging)

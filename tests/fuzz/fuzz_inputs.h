@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// What each fuzz target does with one input, kept apart from libFuzzer's entry point so that
+// the test suite (built with g++, without libFuzzer) replays the seed corpus and every past
+// finding through the very same code.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace furrow::fuzz {
+
+/// Each returns an empty string when the input was handled as the reader or planner
+/// promises, otherwise what went wrong. A crash or sanitizer report is a failure by itself.
+std::string checkProjectInput(const std::uint8_t *data, std::size_t size);
+std::string checkCsvInput(const std::uint8_t *data, std::size_t size);
+std::string checkGeoJsonInput(const std::uint8_t *data, std::size_t size);
+/// Decodes a field, a machine, settings and options from the bytes, validates them as the
+/// application does, and plans only what is valid.
+std::string checkPlannerInput(const std::uint8_t *data, std::size_t size);
+
+} // namespace furrow::fuzz
