@@ -1020,6 +1020,14 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         if (!autoHeadland)
             break;
     }
+    if (autoHeadland && headlands.empty()) {
+        // Even one implement width of headland is half the field or more: say so, rather
+        // than fail without a reason (found by fuzz_planner).
+        Problem p {ProblemCode::PlanHeadlandTooWide};
+        p.subject = "headland_width_m";
+        p.values = {machine.implementWidth};
+        lastProblems.push_back(p);
+    }
     if (autoHeadland && !headlands.empty() && !lastProblems.empty()) {
         Problem p {ProblemCode::PlanNoAutoHeadland};
         p.values = {headlands.back()};

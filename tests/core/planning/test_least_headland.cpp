@@ -56,6 +56,7 @@ private slots:
     void tooWideGivesTheLeastHeadland();
     void withoutALeastHeadlandTheWordingStays();
     void automaticHeadlandAddsNothing();
+    void implementTooWideForAnyHeadlandSaysSo();
 };
 
 void TestLeastHeadland::initTestCase()
@@ -149,6 +150,27 @@ void TestLeastHeadland::automaticHeadlandAddsNothing()
     for (const Problem &p : refused.error())
         if (p.code == ProblemCode::PlanTurnDoesNotFit || p.code == ProblemCode::PlanHeadlandTooWide)
             QVERIFY(p.values.size() <= kLeastHeadlandValue);
+}
+
+// Found by fuzz_planner: with an implement at least half the field across, the automatic
+// headland had no width to try and the plan failed without a reason.
+void TestLeastHeadland::implementTooWideForAnyHeadlandSaysSo()
+{
+    Field field;
+    field.boundary = {{0, 0}, {20, 0}, {20, 16}, {0, 16}};
+    Machine machine = shiehPreset().machine;
+    machine.implementWidth = 12.0;
+    machine.passSpacing = 12.0;
+    PlanSettings settings = shiehPreset().settings;
+    settings.method = Method::Return;
+    settings.headlandWidth.reset();
+    const auto plan = planField(field, machine, settings);
+    QVERIFY(!plan.ok());
+    QVERIFY(!plan.error().empty());
+    const Problem &problem = plan.error().front();
+    QCOMPARE(problem.code, ProblemCode::PlanHeadlandTooWide);
+    QCOMPARE(problem.values.front(), 12.0);
+    QVERIFY(!ProblemText::message(problem).isEmpty());
 }
 
 QTEST_APPLESS_MAIN(TestLeastHeadland)
