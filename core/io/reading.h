@@ -16,8 +16,9 @@ namespace furrow {
 /// give one per line.
 inline constexpr std::size_t kMaximumProblemsPerFile = 100;
 /// More corners than this are refused before validation, against hostile input. Surveyed
-/// boundaries have hundreds; a GPS trace at 10 Hz has 200 000 in 5.5 hours, and validation
-/// (O(n log n)) takes well under a second for this many.
+/// boundaries have hundreds; a GPS trace at 10 Hz has 200 000 in 5.5 hours, which
+/// validation checks in about 0.1 s (its R-tree is O(n log n) unless many long edges
+/// overlap each other's boxes, as in a star of 250 000 spikes: about 150 s).
 inline constexpr std::size_t kMaximumFieldVertices = 250'000;
 
 /// The problems of one file, each stamped with the file's name.
