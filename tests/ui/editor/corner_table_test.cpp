@@ -360,8 +360,8 @@ void CornerTableTest::ctrlVPastesTheClipboard()
 {
     QClipboard *clipboard = QGuiApplication::clipboard();
     clipboard->setText(QStringLiteral("10\t20\n30\t40\n"));
-    if (clipboard->text() != QStringLiteral("10\t20\n30\t40\n"))
-        QSKIP("this platform has no clipboard");
+    // The offscreen platform the tests run on has a clipboard of its own.
+    QCOMPARE(clipboard->text(), QStringLiteral("10\t20\n30\t40\n"));
     table_->tableView()->setFocus();
     table_->setCurrentCorner(2);
     QTest::keyClick(table_->tableView(), Qt::Key_V, Qt::ControlModifier);

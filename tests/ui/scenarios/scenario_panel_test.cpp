@@ -26,6 +26,8 @@
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QSet>
+#include <QImage>
 #include <QTest>
 #include <QThreadPool>
 #include <QUndoStack>
@@ -382,10 +384,10 @@ void ScenarioPanelTest::badValuesAreRefusedWithTheReason()
 
 void ScenarioPanelTest::looksRight()
 {
-    // FURROW_SCENARIO_GRAB=path.png keeps a picture of the panel for a person to look at.
-    const QString grab = qEnvironmentVariable("FURROW_SCENARIO_GRAB");
-    if (grab.isEmpty())
-        QSKIP("FURROW_SCENARIO_GRAB not set");
+    // The panel after Table 2 is drawn whole; FURROW_SCENARIO_GRAB=path.png keeps the picture
+    // for a person to look at.
+    QTemporaryDir dir;
+    const QString grab = qEnvironmentVariable("FURROW_SCENARIO_GRAB", dir.filePath(QStringLiteral("panel.png")));
     auto f = make(bundledProject(QStringLiteral("shieh1993-rectangle.furrow")));
     ScenarioPanel &panel = f->panel;
     choose(child<QComboBox>(panel, "comparisonCombo"), ScenarioText::comparisonName("shieh1993-table2"));
@@ -394,6 +396,16 @@ void ScenarioPanelTest::looksRight()
     QCoreApplication::processEvents();
     QCoreApplication::processEvents();
     QVERIFY(panel.grab().save(grab));
+    // Table 2's seven examples (6-13 but 7), each a row and a bar.
+    QCOMPARE(panel.model()->rowCount(), 7);
+    const QImage picture(grab);
+    QCOMPARE(picture.size(), panel.size() * panel.devicePixelRatio());
+    // Not blank: the table and the bars put more than the background's colour on it.
+    QSet<QRgb> colours;
+    for (int y = 0; y < picture.height(); y += 4)
+        for (int x = 0; x < picture.width(); x += 4)
+            colours.insert(picture.pixel(x, y));
+    QVERIFY(colours.size() > 20);
 }
 
 QTEST_MAIN(ScenarioPanelTest)
