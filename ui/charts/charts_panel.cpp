@@ -319,6 +319,13 @@ void ChartsPanel::clearChart(int tab)
     page.value->clear();
 }
 
+void ChartsPanel::setNote(int tab, const QString &note, const std::vector<std::pair<ChartTurn, TurnCurve>> &curves)
+{
+    // The chart's own note, then where its curves stop and why.
+    const QString stops = curveNotes(curves);
+    setNote(tab, stops.isEmpty() ? note : note + QLatin1Char('\n') + stops);
+}
+
 void ChartsPanel::setNote(int tab, const QString &note)
 {
     pages_[std::size_t(tab)]->note->setPlainText(note);
@@ -502,11 +509,8 @@ void ChartsPanel::rebuildLengthChart()
     }
     fitFromZero(page.y, largest);
     page.chart->setTitle(tr("Length of the %1").arg(turnLabel(samples.turn)));
-    QString note = tr("Dashed: Shieh's turns at the same machine, total length.");
-    const QString stops = curveNotes(curves);
-    if (!stops.isEmpty())
-        note += QLatin1Char('\n') + stops;
-    setNote(tab, note);
+    const QString note = tr("Dashed: Shieh's turns at the same machine, total length.");
+    setNote(tab, note, curves);
 }
 
 void ChartsPanel::rebuildHeadlandChart()
@@ -538,12 +542,9 @@ void ChartsPanel::rebuildHeadlandChart()
     }
     fitFromZero(page.y, largest);
     page.chart->setTitle(tr("Headland width each turn needs"));
-    QString note = tr("Solid: the least headland width E (Trendafilov 2018, Table 1). Dashed: that headland "
+    const QString note = tr("Solid: the least headland width E (Trendafilov 2018, Table 1). Dashed: that headland "
                       "in whole passes, k·B (eq. 1), in the turn's colour.");
-    const QString stops = curveNotes(curves);
-    if (!stops.isEmpty())
-        note += QLatin1Char('\n') + stops;
-    setNote(tab, note);
+    setNote(tab, note, curves);
 }
 
 void ChartsPanel::rebuildTimeChart()
@@ -574,13 +575,10 @@ void ChartsPanel::rebuildTimeChart()
     const QLocale locale;
     const Machine &m = document_->machine();
     page.chart->setTitle(tr("Time of a turn"));
-    QString note = tr("Curved parts at %1 km/h, straight parts at %2 km/h. Dashed: Shieh's turns at the same machine.")
+    const QString note = tr("Curved parts at %1 km/h, straight parts at %2 km/h. Dashed: Shieh's turns at the same machine.")
                        .arg(locale.toString(toKmh(m.effectiveCurveSpeed()), 'f', 1),
                             locale.toString(toKmh(m.effectiveStraightSpeed()), 'f', 1));
-    const QString stops = curveNotes(curves);
-    if (!stops.isEmpty())
-        note += QLatin1Char('\n') + stops;
-    setNote(tab, note);
+    setNote(tab, note, curves);
 }
 
 void ChartsPanel::rebuildPlanCharts()

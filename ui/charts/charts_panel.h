@@ -94,6 +94,7 @@ private:
     void rebuildTimeBudgetChart(const Plan *plan);
     void clearChart(int tab);
     void setNote(int tab, const QString &note);
+    void setNote(int tab, const QString &note, const std::vector<std::pair<ChartTurn, TurnCurve>> &curves);
     void placeNote(int tab);
     void showValue(int tab, const QString &text);
     void chooseFileAndSave();
