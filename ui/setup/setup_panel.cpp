@@ -497,40 +497,44 @@ QComboBox *SetupPanel::addZoneRow()
 void SetupPanel::buildTurns(QGroupBox *box)
 {
     auto *form = new QFormLayout(box);
-    continuousTurns_ = makeComboBox(QStringLiteral("continuousTurns"));
-    continuousTurns_->addItem(tr("Any"), int(ContinuousTurns::Any));
-    continuousTurns_->addItem(tr("L turn (leaves the corner unworked)"), int(ContinuousTurns::L));
-    continuousTurns_->addItem(tr("Δ turn (with reversing)"), int(ContinuousTurns::Delta));
-    continuousTurns_->addItem(tr("α turn (forward loop)"), int(ContinuousTurns::Alpha));
-    addRow(form, "continuous_turns", tr("Corner turns (continuous)"), continuousTurns_);
-    connect(continuousTurns_, &QComboBox::currentIndexChanged, this, [this] {
-        settings_.continuousTurns = currentData<ContinuousTurns>(continuousTurns_);
-        commitSettings(tr("Change corner turns"));
-    });
+    continuousTurns_ = addSettingsChoice<ContinuousTurns>(
+        form, "continuous_turns", QStringLiteral("continuousTurns"), tr("Corner turns (continuous)"),
+        {{tr("Any"), ContinuousTurns::Any},
+         {tr("L turn (leaves the corner unworked)"), ContinuousTurns::L},
+         {tr("Δ turn (with reversing)"), ContinuousTurns::Delta},
+         {tr("α turn (forward loop)"), ContinuousTurns::Alpha}},
+        &PlanSettings::continuousTurns, tr("Change corner turns"));
+    returnTurns_ = addSettingsChoice<ReturnTurns>(
+        form, "return_turns", QStringLiteral("returnTurns"), tr("Pass-end turns (return)"),
+        {{tr("Any"), ReturnTurns::Any},
+         {tr("U turn"), ReturnTurns::U},
+         {tr("▽ turn (with reversing)"), ReturnTurns::Reverse},
+         {tr("Figure-8 turn"), ReturnTurns::Figure8},
+         {tr("Ω turn"), ReturnTurns::Omega},
+         {tr("Oblong pear-shaped turn (trailed)"), ReturnTurns::OblongPear},
+         {tr("Shortened pear-shaped turn (trailed)"), ReturnTurns::ShortenedPear},
+         {tr("Eight-shaped turn (trailed)"), ReturnTurns::Eight}},
+        &PlanSettings::returnTurns, tr("Change pass-end turns"));
+    policy_ = addSettingsChoice<TurnPolicy>(
+        form, "policy", QStringLiteral("policy"), tr("Turn choice"),
+        {{tr("Shieh's rules"), TurnPolicy::Paper}, {tr("Fastest turn that fits"), TurnPolicy::Fastest}},
+        &PlanSettings::policy, tr("Change turn choice"));
+}
 
-    returnTurns_ = makeComboBox(QStringLiteral("returnTurns"));
-    returnTurns_->addItem(tr("Any"), int(ReturnTurns::Any));
-    returnTurns_->addItem(tr("U turn"), int(ReturnTurns::U));
-    returnTurns_->addItem(tr("▽ turn (with reversing)"), int(ReturnTurns::Reverse));
-    returnTurns_->addItem(tr("Figure-8 turn"), int(ReturnTurns::Figure8));
-    returnTurns_->addItem(tr("Ω turn"), int(ReturnTurns::Omega));
-    returnTurns_->addItem(tr("Oblong pear-shaped turn (trailed)"), int(ReturnTurns::OblongPear));
-    returnTurns_->addItem(tr("Shortened pear-shaped turn (trailed)"), int(ReturnTurns::ShortenedPear));
-    returnTurns_->addItem(tr("Eight-shaped turn (trailed)"), int(ReturnTurns::Eight));
-    addRow(form, "return_turns", tr("Pass-end turns (return)"), returnTurns_);
-    connect(returnTurns_, &QComboBox::currentIndexChanged, this, [this] {
-        settings_.returnTurns = currentData<ReturnTurns>(returnTurns_);
-        commitSettings(tr("Change pass-end turns"));
+template <typename E>
+QComboBox *SetupPanel::addSettingsChoice(QFormLayout *form, const std::string &parameter, const QString &objectName,
+                                         const QString &label, std::initializer_list<std::pair<QString, E>> items,
+                                         E PlanSettings::*member, const QString &undoText)
+{
+    QComboBox *combo = makeComboBox(objectName);
+    for (const auto &[text, value] : items)
+        combo->addItem(text, int(value));
+    addRow(form, parameter, label, combo);
+    connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, member, undoText] {
+        settings_.*member = currentData<E>(combo);
+        commitSettings(undoText);
     });
-
-    policy_ = makeComboBox(QStringLiteral("policy"));
-    policy_->addItem(tr("Shieh's rules"), int(TurnPolicy::Paper));
-    policy_->addItem(tr("Fastest turn that fits"), int(TurnPolicy::Fastest));
-    addRow(form, "policy", tr("Turn choice"), policy_);
-    connect(policy_, &QComboBox::currentIndexChanged, this, [this] {
-        settings_.policy = currentData<TurnPolicy>(policy_);
-        commitSettings(tr("Change turn choice"));
-    });
+    return combo;
 }
 
 void SetupPanel::buildDirection(QGroupBox *box)

@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -104,6 +105,11 @@ private:
     void addMachineNumber(QFormLayout *form, const std::string &parameter, double Machine::*member, Quantity quantity,
                           const QString &objectName, const QString &labelText, const QString &undoText);
     QComboBox *makeComboBox(const QString &objectName);
+    /// A combo of one PlanSettings choice: its items, its row, and its edit (one undo step).
+    template <typename E>
+    QComboBox *addSettingsChoice(QFormLayout *form, const std::string &parameter, const QString &objectName,
+                                 const QString &label, std::initializer_list<std::pair<QString, E>> items,
+                                 E PlanSettings::*member, const QString &undoText);
     QCheckBox *makeCheckBox(const QString &objectName, const QString &text);
     void endSessionOnFinish(QDoubleSpinBox *spinBox);
     void endSessionOnFinish(QSpinBox *spinBox);
