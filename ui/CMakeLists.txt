@@ -14,7 +14,7 @@ endif()
 # furrow_ui (widgets/, commands/): the project document, its undo commands, the field view.
 add_subdirectory(widgets)
 # The workbench's parts, each a library on furrow_ui.
-set(FURROW_UI_PARTS setup editor charts scenarios preferences CACHE STRING
+set(FURROW_UI_PARTS setup editor charts scenarios preferences report exchange CACHE STRING
     "The workbench's parts to build (folders of ui/); a part left out is missing from the window")
 set(FURROW_UI_PART_LIBRARIES "")
 foreach(part IN LISTS FURROW_UI_PARTS)

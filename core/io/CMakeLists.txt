@@ -18,3 +18,8 @@ target_sources(furrow_core PRIVATE
 # alone includes it.
 find_package(nlohmann_json 3.11 REQUIRED CONFIG GLOBAL) # GLOBAL: furrow_core's users see it too
 target_link_libraries(furrow_core PRIVATE nlohmann_json::nlohmann_json)
+# Vector GIS files in and out (Shapefile, GeoPackage, KML, GML, GeoJSON) through GDAL/OGR
+# (Debian: libgdal-dev); ISOXML TASKDATA.XML through pugixml (libpugixml-dev).
+find_package(GDAL 3.6 REQUIRED CONFIG GLOBAL)
+find_package(pugixml 1.13 REQUIRED CONFIG GLOBAL)
+target_link_libraries(furrow_core PRIVATE GDAL::GDAL pugixml::pugixml)
