@@ -25,6 +25,8 @@ void printHelp()
         "  turns              CSV of every headland turn over a range of headland angles\n"
         "                     (furrow-cli turns --help)\n"
         "  plan               plan the path over a field (furrow-cli plan --help)\n"
+        "  batch FILE...      plan many projects or fields at once into one summary CSV\n"
+        "                     (furrow-cli batch --help)\n"
         "\n"
         "Options:\n"
         "  --help             show this help\n"
@@ -66,6 +68,8 @@ int main(int argc, char *argv[])
             return furrow::cli::runTurns(rest);
         if (command == "plan")
             return furrow::cli::runPlan(rest);
+        if (command == "batch")
+            return furrow::cli::runBatch(rest);
         throw furrow::cli::UsageError {
             furrow::cli::FurrowCli::tr("unknown command “%1”; try furrow-cli --help").arg(QString::fromStdString(command)).toUtf8().toStdString()};
     } catch (const furrow::cli::UsageError &error) {

@@ -12,4 +12,8 @@ target_sources(furrow_core PRIVATE
     transitions.h transitions.cpp
     scenarios.h scenarios.cpp
     shieh_tables.h shieh_tables.cpp
+    batch.h batch.cpp
 )
+# batch.cpp plans in worker threads.
+find_package(Threads REQUIRED)
+target_link_libraries(furrow_core PRIVATE Threads::Threads)
