@@ -2,6 +2,7 @@
 #include "io/field_import.h"
 
 #include "io/file_access.h"
+#include "io/gis_import.h"
 #include "io/json.h"
 #include "io/project_file.h"
 #include "io/projection.h"
@@ -292,7 +293,7 @@ private:
 
 bool isFieldExtension(const std::string &extension)
 {
-    return extension == ".csv" || extension == ".geojson" || extension == ".json";
+    return extension == ".csv" || extension == ".geojson" || extension == ".json" || isGisExtension(extension);
 }
 
 Problem unknownFormat(const std::string &path)
@@ -489,6 +490,10 @@ Loaded<Field> loadField(const std::string &path)
     const std::string extension = fileExtension(path);
     if (!isFieldExtension(extension))
         return Loaded<Field> {std::nullopt, {unknownFormat(path)}};
+    if (isGisExtension(extension)) { // through GDAL/OGR: the file's only polygon
+        GisImport gis = importGisField(path);
+        return Loaded<Field> {std::move(gis.field), std::move(gis.problems)};
+    }
     Expected<std::string, Problem> text = readFileContents(path);
     if (!text)
         return Loaded<Field> {std::nullopt, {text.error()}};

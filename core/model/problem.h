@@ -58,6 +58,21 @@ enum class ProblemCode {
     TooManyVertices,          ///< values[0]: vertices found, values[1]: the limit
     TooManyProblems,          ///< values[0]: problems reported before reading stopped
     GeoJsonNoPolygon,         ///< the file holds no Polygon or MultiPolygon
+    // GIS files through GDAL/OGR (io/gis_import.h); layers and features named as in the file
+    GisUnreadable,            ///< detail: GDAL's reason
+    GisNoPolygon,             ///< subject: the layer looked in, empty for the whole file
+    GisSeveralPolygons,       ///< values[0]: polygon features; subject: the layer looked in, empty for the whole file
+    GisLayerNotFound,         ///< subject: the layer asked for; detail: the layers there are, comma-separated
+    GisLayerNeeded,           ///< a feature was asked for without a layer; values[0]: layers; detail: their names
+    GisFeatureNotFound,       ///< subject: the layer; index: the feature asked for (0-based); values[0]: features in the layer
+    GisFeatureNotPolygon,     ///< subject: the layer; index: the feature (0-based); detail: its geometry type
+    GisMultiPolygon,          ///< values[0]: the polygons (parts) of the feature
+    GisPolygonHoles,          ///< values[0]: the holes (interior rings)
+    GisNoReference,           ///< the layer says nothing of its CRS; subject: the layer
+    // Boundaries recorded by GPS (io/gis_import.h cleanRecordedBoundary)
+    BoundarySimplified,       ///< warning; values[0]: corners read, values[1]: corners kept, values[2]: tolerance [m]
+    ConvexHullPlanned,        ///< warning; values[0]: area added [m2], values[1]: deepest dent [m], values[2]: area read [m2]; index: the dent's corner
+    DentTooDeep,              ///< index: the corner (0-based, as read); values[0]: depth [m], values[1]: tolerance [m], values[2], values[3]: x, y on the local plane [m]
 
     // Turns (core/turns); detail names the turn as in files ("u", "oblong_pear")
     TurnNeedsWiderSpacing,    ///< values[0]: pass spacing [m], values[1]: the least the turn needs [m]

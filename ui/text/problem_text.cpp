@@ -206,6 +206,55 @@ QString ProblemText::message(const Problem &p)
         return tr("Reading stopped after %n problems.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::GeoJsonNoPolygon:
         return tr("The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.");
+    case ProblemCode::GisUnreadable:
+        return tr("The file cannot be read as a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.")
+            .arg(detail);
+    case ProblemCode::GisNoPolygon:
+        if (!p.subject.empty())
+            return tr("The layer “%1” holds no polygon; a field needs one.").arg(QString::fromStdString(p.subject));
+        return tr("The file holds no polygon; a field needs one.");
+    case ProblemCode::GisSeveralPolygons:
+        if (!p.subject.empty())
+            return tr("The layer “%1” holds %n polygons; choose the feature to import.", nullptr, int(valueAt(p, 0)))
+                .arg(QString::fromStdString(p.subject));
+        return tr("The file holds %n polygons; choose the layer and feature to import.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::GisLayerNotFound:
+        return tr("The file has no layer “%1”; its layers are: %2.").arg(QString::fromStdString(p.subject), detail);
+    case ProblemCode::GisLayerNeeded:
+        return tr("The file has %n layers (%1); say which layer the feature is in.", nullptr, int(valueAt(p, 0)))
+            .arg(detail);
+    case ProblemCode::GisFeatureNotFound:
+        return tr("The layer “%1” has no feature %2; it has %n features.", nullptr, int(valueAt(p, 0)))
+            .arg(QString::fromStdString(p.subject), vertex(p.index));
+    case ProblemCode::GisFeatureNotPolygon:
+        return tr("Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.")
+            .arg(vertex(p.index), QString::fromStdString(p.subject), detail);
+    case ProblemCode::GisMultiPolygon:
+        return tr("The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.",
+                  nullptr, int(valueAt(p, 0)));
+    case ProblemCode::GisPolygonHoles:
+        return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
+                  int(valueAt(p, 0)));
+    case ProblemCode::GisNoReference:
+        return tr("The layer “%1” does not say which coordinate reference system it is in (a Shapefile's .prj may be "
+                  "missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.")
+            .arg(QString::fromStdString(p.subject));
+    case ProblemCode::BoundarySimplified:
+        return tr("The boundary's %1 corners were simplified to %2 (within %3).")
+            .arg(locale.toString(valueAt(p, 0), 'f', 0), locale.toString(valueAt(p, 1), 'f', 0),
+                 valueWithUnit("_m", valueAt(p, 2)));
+    case ProblemCode::ConvexHullPlanned:
+        return tr("The boundary has dents of up to %1; its convex hull is planned, which adds %2 m² to the %3 m² read.")
+            .arg(valueWithUnit("_m", valueAt(p, 1)), locale.toString(valueAt(p, 0), 'f', 1),
+                 locale.toString(valueAt(p, 2), 'f', 1));
+    case ProblemCode::DentTooDeep: {
+        QLocale plain = locale;
+        plain.setNumberOptions(QLocale::OmitGroupSeparator);
+        return tr("The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, "
+                  "more than the %5 allowed. Only convex fields can be planned for now.")
+            .arg(vertex(p.index), plain.toString(valueAt(p, 2), 'f', 2), plain.toString(valueAt(p, 3), 'f', 2),
+                 valueWithUnit("_m", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
+    }
     case ProblemCode::TurnNeedsWiderSpacing:
         return tr("The %1 needs a pass spacing of at least %2; it is %3.")
             .arg(turnLabel(p.detail), valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 0)));

@@ -1,0 +1,639 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/gis_import.h"
+
+#include "io/file_access.h"
+#include "io/gdal_support.h"
+#include "io/projection.h"
+#include "io/reading.h"
+#include "util/expected.h"
+
+#include <ogrsf_frmts.h>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/multi_point.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <utility>
+
+namespace furrow {
+
+namespace {
+
+namespace bg = boost::geometry;
+using BoostPoint = bg::model::d2::point_xy<double>;
+
+// Signed area by the shoelace formula, positive counter-clockwise. [m2]
+double signedArea(const std::vector<Vec2> &ring)
+{
+    double twice = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i)
+        twice += cross(ring[i], ring[(i + 1) % ring.size()]);
+    return 0.5 * twice;
+}
+
+double distanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
+{
+    const Vec2 ab = b - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
+
+// The problems of a boundary as validate() finds them, with their corners counted in the
+// boundary as read (`original` maps each corner to it).
+Problems validated(const std::vector<Vec2> &ring, const std::vector<int> &original)
+{
+    Field field;
+    field.boundary = ring;
+    Problems problems = validate(field);
+    for (Problem &p : problems) {
+        if (p.index >= 0 && std::size_t(p.index) < original.size())
+            p.index = original[std::size_t(p.index)];
+        if (p.otherIndex >= 0 && std::size_t(p.otherIndex) < original.size())
+            p.otherIndex = original[std::size_t(p.otherIndex)];
+    }
+    return problems;
+}
+
+// Rotates `ring` so that it starts at its corner nearest `first`.
+void startNearest(std::vector<Vec2> &ring, std::vector<int> &original, const Vec2 &first)
+{
+    if (ring.empty())
+        return;
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < ring.size(); ++i)
+        if ((ring[i] - first).squaredNorm() < (ring[nearest] - first).squaredNorm())
+            nearest = i;
+    std::rotate(ring.begin(), ring.begin() + std::ptrdiff_t(nearest), ring.end());
+    std::rotate(original.begin(), original.begin() + std::ptrdiff_t(nearest), original.end());
+}
+
+} // namespace
+
+Loaded<CleanedBoundary> cleanRecordedBoundary(const std::vector<Vec2> &ring, const BoundaryCleanup &cleanup)
+{
+    Loaded<CleanedBoundary> result;
+    CleanedBoundary cleaned;
+    cleaned.originalCorners = ring.size();
+    cleaned.originalArea = std::abs(signedArea(ring));
+    if (ring.size() < 3) {
+        Field field;
+        field.boundary = ring;
+        result.problems = validate(field);
+        return result;
+    }
+
+    // Douglas–Peucker over the closed ring; it keeps a subsequence of the corners, so each
+    // kept corner is found again in the ring as read.
+    std::vector<Vec2> simplified;
+    std::vector<int> original;
+    if (cleanup.simplifyTolerance > 0.0) {
+        bg::model::linestring<BoostPoint> line;
+        line.reserve(ring.size() + 1);
+        for (const Vec2 &p : ring)
+            line.emplace_back(p.x(), p.y());
+        line.emplace_back(ring.front().x(), ring.front().y());
+        bg::model::linestring<BoostPoint> kept;
+        bg::simplify(line, kept, cleanup.simplifyTolerance);
+        std::size_t next = 0;
+        for (std::size_t k = 0; k + 1 < kept.size(); ++k) { // the last repeats the first
+            while (next < ring.size() && (ring[next].x() != kept[k].x() || ring[next].y() != kept[k].y()))
+                ++next;
+            if (next == ring.size())
+                break;
+            simplified.push_back(ring[next]);
+            original.push_back(int(next));
+            ++next;
+        }
+    } else {
+        simplified = ring;
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            original.push_back(int(i));
+    }
+    cleaned.simplifiedCorners = simplified.size();
+    if (simplified.size() < ring.size()) {
+        Problem p {ProblemCode::BoundarySimplified, Severity::Warning};
+        p.values = {double(ring.size()), double(simplified.size()), cleanup.simplifyTolerance};
+        result.problems.push_back(std::move(p));
+    }
+
+    // A boundary that crosses itself (or that simplifying made cross itself) has no hull
+    // that means anything; its dents are what validate() would call not convex.
+    Problems invalid = validated(simplified, original);
+    std::erase_if(invalid, [](const Problem &p) { return p.code == ProblemCode::FieldNotConvex; });
+    if (hasErrors(invalid)) {
+        result.problems.insert(result.problems.end(), invalid.begin(), invalid.end());
+        return result;
+    }
+
+    bg::model::multi_point<BoostPoint> cloud;
+    for (const Vec2 &p : simplified)
+        cloud.emplace_back(p.x(), p.y());
+    bg::model::ring<BoostPoint> hull;
+    bg::convex_hull(cloud, hull);
+    // The hull's corners are corners of the ring, in the ring's cyclic order: taking them in
+    // the ring's order keeps the user's orientation.
+    std::map<std::pair<double, double>, std::size_t> position;
+    for (std::size_t i = 0; i < simplified.size(); ++i)
+        position.emplace(std::make_pair(simplified[i].x(), simplified[i].y()), i);
+    std::vector<std::size_t> onHull;
+    for (const BoostPoint &p : hull)
+        if (const auto found = position.find({p.x(), p.y()}); found != position.end())
+            onHull.push_back(found->second);
+    std::sort(onHull.begin(), onHull.end());
+    onHull.erase(std::unique(onHull.begin(), onHull.end()), onHull.end());
+
+    // Each run of corners between two hull corners is a dent under the hull edge that
+    // spans it; its depth is the farthest corner's distance from that edge.
+    for (std::size_t h = 0; h < onHull.size(); ++h) {
+        const std::size_t from = onHull[h];
+        const std::size_t to = onHull[(h + 1) % onHull.size()];
+        const Vec2 &a = simplified[from];
+        const Vec2 &b = simplified[to];
+        for (std::size_t i = (from + 1) % simplified.size(); i != to; i = (i + 1) % simplified.size()) {
+            const double depth = distanceToSegment(simplified[i], a, b);
+            if (depth > cleaned.deepestDent) {
+                cleaned.deepestDent = depth;
+                cleaned.deepestDentCorner = original[i];
+                cleaned.deepestDentPlace = simplified[i];
+            }
+        }
+    }
+
+    if (cleaned.deepestDent > cleanup.convexTolerance) {
+        Problem p {ProblemCode::DentTooDeep};
+        p.index = cleaned.deepestDentCorner;
+        p.values = {cleaned.deepestDent, cleanup.convexTolerance, cleaned.deepestDentPlace.x(),
+                    cleaned.deepestDentPlace.y()};
+        result.problems.push_back(std::move(p));
+        return result;
+    }
+
+    std::vector<Vec2> planned = simplified;
+    std::vector<int> plannedOriginal = original;
+    if (onHull.size() < simplified.size() && onHull.size() >= 3) {
+        planned.clear();
+        plannedOriginal.clear();
+        for (const std::size_t i : onHull) {
+            planned.push_back(simplified[i]);
+            plannedOriginal.push_back(original[i]);
+        }
+        cleaned.addedArea = std::abs(signedArea(planned)) - std::abs(signedArea(simplified));
+    }
+    startNearest(planned, plannedOriginal, ring.front());
+    if (cleaned.hullPlanned()) {
+        Problem p {ProblemCode::ConvexHullPlanned, Severity::Warning};
+        p.values = {cleaned.addedArea, cleaned.deepestDent, cleaned.originalArea};
+        p.index = cleaned.deepestDentCorner;
+        result.problems.push_back(std::move(p));
+    }
+    const Problems final = validated(planned, plannedOriginal);
+    result.problems.insert(result.problems.end(), final.begin(), final.end());
+    if (hasErrors(result.problems))
+        return result;
+    cleaned.boundary = std::move(planned);
+    result.value = std::move(cleaned);
+    return result;
+}
+
+std::size_t GisContents::polygonCount() const
+{
+    std::size_t count = 0;
+    for (const GisLayer &layer : layers)
+        count += layer.polygons.size();
+    return count;
+}
+
+bool isGisExtension(const std::string &extension)
+{
+    return extension == ".shp" || extension == ".gpkg" || extension == ".kml" || extension == ".gml";
+}
+
+namespace {
+
+// The polygons of a geometry, curves made linear; empty when it holds none.
+std::vector<const OGRPolygon *> polygonsOf(const OGRGeometry *geometry, std::unique_ptr<OGRGeometry> &linear)
+{
+    std::vector<const OGRPolygon *> polygons;
+    if (geometry == nullptr)
+        return polygons;
+    if (geometry->hasCurveGeometry()) {
+        linear.reset(geometry->getLinearGeometry());
+        geometry = linear.get();
+        if (geometry == nullptr)
+            return polygons;
+    }
+    const OGRwkbGeometryType type = wkbFlatten(geometry->getGeometryType());
+    if (type == wkbPolygon) {
+        polygons.push_back(geometry->toPolygon());
+    } else if (OGR_GT_IsSubClassOf(type, wkbGeometryCollection)) {
+        // A KML MultiGeometry may hold a label point beside its polygon: only polygons count.
+        for (const OGRGeometry *part : *geometry->toGeometryCollection())
+            if (part != nullptr && wkbFlatten(part->getGeometryType()) == wkbPolygon)
+                polygons.push_back(part->toPolygon());
+    }
+    return polygons;
+}
+
+std::vector<Vec2> ringPoints(const OGRLinearRing *ring)
+{
+    std::vector<Vec2> points;
+    if (ring == nullptr)
+        return points;
+    points.reserve(std::size_t(ring->getNumPoints()));
+    for (int i = 0; i < ring->getNumPoints(); ++i)
+        points.emplace_back(ring->getX(i), ring->getY(i));
+    // Furrow's boundaries are implicitly closed.
+    if (points.size() >= 2 && points.back() == points.front())
+        points.pop_back();
+    return points;
+}
+
+std::string featureName(OGRFeature &feature)
+{
+    const int field = feature.GetFieldIndex("name"); // case-insensitive: Name, NAME
+    if (field < 0 || !feature.IsFieldSetAndNotNull(field))
+        return {};
+    return feature.GetFieldAsString(field);
+}
+
+// What a file is read with: its dataset, and the messages GDAL gives while reading it.
+struct OpenedFile {
+    gdal::DatasetPtr dataset;
+    std::optional<Problem> problem;
+};
+
+OpenedFile openVectorFile(const std::string &path)
+{
+    OpenedFile opened;
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    Problem unreadable {ProblemCode::FileUnreadable};
+    unreadable.file = path;
+    if (!std::filesystem::exists(status)) {
+        unreadable.detail = std::make_error_code(std::errc::no_such_file_or_directory).message();
+        opened.problem = unreadable;
+        return opened;
+    }
+    // GDAL would read a folder as a set of Shapefiles; Furrow opens files.
+    if (std::filesystem::is_directory(status)) {
+        unreadable.detail = std::make_error_code(std::errc::is_a_directory).message();
+        opened.problem = unreadable;
+        return opened;
+    }
+    if (std::FILE *file = std::fopen(path.c_str(), "rb")) {
+        std::fclose(file);
+    } else {
+        unreadable.detail = std::strerror(errno);
+        opened.problem = unreadable;
+        return opened;
+    }
+    gdal::ensureRegistered();
+    gdal::ErrorCapture capture;
+    opened.dataset.reset(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    if (!opened.dataset) {
+        Problem p {ProblemCode::GisUnreadable};
+        p.file = path;
+        p.detail = capture.lastErrorOr("no GDAL driver recognises it as a vector file");
+        opened.problem = p;
+    }
+    return opened;
+}
+
+// Takes a layer's coordinates to WGS 84 longitude/latitude.
+class ToWgs84 {
+public:
+    explicit ToWgs84(OGRLayer &layer)
+    {
+        const OGRSpatialReference *source = layer.GetSpatialRef();
+        if (source == nullptr)
+            return;
+        source_.reset(source->Clone());
+        source_->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+        const char *name = source_->GetName();
+        crsName_ = name != nullptr ? name : "";
+        target_ = gdal::wgs84LongitudeLatitude();
+        gdal::ErrorCapture capture;
+        transformation_.reset(OGRCreateCoordinateTransformation(source_.get(), &target_));
+        if (!transformation_)
+            failure_ = capture.lastErrorOr("no transformation to WGS 84");
+    }
+
+    bool hasReference() const { return source_ != nullptr; }
+    const std::string &crsName() const { return crsName_; }
+
+    /// The points in longitude/latitude, or the reason they could not be transformed.
+    Expected<std::vector<Vec2>, std::string> operator()(const std::vector<Vec2> &points) const
+    {
+        if (!transformation_)
+            return failure_;
+        std::vector<double> x, y;
+        x.reserve(points.size());
+        y.reserve(points.size());
+        for (const Vec2 &p : points) {
+            x.push_back(p.x());
+            y.push_back(p.y());
+        }
+        std::vector<int> success(points.size(), 0);
+        gdal::ErrorCapture capture;
+        const bool done = points.empty()
+                       || transformation_->Transform(points.size(), x.data(), y.data(), nullptr, success.data());
+        if (!done || std::find(success.begin(), success.end(), 0) != success.end())
+            return capture.lastErrorOr("a point could not be transformed to WGS 84");
+        std::vector<Vec2> result;
+        result.reserve(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i)
+            result.emplace_back(x[i], y[i]);
+        return result;
+    }
+
+private:
+    struct ReferenceDeleter {
+        void operator()(OGRSpatialReference *reference) const { reference->Release(); }
+    };
+    std::unique_ptr<OGRSpatialReference, ReferenceDeleter> source_;
+    OGRSpatialReference target_;
+    gdal::TransformationPtr transformation_;
+    std::string crsName_;
+    std::string failure_;
+};
+
+// The area of polygons (parts less holes) on the local plane around them. [m2]
+std::optional<double> localArea(const std::vector<const OGRPolygon *> &polygons, const ToWgs84 &toWgs84)
+{
+    std::vector<std::vector<Vec2>> rings;
+    std::vector<bool> isHole;
+    std::vector<Vec2> all;
+    for (const OGRPolygon *polygon : polygons) {
+        for (int r = 0; r <= polygon->getNumInteriorRings(); ++r) {
+            rings.push_back(ringPoints(r == 0 ? polygon->getExteriorRing() : polygon->getInteriorRing(r - 1)));
+            isHole.push_back(r > 0);
+            all.insert(all.end(), rings.back().begin(), rings.back().end());
+        }
+    }
+    const auto lonLat = toWgs84(all);
+    if (!lonLat)
+        return std::nullopt;
+    const Loaded<Projected> local = projectToLocal(lonLat.value());
+    if (!local.ok())
+        return std::nullopt;
+    double area = 0.0;
+    std::size_t at = 0;
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+        const std::vector<Vec2> ring(local.value->points.begin() + std::ptrdiff_t(at),
+                                     local.value->points.begin() + std::ptrdiff_t(at + rings[r].size()));
+        at += rings[r].size();
+        area += (isHole[r] ? -1.0 : 1.0) * std::abs(signedArea(ring));
+    }
+    return area;
+}
+
+GisFeature describe(OGRLayer &layer, OGRFeature &feature, int index, const std::vector<const OGRPolygon *> &polygons)
+{
+    GisFeature described;
+    described.layer = layer.GetName();
+    described.featureIndex = index;
+    described.fid = feature.GetFID() == OGRNullFID ? -1 : std::int64_t(feature.GetFID());
+    described.name = featureName(feature);
+    if (const OGRGeometry *geometry = feature.GetGeometryRef())
+        described.geometryType = OGRGeometryTypeToName(geometry->getGeometryType());
+    described.parts = int(polygons.size());
+    for (const OGRPolygon *polygon : polygons) {
+        described.holes += polygon->getNumInteriorRings();
+        described.corners += ringPoints(polygon->getExteriorRing()).size();
+    }
+    return described;
+}
+
+Problem inFile(ProblemCode code, const std::string &path)
+{
+    Problem p {code};
+    p.file = path;
+    return p;
+}
+
+std::string layerNames(GDALDataset &dataset)
+{
+    std::string names;
+    for (OGRLayer *layer : dataset.GetLayers()) {
+        if (!names.empty())
+            names += ", ";
+        names += layer->GetName();
+    }
+    return names;
+}
+
+// The feature chosen, read into a field.
+void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature, int index,
+                   const BoundaryCleanup &cleanup, GisImport &result)
+{
+    std::unique_ptr<OGRGeometry> linear;
+    const std::vector<const OGRPolygon *> polygons = polygonsOf(feature.GetGeometryRef(), linear);
+    result.feature = describe(layer, feature, index, polygons);
+    const GisFeature &described = *result.feature;
+    auto refuse = [&](Problem p) {
+        p.file = path;
+        result.problems.push_back(std::move(p));
+    };
+    if (polygons.empty()) {
+        Problem p {ProblemCode::GisFeatureNotPolygon};
+        p.subject = described.layer;
+        p.index = index;
+        p.detail = described.geometryType.empty() ? std::string("none") : described.geometryType;
+        return refuse(p);
+    }
+    if (polygons.size() > 1) {
+        Problem p {ProblemCode::GisMultiPolygon};
+        p.values = {double(polygons.size())};
+        return refuse(p);
+    }
+    if (described.holes > 0) {
+        Problem p {ProblemCode::GisPolygonHoles};
+        p.values = {double(described.holes)};
+        return refuse(p);
+    }
+    const ToWgs84 toWgs84(layer);
+    if (!toWgs84.hasReference()) {
+        Problem p {ProblemCode::GisNoReference};
+        p.subject = described.layer;
+        return refuse(p);
+    }
+    const std::vector<Vec2> ring = ringPoints(polygons.front()->getExteriorRing());
+    if (ring.size() > kMaximumFieldVertices) {
+        Problem p {ProblemCode::TooManyVertices};
+        p.values = {double(ring.size()), double(kMaximumFieldVertices)};
+        return refuse(p);
+    }
+    const auto lonLat = toWgs84(ring);
+    if (!lonLat) {
+        Problem p {ProblemCode::ProjectionFailed};
+        p.detail = lonLat.error();
+        return refuse(p);
+    }
+    Loaded<Projected> local = projectToLocal(lonLat.value());
+    for (Problem p : local.problems)
+        refuse(std::move(p));
+    if (!local.ok())
+        return;
+    Loaded<CleanedBoundary> cleaned = cleanRecordedBoundary(local.value->points, cleanup);
+    for (Problem p : cleaned.problems)
+        refuse(std::move(p));
+    result.cleaned = cleaned.value;
+    if (!cleaned.ok())
+        return;
+    Field field;
+    field.name = described.name.empty() ? fileStem(path) : described.name;
+    field.boundary = cleaned.value->boundary;
+    field.geo = local.value->reference;
+    result.field = std::move(field);
+}
+
+} // namespace
+
+Loaded<GisContents> listGisFile(const std::string &path)
+{
+    Loaded<GisContents> result;
+    OpenedFile opened = openVectorFile(path);
+    if (opened.problem) {
+        result.problems.push_back(*opened.problem);
+        return result;
+    }
+    gdal::ErrorCapture capture;
+    GisContents contents;
+    std::size_t listed = 0;
+    for (OGRLayer *layer : opened.dataset->GetLayers()) {
+        GisLayer described;
+        described.name = layer->GetName();
+        const ToWgs84 toWgs84(*layer);
+        described.crs = toWgs84.crsName();
+        layer->ResetReading();
+        int index = 0;
+        for (const auto &feature : *layer) {
+            ++described.featureCount;
+            std::unique_ptr<OGRGeometry> linear;
+            const std::vector<const OGRPolygon *> polygons = polygonsOf(feature->GetGeometryRef(), linear);
+            if (!polygons.empty()) {
+                if (listed == kMaximumListedPolygons) {
+                    contents.truncated = true;
+                } else {
+                    GisFeature polygon = describe(*layer, *feature, index, polygons);
+                    if (toWgs84.hasReference())
+                        polygon.area = localArea(polygons, toWgs84);
+                    described.polygons.push_back(std::move(polygon));
+                    ++listed;
+                }
+            }
+            ++index;
+        }
+        contents.layers.push_back(std::move(described));
+    }
+    result.value = std::move(contents);
+    return result;
+}
+
+GisImport importGisField(const std::string &path, const GisChoice &choice)
+{
+    GisImport result;
+    OpenedFile opened = openVectorFile(path);
+    if (opened.problem) {
+        result.problems.push_back(*opened.problem);
+        return result;
+    }
+    gdal::ErrorCapture capture;
+    GDALDataset &dataset = *opened.dataset;
+    OGRLayer *chosenLayer = nullptr;
+    if (!choice.layer.empty()) {
+        chosenLayer = dataset.GetLayerByName(choice.layer.c_str());
+        if (chosenLayer == nullptr) {
+            Problem p = inFile(ProblemCode::GisLayerNotFound, path);
+            p.subject = choice.layer;
+            p.detail = layerNames(dataset);
+            result.problems.push_back(std::move(p));
+            return result;
+        }
+    }
+
+    if (choice.featureIndex) {
+        if (chosenLayer == nullptr) {
+            if (dataset.GetLayerCount() != 1) {
+                Problem p = inFile(ProblemCode::GisLayerNeeded, path);
+                p.values = {double(dataset.GetLayerCount())};
+                p.detail = layerNames(dataset);
+                result.problems.push_back(std::move(p));
+                return result;
+            }
+            chosenLayer = dataset.GetLayer(0);
+        }
+        chosenLayer->ResetReading();
+        int index = 0;
+        for (const auto &feature : *chosenLayer) {
+            if (index == *choice.featureIndex) {
+                importFeature(path, *chosenLayer, *feature, index, choice.cleanup, result);
+                return result;
+            }
+            ++index;
+        }
+        Problem p = inFile(ProblemCode::GisFeatureNotFound, path);
+        p.subject = chosenLayer->GetName();
+        p.index = *choice.featureIndex;
+        p.values = {double(index)};
+        result.problems.push_back(std::move(p));
+        return result;
+    }
+
+    // No feature chosen: the only polygon of the layer (or of the file) is the field.
+    std::size_t polygons = 0;
+    OGRLayer *foundLayer = nullptr;
+    int foundIndex = -1;
+    for (OGRLayer *layer : dataset.GetLayers()) {
+        if (chosenLayer != nullptr && layer != chosenLayer)
+            continue;
+        layer->ResetReading();
+        int index = 0;
+        for (const auto &feature : *layer) {
+            std::unique_ptr<OGRGeometry> linear;
+            if (!polygonsOf(feature->GetGeometryRef(), linear).empty()) {
+                if (polygons++ == 0) {
+                    foundLayer = layer;
+                    foundIndex = index;
+                }
+            }
+            ++index;
+        }
+    }
+    if (polygons == 0) {
+        Problem p = inFile(ProblemCode::GisNoPolygon, path);
+        p.subject = chosenLayer != nullptr ? chosenLayer->GetName() : "";
+        result.problems.push_back(std::move(p));
+        return result;
+    }
+    if (polygons > 1) {
+        Problem p = inFile(ProblemCode::GisSeveralPolygons, path);
+        p.subject = chosenLayer != nullptr ? chosenLayer->GetName() : "";
+        p.values = {double(polygons)};
+        result.problems.push_back(std::move(p));
+        return result;
+    }
+    foundLayer->ResetReading();
+    int index = 0;
+    for (const auto &candidate : *foundLayer) {
+        if (index++ == foundIndex) {
+            importFeature(path, *foundLayer, *candidate, foundIndex, choice.cleanup, result);
+            break;
+        }
+    }
+    return result;
+}
+
+} // namespace furrow
