@@ -15,6 +15,7 @@ target_sources(furrow_core PRIVATE
     report_csv.h report_csv.cpp
     gdal_support.h gdal_support.cpp
     gis_import.h gis_import.cpp
+    gis_export.h gis_export.cpp
 )
 # The JSON reading is nlohmann/json's (Debian: nlohmann-json3-dev), header-only; json.cpp
 # alone includes it.

@@ -9,6 +9,7 @@ furrow_add_test(test_field_import SOURCES test_field_import.cpp)
 furrow_add_test(test_projection SOURCES test_projection.cpp LIBRARIES PROJ::proj)
 furrow_add_test(test_file_problems SOURCES test_file_problems.cpp LIBRARIES furrow_text)
 furrow_add_test(test_report_csv SOURCES test_report_csv.cpp)
+furrow_add_test(test_gis_export SOURCES test_gis_export.cpp LIBRARIES GDAL::GDAL)
 # Fields in through GDAL/OGR; the test writes its files with GDAL itself.
 furrow_add_test(test_gis_import SOURCES test_gis_import.cpp LIBRARIES furrow_text GDAL::GDAL)
 foreach(test test_field_import test_file_problems)
