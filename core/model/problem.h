@@ -58,6 +58,7 @@ enum class ProblemCode {
     TooManyVertices,          ///< values[0]: vertices found, values[1]: the limit
     TooManyProblems,          ///< values[0]: problems reported before reading stopped
     GeoJsonNoPolygon,         ///< the file holds no Polygon or MultiPolygon
+    ExportNeedsGeoReference,  ///< the field has no place on Earth and no reference point was given; detail: the format ("ISOXML")
     // GIS files through GDAL/OGR (io/gis_import.h); layers and features named as in the file
     GisUnreadable,            ///< detail: GDAL's reason
     GisNoPolygon,             ///< subject: the layer looked in, empty for the whole file

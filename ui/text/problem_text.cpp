@@ -206,6 +206,9 @@ QString ProblemText::message(const Problem &p)
         return tr("Reading stopped after %n problems.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::GeoJsonNoPolygon:
         return tr("The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.");
+    case ProblemCode::ExportNeedsGeoReference:
+        return tr("%1 needs longitude and latitude, but this field is drawn in local metres; give a reference "
+                  "point (longitude, latitude) for its origin.").arg(detail);
     case ProblemCode::GisUnreadable:
         return tr("The file cannot be read as a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.")
             .arg(detail);
