@@ -5,6 +5,7 @@ qt_add_executable(furrow-cli
     validate_command.cpp
     turns_command.cpp
     plan_command.cpp
+    import_command.cpp
     batch_command.cpp
 )
 target_link_libraries(furrow-cli PRIVATE furrow_core furrow_text Qt6::Core)

@@ -64,6 +64,7 @@ bool printProblems(const Problems &problems, const std::string &file = std::stri
 int runValidate(const std::vector<std::string> &args);
 int runTurns(const std::vector<std::string> &args);
 int runPlan(const std::vector<std::string> &args);
+int runImport(const std::vector<std::string> &args);
 int runBatch(const std::vector<std::string> &args);
 
 } // namespace furrow::cli

@@ -25,6 +25,8 @@ void printHelp()
         "  turns              CSV of every headland turn over a range of headland angles\n"
         "                     (furrow-cli turns --help)\n"
         "  plan               plan the path over a field (furrow-cli plan --help)\n"
+        "  import FILE        a field from a GIS file (Shapefile, GeoPackage, KML, GML,\n"
+        "                     GeoJSON) as a project (furrow-cli import --help)\n"
         "  batch FILE...      plan many projects or fields at once into one summary CSV\n"
         "                     (furrow-cli batch --help)\n"
         "\n"
@@ -68,6 +70,8 @@ int main(int argc, char *argv[])
             return furrow::cli::runTurns(rest);
         if (command == "plan")
             return furrow::cli::runPlan(rest);
+        if (command == "import")
+            return furrow::cli::runImport(rest);
         if (command == "batch")
             return furrow::cli::runBatch(rest);
         throw furrow::cli::UsageError {

@@ -1,4 +1,5 @@
 add_subdirectory(validate)
 add_subdirectory(turns)
 add_subdirectory(plan)
+add_subdirectory(import)
 add_subdirectory(batch)
