@@ -11,3 +11,7 @@ if(FURROW_BUILD_GUI)
     add_executable(bench_redraw bench_redraw.cpp)
     target_link_libraries(bench_redraw PRIVATE furrow_ui benchmark::benchmark)
 endif()
+# furrow-cli batch's work: 1 000 fields of 1 to 100 ha planned in threads, one summary CSV.
+add_executable(bench_batch bench_batch.cpp)
+target_include_directories(bench_batch PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(bench_batch PRIVATE furrow_core benchmark::benchmark)
