@@ -7,7 +7,13 @@ qt_add_executable(furrow-cli
     plan_command.cpp
     import_command.cpp
     batch_command.cpp
+    report_output.h report_output.cpp
 )
 target_link_libraries(furrow-cli PRIVATE furrow_core furrow_text Qt6::Core)
+# --report-pdf paints with the window's report module, so only where the GUI is built.
+if(FURROW_BUILD_GUI AND TARGET furrow_report)
+    target_link_libraries(furrow-cli PRIVATE furrow_report)
+    target_compile_definitions(furrow-cli PRIVATE FURROW_CLI_REPORTS)
+endif()
 set_target_properties(furrow-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
 install(TARGETS furrow-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,7 @@
 // furrow-cli: Furrow without a display. Argument parsing and output only; every
 // computation is a call into core/.
 #include "cli_common.h"
+#include "report_output.h"
 
 #include <QCoreApplication>
 
@@ -42,7 +43,8 @@ void printHelp()
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    // A QApplication only for a command that paints (a PDF report); the rest need no display.
+    const std::unique_ptr<QCoreApplication> app = furrow::cli::makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("furrow-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(FURROW_VERSION));
 

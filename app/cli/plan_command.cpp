@@ -2,6 +2,7 @@
 // furrow-cli plan: plans a field and prints its figures or writes its path and the report's
 // CSVs. Argument parsing and output only; the plan comes from core/planning.
 #include "cli_common.h"
+#include "report_output.h"
 
 #include "io/field_import.h"
 #include "io/file_access.h"
@@ -55,6 +56,8 @@ void printHelp()
         "  --pass-csv FILE            write one row per pass: its length, and at each end\n"
         "                             the headland angle and the turn with its length, time\n"
         "                             and reason (CSV files: RFC 4180, CRLF, C locale)\n"
+        "  --report-pdf FILE          write the plan's report as a PDF: map, inputs, figures,\n"
+        "                             the per-pass table and the charts (--paper a4|letter)\n"
         "  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,\n"
         "    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,\n"
         "    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,\n"
@@ -99,7 +102,7 @@ int runPlan(const std::vector<std::string> &argv)
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
-                          "--pass-csv", "--cover-remainder"})
+                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -201,7 +204,12 @@ int runPlan(const std::vector<std::string> &argv)
     }
     if (const auto file = args.value("--pass-csv"); file && !writeOutput(*file, passTableCsv(plan.value())))
         return kExitBadInput;
-    const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv");
+    if (const auto file = args.value("--report-pdf");
+        file && !writeReportPdf(project, args.positional().empty() ? std::string() : args.positional().front(), *file,
+                                args.value("--paper").value_or("a4")))
+        return kExitBadInput;
+    const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv")
+                          || args.value("--report-pdf");
     if (args.value("--summary") || !writesFiles)
         std::fputs(planSummaryJson(plan.value()).c_str(), stdout);
     return kExitOk;

@@ -11,6 +11,11 @@ if(FURROW_BUILD_GUI)
     add_executable(bench_redraw bench_redraw.cpp)
     target_link_libraries(bench_redraw PRIVATE furrow_ui benchmark::benchmark)
 endif()
+# The PDF report of the pentagon (issue 8: under 1 s).
+if(FURROW_BUILD_GUI AND TARGET furrow_report)
+    add_executable(bench_report bench_report.cpp)
+    target_link_libraries(bench_report PRIVATE furrow_report benchmark::benchmark)
+endif()
 # furrow-cli batch's work: 1 000 fields of 1 to 100 ha planned in threads, one summary CSV.
 add_executable(bench_batch bench_batch.cpp)
 target_include_directories(bench_batch PRIVATE ${CMAKE_SOURCE_DIR}/tests)
