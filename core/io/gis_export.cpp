@@ -21,6 +21,7 @@
 #include <clocale>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <system_error>
 
 #include <locale.h>
@@ -162,15 +163,15 @@ struct Feature {
 };
 
 // KML styles in the colours and widths of the screen's FieldStyle (ui/widgets/field_painter.h)
-// as OGR style strings (#RRGGBBAA, pixels).
+// as OGR style strings (#RRGGBBAA, pixels). OGR's KML driver writes a pen's colour and width
+// and draws polygons as outlines, so the imagery shows through the field.
 struct Style {
     const char *id;
     const char *definition;
 };
-// The ids differ from the layers' names: KML puts both in one document.
 constexpr Style kStyles[] = {
-    {"style_boundary", "PEN(c:#3d5a25ff,w:2px);BRUSH(fc:#dce9c680)"},
-    {"style_headland", "PEN(c:#3d5a25ff,w:1px);BRUSH(fc:#00000000)"},
+    {"style_boundary", "PEN(c:#3d5a25ff,w:2px)"},
+    {"style_headland", "PEN(c:#3d5a25ff,w:1px)"},
     {"style_pass", "PEN(c:#1d4e89ff,w:2px)"},
     {"style_turn", "PEN(c:#9b2faeff,w:1.4px)"},
     {"style_path_work", "PEN(c:#1d4e89ff,w:1.6px)"},
@@ -388,8 +389,8 @@ Problems toWgs84(std::vector<Feature> &features, const GeoReference &reference)
     return {};
 }
 
-// Numbers in the C locale on this thread while it lives (GDAL's drivers and libkml print
-// coordinates with the C library, and a Qt application runs in the user's locale).
+// Numbers in the C locale on this thread while it lives (GDAL's drivers print numbers with
+// the C library, and a Qt application runs in the user's locale).
 class ClassicNumbers {
 public:
     ClassicNumbers() : locale_(newlocale(LC_ALL_MASK, "C", locale_t(nullptr)))
@@ -483,12 +484,10 @@ std::unique_ptr<OGRGeometry> geometryOf(const Feature &feature)
     return line;
 }
 
-enum class Styling { None, Reference, Inline };
-
 // Creates the layers in `dataset` and writes their features. Empty on success, else what
 // went wrong (GDAL's last error when it said one).
 std::string fillDataset(GDALDataset &dataset, std::vector<LayerSpec> &specs, OGRSpatialReference &crs,
-                        Styling styling, const gdal::ErrorCapture &errors)
+                        bool styled, const gdal::ErrorCapture &errors)
 {
     auto failed = [&](const std::string &what) { return errors.lastErrorOr(what); };
     for (LayerSpec &spec : specs) {
@@ -514,9 +513,7 @@ std::string fillDataset(GDALDataset &dataset, std::vector<LayerSpec> &specs, OGR
                     out.SetField(index, property.text.c_str());
             }
             out.SetGeometryDirectly(geometryOf(*feature).release());
-            if (styling == Styling::Reference)
-                out.SetStyleString(("@" + std::string(feature->style)).c_str());
-            else if (styling == Styling::Inline)
+            if (styled)
                 out.SetStyleString(styleDefinition(feature->style));
             if (layer->CreateFeature(&out) != OGRERR_NONE)
                 return failed("GDAL could not write a feature of " + spec.name);
@@ -527,8 +524,7 @@ std::string fillDataset(GDALDataset &dataset, std::vector<LayerSpec> &specs, OGR
 
 // Writes the dataset of `driverName` at `memoryName` in `memory`, with the layers.
 std::string writeDataset(const char *driverName, const MemoryFolder &memory, const std::string &memoryName,
-                         std::vector<LayerSpec> specs, OGRSpatialReference crs, Styling styling,
-                         CPLStringList datasetOptions)
+                         std::vector<LayerSpec> specs, OGRSpatialReference crs, bool styled)
 {
     gdal::ErrorCapture errors;
     CPLErrorReset();
@@ -537,16 +533,10 @@ std::string writeDataset(const char *driverName, const MemoryFolder &memory, con
         return "GDAL has no " + std::string(driverName) + " driver";
     std::string problem;
     {
-        gdal::DatasetPtr dataset(driver->Create(memory.file(memoryName).c_str(), 0, 0, 0, GDT_Unknown, datasetOptions.List()));
+        gdal::DatasetPtr dataset(driver->Create(memory.file(memoryName).c_str(), 0, 0, 0, GDT_Unknown, nullptr));
         if (!dataset)
             return errors.lastErrorOr("GDAL could not create the file");
-        if (styling == Styling::Reference) {
-            OGRStyleTable table;
-            for (const Style &style : kStyles)
-                table.AddStyle(style.id, style.definition);
-            dataset->SetStyleTable(&table);
-        }
-        problem = fillDataset(*dataset, specs, crs, styling, errors);
+        problem = fillDataset(*dataset, specs, crs, styled, errors);
     } // closed here: the drivers finish their files on close
     if (problem.empty() && CPLGetLastErrorType() >= CE_Failure)
         problem = errors.lastErrorOr("GDAL could not finish the file");
@@ -579,15 +569,35 @@ bool insertCrsMember(std::string &geoJson)
     return true;
 }
 
-// Copies a file GDAL wrote in memory to its place, atomically.
+// KML's document named: OGR's KML driver writes no <name> for it.
+bool insertDocumentName(std::string &kml, const std::string &name)
+{
+    const std::string anchor = "<Document id=\"root_doc\">";
+    const std::size_t at = kml.find(anchor);
+    if (at == std::string::npos)
+        return false;
+    std::string escaped;
+    for (char c : name) {
+        switch (c) {
+        case '&': escaped += "&amp;"; break;
+        case '<': escaped += "&lt;"; break;
+        case '>': escaped += "&gt;"; break;
+        default: escaped += c;
+        }
+    }
+    kml.insert(at + anchor.size(), "\n<name>" + escaped + "</name>");
+    return true;
+}
+
+// Copies a file GDAL wrote in memory to its place, atomically, after `edit` if one is given.
 Problems putInPlace(const MemoryFolder &memory, const std::string &memoryName, const std::string &target,
-                    bool (*edit)(std::string &) = nullptr)
+                    const std::function<bool(std::string &)> &edit = {})
 {
     std::optional<std::string> contents = memory.contents(memoryName);
     if (!contents)
         return {fileProblem(ProblemCode::FileWriteFailed, target, "GDAL wrote no " + memoryName)};
-    if (edit != nullptr && !edit(*contents))
-        return {fileProblem(ProblemCode::FileWriteFailed, target, "GDAL's GeoJSON has no FeatureCollection")};
+    if (edit && !edit(*contents))
+        return {fileProblem(ProblemCode::FileWriteFailed, target, "GDAL wrote " + memoryName + " in an unexpected form")};
     return writeFileAtomically(target, *contents);
 }
 
@@ -659,19 +669,12 @@ Problems writeGisExport(GisFormat format, const std::string &path, const Plan &p
 
     switch (format) {
     case GisFormat::Kml: {
-        const bool libkml = GetGDALDriverManager()->GetDriverByName("LIBKML") != nullptr;
-        CPLStringList datasetOptions;
-        if (libkml)
-            datasetOptions.SetNameValue("NAME", name.c_str());
-        std::vector<LayerSpec> specs = layerPerKind(features, std::string());
-        if (libkml)
-            for (LayerSpec &spec : specs)
-                spec.options.SetNameValue("FOLDER", "YES"); // a folder per kind, as Google Earth lists them
-        const std::string problem = writeDataset(libkml ? "LIBKML" : "KML", memory, "plan.kml", specs, crs,
-                                                 libkml ? Styling::Reference : Styling::Inline, datasetOptions);
+        // OGR's KML driver rather than LIBKML: LIBKML copies its document over and over, some
+        // 10 s of CPU for the 99.3 ha pentagon's 1 500 path runs where this takes 0.1 s.
+        const std::string problem = writeDataset("KML", memory, "plan.kml", layerPerKind(features, std::string()), crs, true);
         if (!problem.empty())
             return {fileProblem(ProblemCode::FileWriteFailed, path, problem)};
-        return putInPlace(memory, "plan.kml", path);
+        return putInPlace(memory, "plan.kml", path, [&](std::string &kml) { return insertDocumentName(kml, name); });
     }
     case GisFormat::GeoJson: {
         LayerSpec spec;
@@ -683,14 +686,16 @@ Problems writeGisExport(GisFormat format, const std::string &path, const Plan &p
         spec.options.SetNameValue("RFC7946", reference ? "YES" : "NO");
         spec.options.SetNameValue("COORDINATE_PRECISION", std::to_string(reference ? kDegreeDecimals : kMetreDecimals).c_str());
         spec.options.SetNameValue("SIGNIFICANT_FIGURES", std::to_string(kPropertyFigures).c_str());
-        const std::string problem = writeDataset("GeoJSON", memory, "plan.geojson", {spec}, crs, Styling::None, {});
+        const std::string problem = writeDataset("GeoJSON", memory, "plan.geojson", {spec}, crs, false);
         if (!problem.empty())
             return {fileProblem(ProblemCode::FileWriteFailed, path, problem)};
-        return putInPlace(memory, "plan.geojson", path, reference ? nullptr : &insertCrsMember);
+        if (reference)
+            return putInPlace(memory, "plan.geojson", path);
+        return putInPlace(memory, "plan.geojson", path, insertCrsMember);
     }
     case GisFormat::GeoPackage: {
         const std::string problem = writeDataset("GPKG", memory, "plan.gpkg", layerPerKind(features, std::string()), crs,
-                                                 Styling::None, {});
+                                                 false);
         if (!problem.empty())
             return {fileProblem(ProblemCode::FileWriteFailed, path, problem)};
         return putInPlace(memory, "plan.gpkg", path);
@@ -700,7 +705,7 @@ Problems writeGisExport(GisFormat format, const std::string &path, const Plan &p
         std::vector<LayerSpec> specs = layerPerKind(features, place.prefix);
         for (LayerSpec &spec : specs)
             spec.options.SetNameValue("ENCODING", "UTF-8");
-        const std::string problem = writeDataset("ESRI Shapefile", memory, "shapefiles", specs, crs, Styling::None, {});
+        const std::string problem = writeDataset("ESRI Shapefile", memory, "shapefiles", specs, crs, false);
         if (!problem.empty())
             return {fileProblem(ProblemCode::FileWriteFailed, path, problem)};
         if (place.inFolder) {

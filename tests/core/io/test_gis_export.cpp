@@ -443,16 +443,16 @@ void TestGisExport::kmlStyledFolders()
     options.name = "North field, return plowing";
     QVERIFY(writeGisExport(GisFormat::Kml, path, plan, options).empty());
     const QString kml = QString::fromStdString(contentsOf(path));
-    // A folder per kind, the document named, styles in the screen's colours (KML: aabbggrr).
+    // A folder per kind, the document named, every placemark styled in the screen's colours
+    // (KML: aabbggrr).
     for (const char *folder : {"boundary", "headland", "passes", "turns", "path"})
-        QVERIFY2(kml.contains(QRegularExpression(QStringLiteral("<Folder id=\"%1\">\\s*<name>%1</name>").arg(QLatin1String(folder)))),
+        QVERIFY2(kml.contains(QRegularExpression(QStringLiteral("<Folder>\\s*<name>%1</name>").arg(QLatin1String(folder)))),
                  folder);
-    QVERIFY(kml.contains(QStringLiteral("<name>North field, return plowing</name>")));
-    QVERIFY(kml.contains(QStringLiteral("<Style id=\"style_path_work\">")));
-    QVERIFY(kml.contains(QStringLiteral("ff894e1d"))); // work: #1d4e89
-    QVERIFY(kml.contains(QStringLiteral("ffae2f9b"))); // turn: #9b2fae
-    QVERIFY(kml.contains(QStringLiteral("<styleUrl>#style_pass</styleUrl>")));
-    QCOMPARE(kml.count(QStringLiteral("<Placemark")), kml.count(QStringLiteral("<styleUrl>")));
+    QVERIFY(kml.contains(QStringLiteral("<Document id=\"root_doc\">\n<name>North field, return plowing</name>")));
+    QCOMPARE(kml.count(QStringLiteral("<Placemark")), kml.count(QStringLiteral("<Style><LineStyle>")));
+    QVERIFY(kml.contains(QStringLiteral("<LineStyle><color>ff894e1d</color><width>2</width>"))); // passes: #1d4e89
+    QVERIFY(kml.contains(QStringLiteral("<LineStyle><color>ffae2f9b</color>")));                 // turns: #9b2fae
+    QVERIFY(kml.contains(QStringLiteral("<LineStyle><color>ff255a3d</color><width>2</width>"))); // boundary: #3d5a25
     // Numbers in the C locale: no decimal commas in the coordinates.
     QVERIFY(kml.contains(QStringLiteral("24.7")));
 }
