@@ -6,6 +6,7 @@
 
 #include "io/field_import.h"
 #include "io/file_access.h"
+#include "io/gis_export.h"
 #include "io/plan_export.h"
 #include "io/project_file.h"
 #include "io/report_csv.h"
@@ -17,6 +18,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -58,6 +60,18 @@ void printHelp()
         "                             and reason (CSV files: RFC 4180, CRLF, C locale)\n"
         "  --report-pdf FILE          write the plan's report as a PDF: map, inputs, figures,\n"
         "                             the per-pass table and the charts (--paper a4|letter)\n"
+        "  --kml FILE                 write the boundary, headland, passes, turns and path as\n"
+        "                             styled placemarks for Google Earth (a field in local\n"
+        "                             metres needs --reference)\n"
+        "  --geojson FILE             the same as a GeoJSON FeatureCollection with properties\n"
+        "                             (kind, pass, turn, length_m, time_s; WGS 84, or the\n"
+        "                             field's own metres under a local CRS)\n"
+        "  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,\n"
+        "                             headland, passes, turns, path; or FILE_boundary.shp, ...\n"
+        "  --gpkg FILE                the same as a GeoPackage, one layer per kind\n"
+        "  --reference LON,LAT        where a field drawn in local metres lies on the Earth:\n"
+        "                             the WGS 84 degrees of its (0,0), for exports that need\n"
+        "                             longitude and latitude (ignored for a geo-referenced field)\n"
         "  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,\n"
         "    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,\n"
         "    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,\n"
@@ -89,6 +103,23 @@ std::optional<double> widthOption(const Arguments &args, const std::string &opti
                                .arg(QString::fromStdString(option), QString::fromStdString(*text)))};
 }
 
+// --reference LON,LAT: degrees in the C locale, longitude first as in GeoJSON.
+std::optional<Vec2> referenceOption(const Arguments &args)
+{
+    const auto text = args.value("--reference");
+    if (!text)
+        return std::nullopt;
+    const std::size_t comma = text->find(',');
+    if (comma != std::string::npos) {
+        const auto longitude = parseNumber(text->substr(0, comma));
+        const auto latitude = parseNumber(text->substr(comma + 1));
+        if (longitude && latitude && std::isfinite(*longitude) && std::isfinite(*latitude))
+            return Vec2(*longitude, *latitude);
+    }
+    throw UsageError {utf8(FurrowCli::tr("--reference expects LONGITUDE,LATITUDE in degrees, not “%1”")
+                               .arg(QString::fromStdString(*text)))};
+}
+
 // Each file replaced whole or not at all; a path that cannot be written is the input's fault.
 bool writeOutput(const std::string &path, const std::string &text)
 {
@@ -102,7 +133,8 @@ int runPlan(const std::vector<std::string> &argv)
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
-                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper"})
+                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--reference",
+                          "--kml", "--geojson", "--shapefile", "--gpkg"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -183,6 +215,7 @@ int runPlan(const std::vector<std::string> &argv)
             throw UsageError {utf8(FurrowCli::tr("--cover-remainder expects yes or no, not “%1”").arg(QString::fromStdString(*v)))};
         s.coverRemainder = *v == "yes";
     }
+    const std::optional<Vec2> reference = referenceOption(args);
     if (const auto v = args.value("--summary"); v && *v != "json")
         throw UsageError {utf8(FurrowCli::tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};
 
@@ -204,12 +237,23 @@ int runPlan(const std::vector<std::string> &argv)
     }
     if (const auto file = args.value("--pass-csv"); file && !writeOutput(*file, passTableCsv(plan.value())))
         return kExitBadInput;
+    // GIS files: the same features in each format (io/gis_export.h).
+    GisExportOptions gis;
+    gis.referencePoint = reference;
+    gis.name = project.name;
+    for (const auto &[option, format] : {std::pair {"--kml", GisFormat::Kml}, std::pair {"--geojson", GisFormat::GeoJson},
+                                         std::pair {"--shapefile", GisFormat::Shapefile},
+                                         std::pair {"--gpkg", GisFormat::GeoPackage}})
+        if (const auto file = args.value(option); file && printProblems(writeGisExport(format, *file, plan.value(), gis), *file))
+            return kExitBadInput;
     if (const auto file = args.value("--report-pdf");
         file && !writeReportPdf(project, args.positional().empty() ? std::string() : args.positional().front(), *file,
                                 args.value("--paper").value_or("a4")))
         return kExitBadInput;
     const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv")
-                          || args.value("--report-pdf");
+                          || args.value("--report-pdf")
+                          || args.value("--kml") || args.value("--geojson")
+                          || args.value("--shapefile") || args.value("--gpkg");
     if (args.value("--summary") || !writesFiles)
         std::fputs(planSummaryJson(plan.value()).c_str(), stdout);
     return kExitOk;

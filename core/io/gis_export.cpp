@@ -427,6 +427,11 @@ public:
     MemoryFolder &operator=(const MemoryFolder &) = delete;
 
     std::string file(const std::string &name) const { return path_ + "/" + name; }
+    bool holds(const std::string &name) const
+    {
+        VSIStatBufL status;
+        return VSIStatL(file(name).c_str(), &status) == 0;
+    }
 
     /// The bytes GDAL wrote to `name`, if it wrote that file.
     std::optional<std::string> contents(const std::string &name) const
@@ -721,7 +726,7 @@ Problems writeGisExport(GisFormat format, const std::string &path, const Plan &p
         for (const LayerSpec &spec : specs)
             for (const char *part : kShapefileParts) {
                 const std::string file = spec.name + part;
-                if (!memory.contents("shapefiles/" + file))
+                if (!memory.holds("shapefiles/" + file))
                     continue;
                 if (Problems problems = putInPlace(memory, "shapefiles/" + file, (place.folder / file).string());
                     !problems.empty())

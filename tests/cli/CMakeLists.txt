@@ -1,5 +1,6 @@
 add_subdirectory(validate)
 add_subdirectory(turns)
 add_subdirectory(plan)
+add_subdirectory(export)
 add_subdirectory(import)
 add_subdirectory(batch)
