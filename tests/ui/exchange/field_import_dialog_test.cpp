@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The field import dialog as a user drives it, by keyboard: the polygons of a GeoPackage of
+// two layers are listed with core's numbers, the arrow keys pick one and Return imports it
+// (the field is core's import of that feature); a feature with a hole shows why it is
+// refused and cannot be accepted; a 2 m dent is refused until the convex tolerance typed in
+// allows it; a file of one polygon needs no choosing; a missing file says so; every control
+// is named as its label and Tab goes through them in order.
+#include "exchange/field_import_dialog.h"
+#include "exchange/gis_feature_model.h"
+#include "text/problem_text.h"
+#include "widgets/display_units.h"
+
+#include <QtTest>
+
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QTableView>
+#include <QTemporaryDir>
+
+using namespace furrow;
+
+namespace {
+
+const QString kOgr2ogr = QStringLiteral(FURROW_OGR2OGR);
+const QString kFixtures = QStringLiteral(FURROW_FIXTURES_DIR "/gis/");
+constexpr int kProcessTimeout = 120000; // [ms]
+
+QString ogr2ogr(const QStringList &arguments)
+{
+    QProcess process;
+    process.start(kOgr2ogr, arguments);
+    process.waitForFinished(kProcessTimeout);
+    if (process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
+        return QString::fromUtf8(process.readAllStandardError()) + QStringLiteral(" (ogr2ogr failed)");
+    return {};
+}
+
+QPushButton *importButton(FieldImportDialog &dialog)
+{
+    return dialog.findChild<QDialogButtonBox *>(QStringLiteral("buttons"))->button(QDialogButtonBox::Ok);
+}
+
+QString resultText(FieldImportDialog &dialog)
+{
+    return dialog.findChild<QLabel *>(QStringLiteral("resultLabel"))->text();
+}
+
+const Problem *find(const Problems &problems, ProblemCode code)
+{
+    for (const Problem &p : problems)
+        if (p.code == code)
+            return &p;
+    return nullptr;
+}
+
+} // namespace
+
+class FieldImportDialogTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void listsThePolygons();
+    void keyboardPicksAndImports();
+    void refusalShown();
+    void toleranceTypedIn();
+    void onePolygonNeedsNoChoice();
+    void missingFile();
+    void namesAndTabOrder();
+
+private:
+    QTemporaryDir m_dir;
+    QString m_farm; ///< layer "fields": North field, South field; layer "holed": Field with a pond
+};
+
+void FieldImportDialogTest::initTestCase()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("furrow-test"));
+    QCoreApplication::setApplicationName(QStringLiteral("furrow-test-exchange"));
+    QSettings().clear();
+    QLocale::setDefault(QLocale::c()); // typed numbers with a decimal point
+    setAreaUnit(AreaUnit::Hectares);
+    QVERIFY(m_dir.isValid());
+    QVERIFY2(!kOgr2ogr.isEmpty(), "ogr2ogr (gdal-bin) is needed to make the test files");
+    m_farm = m_dir.filePath(QStringLiteral("farm.gpkg"));
+    QString failed = ogr2ogr({QStringLiteral("-f"), QStringLiteral("GPKG"), m_farm, kFixtures + QStringLiteral("two_fields.geojson"),
+                              QStringLiteral("-nln"), QStringLiteral("fields")});
+    QVERIFY2(failed.isEmpty(), qPrintable(failed));
+    failed = ogr2ogr({QStringLiteral("-update"), QStringLiteral("-f"), QStringLiteral("GPKG"), m_farm,
+                      kFixtures + QStringLiteral("holed_field.geojson"), QStringLiteral("-nln"), QStringLiteral("holed")});
+    QVERIFY2(failed.isEmpty(), qPrintable(failed));
+}
+
+void FieldImportDialogTest::listsThePolygons()
+{
+    FieldImportDialog dialog(m_farm);
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QVERIFY(table);
+    QVERIFY(!table->isHidden());
+    QAbstractItemModel *model = table->model();
+    QCOMPARE(model->rowCount(), 3);
+    const Loaded<GisContents> contents = listGisFile(m_farm.toStdString());
+    QVERIFY(contents.ok());
+    const GisFeature &south = contents.value->layers.at(0).polygons.at(1);
+    QCOMPARE(model->index(1, GisFeatureModel::LayerColumn).data().toString(), QStringLiteral("fields"));
+    QCOMPARE(model->index(1, GisFeatureModel::FeatureColumn).data().toString(), QStringLiteral("2"));
+    QCOMPARE(model->index(1, GisFeatureModel::NameColumn).data().toString(), QStringLiteral("South field"));
+    QCOMPARE(model->index(1, GisFeatureModel::CornersColumn).data().toString(), QStringLiteral("4"));
+    QCOMPARE(model->index(1, GisFeatureModel::AreaColumn).data().toString(), areaText(*south.area, QLocale()));
+    QCOMPARE(model->index(2, GisFeatureModel::LayerColumn).data().toString(), QStringLiteral("holed"));
+    QCOMPARE(model->headerData(GisFeatureModel::CornersColumn, Qt::Horizontal).toString(), QStringLiteral("Corners"));
+}
+
+void FieldImportDialogTest::keyboardPicksAndImports()
+{
+    FieldImportDialog dialog(m_farm);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTRY_VERIFY(table->hasFocus());
+    QCOMPARE(table->currentIndex().row(), 0);
+    QSignalSpy imported(&dialog, &FieldImportDialog::importChanged);
+    QTest::keyClick(table, Qt::Key_Down);
+    QCOMPARE(imported.count(), 1);
+    QCOMPARE(table->currentIndex().row(), 1);
+    QVERIFY(dialog.field().has_value());
+    QVERIFY2(resultText(dialog).contains(QStringLiteral("“South field”")), qPrintable(resultText(dialog)));
+    QVERIFY(importButton(dialog)->isEnabled());
+
+    QTest::keyClick(table, Qt::Key_Return);
+    QTRY_COMPARE(dialog.result(), int(QDialog::Accepted));
+    const GisImport direct = importGisField(m_farm.toStdString(), GisChoice {"fields", 1, {}});
+    QVERIFY(direct.ok());
+    QCOMPARE(dialog.field()->boundary, direct.field->boundary);
+    QCOMPARE(dialog.field()->name, std::string("South field"));
+    QCOMPARE(dialog.field()->geo, direct.field->geo);
+}
+
+void FieldImportDialogTest::refusalShown()
+{
+    FieldImportDialog dialog(m_farm);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTest::keyClick(table, Qt::Key_Down);
+    QTest::keyClick(table, Qt::Key_Down);
+    QCOMPARE(table->currentIndex().row(), 2);
+    QVERIFY(!dialog.field().has_value());
+    const Problem *holes = find(dialog.problems(), ProblemCode::GisPolygonHoles);
+    QVERIFY(holes);
+    QVERIFY2(resultText(dialog).contains(ProblemText::message(*holes)), qPrintable(resultText(dialog)));
+    QVERIFY(!importButton(dialog)->isEnabled());
+    // Return does not accept a refused feature.
+    QTest::keyClick(table, Qt::Key_Return);
+    QVERIFY(dialog.isVisible());
+    QCOMPARE(dialog.result(), int(QDialog::Rejected));
+}
+
+void FieldImportDialogTest::toleranceTypedIn()
+{
+    FieldImportDialog dialog(kFixtures + QStringLiteral("dented_field_utm35n.geojson"));
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    const Problem *dent = find(dialog.problems(), ProblemCode::DentTooDeep);
+    QVERIFY(dent);
+    QVERIFY(resultText(dialog).contains(ProblemText::message(*dent)));
+    QVERIFY(!importButton(dialog)->isEnabled());
+
+    auto *convex = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("convexToleranceBox"));
+    convex->setFocus();
+    QTRY_VERIFY(convex->hasFocus());
+    QTest::keyClick(convex, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(convex, QStringLiteral("2.5"));
+    QTest::keyClick(convex, Qt::Key_Return); // no keyboard tracking: the value counts on Return
+    QTRY_VERIFY(dialog.field().has_value());
+    QCOMPARE(convex->value(), 2.5);
+    QCOMPARE(dialog.field()->boundary.size(), std::size_t(4));
+    const Problem *hull = find(dialog.problems(), ProblemCode::ConvexHullPlanned);
+    QVERIFY(hull);
+    QVERIFY(std::abs(hull->values.at(0) - 200.0) < 0.1); // the dent's triangle, 200 m × 2 m / 2
+    QVERIFY(resultText(dialog).contains(ProblemText::message(*hull)));
+    QVERIFY(importButton(dialog)->isEnabled());
+}
+
+void FieldImportDialogTest::onePolygonNeedsNoChoice()
+{
+    FieldImportDialog dialog(kFixtures + QStringLiteral("dented_field_utm35n.geojson"));
+    QVERIFY(dialog.findChild<QTableView *>(QStringLiteral("featureTable"))->isHidden());
+    auto *simplify = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("simplifyBox"));
+    QCOMPARE(simplify->value(), kDefaultSimplifyTolerance);
+    QCOMPARE(dialog.choice().cleanup.convexTolerance, kDefaultConvexTolerance);
+    QCOMPARE(dialog.choice().featureIndex, std::optional<int>(0));
+}
+
+void FieldImportDialogTest::missingFile()
+{
+    const QString missing = m_dir.filePath(QStringLiteral("nowhere.shp"));
+    FieldImportDialog dialog(missing);
+    QVERIFY(!dialog.field().has_value());
+    QVERIFY(find(dialog.problems(), ProblemCode::FileUnreadable));
+    QVERIFY(!importButton(dialog)->isEnabled());
+    QVERIFY(dialog.findChild<QLabel *>(QStringLiteral("fileLabel"))->text().contains(QStringLiteral("nowhere.shp")));
+    QVERIFY(resultText(dialog).contains(ProblemText::message(dialog.problems().front())));
+}
+
+void FieldImportDialogTest::namesAndTabOrder()
+{
+    FieldImportDialog dialog(m_farm);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    auto *simplify = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("simplifyBox"));
+    auto *convex = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("convexToleranceBox"));
+    // Each control's accessible name is its label's text, and the label is its buddy.
+    for (QWidget *control : std::initializer_list<QWidget *> {table, simplify, convex}) {
+        QLabel *label = nullptr;
+        for (QLabel *candidate : dialog.findChildren<QLabel *>())
+            if (candidate->buddy() == control)
+                label = candidate;
+        QVERIFY2(label, qPrintable(control->objectName()));
+        QCOMPARE(control->accessibleName(), QString(label->text()).remove(QLatin1Char('&')));
+    }
+    QTRY_VERIFY(table->hasFocus());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QTRY_VERIFY(simplify->hasFocus());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QTRY_VERIFY(convex->hasFocus());
+    // Alt+P goes back to the table of polygons.
+    QTest::keyClick(&dialog, Qt::Key_P, Qt::AltModifier);
+    QTRY_VERIFY(table->hasFocus());
+}
+
+QTEST_MAIN(FieldImportDialogTest)
+#include "field_import_dialog_test.moc"

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "exchange/field_import_dialog.h"
+
+#include "exchange/gis_feature_model.h"
+#include "text/problem_text.h"
+#include "widgets/display_units.h"
+
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace furrow {
+
+namespace {
+
+constexpr double kLargestSimplifyTolerance = 10.0; // [m] more would change the field's shape
+constexpr double kLargestConvexTolerance = 50.0;   // [m]
+constexpr int kToleranceDecimals = 2;              // [cm]
+constexpr double kToleranceStep = 0.05;            // [m]
+
+QDoubleSpinBox *toleranceBox(double value, double maximum, const char *objectName, QWidget *parent)
+{
+    auto *box = new QDoubleSpinBox(parent);
+    box->setObjectName(QLatin1String(objectName));
+    box->setRange(0.0, maximum);
+    box->setDecimals(kToleranceDecimals);
+    box->setSingleStep(kToleranceStep);
+    box->setSuffix(FieldImportDialog::tr(" m"));
+    box->setValue(value);
+    // The import runs when the value is typed in full, not at every key.
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+} // namespace
+
+FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
+    : QDialog(parent),
+      path_(path),
+      model_(new GisFeatureModel(this)),
+      fileLabel_(new QLabel(this)),
+      featuresLabel_(new QLabel(tr("&Polygons in the file:"), this)),
+      table_(new QTableView(this)),
+      simplify_(toleranceBox(kDefaultSimplifyTolerance, kLargestSimplifyTolerance, "simplifyBox", this)),
+      convexTolerance_(toleranceBox(kDefaultConvexTolerance, kLargestConvexTolerance, "convexToleranceBox", this)),
+      result_(new QLabel(this)),
+      buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
+{
+    setObjectName(QStringLiteral("fieldImportDialog"));
+    setWindowTitle(tr("Import Field"));
+
+    fileLabel_->setObjectName(QStringLiteral("fileLabel"));
+    fileLabel_->setText(tr("File: %1").arg(QDir::toNativeSeparators(QFileInfo(path).fileName())));
+    fileLabel_->setToolTip(QDir::toNativeSeparators(path));
+
+    table_->setObjectName(QStringLiteral("featureTable"));
+    table_->setModel(model_);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setTabKeyNavigation(false); // Tab leaves the table for the tolerances
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->verticalHeader()->hide();
+    featuresLabel_->setObjectName(QStringLiteral("featuresLabel"));
+    featuresLabel_->setBuddy(table_);
+    table_->setAccessibleName(QString(featuresLabel_->text()).remove(QLatin1Char('&')));
+
+    result_->setObjectName(QStringLiteral("resultLabel"));
+    result_->setWordWrap(true);
+    result_->setTextFormat(Qt::PlainText);
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    result_->setAccessibleName(tr("Import result"));
+
+    buttons_->setObjectName(QStringLiteral("buttons"));
+    buttons_->button(QDialogButtonBox::Ok)->setText(tr("&Import"));
+
+    auto *form = new QFormLayout;
+    const auto addRow = [this, form](const QString &text, QWidget *control) {
+        auto *label = new QLabel(text, this);
+        label->setBuddy(control); // Alt+letter
+        control->setAccessibleName(QString(text).remove(QLatin1Char('&')));
+        form->addRow(label, control);
+    };
+    addRow(tr("&Simplify the boundary within:"), simplify_);
+    addRow(tr("Plan the convex hull over dents &up to:"), convexTolerance_);
+    simplify_->setToolTip(tr("GPS records thousands of corners; corners closer than this to the line through "
+                             "their neighbours are dropped. 0 keeps every corner."));
+    convexTolerance_->setToolTip(tr("A boundary whose dents are no deeper than this is planned as its convex hull; "
+                                    "a deeper dent is refused."));
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(fileLabel_);
+    layout->addWidget(featuresLabel_);
+    layout->addWidget(table_, 1);
+    layout->addLayout(form);
+    layout->addWidget(result_);
+    layout->addWidget(buttons_);
+
+    setTabOrder(table_, simplify_);
+    setTabOrder(simplify_, convexTolerance_);
+    setTabOrder(convexTolerance_, buttons_);
+
+    const Loaded<GisContents> contents = listGisFile(path.toStdString());
+    if (contents.ok())
+        model_->setContents(*contents.value);
+    else if (!contents.problems.empty())
+        listingProblem_ = contents.problems.front();
+    // One polygon needs no choosing: the table shows only when there is a choice.
+    const bool choosing = model_->rowCount() > 1;
+    featuresLabel_->setVisible(choosing);
+    table_->setVisible(choosing);
+    if (model_->rowCount() > 0)
+        table_->selectRow(0);
+    table_->resizeColumnsToContents();
+
+    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &FieldImportDialog::reimport);
+    connect(table_, &QTableView::activated, this, [this] {
+        if (field())
+            accept();
+    });
+    connect(simplify_, &QDoubleSpinBox::valueChanged, this, &FieldImportDialog::reimport);
+    connect(convexTolerance_, &QDoubleSpinBox::valueChanged, this, &FieldImportDialog::reimport);
+    connect(buttons_, &QDialogButtonBox::accepted, this, [this] {
+        if (field())
+            accept();
+    });
+    connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    if (choosing)
+        table_->setFocus();
+    else
+        simplify_->setFocus();
+    reimport();
+}
+
+FieldImportDialog::~FieldImportDialog() = default;
+
+GisChoice FieldImportDialog::choice() const
+{
+    GisChoice chosen;
+    if (const GisFeature *feature = model_->feature(table_->currentIndex().row())) {
+        chosen.layer = feature->layer;
+        chosen.featureIndex = feature->featureIndex;
+    }
+    chosen.cleanup.simplifyTolerance = simplify_->value();
+    chosen.cleanup.convexTolerance = convexTolerance_->value();
+    return chosen;
+}
+
+void FieldImportDialog::reimport()
+{
+    if (listingProblem_) {
+        import_ = GisImport {};
+        import_.problems = {*listingProblem_};
+    } else {
+        import_ = importGisField(path_.toStdString(), choice());
+    }
+    showResult();
+    emit importChanged();
+}
+
+void FieldImportDialog::showResult()
+{
+    QStringList lines;
+    if (import_.ok()) {
+        const Field &field = *import_.field;
+        const QString name = field.name.empty() ? tr("The field") : tr("“%1”").arg(QString::fromStdString(field.name));
+        lines << tr("%1: %n corners, %2.", nullptr, int(field.boundary.size()))
+                     .arg(name, areaText(field.area(), QLocale()));
+    } else if (listingProblem_) {
+        lines << tr("Nothing can be imported from this file:");
+    } else {
+        lines << tr("This feature cannot be imported:");
+    }
+    for (const Problem &problem : import_.problems)
+        lines << (problem.isError() ? tr("Error: %1") : tr("Warning: %1")).arg(ProblemText::message(problem));
+    result_->setText(lines.join(QLatin1Char('\n')));
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(import_.ok());
+}
+
+} // namespace furrow

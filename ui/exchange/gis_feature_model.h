@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "io/gis_import.h"
+
+#include <QAbstractTableModel>
+
+#include <vector>
+
+namespace furrow {
+
+/// The polygon features of a GIS file, one row each over all its layers: layer, feature
+/// (counted from 1, as furrow-cli import --feature takes it), name, corners, area.
+class GisFeatureModel : public QAbstractTableModel {
+    Q_OBJECT
+
+public:
+    enum Column { LayerColumn, FeatureColumn, NameColumn, CornersColumn, AreaColumn, ColumnCount };
+
+    explicit GisFeatureModel(QObject *parent = nullptr);
+
+    void setContents(const GisContents &contents);
+    /// The feature of a row; nullptr outside the rows.
+    const GisFeature *feature(int row) const;
+
+    int rowCount(const QModelIndex &parent = QModelIndex()) const override;
+    int columnCount(const QModelIndex &parent = QModelIndex()) const override;
+    QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+private:
+    std::vector<GisFeature> features_;
+};
+
+} // namespace furrow
