@@ -10,6 +10,7 @@
 #include "planning/planner.h"
 #include "preferences/language.h"
 #include "report/report.h"
+#include "report/report_preview.h"
 #include "widgets/display_units.h"
 #include "widgets/field_painter.h"
 #include "widgets/project_document.h"
@@ -19,6 +20,9 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QPrintPreviewDialog>
+#include <QPrintPreviewWidget>
+#include <QPrinter>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QSettings>
@@ -131,6 +135,8 @@ private slots:
     void scenarioComparison();
     void unwritablePath();
     void failedWriteKeepsTheOldFile();
+    void printing();
+    void printPreview();
     void commandLine();
 
 private:
@@ -371,6 +377,47 @@ void ReportTest::failedWriteKeepsTheOldFile()
     QCOMPARE(file.readAll(), old);
     // No half-written temporary file left beside it.
     QCOMPARE(QDir(directory_.path()).entryList({QStringLiteral("*kept*")}, QDir::Files | QDir::Hidden).size(), 1);
+}
+
+void ReportTest::printing()
+{
+    ProjectDocument document;
+    const QString pdf = writeReport(document, QStringLiteral("exported.pdf"));
+    QVERIFY(!pdf.isEmpty());
+    ReportInput input;
+    input.document = &document;
+    // A printer that prints to a file: the same pages as the exported PDF, on Letter paper.
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setOutputFormat(QPrinter::PdfFormat);
+    printer.setPageSize(QPageSize(QPageSize::Letter));
+    const QString printed = directory_.filePath(QStringLiteral("printed.pdf"));
+    printer.setOutputFileName(printed);
+    QVERIFY(printReport(printer, input));
+    QVERIFY(pageCountOf(printed) >= pageCountOf(pdf) - 1);
+    const QString first = pageText(printed, 1);
+    QVERIFY(first.contains(QStringLiteral("Report test")));
+    QVERIFY(first.contains(normalised(ReportPainter::pageText(1, pageCountOf(printed)))));
+    const Run info = run(QStringLiteral("pdfinfo"), {printed});
+    QVERIFY2(info.out.contains("612 x 792 pts"), info.out.constData());
+}
+
+void ReportTest::printPreview()
+{
+    ProjectDocument document;
+    QVERIFY(planForReport(document, testProject(), QString()).empty());
+    ReportInput input;
+    input.document = &document;
+    QWidget parent;
+    QPrintPreviewDialog *dialog = createReportPreview(input, &parent);
+    QVERIFY(dialog);
+    QCOMPARE(dialog->objectName(), QStringLiteral("reportPreview"));
+    dialog->open();
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    auto *preview = dialog->findChild<QPrintPreviewWidget *>();
+    QVERIFY(preview);
+    // The preview lays the pages out once shown; then it holds the report's pages.
+    QTRY_VERIFY(preview->pageCount() >= 5);
+    dialog->close();
 }
 
 void ReportTest::commandLine()
