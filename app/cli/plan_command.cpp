@@ -7,6 +7,7 @@
 #include "io/field_import.h"
 #include "io/file_access.h"
 #include "io/gis_export.h"
+#include "io/isoxml.h"
 #include "io/plan_export.h"
 #include "io/project_file.h"
 #include "io/report_csv.h"
@@ -38,6 +39,7 @@ void printHelp()
         "Without a project, the machine and plan come from --preset (default shieh1993).\n"
         "\n"
         "  --field FILE               the field (.csv x,y in metres, or .geojson)\n"
+        "                             or an ISOXML TASKDATA.XML (its first partfield)\n"
         "  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings\n"
         "  --method continuous|return\n"
         "  --headland M|auto          return method: headland width; auto = the least k·B\n"
@@ -60,6 +62,8 @@ void printHelp()
         "                             and reason (CSV files: RFC 4180, CRLF, C locale)\n"
         "  --report-pdf FILE          write the plan's report as a PDF: map, inputs, figures,\n"
         "                             the per-pass table and the charts (--paper a4|letter)\n"
+        "  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor\n"
+        "                             terminal: boundary, headland, one guidance line per pass\n"
         "  --kml FILE                 write the boundary, headland, passes, turns and path as\n"
         "                             styled placemarks for Google Earth (a field in local\n"
         "                             metres needs --reference)\n"
@@ -133,7 +137,7 @@ int runPlan(const std::vector<std::string> &argv)
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
-                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--reference",
+                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
                           "--kml", "--geojson", "--shapefile", "--gpkg"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
@@ -237,6 +241,12 @@ int runPlan(const std::vector<std::string> &argv)
     }
     if (const auto file = args.value("--pass-csv"); file && !writeOutput(*file, passTableCsv(plan.value())))
         return kExitBadInput;
+    if (const auto directory = args.value("--isoxml")) {
+        IsoxmlExportOptions isoxml;
+        isoxml.referencePoint = reference;
+        if (printProblems(writeIsoxml(*directory, plan.value(), isoxml), *directory))
+            return kExitBadInput;
+    }
     // GIS files: the same features in each format (io/gis_export.h).
     GisExportOptions gis;
     gis.referencePoint = reference;
@@ -252,7 +262,7 @@ int runPlan(const std::vector<std::string> &argv)
         return kExitBadInput;
     const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv")
                           || args.value("--report-pdf")
-                          || args.value("--kml") || args.value("--geojson")
+                          || args.value("--isoxml") || args.value("--kml") || args.value("--geojson")
                           || args.value("--shapefile") || args.value("--gpkg");
     if (args.value("--summary") || !writesFiles)
         std::fputs(planSummaryJson(plan.value()).c_str(), stdout);

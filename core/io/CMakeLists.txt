@@ -14,6 +14,7 @@ target_sources(furrow_core PRIVATE
     pass_table.h pass_table.cpp
     report_csv.h report_csv.cpp
     gdal_support.h gdal_support.cpp
+    isoxml.h isoxml.cpp
     gis_import.h gis_import.cpp
     gis_export.h gis_export.cpp
 )

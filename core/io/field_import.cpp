@@ -3,6 +3,7 @@
 
 #include "io/file_access.h"
 #include "io/gis_import.h"
+#include "io/isoxml.h"
 #include "io/json.h"
 #include "io/project_file.h"
 #include "io/projection.h"
@@ -293,7 +294,8 @@ private:
 
 bool isFieldExtension(const std::string &extension)
 {
-    return extension == ".csv" || extension == ".geojson" || extension == ".json" || isGisExtension(extension);
+    return extension == ".csv" || extension == ".geojson" || extension == ".json" || extension == ".xml"
+        || isGisExtension(extension);
 }
 
 Problem unknownFormat(const std::string &path)
@@ -499,6 +501,8 @@ Loaded<Field> loadField(const std::string &path)
         return Loaded<Field> {std::nullopt, {text.error()}};
     if (extension == ".csv")
         return fieldFromCsv(text.value(), path);
+    if (extension == ".xml") // ISOXML TASKDATA.XML; another root is refused by name
+        return fieldFromIsoxml(text.value(), path);
     return fieldFromGeoJson(text.value(), path);
 }
 

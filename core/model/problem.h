@@ -58,6 +58,15 @@ enum class ProblemCode {
     TooManyVertices,          ///< values[0]: vertices found, values[1]: the limit
     TooManyProblems,          ///< values[0]: problems reported before reading stopped
     GeoJsonNoPolygon,         ///< the file holds no Polygon or MultiPolygon
+    XmlSyntax,                ///< detail: the XML parser's description
+    IsoxmlNotTaskData,        ///< detail: the root element found instead of ISO11783_TaskData
+    IsoxmlNoPartfield,        ///< the task data holds no partfield (PFD)
+    IsoxmlPartfieldNotFound,  ///< subject: the designator asked for, else values[0]: the position asked (1-based); values[1]: partfields in the file
+    IsoxmlSeveralPartfields,  ///< warning: the first was taken; values[0]: partfields in the file; detail: the designator of the one taken
+    IsoxmlNoBoundary,         ///< the partfield has no PLN of type 1 (with an exterior LSG); subject: its designator
+    IsoxmlSeveralBoundaries,  ///< the partfield's boundary has several parts; values[0]: exterior rings found
+    IsoxmlHoles,              ///< the partfield's boundary has a hole (LSG type 2)
+    IsoxmlBadAttribute,       ///< subject: element and attribute ("PNT C"); detail: the value as written, empty if missing
     ExportNeedsGeoReference,  ///< the field has no place on Earth and no reference point was given; detail: the format ("ISOXML")
     // GIS files through GDAL/OGR (io/gis_import.h); layers and features named as in the file
     GisUnreadable,            ///< detail: GDAL's reason

@@ -206,6 +206,36 @@ QString ProblemText::message(const Problem &p)
         return tr("Reading stopped after %n problems.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::GeoJsonNoPolygon:
         return tr("The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.");
+    case ProblemCode::XmlSyntax:
+        return tr("This is not valid XML: %1.").arg(detail);
+    case ProblemCode::IsoxmlNotTaskData:
+        return tr("The XML file holds “%1”, not ISOXML task data (ISO11783_TaskData).").arg(detail);
+    case ProblemCode::IsoxmlNoPartfield:
+        return tr("The ISOXML task data holds no partfield (PFD).");
+    case ProblemCode::IsoxmlPartfieldNotFound:
+        if (!p.subject.empty())
+            return tr("No partfield is called “%1”; the file holds %n partfields.", nullptr, int(valueAt(p, 1)))
+                .arg(QString::fromStdString(p.subject));
+        return tr("There is no partfield %1; the file holds %n partfields.", nullptr, int(valueAt(p, 1)))
+            .arg(int(valueAt(p, 0)));
+    case ProblemCode::IsoxmlSeveralPartfields:
+        return tr("The file holds %n partfields; the first one, “%1”, was taken as the field.", nullptr,
+                  int(valueAt(p, 0)))
+            .arg(detail);
+    case ProblemCode::IsoxmlNoBoundary:
+        return tr("The partfield “%1” has no boundary (a PLN of type 1 with an outer line string).")
+            .arg(QString::fromStdString(p.subject));
+    case ProblemCode::IsoxmlSeveralBoundaries:
+        return tr("The partfield's boundary has %n separate parts; Furrow plans a field of one part only.", nullptr,
+                  int(valueAt(p, 0)));
+    case ProblemCode::IsoxmlHoles:
+        return tr("The partfield's boundary has a hole (a line string of type 2); Furrow plans fields without holes "
+                  "only, for now.");
+    case ProblemCode::IsoxmlBadAttribute:
+        if (detail.isEmpty())
+            return tr("The attribute %1 is missing.").arg(QString::fromStdString(p.subject));
+        return tr("The attribute %1 is “%2”, not a valid value; a point needs its latitude (C) and longitude (D) "
+                  "in degrees.").arg(QString::fromStdString(p.subject), detail);
     case ProblemCode::ExportNeedsGeoReference:
         return tr("%1 needs longitude and latitude, but this field is drawn in local metres; give a reference "
                   "point (longitude, latitude) for its origin.").arg(detail);

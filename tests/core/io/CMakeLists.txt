@@ -12,6 +12,13 @@ furrow_add_test(test_report_csv SOURCES test_report_csv.cpp)
 furrow_add_test(test_gis_export SOURCES test_gis_export.cpp LIBRARIES GDAL::GDAL)
 # Fields in through GDAL/OGR; the test writes its files with GDAL itself.
 furrow_add_test(test_gis_import SOURCES test_gis_import.cpp LIBRARIES furrow_text GDAL::GDAL)
+# ISOXML: the exported TASKDATA.XML is checked against the ISO 11783-10 schema by xmllint
+# (libxml2-utils), with the schema copied into the fixtures so a clean clone has it.
+find_program(FURROW_XMLLINT xmllint)
+furrow_add_test(test_isoxml SOURCES test_isoxml.cpp LIBRARIES furrow_text PROJ::proj)
+target_compile_definitions(test_isoxml PRIVATE
+    FURROW_ISOXML_SCHEMA="${FURROW_FIXTURES_DIR}/isoxml/ISO11783_TaskFile_V4-3.xsd"
+    FURROW_XMLLINT="$<$<BOOL:${FURROW_XMLLINT}>:${FURROW_XMLLINT}>")
 foreach(test test_field_import test_file_problems)
     target_compile_definitions(${test} PRIVATE FURROW_EXAMPLES_DIR="${FURROW_EXAMPLES_DIR}")
 endforeach()
