@@ -9,6 +9,7 @@
 
 #include <QApplication>
 #include <QPageSize>
+#include <QTranslator>
 #endif
 
 #include <cstdio>
@@ -55,6 +56,10 @@ bool writeReportPdf(const Project &project, const std::string &projectFile, cons
                               .arg(QString::fromStdString(paper))
                               .toUtf8()
                               .toStdString()};
+    // English supplies the plural forms ("6 corners"), as in the window.
+    QTranslator english;
+    if (english.load(QStringLiteral(":/i18n/furrow_en.qm")))
+        QCoreApplication::installTranslator(&english);
     ProjectDocument document;
     const Problems problems = planForReport(document, project, QString::fromStdString(projectFile));
     if (printProblems(problems, path))

@@ -139,8 +139,12 @@ struct ReportPainter::Layout {
         painter->setFont(font);
         painter->setPen(kMutedColour);
         const QRectF header(page.left(), page.top(), page.width(), h);
-        painter->drawText(header, Qt::AlignLeft | Qt::AlignVCenter, headerLeft);
-        painter->drawText(header, Qt::AlignRight | Qt::AlignVCenter, headerRight);
+        // Long names are shortened, so the two halves never run into each other.
+        const QFontMetricsF metrics(font, device);
+        const double half = page.width() / 2.0 - kHeaderGap;
+        painter->drawText(header, Qt::AlignLeft | Qt::AlignVCenter, metrics.elidedText(headerLeft, Qt::ElideRight, half));
+        painter->drawText(header, Qt::AlignRight | Qt::AlignVCenter,
+                          metrics.elidedText(headerRight, Qt::ElideMiddle, half));
         painter->setPen(QPen(kRuleColour, 0.5));
         painter->drawLine(QPointF(page.left(), header.bottom() + 2.0), QPointF(page.right(), header.bottom() + 2.0));
         painter->setPen(kMutedColour);
@@ -484,8 +488,11 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
         const Machine &m = document.machine();
         const auto label = [](const char *key) { return capitalised(ProblemText::parameterLabel(key)); };
         std::vector<std::pair<QString, QString>> rows;
-        rows.emplace_back(tr("Field"), tr("%1 · %2 · %n corner(s)", nullptr, int(field.boundary.size()))
-                                           .arg(fieldName, FieldPainter::areaText(field.area(), locale)));
+        // The map's own words for the area and corners (translated, with their plural forms).
+        const QString facts = QCoreApplication::translate("FieldPainter", "Area %1 · %n corner(s)", nullptr,
+                                                          int(field.boundary.size()))
+                                  .arg(FieldPainter::areaText(field.area(), locale));
+        rows.emplace_back(tr("Field"), tr("%1 · %2").arg(fieldName, facts));
         if (field.geo)
             rows.emplace_back(tr("Geographic reference"),
                               tr("origin at %1° E, %2° N (WGS 84)")
