@@ -14,14 +14,16 @@
 //   kind       "boundary", "headland", "pass", "turn", "path"
 //   name       what Google Earth lists: the field's name, "pass 3", "turn 4: omega", ...
 //   area_m2, width_m                          boundary, headland
-//   pass, zone, position, length_m, time_s   passes (1-based pass and zone numbers)
+//   pass, zone, position, length_m, time_s   passes (1-based pass and zone numbers; the
+//                                            time at the working speed)
 //   turn_no, turn, side, alpha_deg, reason, pass, loop, length_m, time_s   turns
 //   path_kind ("work", "headland_loop", "turn", "transit"), gear ("forward", "reverse"),
 //   pass, loop, turn_no, length_m, time_s     path
-// A GeoJSON file has one FeatureCollection (the layer the kind says); KML one folder per
-// layer with styled placemarks in the screen's colours; a GeoPackage one table per layer;
-// Shapefiles one .shp (with .shx, .dbf, .prj, .cpg) per layer, since polygons and lines
-// cannot share one.
+// A GeoJSON file has one FeatureCollection (each feature's kind names its layer); KML (OGR's KML driver)
+// one folder per layer, each placemark styled with the screen's colour and width for its kind
+// (FieldStyle; polygons as outlines) and its properties as ExtendedData; a GeoPackage one
+// table per layer; Shapefiles one .shp (with .shx, .dbf, .prj, .cpg) per layer, since
+// polygons and lines cannot share one.
 
 #include "geometry/vec2.h"
 #include "model/problem.h"
