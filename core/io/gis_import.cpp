@@ -369,35 +369,54 @@ private:
     std::string failure_;
 };
 
-// The area of polygons (parts less holes) on the local plane around them. [m2]
-std::optional<double> localArea(const std::vector<const OGRPolygon *> &polygons, const ToWgs84 &toWgs84)
-{
-    std::vector<std::vector<Vec2>> rings;
-    std::vector<bool> isHole;
-    std::vector<Vec2> all;
-    for (const OGRPolygon *polygon : polygons) {
-        for (int r = 0; r <= polygon->getNumInteriorRings(); ++r) {
-            rings.push_back(ringPoints(r == 0 ? polygon->getExteriorRing() : polygon->getInteriorRing(r - 1)));
-            isHole.push_back(r > 0);
-            all.insert(all.end(), rings.back().begin(), rings.back().end());
+// The areas of a layer's polygons on the Earth, through one Lambert azimuthal equal-area
+// projection centred on the layer: a listing of thousands of parcels costs one
+// transformation, not one PROJ set-up per parcel (projectToLocal's 7 ms). Equal-area, so
+// the areas agree with those of the imported fields on their local planes (conformal,
+// scale 1 at the field) within 0.01 % for fields up to tens of kilometres across.
+class EqualArea {
+public:
+    EqualArea(OGRLayer &layer, const ToWgs84 &toWgs84)
+    {
+        const OGRSpatialReference *source = layer.GetSpatialRef();
+        OGREnvelope extent;
+        if (source == nullptr || layer.GetExtent(&extent, TRUE) != OGRERR_NONE)
+            return;
+        const auto centre = toWgs84({Vec2(0.5 * (extent.MinX + extent.MaxX), 0.5 * (extent.MinY + extent.MaxY))});
+        if (!centre)
+            return;
+        const Vec2 &c = centre.value().front();
+        std::unique_ptr<OGRSpatialReference, ReferenceDeleter> from(source->Clone());
+        from->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+        target_.SetProjCS("Lambert azimuthal equal-area on the layer");
+        target_.SetWellKnownGeogCS("WGS84");
+        target_.SetLAEA(c.y(), c.x(), 0.0, 0.0);
+        target_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+        transformation_.reset(OGRCreateCoordinateTransformation(from.get(), &target_));
+    }
+
+    /// Parts less holes [m2]; none when a point cannot be transformed.
+    std::optional<double> operator()(const std::vector<const OGRPolygon *> &polygons) const
+    {
+        if (!transformation_)
+            return std::nullopt;
+        double area = 0.0;
+        for (const OGRPolygon *polygon : polygons) {
+            std::unique_ptr<OGRPolygon> copy(polygon->clone());
+            if (copy->transform(transformation_.get()) != OGRERR_NONE)
+                return std::nullopt;
+            area += copy->get_Area();
         }
+        return area;
     }
-    const auto lonLat = toWgs84(all);
-    if (!lonLat)
-        return std::nullopt;
-    const Loaded<Projected> local = projectToLocal(lonLat.value());
-    if (!local.ok())
-        return std::nullopt;
-    double area = 0.0;
-    std::size_t at = 0;
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-        const std::vector<Vec2> ring(local.value->points.begin() + std::ptrdiff_t(at),
-                                     local.value->points.begin() + std::ptrdiff_t(at + rings[r].size()));
-        at += rings[r].size();
-        area += (isHole[r] ? -1.0 : 1.0) * std::abs(signedArea(ring));
-    }
-    return area;
-}
+
+private:
+    struct ReferenceDeleter {
+        void operator()(OGRSpatialReference *reference) const { reference->Release(); }
+    };
+    OGRSpatialReference target_;
+    gdal::TransformationPtr transformation_;
+};
 
 GisFeature describe(OGRLayer &layer, OGRFeature &feature, int index, const std::vector<const OGRPolygon *> &polygons)
 {
@@ -517,6 +536,7 @@ Loaded<GisContents> listGisFile(const std::string &path)
         described.name = layer->GetName();
         const ToWgs84 toWgs84(*layer);
         described.crs = toWgs84.crsName();
+        const EqualArea areaOf(*layer, toWgs84);
         layer->ResetReading();
         int index = 0;
         for (const auto &feature : *layer) {
@@ -529,7 +549,7 @@ Loaded<GisContents> listGisFile(const std::string &path)
                 } else {
                     GisFeature polygon = describe(*layer, *feature, index, polygons);
                     if (toWgs84.hasReference())
-                        polygon.area = localArea(polygons, toWgs84);
+                        polygon.area = areaOf(polygons);
                     described.polygons.push_back(std::move(polygon));
                     ++listed;
                 }

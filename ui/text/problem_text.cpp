@@ -278,7 +278,7 @@ QString ProblemText::message(const Problem &p)
                  valueWithUnit("_m", valueAt(p, 2)));
     case ProblemCode::ConvexHullPlanned:
         return tr("The boundary has dents of up to %1; its convex hull is planned, which adds %2 m² to the %3 m² read.")
-            .arg(valueWithUnit("_m", valueAt(p, 1)), locale.toString(valueAt(p, 0), 'f', 1),
+            .arg(tr("%1 m").arg(locale.toString(valueAt(p, 1), 'f', 2)), locale.toString(valueAt(p, 0), 'f', 1),
                  locale.toString(valueAt(p, 2), 'f', 1));
     case ProblemCode::DentTooDeep: {
         QLocale plain = locale;
@@ -286,7 +286,7 @@ QString ProblemText::message(const Problem &p)
         return tr("The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, "
                   "more than the %5 allowed. Only convex fields can be planned for now.")
             .arg(vertex(p.index), plain.toString(valueAt(p, 2), 'f', 2), plain.toString(valueAt(p, 3), 'f', 2),
-                 valueWithUnit("_m", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
+                 tr("%1 m").arg(locale.toString(valueAt(p, 0), 'f', 2)), valueWithUnit("_m", valueAt(p, 1)));
     }
     case ProblemCode::TurnNeedsWiderSpacing:
         return tr("The %1 needs a pass spacing of at least %2; it is %3.")
