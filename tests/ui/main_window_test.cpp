@@ -14,6 +14,7 @@
 #include "widgets/path_overlay.h"
 #include "widgets/playback_bar.h"
 #include "widgets/statistics_panel.h"
+#include "workbench/exporter.h"
 #include "workbench/main_window.h"
 #include "widgets/project_document.h"
 #include "workbench/recovery.h"
@@ -747,12 +748,12 @@ void MainWindowTest::pathViewTogglesAndExports()
 
     // The view exported as it is shown, read back.
     const QString png = dir.filePath(QStringLiteral("view.png"));
-    QVERIFY(window.exportView(png));
+    QVERIFY(window.exporter()->exportTo(Exporter::Format::ViewPng, png));
     const QImage image(png);
     QVERIFY(!image.isNull());
     QVERIFY(image.width() >= view->width());
     const QString svg = dir.filePath(QStringLiteral("view.svg"));
-    QVERIFY(window.exportView(svg));
+    QVERIFY(window.exporter()->exportTo(Exporter::Format::ViewSvg, svg));
     QFile file(svg);
     QVERIFY(file.open(QIODevice::ReadOnly));
     QXmlStreamReader xml(&file);
@@ -763,9 +764,10 @@ void MainWindowTest::pathViewTogglesAndExports()
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
     QVERIFY(paths > 10);
     // A folder that does not exist: said, nothing written.
-    QVERIFY(!window.exportView(dir.filePath(QStringLiteral("missing/view.png"))));
-    auto *box = window.findChild<QMessageBox *>(QStringLiteral("exportProblemBox"));
+    QVERIFY(!window.exporter()->exportTo(Exporter::Format::ViewPng, dir.filePath(QStringLiteral("missing/view.png"))));
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("saveProblemBox"));
     QVERIFY(box);
+    QVERIFY(box->text().contains(QStringLiteral("view.png")));
     box->close();
 }
 
@@ -813,7 +815,7 @@ void MainWindowTest::exportsReportCsv()
     QTRY_VERIFY(window.document()->isPlanCurrent());
     const Plan &plan = *window.document()->plan();
     const QString summary = dir.filePath(QStringLiteral("summary.csv"));
-    QVERIFY(window.exportCsv(MainWindow::CsvReport::Summary, summary));
+    QVERIFY(window.exporter()->exportTo(Exporter::Format::SummaryCsv, summary));
     QFile file(summary);
     QVERIFY(file.open(QIODevice::ReadOnly));
     // What the command line writes for the same plan.
@@ -821,15 +823,21 @@ void MainWindowTest::exportsReportCsv()
         summaryCsv({SummaryRow {window.document()->displayName().toStdString(), planFigures(plan), {}}}));
     QCOMPARE(file.readAll(), expected);
     const QString passes = dir.filePath(QStringLiteral("passes.csv"));
-    QVERIFY(window.exportCsv(MainWindow::CsvReport::Passes, passes));
+    QVERIFY(window.exporter()->exportTo(Exporter::Format::PassesCsv, passes));
     QFile passFile(passes);
     QVERIFY(passFile.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = passFile.readAll().split('\n');
     // A header and one row per pass (the file ends with a line break).
     QCOMPARE(lines.size(), int(plan.passes.size()) + 2);
     QVERIFY(lines.first().startsWith("pass,"));
+    // The path as furrow-cli plan --path-csv writes it; the extension is added when missing.
+    QVERIFY(window.exporter()->exportTo(Exporter::Format::PathCsv, dir.filePath(QStringLiteral("path"))));
+    QFile pathFile(dir.filePath(QStringLiteral("path.csv")));
+    QVERIFY(pathFile.open(QIODevice::ReadOnly));
+    QCOMPARE(pathFile.readAll(), QByteArray::fromStdString(pathCsv(plan)));
+    QCOMPARE(Exporter::withSuffix(QStringLiteral("a/Field.CSV"), QStringLiteral("csv")), QStringLiteral("a/Field.CSV"));
     // An unwritable place is said and nothing is lost.
-    QVERIFY(!window.exportCsv(MainWindow::CsvReport::Summary, dir.filePath(QStringLiteral("missing/summary.csv"))));
+    QVERIFY(!window.exporter()->exportTo(Exporter::Format::SummaryCsv, dir.filePath(QStringLiteral("missing/summary.csv"))));
     auto *box = window.findChild<QMessageBox *>(QStringLiteral("saveProblemBox"));
     QVERIFY(box);
     QVERIFY(box->text().contains(QStringLiteral("report")));

@@ -15,6 +15,7 @@
 #include "scenarios/scenario_panel.h"
 #include "setup/setup_panel.h"
 #include "widgets/field_editing.h"
+#include "workbench/exporter.h"
 #include "workbench/recovery.h"
 #include "widgets/field_view.h"
 #include "widgets/playback_bar.h"
@@ -113,6 +114,14 @@ MainWindow::MainWindow(QWidget *parent)
     playbackBar_->setObjectName(QStringLiteral("playbackBar"));
     centralLayout->addWidget(playbackBar_);
     setCentralWidget(central);
+    exporter_ = new Exporter(document_, fieldView_, this);
+    connect(exporter_, &Exporter::exported, this, [this](const QString &path) {
+        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
+    });
+    connect(exporter_, &Exporter::failed, this,
+            [this](const QString &path, const Problems &problems) { showSaveProblems(path, problems, true); });
+    connect(exporter_, &Exporter::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, kStatusMessageTimeout); });
     createActions();
     createDocks();
     createMenus();
@@ -325,24 +334,6 @@ void MainWindow::createActions()
     playbackAction_->setStatusTip(tr("Show the bar that drives the tractor along the path"));
     connect(playbackAction_, &QAction::toggled, playbackBar_, &QWidget::setVisible);
 
-    exportPngAction_ = new QAction(tr("View as &PNG…"), this);
-    exportPngAction_->setObjectName(QStringLiteral("actionExportPng"));
-    exportPngAction_->setStatusTip(tr("Save the field and its path as shown, as a picture"));
-    connect(exportPngAction_, &QAction::triggered, this, [this] { chooseAndExportView(false); });
-    exportSvgAction_ = new QAction(tr("View as &SVG…"), this);
-    exportSvgAction_->setObjectName(QStringLiteral("actionExportSvg"));
-    exportSvgAction_->setStatusTip(tr("Save the field and its path as shown, as a vector drawing"));
-    connect(exportSvgAction_, &QAction::triggered, this, [this] { chooseAndExportView(true); });
-
-    exportSummaryAction_ = new QAction(tr("Plan &Figures as CSV…"), this);
-    exportSummaryAction_->setObjectName(QStringLiteral("actionExportSummaryCsv"));
-    exportSummaryAction_->setStatusTip(tr("Save the plan's figures as one CSV row, for a spreadsheet"));
-    connect(exportSummaryAction_, &QAction::triggered, this, [this] { chooseAndExportCsv(CsvReport::Summary); });
-    exportPassesAction_ = new QAction(tr("P&asses and Turns as CSV…"), this);
-    exportPassesAction_->setObjectName(QStringLiteral("actionExportPassCsv"));
-    exportPassesAction_->setStatusTip(tr("Save one row per pass: its length, and at each end α and the turn"));
-    connect(exportPassesAction_, &QAction::triggered, this, [this] { chooseAndExportCsv(CsvReport::Passes); });
-
     aboutAction_ = new QAction(themeIcon(QStringLiteral("help-about")), tr("&About Furrow"), this);
     aboutAction_->setObjectName(QStringLiteral("actionAbout"));
     aboutAction_->setMenuRole(QAction::AboutRole);
@@ -371,12 +362,13 @@ void MainWindow::createMenus()
     file->addAction(importFieldAction_);
     exportMenu_ = file->addMenu(themeIcon(QStringLiteral("document-export")), tr("&Export"));
     exportMenu_->setObjectName(QStringLiteral("menuExport"));
-    exportMenu_->addAction(exportPngAction_);
-    exportMenu_->addAction(exportSvgAction_);
+    exportMenu_->addAction(exporter_->action(Exporter::Format::ViewPng));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::ViewSvg));
     exportMenu_->addAction(chartsPanel_->saveChartAction());
     exportMenu_->addSeparator();
-    exportMenu_->addAction(exportSummaryAction_);
-    exportMenu_->addAction(exportPassesAction_);
+    exportMenu_->addAction(exporter_->action(Exporter::Format::SummaryCsv));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::PassesCsv));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::PathCsv));
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -550,74 +542,6 @@ void MainWindow::writeSettings() const
     settings.setValue(kPassNumbersKey, passNumbersAction_->isChecked());
     settings.setValue(kArrowsKey, arrowsAction_->isChecked());
     settings.setValue(kPlaybackKey, playbackAction_->isChecked());
-}
-
-void MainWindow::chooseAndExportView(bool svg)
-{
-    QSettings settings;
-    const QString suffix = svg ? QStringLiteral("svg") : QStringLiteral("png");
-    const QString suggested = QDir(settings.value(kLastDirectoryKey, QDir::homePath()).toString())
-                                  .filePath(document_->displayName() + QLatin1Char('.') + suffix);
-    const QString path = QFileDialog::getSaveFileName(
-        this, svg ? tr("Export View as SVG") : tr("Export View as PNG"), suggested,
-        svg ? tr("SVG drawings (*.svg)") : tr("PNG pictures (*.png)"));
-    if (path.isEmpty())
-        return;
-    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
-    exportView(path);
-}
-
-void MainWindow::chooseAndExportCsv(CsvReport report)
-{
-    QSettings settings;
-    const QString stem = document_->displayName()
-        + (report == CsvReport::Summary ? QStringLiteral("-summary") : QStringLiteral("-passes"));
-    const QString suggested =
-        QDir(settings.value(kLastDirectoryKey, QDir::homePath()).toString()).filePath(stem + QStringLiteral(".csv"));
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export as CSV"), suggested, tr("CSV files (*.csv)"));
-    if (path.isEmpty())
-        return;
-    settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
-    exportCsv(report, path);
-}
-
-bool MainWindow::exportCsv(CsvReport report, const QString &path)
-{
-    const std::shared_ptr<const Plan> plan = document_->plan();
-    if (!plan || !document_->isPlanCurrent()) {
-        statusBar()->showMessage(tr("There is no plan of the current project to export yet."), kStatusMessageTimeout);
-        return false;
-    }
-    // The same writers as furrow-cli plan --summary-csv / --pass-csv.
-    const std::string text = report == CsvReport::Summary
-        ? summaryCsv({SummaryRow {document_->displayName().toStdString(), planFigures(*plan), {}}})
-        : passTableCsv(*plan);
-    const Problems problems = writeFileAtomically(QFile::encodeName(path).toStdString(), text);
-    if (hasErrors(problems)) {
-        showSaveProblems(path, problems, true);
-        return false;
-    }
-    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
-    return true;
-}
-
-bool MainWindow::exportView(const QString &path)
-{
-    const bool svg = QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0;
-    const bool saved = svg ? fieldView_->exportSvg(path) : fieldView_->exportPng(path);
-    if (saved) {
-        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
-    } else {
-        auto *box = new QMessageBox(QMessageBox::Critical, tr("Cannot Export"),
-                                    tr("The view could not be written to “%1”. Check that the folder exists "
-                                       "and can be written to.")
-                                        .arg(QDir::toNativeSeparators(path)),
-                                    QMessageBox::Ok, this);
-        box->setObjectName(QStringLiteral("exportProblemBox"));
-        box->setAttribute(Qt::WA_DeleteOnClose);
-        box->open();
-    }
-    return saved;
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -20,6 +20,7 @@ namespace furrow {
 
 class ChartsPanel;
 class CornerTable;
+class Exporter;
 class FieldView;
 class PlaybackBar;
 class ScenarioPanel;
@@ -52,14 +53,8 @@ public:
     CornerTable *cornerTable() const { return cornerTable_; }
     ScenarioPanel *scenarioPanel() const { return scenarioPanel_; }
     PlaybackBar *playbackBar() const { return playbackBar_; }
-    /// Saves the view as shown: SVG for a .svg file, else PNG. On failure a message box says
-    /// so and returns false.
-    bool exportView(const QString &path);
-    /// The plan's figures as one CSV row, or one row per pass (core's report writers).
-    enum class CsvReport { Summary, Passes };
-    /// Writes the current plan's report atomically; false (and a message) when there is no
-    /// current plan or the file cannot be written.
-    bool exportCsv(CsvReport report, const QString &path);
+    /// File ▸ Export: the view, the reports and the exchange formats.
+    Exporter *exporter() const { return exporter_; }
     /// Corners are placed on a grid of this step (0: off); kept in the preferences.
     void setSnapStep(double metres);
     PreferencesStore *preferences() const { return preferences_; }
@@ -125,8 +120,6 @@ private:
     void showPlanStatus();
 
     void applyPreferences(const Preferences &preferences);
-    void chooseAndExportView(bool svg);
-    void chooseAndExportCsv(CsvReport report);
     void offerLeastHeadland();
 
     ProjectDocument *document_;
@@ -138,6 +131,7 @@ private:
     ChartsPanel *chartsPanel_ {nullptr};
     CornerTable *cornerTable_ {nullptr};
     ScenarioPanel *scenarioPanel_ {nullptr};
+    Exporter *exporter_ {nullptr};
     QDockWidget *scenarioDock_ {nullptr};
     QDockWidget *cornerDock_ {nullptr};
     QLabel *fieldProblemLabel_ {nullptr};
@@ -147,10 +141,6 @@ private:
     QAction *passNumbersAction_ {nullptr};
     QAction *arrowsAction_ {nullptr};
     QAction *playbackAction_ {nullptr};
-    QAction *exportPngAction_ {nullptr};
-    QAction *exportSvgAction_ {nullptr};
-    QAction *exportSummaryAction_ {nullptr};
-    QAction *exportPassesAction_ {nullptr};
     PlaybackBar *playbackBar_ {nullptr};
     QPushButton *leastHeadlandButton_ {nullptr};
     RecoveryFile *recovery_ {nullptr};
