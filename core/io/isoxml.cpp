@@ -162,14 +162,21 @@ std::optional<double> decimal(std::string_view text)
     return value;
 }
 
-// Where a byte offset of the text is: 1-based line and column (in characters).
+// Where a byte offset of the text is: 1-based line and column (in characters). Lines end
+// with \n, \r\n or a lone \r, as XML 1.0 reads them.
 void placeAt(Problem &p, std::string_view text, std::ptrdiff_t offset)
 {
     const std::size_t at = std::min(text.size(), std::size_t(std::max<std::ptrdiff_t>(offset, 0)));
-    const std::string_view before = text.substr(0, at);
-    p.line = int(std::count(before.begin(), before.end(), '\n')) + 1;
-    const std::size_t lineStart = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
-    p.column = json::characterCount(before.substr(lineStart)) + 1;
+    int line = 1;
+    std::size_t lineStart = 0;
+    for (std::size_t i = 0; i < at; ++i) {
+        if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
+            ++line;
+            lineStart = i + 1;
+        }
+    }
+    p.line = line;
+    p.column = json::characterCount(text.substr(lineStart, at - lineStart)) + 1;
 }
 
 class TaskDataReader {

@@ -181,6 +181,8 @@ private slots:
     void choosePartfield();
     void openFileMakesProject();
     void decimalsAsTheSchemaAllows();
+    void refused_data();
+    void refused();
     void badFiles_data();
     void badFiles();
 };
@@ -467,6 +469,49 @@ void TestIsoxml::decimalsAsTheSchemaAllows()
     QCOMPARE(bad.problems.front().subject, std::string("PNT C"));
     QCOMPARE(bad.problems.front().detail, std::string("42,150"));
     QCOMPARE(bad.problems.front().line, 1);
+}
+
+void TestIsoxml::refused_data()
+{
+    const std::string head = "<?xml version=\"1.0\"?>\n<ISO11783_TaskData VersionMajor=\"4\" VersionMinor=\"3\" "
+                             "ManagementSoftwareManufacturer=\"x\" ManagementSoftwareVersion=\"1\" DataTransferOrigin=\"1\">\n";
+    const std::string ring = "<LSG A=\"1\"><PNT A=\"2\" C=\"42.150\" D=\"24.750\"/><PNT A=\"2\" C=\"42.150\" D=\"24.752\"/>"
+                             "<PNT A=\"2\" C=\"42.151\" D=\"24.752\"/></LSG>\n";
+    const std::string tail = "</ISO11783_TaskData>\n";
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<ProblemCode>("code");
+    QTest::addColumn<int>("line");
+    auto row = [](const char *name, const std::string &text, ProblemCode code, int line) {
+        QTest::newRow(name) << QByteArray::fromStdString(text) << code << line;
+    };
+    row("no partfield", head + "<CTR A=\"CTR1\" B=\"c\"/>\n" + tail, ProblemCode::IsoxmlNoPartfield, 2);
+    row("two boundaries", head + "<PFD A=\"PFD1\" C=\"f\" D=\"1\">\n<PLN A=\"1\">\n" + ring + "</PLN>\n<PLN A=\"1\">\n" + ring
+            + "</PLN>\n</PFD>\n" + tail, ProblemCode::IsoxmlSeveralBoundaries, 8);
+    row("a boundary without its line", head + "<PFD A=\"PFD1\" C=\"f\" D=\"1\">\n<PLN A=\"1\">\n</PLN>\n</PFD>\n" + tail,
+        ProblemCode::IsoxmlNoBoundary, 4);
+    row("a point without its longitude", head + "<PFD A=\"PFD1\" C=\"f\" D=\"1\">\n<PLN A=\"1\">\n<LSG A=\"1\">\n"
+            + "<PNT A=\"2\" C=\"42.150\"/>\n</LSG>\n</PLN>\n</PFD>\n" + tail, ProblemCode::IsoxmlBadAttribute, 6);
+    // A PNG's first 16 bytes end lines with CR LF, LF and a lone CR: the parser, finding no
+    // element, reports the end, on line 4.
+    row("not XML at all", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), ProblemCode::XmlSyntax, 4);
+    // Lone CRs end lines too: the declaration, an empty line, an empty line, then <PFD>.
+    row("old Mac line ends", head.substr(0, 22) + "\r\r<PFD>" + tail, ProblemCode::XmlSyntax, 4);
+    row("only white space", " \n\t\n", ProblemCode::FileEmpty, 0);
+}
+
+void TestIsoxml::refused()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(ProblemCode, code);
+    QFETCH(int, line);
+    const Loaded<Field> loaded = fieldFromIsoxml(text.toStdString(), "task.xml");
+    QVERIFY(!loaded.ok());
+    QVERIFY(!loaded.problems.empty());
+    const Problem &p = loaded.problems.front();
+    QVERIFY2(p.code == code, qPrintable(ProblemText::line(p)));
+    QCOMPARE(p.file, std::string("task.xml"));
+    QCOMPARE(p.line, line);
+    QVERIFY(ProblemText::message(p) != ProblemText::tr("Unknown problem."));
 }
 
 void TestIsoxml::badFiles_data()
