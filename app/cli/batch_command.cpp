@@ -3,7 +3,9 @@
 // summary CSV with a row per input. Argument parsing and output only; the reading, planning
 // and the CSV are core's (planning/batch.h, io/report_csv.h).
 #include "cli_common.h"
+#include "report_output.h"
 
+#include "io/field_import.h"
 #include "io/file_access.h"
 #include "io/report_csv.h"
 #include "planning/batch.h"
@@ -12,7 +14,11 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <set>
+#include <system_error>
 
 namespace furrow::cli {
 
@@ -34,10 +40,14 @@ void printBatchHelp()
         "\n"
         "  --summary-csv FILE  the summary (RFC 4180, CRLF, C locale); required\n"
         "  --threads N         how many inputs are planned at once (default: one per processor)\n"
+        "  --report-dir DIR    also write each planned input's PDF report there, as\n"
+        "                      STEM.pdf after its file (STEM-2.pdf for a second of that stem);\n"
+        "                      the folder is made if missing (needs the desktop libraries)\n"
+        "  --paper a4|letter   the reports' paper (default a4)\n"
         "  --help              show this help\n"
         "\n"
         "Exit status: 0 when every input was planned, 2 when any was not (the CSV is still\n"
-        "written) or the CSV cannot be written.\n");
+        "written) or the CSV or a report cannot be written.\n");
     std::fputs(help.toUtf8().constData(), stdout);
 }
 
@@ -52,11 +62,59 @@ std::string problemWords(const BatchResult &result)
     return utf8(lines.join(QStringLiteral("; ")));
 }
 
+// The report files of the planned inputs: DIR/STEM.pdf, STEM-2.pdf for the second input of
+// that stem, so that no report overwrites another's.
+std::vector<std::string> reportPaths(const std::vector<BatchResult> &results, const std::filesystem::path &folder)
+{
+    std::vector<std::string> paths(results.size());
+    std::set<std::string> taken;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        if (!results[i].ok())
+            continue;
+        std::string stem = fileStem(results[i].file);
+        if (stem.empty())
+            stem = "report";
+        std::string name = stem + ".pdf";
+        for (int n = 2; taken.count(name); ++n)
+            name = stem + "-" + std::to_string(n) + ".pdf";
+        taken.insert(name);
+        paths[i] = (folder / name).string();
+    }
+    return paths;
+}
+
+// Writes the report of each planned input, here on the GUI thread (the report paints with
+// the window's widgets and plans through a ProjectDocument). Returns the rows' problem for
+// each input whose report could not be written (the reason is on stderr), else empty.
+std::vector<std::string> writeReports(const std::vector<BatchResult> &results, const std::filesystem::path &folder,
+                                      const std::string &paper)
+{
+    const std::vector<std::string> paths = reportPaths(results, folder);
+    const std::size_t total = std::size_t(std::count_if(results.begin(), results.end(), [](const BatchResult &r) { return r.ok(); }));
+    std::vector<std::string> failures(results.size());
+    std::size_t done = 0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        if (!results[i].ok())
+            continue;
+        // Read again: the batch keeps only the figures of each input, not the project.
+        const Loaded<Project> project = openFile(results[i].file);
+        const bool written = !printProblems(project.problems, results[i].file) && project.ok()
+                          && writeReportPdf(*project.value, results[i].file, paths[i], paper);
+        if (!written)
+            failures[i] = utf8(FurrowCli::tr("the report %1 could not be written").arg(QString::fromStdString(paths[i])));
+        std::fprintf(stderr, "\r%s", FurrowCli::tr("reports %1 / %2").arg(++done).arg(total).toUtf8().constData());
+        std::fflush(stderr);
+    }
+    if (total > 0)
+        std::fputc('\n', stderr);
+    return failures;
+}
+
 } // namespace
 
 int runBatch(const std::vector<std::string> &argv)
 {
-    const Arguments args(argv, {"--summary-csv", "--threads"}, {"--help"});
+    const Arguments args(argv, {"--summary-csv", "--threads", "--report-dir", "--paper"}, {"--help"});
     if (args.flag("--help")) {
         printBatchHelp();
         return kExitOk;
@@ -66,6 +124,27 @@ int runBatch(const std::vector<std::string> &argv)
     const auto summaryFile = args.value("--summary-csv");
     if (!summaryFile)
         throw UsageError {utf8(FurrowCli::tr("batch needs --summary-csv FILE for its results"))};
+    const auto reportDir = args.value("--report-dir");
+    const std::string paper = args.value("--paper").value_or("a4");
+    if (paper != "a4" && paper != "letter")
+        throw UsageError {utf8(FurrowCli::tr("--paper expects a4 or letter, not “%1”").arg(QString::fromStdString(paper)))};
+    if (reportDir) {
+#ifndef FURROW_CLI_REPORTS
+        throw UsageError {utf8(FurrowCli::tr("--report-dir needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)"))};
+#endif
+        // Made before planning, so that a folder that cannot be made costs no planning.
+        std::error_code error;
+        std::filesystem::create_directories(*reportDir, error);
+        if (error || !std::filesystem::is_directory(*reportDir)) {
+            const QString reason = QString::fromStdString(error ? error.message() : std::make_error_code(std::errc::not_a_directory).message());
+            std::fprintf(stderr, "%s\n",
+                         FurrowCli::tr("%1: error: the report folder cannot be made: %2")
+                             .arg(QString::fromStdString(*reportDir), reason)
+                             .toUtf8()
+                             .constData());
+            return kExitBadInput;
+        }
+    }
     BatchOptions options;
     if (const auto threads = args.integer("--threads")) {
         if (*threads < 1)
@@ -86,9 +165,19 @@ int runBatch(const std::vector<std::string> &argv)
         printProblems(r.problems, r.file);
         anyFailed = anyFailed || !r.ok();
     }
+    std::vector<SummaryRow> rows = batchSummaryRows(results, problemWords);
+    if (reportDir) {
+        const std::vector<std::string> failures = writeReports(results, *reportDir, paper);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (failures[i].empty())
+                continue;
+            rows[i].problem = failures[i]; // planned, so its figures stay
+            anyFailed = true;
+        }
+    }
     SummaryCsvOptions csv;
     csv.problemColumn = true; // the name column holds the file as given
-    const std::string text = summaryCsv(batchSummaryRows(results, problemWords), csv);
+    const std::string text = summaryCsv(rows, csv);
     if (printProblems(writeFileAtomically(*summaryFile, text), *summaryFile))
         return kExitBadInput;
     return anyFailed ? kExitBadInput : kExitOk;

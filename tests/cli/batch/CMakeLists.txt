@@ -3,3 +3,7 @@
 furrow_add_test(test_batch_command SOURCES test_batch_command.cpp)
 target_compile_definitions(test_batch_command PRIVATE FURROW_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/resources/examples")
 add_dependencies(test_batch_command furrow-cli)
+# furrow-cli writes --report-dir's PDFs only when it links the report (app/cli/CMakeLists.txt).
+if(FURROW_BUILD_GUI AND TARGET furrow_report)
+    target_compile_definitions(test_batch_command PRIVATE FURROW_CLI_REPORTS)
+endif()

@@ -74,6 +74,8 @@ private slots:
     void examplesAndBrokenFile();
     void allGood();
     void unwritableCsv();
+    void reportDir();
+    void reportDirThatCannotBeMade();
     void usage_data();
     void usage();
 };
@@ -182,6 +184,70 @@ void TestBatchCommand::unwritableCsv()
     QVERIFY(!QFile::exists(csv));
 }
 
+// --report-dir: one PDF per planned input, named after its file, none for the broken one.
+void TestBatchCommand::reportDir()
+{
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("summary.csv"));
+    const QString reports = dir.filePath(QStringLiteral("reports/made"));
+    const QStringList inputs = examples() + QStringList {examples().front(), kBroken};
+    const Run r = run(QStringList {QStringLiteral("batch")} + inputs
+                      + QStringList {QStringLiteral("--summary-csv"), csv, QStringLiteral("--report-dir"), reports});
+#ifdef FURROW_CLI_REPORTS
+    QCOMPARE(r.exitCode, 2); // the broken input
+    const QStringList pdfs = QDir(reports).entryList({QStringLiteral("*.pdf")}, QDir::Files, QDir::Name);
+    QStringList expected;
+    for (const QString &example : examples())
+        expected << QFileInfo(example).completeBaseName() + QStringLiteral(".pdf");
+    expected << QFileInfo(examples().front()).completeBaseName() + QStringLiteral("-2.pdf"); // the second of that stem
+    expected.sort();
+    QCOMPARE(pdfs, expected);
+    for (const QString &example : examples()) {
+        const furrow::Loaded<furrow::Project> project = furrow::openFile(example.toStdString());
+        QVERIFY(project.ok());
+        QProcess text;
+        text.start(QStringLiteral("pdftotext"),
+                   {QDir(reports).filePath(QFileInfo(example).completeBaseName() + QStringLiteral(".pdf")), QStringLiteral("-")});
+        QVERIFY(text.waitForFinished(60000));
+        QCOMPARE(text.exitCode(), 0);
+        QVERIFY(text.readAllStandardOutput().contains(QByteArray::fromStdString(project.value->name)));
+    }
+    // Reports written, the CSV holds every row; the broken row alone has a problem.
+    const auto records = readCsvFile(csv);
+    QVERIFY(records);
+    QCOMPARE(records->size(), inputs.size() + 1);
+    for (qsizetype i = 0; i < inputs.size(); ++i)
+        QCOMPARE(records->at(i + 1).back().isEmpty(), inputs[i] != kBroken);
+#else
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains("--report-dir"));
+    QVERIFY(!QFile::exists(csv));
+#endif
+}
+
+// A report folder that cannot be made (a file is in the way): exit 2 naming it, before any
+// planning, and no CSV. (Without the report, --report-dir is refused as soon.)
+void TestBatchCommand::reportDirThatCannotBeMade()
+{
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("summary.csv"));
+    const QString blocker = dir.filePath(QStringLiteral("file"));
+    QFile file(blocker);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.close();
+    const QString reports = blocker + QStringLiteral("/reports");
+    const Run r = run(QStringList {QStringLiteral("batch")} + examples()
+                      + QStringList {QStringLiteral("--summary-csv"), csv, QStringLiteral("--report-dir"), reports});
+    QCOMPARE(r.exitCode, 2);
+#ifdef FURROW_CLI_REPORTS
+    QVERIFY2(r.err.contains(reports.toUtf8()), r.err.constData());
+#else
+    QVERIFY2(r.err.contains("--report-dir"), r.err.constData()); // refused before the folder is tried
+#endif
+    QVERIFY(!r.err.contains("planned"));
+    QVERIFY(!QFile::exists(csv));
+}
+
 void TestBatchCommand::usage_data()
 {
     QTest::addColumn<QStringList>("arguments");
@@ -196,6 +262,9 @@ void TestBatchCommand::usage_data()
     QTest::newRow("threads not a number") << QStringList {example, QStringLiteral("--summary-csv"), QStringLiteral("x.csv"),
                                                           QStringLiteral("--threads"), QStringLiteral("two")}
                                           << QStringLiteral("--threads");
+    QTest::newRow("paper") << QStringList {example, QStringLiteral("--summary-csv"), QStringLiteral("x.csv"),
+                                           QStringLiteral("--paper"), QStringLiteral("a3")}
+                           << QStringLiteral("--paper");
 }
 
 void TestBatchCommand::usage()
