@@ -68,7 +68,7 @@ struct GisFeature {
     int parts {0};                    ///< polygons in the geometry
     int holes {0};                    ///< interior rings over all parts
     std::size_t corners {0};          ///< corners of the outer rings, closing ones not counted
-    std::optional<double> area;       // [m2] parts less holes, on the local plane; none without a CRS
+    std::optional<double> area;       // [m2] parts less holes, on the Earth (equal-area); none without a CRS
 };
 
 struct GisLayer {

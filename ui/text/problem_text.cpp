@@ -149,7 +149,8 @@ QString ProblemText::message(const Problem &p)
         return tr("The file is %1 MB, more than the %2 MB a field or project file can be.")
             .arg(locale.toString(valueAt(p, 0) / 1e6, 'f', 1), locale.toString(valueAt(p, 1) / 1e6, 'f', 0));
     case ProblemCode::FileFormatUnknown:
-        return tr("Furrow does not know files of type “%1”; use .furrow, .csv or .geojson.").arg(detail);
+        return tr("Furrow does not know files of type “%1”; use .furrow, .csv, .geojson, a GIS file (.shp, .gpkg, .kml, "
+                  ".gml) or ISOXML (.xml).").arg(detail);
     case ProblemCode::JsonSyntax:
         return tr("This is not valid JSON: %1.").arg(detail);
     case ProblemCode::JsonWrongType:

@@ -120,9 +120,10 @@ void TestCliValidate::invalidFiles_data()
     QTest::newRow("directory") << scratch_.path() << QStringList {scratch_.path() + ": error: The file cannot be read: Is a directory."};
     const QString empty = fixture("bad/csv-empty.csv");
     QTest::newRow("empty") << empty << QStringList {empty + ": error: The file is empty."};
-    const QString unknown = scratch_.filePath("field.kml");
+    const QString unknown = scratch_.filePath("field.dxf");
     QTest::newRow("unknown type") << unknown
-                                  << QStringList {unknown + ": error: Furrow does not know files of type “.kml”; use .furrow, .csv or .geojson."};
+                                  << QStringList {unknown + ": error: Furrow does not know files of type “.dxf”; use .furrow, "
+                                                            ".csv, .geojson, a GIS file (.shp, .gpkg, .kml, .gml) or ISOXML (.xml)."};
 }
 
 void TestCliValidate::invalidFiles()
