@@ -383,6 +383,8 @@ Problems writeIsoxml(const std::string &directory, const Plan &plan, const Isoxm
         p.detail = ec.message();
         return Problems {p};
     };
+    if (directory.empty()) // not the working directory by accident
+        return failed(std::make_error_code(std::errc::no_such_file_or_directory));
     std::error_code ec;
     if (fs::exists(directory, ec) && !fs::is_directory(directory, ec))
         return failed(std::make_error_code(std::errc::not_a_directory));

@@ -326,6 +326,11 @@ void TestIsoxml::writeFailureNamesTheFile()
         QCOMPARE(QString::fromStdString(problems.front().file), target);
         QVERIFY(!problems.front().detail.empty()); // the system's reason
     }
+    // No directory at all: not the working directory by accident.
+    const Problems none = writeIsoxml("", plan, options);
+    QCOMPARE(none.size(), std::size_t(1));
+    QCOMPARE(none.front().code, ProblemCode::FileWriteFailed);
+    QVERIFY(!QFile::exists(QStringLiteral("TASKDATA.XML")));
     // A directory where TASKDATA.XML should be: the file is named, and left as it was.
     const QString taken = dir.filePath(QStringLiteral("taken"));
     QVERIFY(QDir().mkpath(taken + QStringLiteral("/TASKDATA.XML")));
