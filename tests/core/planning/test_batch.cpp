@@ -63,6 +63,7 @@ private slots:
     void examplesAndBrokenFiles();
     void sameFiguresWithAnyThreadCount_data();
     void sameFiguresWithAnyThreadCount();
+    void geoReferencedFieldsInThreads();
     void progressCountsEveryInput();
     void plannedHookSeesEachPlan();
     void plannedHookErrorFailsTheInput();
@@ -153,6 +154,25 @@ void TestBatch::sameFiguresWithAnyThreadCount()
         planned += results[i].ok() ? 1 : 0;
     }
     QVERIFY(planned >= results.size() * 3 / 4); // most of them, or the check says little
+}
+
+// GeoJSON fields are projected through PROJ while other threads do the same: each must come
+// out as it does alone (a PROJ context shared between threads would garble or crash).
+void TestBatch::geoReferencedFieldsInThreads()
+{
+    const std::vector<std::string> kinds {kFixtures + "/good/hexagon-yambol.geojson", kFixtures + "/good/hexagon-polygon.json",
+                                          kFixtures + "/good/hexagon.csv"};
+    std::vector<std::string> files;
+    for (int i = 0; i < 8; ++i)
+        files.insert(files.end(), kinds.begin(), kinds.end());
+    BatchOptions options;
+    options.threads = 4;
+    const std::vector<BatchResult> results = planBatch(files, options);
+    QCOMPARE(results.size(), files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        QVERIFY2(results[i].ok(), files[i].c_str());
+        QCOMPARE(summaryOf(*results[i].figures), plannedDirectly(files[i]));
+    }
 }
 
 void TestBatch::progressCountsEveryInput()
