@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -65,6 +67,16 @@ private:
     std::vector<std::string> files_;
 };
 
+// The CPU time of every thread of this process so far [s]: on a busy machine the wall time
+// says little, and this over the number of threads is what a quiet one would take.
+double processCpuSeconds()
+{
+    rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto seconds = [](const timeval &t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 const FieldFiles &fieldFiles()
 {
     static const FieldFiles files;
@@ -82,6 +94,7 @@ void BM_Batch1000Fields(benchmark::State &state)
     options.threads = unsigned(state.range(0));
     std::size_t failed = 0;
     double hectares = 0.0;
+    const double cpuBefore = processCpuSeconds();
     for (auto _ : state) {
         const std::vector<BatchResult> results = planBatch(input.files(), options);
         SummaryCsvOptions csv;
@@ -98,6 +111,7 @@ void BM_Batch1000Fields(benchmark::State &state)
             hectares += r.ok() ? r.figures->statistics.fieldArea / 1.0e4 : 0.0;
         }
     }
+    state.counters["process_cpu_s"] = (processCpuSeconds() - cpuBefore) / double(state.iterations());
     state.counters["fields"] = double(input.files().size());
     state.counters["failed"] = double(failed);
     state.counters["planned_ha"] = hectares;
