@@ -42,6 +42,15 @@ if(FURROW_BUILD_FUZZERS)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+# A sanitized build of everything (CI runs the suite under address;undefined and the tests
+# that plan off the GUI thread under thread). Any report aborts the test that made it.
+set(FURROW_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address;undefined or thread")
+if(FURROW_SANITIZE)
+    list(JOIN FURROW_SANITIZE "," furrow_sanitizers)
+    add_compile_options(-fsanitize=${furrow_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=${furrow_sanitizers})
+endif()
+
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(resources)
