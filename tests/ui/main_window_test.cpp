@@ -3,6 +3,8 @@
 // cannot be opened is explained (the exact problem, where it is) and the current project
 // stays; the status bar shows the cursor in metres; the window remembers its size.
 #include "io/field_import.h"
+#include "io/gis_import.h"
+#include "io/isoxml.h"
 #include "io/plan_export.h"
 #include "io/project_file.h"
 #include "io/report_csv.h"
@@ -20,6 +22,7 @@
 #include "workbench/recovery.h"
 
 #include <QFile>
+#include <QPrintPreviewDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -103,6 +106,7 @@ private slots:
     void pathViewTogglesAndExports();
     void offersTheLeastHeadlandThatFits();
     void exportsReportCsv();
+    void exportsTheReportAndExchangeFormats();
     void restoresEditsAfterTheProcessIsKilled();
     void normalCloseLeavesNothingToRecover();
 };
@@ -805,6 +809,67 @@ void MainWindowTest::offersTheLeastHeadlandThatFits()
     // One step: undo brings the narrow headland back.
     window.document()->undoStack()->undo();
     QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), 3.0);
+}
+
+void MainWindowTest::exportsTheReportAndExchangeFormats()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    const Plan &plan = *window.document()->plan();
+    Exporter *exporter = window.exporter();
+    QVERIFY(exporter->action(Exporter::Format::PdfReport)->isEnabled());
+    QVERIFY(exporter->printAction()->isEnabled());
+
+    // The report as furrow-cli plan --report-pdf writes it.
+    QVERIFY(exporter->exportTo(Exporter::Format::PdfReport, dir.filePath(QStringLiteral("report"))));
+    QFile pdf(dir.filePath(QStringLiteral("report.pdf")));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QVERIFY(pdf.read(5) == "%PDF-");
+
+    // The example is drawn in local metres: KML and ISOXML need a place on Earth first.
+    QVERIFY(!plan.field.geo);
+    QVERIFY(!exporter->exportTo(Exporter::Format::Kml, dir.filePath(QStringLiteral("nowhere.kml"))));
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("saveProblemBox"));
+    QVERIFY(box);
+    box->close();
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("nowhere.kml"))));
+    exporter->setReferencePoint(Vec2(26.51, 42.48)); // near Yambol
+
+    // TASKDATA.XML reads back to the same field (its area; the corners are on a new plane).
+    QVERIFY(exporter->exportTo(Exporter::Format::IsoXml, dir.filePath(QStringLiteral("terminal"))));
+    const Loaded<Field> isoxml = loadField(QFile::encodeName(dir.filePath(QStringLiteral("terminal/TASKDATA.XML"))).toStdString());
+    QVERIFY(isoxml.ok());
+    QVERIFY(std::abs(isoxml.value->area() - plan.field.area()) < 1e-4 * plan.field.area());
+
+    // The GIS formats: each holds the five layers (GeoJSON one collection), the boundary
+    // polygon among them.
+    QVERIFY(exporter->exportTo(Exporter::Format::Kml, dir.filePath(QStringLiteral("plan.kml"))));
+    QVERIFY(exporter->exportTo(Exporter::Format::GeoJson, dir.filePath(QStringLiteral("plan"))));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("plan.geojson"))));
+    QVERIFY(exporter->exportTo(Exporter::Format::GeoPackage, dir.filePath(QStringLiteral("plan.gpkg"))));
+    QVERIFY(exporter->exportTo(Exporter::Format::Shapefile, dir.filePath(QStringLiteral("plan.shp"))));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("plan_passes.shp"))));
+    const Loaded<GisContents> gpkg = listGisFile(QFile::encodeName(dir.filePath(QStringLiteral("plan.gpkg"))).toStdString());
+    QVERIFY(gpkg.ok());
+    QStringList layers;
+    for (const GisLayer &layer : gpkg.value->layers)
+        layers << QString::fromStdString(layer.name);
+    QVERIFY2(layers.contains(QStringLiteral("boundary")) && layers.contains(QStringLiteral("passes")),
+             qPrintable(layers.join(QLatin1Char(','))));
+    for (const GisLayer &layer : gpkg.value->layers)
+        if (layer.name == "passes")
+            QCOMPARE(layer.featureCount, plan.passes.size());
+    const Loaded<GisContents> kml = listGisFile(QFile::encodeName(dir.filePath(QStringLiteral("plan.kml"))).toStdString());
+    QVERIFY(kml.ok());
+    QVERIFY(!kml.value->layers.empty());
+
+    // File ▸ Print… opens the preview of the same report.
+    QPrintPreviewDialog *preview = exporter->showPrintPreview();
+    QVERIFY(preview);
+    QTRY_VERIFY(preview->isVisible());
+    preview->close();
 }
 
 void MainWindowTest::exportsReportCsv()

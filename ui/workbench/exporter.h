@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "geometry/vec2.h"
 #include "model/problem.h"
 
 #include <QObject>
@@ -8,14 +9,19 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 
 class QAction;
+class QPrintPreviewDialog;
 class QWidget;
 
 namespace furrow {
 
+class ChartsPanel;
 class FieldView;
 class ProjectDocument;
+class ScenarioPanel;
+struct ReportInput;
 
 /// File ▸ Export: every file the window writes besides the project, one action per format.
 /// Asks where (in the folder used last, named after the project, the extension added when
@@ -30,9 +36,29 @@ public:
         SummaryCsv, ///< the plan's figures, one row (core summaryCsv)
         PassesCsv,  ///< one row per pass (core passTableCsv)
         PathCsv,    ///< the sampled path (core pathCsv), as furrow-cli plan --path-csv
+        PdfReport,  ///< the report (ui/report), as furrow-cli plan --report-pdf
+        IsoXml,     ///< a TASKDATA.XML in a folder (core writeIsoxml), for the tractor's terminal
+        Kml,        ///< Google Earth (core writeGisExport)
+        GeoJson,
+        Shapefile,  ///< one .shp per layer, named after the file chosen
+        GeoPackage,
     };
 
     Exporter(ProjectDocument *document, FieldView *view, QWidget *window);
+    /// What the report draws besides the plan: the charts dock as shown and, when a
+    /// comparison has rows, the scenario table and chart.
+    void setReportSources(ChartsPanel *charts, ScenarioPanel *scenarios);
+
+    /// File ▸ Print…: the report in a print preview, printed from there.
+    QAction *printAction() const { return printAction_; }
+    /// Opens the print preview of the report (non-modal); null when there is nothing to print.
+    QPrintPreviewDialog *showPrintPreview();
+
+    /// Where a field drawn in local metres has its origin on Earth (longitude, latitude,
+    /// WGS 84 degrees), for the formats that need one (KML, ISOXML). choose() asks for it and
+    /// remembers it; tests set it.
+    void setReferencePoint(std::optional<Vec2> longitudeLatitude) { referencePoint_ = longitudeLatitude; }
+    std::optional<Vec2> referencePoint() const { return referencePoint_; }
 
     /// The action of File ▸ Export that exports `format` (object name "actionExport…").
     QAction *action(Format format) const;
@@ -57,11 +83,18 @@ private:
     /// window stays drawn. Returns the write's problems.
     Problems runWithProgress(const QString &what, std::function<Problems()> write);
     void updateActions();
+    ReportInput reportInput() const;
+    /// Asks where the local field lies on Earth; false when the user cancels.
+    bool askReferencePoint();
 
     ProjectDocument *document_;
     FieldView *view_;
     QWidget *window_;
     std::map<Format, QAction *> actions_;
+    QAction *printAction_;
+    ChartsPanel *charts_ {nullptr};
+    ScenarioPanel *scenarios_ {nullptr};
+    std::optional<Vec2> referencePoint_;
 };
 
 } // namespace furrow

@@ -2,6 +2,7 @@
 #include "workbench/main_window.h"
 
 #include "io/field_import.h"
+#include "io/gis_import.h"
 #include "io/file_access.h"
 #include "io/plan_export.h"
 #include "io/project_file.h"
@@ -10,6 +11,7 @@
 #include "text/problem_text.h"
 #include "charts/charts_panel.h"
 #include "editor/corner_table.h"
+#include "exchange/field_import_dialog.h"
 #include "preferences/preferences.h"
 #include "preferences/preferences_dialog.h"
 #include "scenarios/scenario_panel.h"
@@ -124,6 +126,7 @@ MainWindow::MainWindow(QWidget *parent)
             [this](const QString &text) { statusBar()->showMessage(text, kStatusMessageTimeout); });
     createActions();
     createDocks();
+    exporter_->setReportSources(chartsPanel_, scenarioPanel_);
     createMenus();
     createToolBar();
     createStatusBar();
@@ -164,8 +167,14 @@ QString MainWindow::exampleResourcePath() { return QStringLiteral(":/examples/sh
 
 QString MainWindow::openFilter()
 {
-    return tr("Projects and fields (*.furrow *.csv *.geojson *.json);;Furrow projects (*.furrow);;"
-              "Fields (*.csv *.geojson *.json);;All files (*)");
+    return tr("Projects and fields (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;"
+              "Furrow projects (*.furrow);;%1;;All files (*)")
+        .arg(fieldFilter());
+}
+
+QString MainWindow::fieldFilter()
+{
+    return tr("Fields (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)");
 }
 
 void MainWindow::createActions()
@@ -369,6 +378,15 @@ void MainWindow::createMenus()
     exportMenu_->addAction(exporter_->action(Exporter::Format::SummaryCsv));
     exportMenu_->addAction(exporter_->action(Exporter::Format::PassesCsv));
     exportMenu_->addAction(exporter_->action(Exporter::Format::PathCsv));
+    exportMenu_->addSeparator();
+    exportMenu_->addAction(exporter_->action(Exporter::Format::PdfReport));
+    exportMenu_->addSeparator();
+    exportMenu_->addAction(exporter_->action(Exporter::Format::IsoXml));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::Kml));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::GeoJson));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::Shapefile));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::GeoPackage));
+    file->addAction(exporter_->printAction());
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -709,19 +727,38 @@ void MainWindow::chooseAndImportField()
     QSettings settings;
     const QString directory = settings.value(kLastDirectoryKey, QDir::homePath()).toString();
     const QString path = QFileDialog::getOpenFileName(this, tr("Import Field"), directory,
-                                                      tr("Fields (*.csv *.geojson *.json);;All files (*)"));
+                                                      fieldFilter() + tr(";;All files (*)"));
     if (path.isEmpty())
         return;
     settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+    importField(path);
+}
+
+bool MainWindow::importField(const QString &path)
+{
+    const QString undoText = tr("Import field “%1”").arg(QFileInfo(path).fileName());
+    if (isGisExtension(fileExtension(QFile::encodeName(path).toStdString()))) {
+        // A GIS file may hold many polygons, and a recorded boundary needs its tolerances:
+        // the user chooses and sees what the import makes of it before it replaces the field.
+        FieldImportDialog dialog(path, this);
+        if (dialog.exec() != QDialog::Accepted || !dialog.field())
+            return false;
+        document_->editField(*dialog.field(), undoText);
+        fieldView_->fitToField();
+        if (!dialog.problems().empty())
+            showProblems(path, dialog.problems(), true);
+        return true;
+    }
     const Loaded<Field> loaded = loadField(QFile::encodeName(path).toStdString());
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
-        return;
+        return false;
     }
-    document_->editField(*loaded.value, tr("Import field “%1”").arg(QFileInfo(path).fileName()));
+    document_->editField(*loaded.value, undoText);
     fieldView_->fitToField();
     if (!loaded.problems.empty())
         showProblems(path, loaded.problems, true);
+    return true;
 }
 
 QStringList MainWindow::recentFiles() const { return QSettings().value(kRecentFilesKey).toStringList(); }

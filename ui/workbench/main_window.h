@@ -88,6 +88,12 @@ public:
     static QString exampleResourcePath();
     /// The file dialog's filter for everything openFile() reads.
     static QString openFilter();
+    /// The filter for the field files importField() reads.
+    static QString fieldFilter();
+    /// Replaces the field (one undo step) with the one in `path`: a GIS file (Shapefile,
+    /// GeoPackage, KML, GML) through the dialog that chooses its feature and tolerances, any
+    /// other field file directly. False when it is refused (said in a message box) or cancelled.
+    bool importField(const QString &path);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
