@@ -17,7 +17,8 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName);
 /// a local metric plane through PROJ; the GeoReference is kept for exports.
 Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileName);
 
-/// A field file chosen by its extension (.csv, .geojson or .json).
+/// A field file chosen by its extension: .csv, .geojson or .json, a GIS file with one polygon
+/// (.shp .gpkg .kml .gml, through io/gis_import.h) or an ISOXML TASKDATA.XML (.xml).
 Loaded<Field> loadField(const std::string &path);
 
 /// Any file Furrow opens: a .furrow project, or a field file made into a project with the
