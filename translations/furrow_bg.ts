@@ -79,42 +79,6 @@
 <context>
     <name>FurrowCli</name>
     <message>
-        <source>Usage: furrow-cli COMMAND [OPTIONS]
-
-Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
-
-Commands:
-  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
-                     problem and exits 2 if any file has an error
-  turns              CSV of every headland turn over a range of headland angles
-                     (furrow-cli turns --help)
-  plan               plan the path over a field (furrow-cli plan --help)
-
-Options:
-  --help             show this help
-  --version          show the version
-
-Exit status: 0 success, 2 invalid input, 1 other failure.
-</source>
-        <translation>Употреба: furrow-cli КОМАНДА [ОПЦИИ]
-
-Планира пътя на трактора при обработка на нива (Shieh 1993, Trendafilov 2018).
-
-Команди:
-  validate ФАЙЛ...   проверка на ниви (.csv, .geojson) и проекти (.furrow); извежда
-                     всеки проблем и завършва с код 2, ако някой файл съдържа грешка
-  turns              CSV с всички завои в ивицата за завиване за диапазон от ъгли
-                     спрямо ивицата (furrow-cli turns --help)
-  plan               планиране на пътя в нива (furrow-cli plan --help)
-
-Опции:
-  --help             показване на тази помощ
-  --version          показване на версията
-
-Код на изход: 0 успех, 2 невалидни входни данни, 1 друга грешка.
-</translation>
-    </message>
-    <message>
         <source>unknown command “%1”; try furrow-cli --help</source>
         <translation>непозната команда „%1“; опитайте furrow-cli --help</translation>
     </message>
@@ -145,35 +109,6 @@ Exit status: 0 success, 2 invalid input, 1 other failure.
     <message>
         <source>--hitch expects one of %1, not “%2”</source>
         <translation>--hitch очаква едно от %1, а не „%2“</translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
-        <translation>Употреба: furrow-cli validate ФАЙЛ...
-
-Проверява файлове на ниви (.csv с x,y в метри; .geojson или .json с географска
-дължина/ширина в WGS 84) и проекти (.furrow). Всеки проблем се извежда в
-стандартния изход за грешки като
-ФАЙЛ:РЕД:КОЛОНА в JSON-ПЪТ: грешка|предупреждение: СЪОБЩЕНИЕ; за валиден файл
-в стандартния изход се извежда ред
-ФАЙЛ: OK (нива ИМЕ, N ъгъла, ПЛОЩ ха).
-
-Опции:
-  --help   показване на тази помощ
-
-Код на изход: 0, ако всички файлове са валидни (предупреждения са допустими),
-2, ако някой файл съдържа грешка.
-</translation>
     </message>
     <message>
         <source>validate needs at least one file; try furrow-cli validate --help</source>
@@ -340,13 +275,92 @@ headland_min_m,passes,headland_m,time_s,feasible (дължини в м, врем
         <translation>--summary очаква json, а не „%1“</translation>
     </message>
     <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv .geojson .shp .gpkg .kml .gml .xml) and projects
+                     (.furrow); prints every problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+  import FILE        a field from a GIS file (Shapefile, GeoPackage, KML, GML,
+                     GeoJSON) as a project (furrow-cli import --help)
+  batch FILE...      plan many projects or fields at once into one summary CSV
+                     (furrow-cli batch --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation>Употреба: furrow-cli КОМАНДА [ОПЦИИ]
+
+Планира пътя на трактора при обработка на нива (Shieh 1993, Trendafilov 2018).
+
+Команди:
+  validate ФАЙЛ...   проверка на ниви (.csv .geojson .shp .gpkg .kml .gml .xml) и
+                     проекти (.furrow); извежда всеки проблем и завършва с код 2,
+                     ако някой файл съдържа грешка
+  turns              CSV с всички завои в ивицата за завиване за диапазон от ъгли
+                     спрямо ивицата (furrow-cli turns --help)
+  plan               планиране на пътя в нива (furrow-cli plan --help)
+  import ФАЙЛ        нива от ГИС файл (Shapefile, GeoPackage, KML, GML, GeoJSON)
+                     като проект (furrow-cli import --help)
+  batch ФАЙЛ...      планиране на много проекти или ниви наведнъж с един
+                     обобщаващ CSV (furrow-cli batch --help)
+
+Опции:
+  --help             показване на тази помощ
+  --version          показване на версията
+
+Код на изход: 0 успех, 2 невалидни входни данни, 1 друга грешка.
+</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude; .shp, .gpkg, .kml, .gml with one polygon; ISOXML TASKDATA.XML) and
+projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation>Употреба: furrow-cli validate ФАЙЛ...
+
+Проверява файлове на ниви (.csv с x,y в метри; .geojson или .json с географска
+дължина/ширина в WGS 84; .shp, .gpkg, .kml, .gml с един полигон; ISOXML
+TASKDATA.XML) и проекти (.furrow). Всеки проблем се извежда в стандартния изход
+за грешки като
+ФАЙЛ:РЕД:КОЛОНА в JSON-ПЪТ: грешка|предупреждение: СЪОБЩЕНИЕ; за валиден файл
+в стандартния изход се извежда ред
+ФАЙЛ: OK (нива ИМЕ, N ъгъла, ПЛОЩ ха).
+
+Опции:
+  --help   показване на тази помощ
+
+Код на изход: 0, ако всички файлове са валидни (предупреждения са допустими),
+2, ако някой файл съдържа грешка.
+</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a convex field: headland loops, passes and every
 turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
 Without a project, the machine and plan come from --preset (default shieh1993).
 
-  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -367,6 +381,22 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --pass-csv FILE            write one row per pass: its length, and at each end
                              the headland angle and the turn with its length, time
                              and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
   machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
     --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
     --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
@@ -382,7 +412,10 @@ cannot be written, or no plan possible.
 2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
 вземат от --preset (по подразбиране shieh1993).
 
-  --field ФАЙЛ               нивата (.csv с x,y в метри или .geojson)
+  --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
+                             полигон (.shp .gpkg .kml .gml; при няколко използвайте
+                             furrow-cli import) или ISOXML TASKDATA.XML (първият
+                             парцел в него)
   --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
                              на плана
   --method continuous|return
@@ -409,6 +442,27 @@ cannot be written, or no plan possible.
                              за всеки край ъгълът спрямо ивицата за завиване и
                              завоят с дължината, времето и причината (CSV файлове:
                              RFC 4180, CRLF, локал C)
+  --report-pdf ФАЙЛ          записване на отчета за плана като PDF: карта, входни
+                             данни, показатели, таблицата по ходове и диаграмите
+                             (--paper a4|letter)
+  --isoxml ПАПКА             записване на ПАПКА/TASKDATA.XML (ISO 11783-10 v4.3) за
+                             терминала на трактора: граница, ивица за завиване и по
+                             една линия за насочване за всеки ход
+  --kml ФАЙЛ                 записване на границата, ивицата за завиване, ходовете,
+                             завоите и пътя като оформени отметки за Google Earth
+                             (за нива в местни метри е нужен --reference)
+  --geojson ФАЙЛ             същото като GeoJSON FeatureCollection със свойства
+                             (kind, pass, turn, length_m, time_s; в WGS 84 или в
+                             собствените метри на нивата при местна координатна
+                             система)
+  --shapefile ПАПКА|ФАЙЛ.shp същото като по един Shapefile за всеки слой:
+                             ПАПКА/boundary.shp, headland, passes, turns, path; или
+                             ФАЙЛ_boundary.shp, ...
+  --gpkg ФАЙЛ                същото като GeoPackage, по един слой за всеки вид
+  --reference ДЪЛЖ,ШИР       къде на Земята се намира нива, начертана в местни метри:
+                             градусите в WGS 84 на нейната точка (0,0), за експорт,
+                             който изисква географска дължина и ширина (пренебрегва
+                             се за нива с географска привръзка)
   агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
     --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
     --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
@@ -417,6 +471,207 @@ cannot be written, or no plan possible.
 Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
 изходен файл, който не може да бъде записан, или когато план не е възможен.
 </translation>
+    </message>
+    <message>
+        <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
+        <translation>--reference очаква ДЪЛЖИНА,ШИРИНА в градуси, а не „%1“</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported. Holes, multipolygons and deeper dents
+are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5)
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
+
+Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
+записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
+който не посочва координатната си референтна система, не се приема. Граница,
+записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
+изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ.
+Дупки, мултиполигони и по-дълбоки вдлъбнатини не се приемат, като се посочва
+причината.
+
+  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
+                         се записва
+  --layer ИМЕ            слоят, който съдържа нивата
+  --feature N            обектът в този слой, номериран от 1, както го показва
+                         --list (по подразбиране: единственият полигон в слоя или
+                         във файла)
+  --simplify M           опростяване на границата с допуск M метра (по
+                         подразбиране 0.1; 0 запазва всички ъгли)
+  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
+                         дълбочина до M метра (по подразбиране 0.5)
+  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
+  --help                 показване на тази помощ
+
+Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
+</translation>
+    </message>
+    <message>
+        <source>%1 expects a length of 0 m or more, not %2</source>
+        <translation>%1 очаква дължина от 0 м или повече, а не %2</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>„%1“</translation>
+    </message>
+    <message>
+        <source>no coordinate reference system</source>
+        <translation>без координатна референтна система</translation>
+    </message>
+    <message numerus="yes">
+        <source>layer “%1” (%2): %n polygons</source>
+        <translation>
+            <numerusform>слой „%1“ (%2): %n полигон</numerusform>
+            <numerusform>слой „%1“ (%2): %n полигона</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation>%1 ха</translation>
+    </message>
+    <message>
+        <source>area unknown</source>
+        <translation>неизвестна площ</translation>
+    </message>
+    <message>
+        <source>  feature %1: %2, %3, %4 corners, %5</source>
+        <translation>  обект %1: %2, %3, %4 ъгъла, %5</translation>
+    </message>
+    <message>
+        <source>(only the first %1 polygons are listed)</source>
+        <translation>(изброени са само първите %1 полигона)</translation>
+    </message>
+    <message>
+        <source>import needs one GIS file; try furrow-cli import --help</source>
+        <translation>import изисква един ГИС файл; опитайте furrow-cli import --help</translation>
+    </message>
+    <message>
+        <source>import needs the project to write: -o FIELD.furrow</source>
+        <translation>import изисква проекта, който да се запише: -o НИВА.furrow</translation>
+    </message>
+    <message>
+        <source>--feature counts from 1, not %1</source>
+        <translation>--feature се брои от 1, а не от %1</translation>
+    </message>
+    <message>
+        <source>%1, layer “%2”, feature %3 (%4)</source>
+        <translation>%1, слой „%2“, обект %3 (%4)</translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: not imported</source>
+        <translation>furrow-cli: %1: не е внесено</translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3 (%4): %5 corners, %6 ha written to %7</source>
+        <translation>%1: слой „%2“, обект %3 (%4): %5 ъгъла, %6 ха, записано в %7</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli batch PROJECT_OR_FIELD... --summary-csv FILE [OPTIONS]
+
+Plans every project (.furrow) or field file (those validate opens, planned with the
+shieh1993 machine and plan) given, several at once, and writes one summary CSV with a
+row per input in the order given: the file (name), the keys of plan --summary json,
+the turn counts as turns_&lt;name&gt;, and a last column problem saying why an input was
+not planned. An input that cannot be read or planned does not stop the others.
+Progress goes to standard error, then every problem found.
+
+  --summary-csv FILE  the summary (RFC 4180, CRLF, C locale); required
+  --threads N         how many inputs are planned at once (default: one per processor)
+  --report-dir DIR    also write each planned input&apos;s PDF report there, as
+                      STEM.pdf after its file (STEM-2.pdf for a second of that stem);
+                      the folder is made if missing (needs the desktop libraries)
+  --paper a4|letter   the reports&apos; paper (default a4)
+  --help              show this help
+
+Exit status: 0 when every input was planned, 2 when any was not (the CSV is still
+written) or the CSV or a report cannot be written.
+</source>
+        <translation>Употреба: furrow-cli batch ПРОЕКТ_ИЛИ_НИВА... --summary-csv ФАЙЛ [ОПЦИИ]
+
+Планира всички подадени проекти (.furrow) или файлове на ниви (тези, които
+validate отваря, планирани с агрегата и плана shieh1993), по няколко наведнъж, и
+записва един обобщаващ CSV с по един ред за всеки входен файл в реда на
+подаване: файлът (name), ключовете на plan --summary json, броят на завоите като
+turns_&lt;име&gt; и последна колона problem с причината, поради която даден входен файл
+не е планиран. Входен файл, който не може да бъде прочетен или планиран, не спира
+останалите. Напредъкът се извежда в стандартния изход за грешки, след това всеки
+намерен проблем.
+
+  --summary-csv ФАЙЛ  обобщението (RFC 4180, CRLF, локал C); задължително
+  --threads N         колко входни файла се планират едновременно (по
+                      подразбиране: по един на процесор)
+  --report-dir ПАПКА  записване там и на PDF отчета за всеки планиран входен файл
+                      като ИМЕ.pdf по името на файла (ИМЕ-2.pdf за втори файл
+                      със същото име); папката се създава, ако липсва (изисква
+                      библиотеките за работния плот)
+  --paper a4|letter   хартията на отчетите (по подразбиране a4)
+  --help              показване на тази помощ
+
+Код на изход: 0, ако всички входни файлове са планирани, 2, ако някой не е
+(CSV файлът пак се записва) или ако CSV файлът или някой отчет не може да бъде
+записан.
+</translation>
+    </message>
+    <message>
+        <source>the report %1 could not be written</source>
+        <translation>отчетът %1 не можа да бъде записан</translation>
+    </message>
+    <message>
+        <source>reports %1 / %2</source>
+        <translation>отчети %1 / %2</translation>
+    </message>
+    <message>
+        <source>batch needs at least one project or field file; try furrow-cli batch --help</source>
+        <translation>batch изисква поне един файл на проект или нива; опитайте furrow-cli batch --help</translation>
+    </message>
+    <message>
+        <source>batch needs --summary-csv FILE for its results</source>
+        <translation>batch изисква --summary-csv ФАЙЛ за резултатите</translation>
+    </message>
+    <message>
+        <source>--paper expects a4 or letter, not “%1”</source>
+        <translation>--paper очаква a4 или letter, а не „%1“</translation>
+    </message>
+    <message>
+        <source>--report-dir needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation>--report-dir изисква furrow-cli, компилиран с библиотеките за работния плот (FURROW_BUILD_GUI)</translation>
+    </message>
+    <message>
+        <source>%1: error: the report folder cannot be made: %2</source>
+        <translation>%1: грешка: папката за отчетите не може да бъде създадена: %2</translation>
+    </message>
+    <message>
+        <source>--threads expects at least 1, not %1</source>
+        <translation>--threads очаква поне 1, а не %1</translation>
+    </message>
+    <message>
+        <source>planned %1 / %2</source>
+        <translation>планирани %1 / %2</translation>
+    </message>
+    <message>
+        <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation>--report-pdf изисква furrow-cli, компилиран с библиотеките за работния плот (FURROW_BUILD_GUI)</translation>
     </message>
 </context>
 <context>
@@ -680,10 +935,6 @@ cannot be written, or no plan possible.
         <translation>Файлът е %1 МБ, повече от %2 МБ, колкото може да бъде файл на нива или проект.</translation>
     </message>
     <message>
-        <source>Furrow does not know files of type “%1”; use .furrow, .csv or .geojson.</source>
-        <translation>Furrow не познава файлове от вида „%1“; използвайте .furrow, .csv или .geojson.</translation>
-    </message>
-    <message>
         <source>This is not valid JSON: %1.</source>
         <translation>Това не е валиден JSON: %1.</translation>
     </message>
@@ -732,13 +983,13 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>The polygon has holes; Furrow plans the outer boundary only, for now.</source>
-        <translation>Многоъгълникът има дупки; засега Furrow планира само външната граница.</translation>
+        <translation>Полигонът има дупки; засега Furrow планира само външната граница.</translation>
     </message>
     <message numerus="yes">
         <source>The file holds %n polygons; the first one was taken as the field.</source>
         <translation>
-            <numerusform>Файлът съдържа %n многоъгълник; първият е взет за нива.</numerusform>
-            <numerusform>Файлът съдържа %n многоъгълника; първият е взет за нива.</numerusform>
+            <numerusform>Файлът съдържа %n полигон; първият е взет за нива.</numerusform>
+            <numerusform>Файлът съдържа %n полигона; първият е взет за нива.</numerusform>
         </translation>
     </message>
     <message>
@@ -782,7 +1033,7 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>The GeoJSON file holds no polygon; a field needs a Polygon or MultiPolygon.</source>
-        <translation>GeoJSON файлът не съдържа многоъгълник; за нива е нужен Polygon или MultiPolygon.</translation>
+        <translation>GeoJSON файлът не съдържа полигон; за нива е нужен Polygon или MultiPolygon.</translation>
     </message>
     <message>
         <source>Unknown problem.</source>
@@ -939,6 +1190,396 @@ cannot be written, or no plan possible.
     <message>
         <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits is %4.</source>
         <translation>Никой завой не се побира в ивицата за завиване от %1 в края на ход %2 (опитани: %3); най-тясната ивица, в която се побира всеки завой, е %4.</translation>
+    </message>
+    <message>
+        <source>Furrow does not know files of type “%1”; use .furrow, .csv, .geojson, a GIS file (.shp, .gpkg, .kml, .gml) or ISOXML (.xml).</source>
+        <translation>Furrow не познава файлове от вида „%1“; използвайте .furrow, .csv, .geojson, ГИС файл (.shp, .gpkg, .kml, .gml) или ISOXML (.xml).</translation>
+    </message>
+    <message>
+        <source>This is not valid XML: %1.</source>
+        <translation>Това не е валиден XML: %1.</translation>
+    </message>
+    <message>
+        <source>The XML file holds “%1”, not ISOXML task data (ISO11783_TaskData).</source>
+        <translation>XML файлът съдържа „%1“, а не ISOXML данни за задачата (ISO11783_TaskData).</translation>
+    </message>
+    <message>
+        <source>The ISOXML task data holds no partfield (PFD).</source>
+        <translation>ISOXML данните за задачата не съдържат парцел (PFD).</translation>
+    </message>
+    <message numerus="yes">
+        <source>No partfield is called “%1”; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>Няма парцел с име „%1“; файлът съдържа %n парцел.</numerusform>
+            <numerusform>Няма парцел с име „%1“; файлът съдържа %n парцела.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no partfield %1; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>Няма парцел %1; файлът съдържа %n парцел.</numerusform>
+            <numerusform>Няма парцел %1; файлът съдържа %n парцела.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n partfields; the first one, “%1”, was taken as the field.</source>
+        <translation>
+            <numerusform>Файлът съдържа %n парцел; първият, „%1“, е взет за нива.</numerusform>
+            <numerusform>Файлът съдържа %n парцела; първият, „%1“, е взет за нива.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield “%1” has no boundary (a PLN of type 1 with an outer line string).</source>
+        <translation>Парцелът „%1“ няма граница (PLN от тип 1 с външна полилиния).</translation>
+    </message>
+    <message numerus="yes">
+        <source>The partfield&apos;s boundary has %n separate parts; Furrow plans a field of one part only.</source>
+        <translation>
+            <numerusform>Границата на парцела има %n отделна част; Furrow планира само ниви от една част.</numerusform>
+            <numerusform>Границата на парцела има %n отделни части; Furrow планира само ниви от една част.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
+        <translation>Границата на парцела има дупка (полилиния от тип 2); засега Furrow планира само ниви без дупки.</translation>
+    </message>
+    <message>
+        <source>The attribute %1 is missing.</source>
+        <translation>Атрибутът %1 липсва.</translation>
+    </message>
+    <message>
+        <source>The attribute %1 is “%2”, not a valid value; a point needs its latitude (C) and longitude (D) in degrees.</source>
+        <translation>Атрибутът %1 е „%2“, което не е валидна стойност; точката трябва да има географска ширина (C) и дължина (D) в градуси.</translation>
+    </message>
+    <message>
+        <source>%1 needs longitude and latitude, but this field is drawn in local metres; give a reference point (longitude, latitude) for its origin.</source>
+        <translation>За %1 са нужни географска дължина и ширина, но тази нива е начертана в местни координати в метри; задайте отправна точка (географска дължина, ширина) за началото на координатите ѝ.</translation>
+    </message>
+    <message>
+        <source>The file cannot be read as a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.</source>
+        <translation>Файлът не може да бъде прочетен като векторен ГИС файл (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.</translation>
+    </message>
+    <message>
+        <source>The layer “%1” holds no polygon; a field needs one.</source>
+        <translation>Слоят „%1“ не съдържа полигон; за нива е нужен полигон.</translation>
+    </message>
+    <message>
+        <source>The file holds no polygon; a field needs one.</source>
+        <translation>Файлът не съдържа полигон; за нива е нужен полигон.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” holds %n polygons; choose the feature to import.</source>
+        <translation>
+            <numerusform>Слоят „%1“ съдържа %n полигон; изберете обекта за внасяне.</numerusform>
+            <numerusform>Слоят „%1“ съдържа %n полигона; изберете обекта за внасяне.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n polygons; choose the layer and feature to import.</source>
+        <translation>
+            <numerusform>Файлът съдържа %n полигон; изберете слоя и обекта за внасяне.</numerusform>
+            <numerusform>Файлът съдържа %n полигона; изберете слоя и обекта за внасяне.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The file has no layer “%1”; its layers are: %2.</source>
+        <translation>Във файла няма слой „%1“; слоевете в него са: %2.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The file has %n layers (%1); say which layer the feature is in.</source>
+        <translation>
+            <numerusform>Файлът има %n слой (%1); посочете в кой слой е обектът.</numerusform>
+            <numerusform>Файлът има %n слоя (%1); посочете в кой слой е обектът.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” has no feature %2; it has %n features.</source>
+        <translation>
+            <numerusform>Слоят „%1“ няма обект %2; в него има %n обект.</numerusform>
+            <numerusform>Слоят „%1“ няма обект %2; в него има %n обекта.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
+        <translation>Обект %1 от слоя „%2“ е %3, а не полигон; за нива е нужен полигон.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
+        <translation>
+            <numerusform>Обектът е мултиполигон от %n отделна част; засега Furrow планира само ниви от една част.</numerusform>
+            <numerusform>Обектът е мултиполигон от %n отделни части; засега Furrow планира само ниви от една част.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
+        <translation>
+            <numerusform>Полигонът има %n дупка; засега Furrow планира само ниви без дупки.</numerusform>
+            <numerusform>Полигонът има %n дупки; засега Furrow планира само ниви без дупки.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
+        <translation>Слоят „%1“ не посочва в каква координатна референтна система е (може би липсва файлът .prj на Shapefile), затова размерът и местоположението му са неизвестни; задайте му координатна система или внесете нивата като CSV в метри.</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s %1 corners were simplified to %2 (within %3).</source>
+        <translation>Границата е опростена от %1 до %2 ъгъла (с допуск %3).</translation>
+    </message>
+    <message>
+        <source>The boundary has dents of up to %1; its convex hull is planned, which adds %2 m² to the %3 m² read.</source>
+        <translation>Границата има вдлъбнатини до %1; планира се изпъкналата ѝ обвивка, което добавя %2 м² към прочетените %3 м².</translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
+        <translation>Нивата не е изпъкнала: при ъгъл %1 (x %2 м, y %3 м) границата е вдлъбната с %4 навътре от изпъкналата си обвивка, повече от допустимите %5. Засега могат да се планират само изпъкнали ниви.</translation>
+    </message>
+</context>
+<context>
+    <name>ReportPainter</name>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 км/ч</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>any (Shieh&apos;s rules choose)</source>
+        <translation>всеки подходящ (по правилата на Shieh)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>не</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Страница %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Страница %1 от %2</translation>
+    </message>
+    <message>
+        <source>Unnamed field</source>
+        <translation>Нива без име</translation>
+    </message>
+    <message>
+        <source>Furrow plan report · %1</source>
+        <translation>Отчет за плана на Furrow · %1</translation>
+    </message>
+    <message>
+        <source>%1 · %2 %3</source>
+        <translation>%1 · %2 %3</translation>
+    </message>
+    <message>
+        <source>Field: %1 · Date: %2 · Furrow %3</source>
+        <translation>Нива: %1 · Дата: %2 · Furrow %3</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>This is the last plan that could be made; the current inputs differ from it.</source>
+        <translation>Това е последният план, който можа да бъде съставен; текущите входни данни се различават от него.</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <comment>north</comment>
+        <translation>С</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>Входни данни</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Нива</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>Geographic reference</source>
+        <translation>Географска привръзка</translation>
+    </message>
+    <message>
+        <source>origin at %1° E, %2° N (WGS 84)</source>
+        <translation>начало на координатите при %1° и. д., %2° с. ш. (WGS 84)</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>Агрегат</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>(без име)</translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation>Агрегатиране</translation>
+    </message>
+    <message>
+        <source>trailed</source>
+        <translation>прикачна машина</translation>
+    </message>
+    <message>
+        <source>mounted</source>
+        <translation>навесна машина</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 с</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Начин на обработка</translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation>Зони</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Pass-end turns</source>
+        <translation>Завои в края на ходовете</translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation>автоматично: %1</translation>
+    </message>
+    <message>
+        <source>Corner turns</source>
+        <translation>Завои в ъглите</translation>
+    </message>
+    <message>
+        <source>auto: loops all the way in (%1)</source>
+        <translation>автоматично: обиколки чак до средата (%1)</translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation>Избор на завой</translation>
+    </message>
+    <message>
+        <source>along the guiding edge (corner 1 → 2)</source>
+        <translation>по водещата страна (ъгъл 1 → 2)</translation>
+    </message>
+    <message>
+        <source>the quickest</source>
+        <translation>най-бързата</translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <translation>зададена</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Work the strip left by rule 7</source>
+        <translation>Обработване на ивицата, оставена от правило 7</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Показатели</translation>
+    </message>
+    <message>
+        <source>Turns and why they were chosen</source>
+        <translation>Завои и причини за избора им</translation>
+    </message>
+    <message>
+        <source>Turn</source>
+        <translation>Завой</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Причина</translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation>Брой</translation>
+    </message>
+    <message>
+        <source>This plan makes no turns.</source>
+        <translation>Този план няма завои.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Предупреждения</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>Ходове</translation>
+    </message>
+    <message>
+        <source>This plan has no passes: its loops turn at the corners.</source>
+        <translation>Този план няма ходове: обиколките му завиват при ъглите.</translation>
+    </message>
+    <message>
+        <source>Start of the pass</source>
+        <translation>Начало на хода</translation>
+    </message>
+    <message>
+        <source>End of the pass</source>
+        <translation>Край на хода</translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation>Ход</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Дължина</translation>
+    </message>
+    <message>
+        <source>α</source>
+        <translation>α</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Време</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>няма</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Диаграми</translation>
+    </message>
+    <message>
+        <source>Scenario comparison</source>
+        <translation>Сравнение на сценариите</translation>
+    </message>
+    <message>
+        <source>There is no plan to report.</source>
+        <translation>Няма план, за който да се състави отчет.</translation>
+    </message>
+    <message>
+        <source>There is no plan to report: %1</source>
+        <translation>Няма план, за който да се състави отчет: %1</translation>
+    </message>
+    <message>
+        <source>Print Preview · %1</source>
+        <translation>Преглед преди печат · %1</translation>
     </message>
 </context>
 <context>
@@ -1452,6 +2093,181 @@ cannot be written, or no plan possible.
     </message>
 </context>
 <context>
+    <name>furrow::Exporter</name>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation>Изгледът като &amp;PNG…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation>Запазване на нивата и пътя както са показани, като изображение</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>Изображения PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation>Изгледът като &amp;SVG…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation>Запазване на нивата и пътя както са показани, като векторна рисунка</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>Рисунки SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation>Показатели на &amp;плана като CSV…</translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation>Запазване на показателите на плана като един ред CSV за електронна таблица</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Файлове CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation>&amp;Ходове и завои като CSV…</translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation>Запазване на по един ред за всеки ход: дължината му, а за всеки край α и завоя</translation>
+    </message>
+    <message>
+        <source>Pa&amp;th as CSV…</source>
+        <translation>Пъ&amp;т като CSV…</translation>
+    </message>
+    <message>
+        <source>Save the path sampled along its length: position, heading, kind and gear</source>
+        <translation>Запазване на пътя в точки по цялата му дължина: положение, посока, вид на участъка и предавка</translation>
+    </message>
+    <message>
+        <source>PDF &amp;Report…</source>
+        <translation>&amp;Отчет в PDF…</translation>
+    </message>
+    <message>
+        <source>Save the report: map, inputs, figures, every pass and turn, the charts</source>
+        <translation>Запазване на отчета: карта, входни данни, показатели, всички ходове и завои, диаграмите</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>Документи PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>&amp;ISOXML Task Data…</source>
+        <translation>&amp;ISOXML данни за задачата…</translation>
+    </message>
+    <message>
+        <source>Save TASKDATA.XML (ISO 11783-10) with the boundary, headland and guidance lines, for the tractor&apos;s terminal</source>
+        <translation>Запазване на TASKDATA.XML (ISO 11783-10) с границата, ивицата за завиване и линиите за насочване за терминала на трактора</translation>
+    </message>
+    <message>
+        <source>&amp;KML for Google Earth…</source>
+        <translation>&amp;KML за Google Earth…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as placemarks</source>
+        <translation>Запазване на границата, ивицата за завиване, ходовете, завоите и пътя като отметки</translation>
+    </message>
+    <message>
+        <source>KML files (*.kml)</source>
+        <translation>Файлове KML (*.kml)</translation>
+    </message>
+    <message>
+        <source>&amp;GeoJSON…</source>
+        <translation>&amp;GeoJSON…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoJSON features</source>
+        <translation>Запазване на границата, ивицата за завиване, ходовете, завоите и пътя като обекти на GeoJSON</translation>
+    </message>
+    <message>
+        <source>GeoJSON files (*.geojson)</source>
+        <translation>Файлове GeoJSON (*.geojson)</translation>
+    </message>
+    <message>
+        <source>S&amp;hapefiles…</source>
+        <translation>Файлове S&amp;hapefile…</translation>
+    </message>
+    <message>
+        <source>Save one Shapefile per layer: boundary, headland, passes, turns, path</source>
+        <translation>Запазване на по един Shapefile за всеки слой: граница, ивица за завиване, ходове, завои, път</translation>
+    </message>
+    <message>
+        <source>Shapefiles (*.shp)</source>
+        <translation>Файлове Shapefile (*.shp)</translation>
+    </message>
+    <message>
+        <source>Geo&amp;Package…</source>
+        <translation>GeoP&amp;ackage…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoPackage tables</source>
+        <translation>Запазване на границата, ивицата за завиване, ходовете, завоите и пътя като таблици на GeoPackage</translation>
+    </message>
+    <message>
+        <source>GeoPackage files (*.gpkg)</source>
+        <translation>Файлове GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <source>&amp;Print…</source>
+        <translation>П&amp;ечат…</translation>
+    </message>
+    <message>
+        <source>Print the report, after a preview of its pages</source>
+        <translation>Печат на отчета след преглед на страниците му</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to print yet.</source>
+        <translation>Все още няма план на текущия проект, който да се отпечата.</translation>
+    </message>
+    <message>
+        <source>Place the Field on Earth</source>
+        <translation>Географско положение на нивата</translation>
+    </message>
+    <message>
+        <source>This field was drawn in local metres. KML and ISOXML need longitude and latitude: give the place of the field&apos;s origin (0, 0), in WGS 84 degrees.</source>
+        <translation>Тази нива е начертана в местни координати в метри. За KML и ISOXML са нужни географска дължина и ширина: задайте мястото на началото на координатите на нивата (0, 0) в градуси в WGS 84.</translation>
+    </message>
+    <message>
+        <source>&amp;Longitude (east +):</source>
+        <translation>Географска &amp;дължина (изток +):</translation>
+    </message>
+    <message>
+        <source>L&amp;atitude (north +):</source>
+        <translation>Географска &amp;ширина (север +):</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation>Все още няма план на текущия проект, който да се изнесе.</translation>
+    </message>
+    <message>
+        <source>the folder does not exist or cannot be written to</source>
+        <translation>папката не съществува или в нея не може да се записва</translation>
+    </message>
+    <message>
+        <source>Customer</source>
+        <translation>Клиент</translation>
+    </message>
+    <message>
+        <source>Farm</source>
+        <translation>Стопанство</translation>
+    </message>
+    <message>
+        <source>Writing “%1”…</source>
+        <translation>Записване на „%1“…</translation>
+    </message>
+    <message>
+        <source>Exporting</source>
+        <translation>Изнасяне</translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldEditing</name>
     <message>
         <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
@@ -1525,6 +2341,80 @@ cannot be written, or no plan possible.
     </message>
 </context>
 <context>
+    <name>furrow::FieldImportDialog</name>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <source>&amp;Polygons in the file:</source>
+        <translation>&amp;Полигони във файла:</translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation>Внасяне на нива</translation>
+    </message>
+    <message>
+        <source>File: %1</source>
+        <translation>Файл: %1</translation>
+    </message>
+    <message>
+        <source>Import result</source>
+        <translation>Резултат от внасянето</translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation>&amp;Внасяне</translation>
+    </message>
+    <message>
+        <source>&amp;Simplify the boundary within:</source>
+        <translation>&amp;Опростяване на границата с допуск:</translation>
+    </message>
+    <message>
+        <source>Plan the convex hull over dents &amp;up to:</source>
+        <translation>Изпъкнала обвивка при вдлъбнатини &amp;до:</translation>
+    </message>
+    <message>
+        <source>GPS records thousands of corners; corners closer than this to the line through their neighbours are dropped. 0 keeps every corner.</source>
+        <translation>GPS записва хиляди ъгли; ъглите, които са по-близо от това разстояние до правата през съседните им ъгли, се премахват. При 0 се запазват всички ъгли.</translation>
+    </message>
+    <message>
+        <source>A boundary whose dents are no deeper than this is planned as its convex hull; a deeper dent is refused.</source>
+        <translation>Граница, чиито вдлъбнатини не са по-дълбоки от това, се планира като изпъкналата си обвивка; по-дълбока вдлъбнатина не се приема.</translation>
+    </message>
+    <message>
+        <source>The field</source>
+        <translation>Нивата</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>„%1“</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corners, %2.</source>
+        <translation>
+            <numerusform>%1: %n ъгъл, %2.</numerusform>
+            <numerusform>%1: %n ъгъла, %2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing can be imported from this file:</source>
+        <translation>От този файл не може да се внесе нищо:</translation>
+    </message>
+    <message>
+        <source>This feature cannot be imported:</source>
+        <translation>Този обект не може да бъде внесен:</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Грешка: %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Предупреждение: %1</translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldView</name>
     <message>
         <source>Field view</source>
@@ -1546,6 +2436,33 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
+    <name>furrow::GisFeatureModel</name>
+    <message>
+        <source>unknown</source>
+        <translation>неизвестна</translation>
+    </message>
+    <message>
+        <source>Layer</source>
+        <translation>Слой</translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation>Обект</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Име</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Ъгли</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Площ</translation>
+    </message>
+</context>
+<context>
     <name>furrow::Language</name>
     <message>
         <source>System language</source>
@@ -1554,10 +2471,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
 </context>
 <context>
     <name>furrow::MainWindow</name>
-    <message>
-        <source>Projects and fields (*.furrow *.csv *.geojson *.json);;Furrow projects (*.furrow);;Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation>Проекти и ниви (*.furrow *.csv *.geojson *.json);;Проекти на Furrow (*.furrow);;Ниви (*.csv *.geojson *.json);;Всички файлове (*)</translation>
-    </message>
     <message>
         <source>&amp;Open…</source>
         <translation>&amp;Отваряне…</translation>
@@ -1910,10 +2823,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>Внасяне на нива</translation>
     </message>
     <message>
-        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation>Ниви (*.csv *.geojson *.json);;Всички файлове (*)</translation>
-    </message>
-    <message>
         <source>Import field “%1”</source>
         <translation>Внасяне на нива „%1“</translation>
     </message>
@@ -1958,48 +2867,12 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>Показване на лентата, която води трактора по пътя</translation>
     </message>
     <message>
-        <source>View as &amp;PNG…</source>
-        <translation>Изгледът като &amp;PNG…</translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a picture</source>
-        <translation>Запазване на нивата и пътя както са показани, като изображение</translation>
-    </message>
-    <message>
-        <source>View as &amp;SVG…</source>
-        <translation>Изгледът като &amp;SVG…</translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a vector drawing</source>
-        <translation>Запазване на нивата и пътя както са показани, като векторна рисунка</translation>
-    </message>
-    <message>
-        <source>Export View as SVG</source>
-        <translation>Изнасяне на изгледа като SVG</translation>
-    </message>
-    <message>
-        <source>Export View as PNG</source>
-        <translation>Изнасяне на изгледа като PNG</translation>
-    </message>
-    <message>
-        <source>SVG drawings (*.svg)</source>
-        <translation>Рисунки SVG (*.svg)</translation>
-    </message>
-    <message>
-        <source>PNG pictures (*.png)</source>
-        <translation>Изображения PNG (*.png)</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>Изнесено: %1</translation>
     </message>
     <message>
         <source>Cannot Export</source>
         <translation>Изнасянето е невъзможно</translation>
-    </message>
-    <message>
-        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
-        <translation>Изгледът не можа да бъде записан в „%1“. Проверете дали папката съществува и може да се записва в нея.</translation>
     </message>
     <message>
         <source>Plan Fi&amp;gures</source>
@@ -2016,34 +2889,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>The least headland in which every turn fits, as the planner found it</source>
         <translation>Най-тясната ивица за завиване, в която се побира всеки завой, както я намери планирането</translation>
-    </message>
-    <message>
-        <source>Plan &amp;Figures as CSV…</source>
-        <translation>Показатели на &amp;плана като CSV…</translation>
-    </message>
-    <message>
-        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
-        <translation>Запазване на показателите на плана като един ред CSV за електронна таблица</translation>
-    </message>
-    <message>
-        <source>P&amp;asses and Turns as CSV…</source>
-        <translation>&amp;Ходове и завои като CSV…</translation>
-    </message>
-    <message>
-        <source>Save one row per pass: its length, and at each end α and the turn</source>
-        <translation>Запазване на по един ред за всеки ход: дължината му и за всеки край α и завоят</translation>
-    </message>
-    <message>
-        <source>Export as CSV</source>
-        <translation>Изнасяне като CSV</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>Файлове CSV (*.csv)</translation>
-    </message>
-    <message>
-        <source>There is no plan of the current project to export yet.</source>
-        <translation>Все още няма план на текущия проект, който да се изнесе.</translation>
     </message>
     <message>
         <source>The report could not be written to “%1”:</source>
@@ -2072,6 +2917,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Restored the unsaved changes of “%1”.</source>
         <translation>Незапазените промени в „%1“ са възстановени.</translation>
+    </message>
+    <message>
+        <source>Projects and fields (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;Furrow projects (*.furrow);;%1;;All files (*)</source>
+        <translation>Проекти и ниви (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;Проекти на Furrow (*.furrow);;%1;;Всички файлове (*)</translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)</source>
+        <translation>Ниви (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)</translation>
+    </message>
+    <message>
+        <source>;;All files (*)</source>
+        <translation>;;Всички файлове (*)</translation>
     </message>
 </context>
 <context>

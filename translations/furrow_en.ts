@@ -79,26 +79,6 @@
 <context>
     <name>FurrowCli</name>
     <message>
-        <source>Usage: furrow-cli COMMAND [OPTIONS]
-
-Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
-
-Commands:
-  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
-                     problem and exits 2 if any file has an error
-  turns              CSV of every headland turn over a range of headland angles
-                     (furrow-cli turns --help)
-  plan               plan the path over a field (furrow-cli plan --help)
-
-Options:
-  --help             show this help
-  --version          show the version
-
-Exit status: 0 success, 2 invalid input, 1 other failure.
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>unknown command “%1”; try furrow-cli --help</source>
         <translation type="unfinished"></translation>
     </message>
@@ -128,21 +108,6 @@ Exit status: 0 success, 2 invalid input, 1 other failure.
     </message>
     <message>
         <source>--hitch expects one of %1, not “%2”</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -265,13 +230,56 @@ Exit status: 0 success, 2 invalid option or machine.
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv .geojson .shp .gpkg .kml .gml .xml) and projects
+                     (.furrow); prints every problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+  import FILE        a field from a GIS file (Shapefile, GeoPackage, KML, GML,
+                     GeoJSON) as a project (furrow-cli import --help)
+  batch FILE...      plan many projects or fields at once into one summary CSV
+                     (furrow-cli batch --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude; .shp, .gpkg, .kml, .gml with one polygon; ISOXML TASKDATA.XML) and
+projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a convex field: headland loops, passes and every
 turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
 Without a project, the machine and plan come from --preset (default shieh1993).
 
-  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -292,6 +300,22 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --pass-csv FILE            write one row per pass: its length, and at each end
                              the headland angle and the turn with its length, time
                              and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
   machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
     --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
     --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
@@ -300,6 +324,158 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
 cannot be written, or no plan possible.
 </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported. Holes, multipolygons and deeper dents
+are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5)
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a length of 0 m or more, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no coordinate reference system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>layer “%1” (%2): %n polygons</source>
+        <translation>
+            <numerusform>layer “%1” (%2): %n polygon</numerusform>
+            <numerusform>layer “%1” (%2): %n polygons</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>area unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  feature %1: %2, %3, %4 corners, %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(only the first %1 polygons are listed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>import needs one GIS file; try furrow-cli import --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>import needs the project to write: -o FIELD.furrow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--feature counts from 1, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, layer “%2”, feature %3 (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: not imported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3 (%4): %5 corners, %6 ha written to %7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli batch PROJECT_OR_FIELD... --summary-csv FILE [OPTIONS]
+
+Plans every project (.furrow) or field file (those validate opens, planned with the
+shieh1993 machine and plan) given, several at once, and writes one summary CSV with a
+row per input in the order given: the file (name), the keys of plan --summary json,
+the turn counts as turns_&lt;name&gt;, and a last column problem saying why an input was
+not planned. An input that cannot be read or planned does not stop the others.
+Progress goes to standard error, then every problem found.
+
+  --summary-csv FILE  the summary (RFC 4180, CRLF, C locale); required
+  --threads N         how many inputs are planned at once (default: one per processor)
+  --report-dir DIR    also write each planned input&apos;s PDF report there, as
+                      STEM.pdf after its file (STEM-2.pdf for a second of that stem);
+                      the folder is made if missing (needs the desktop libraries)
+  --paper a4|letter   the reports&apos; paper (default a4)
+  --help              show this help
+
+Exit status: 0 when every input was planned, 2 when any was not (the CSV is still
+written) or the CSV or a report cannot be written.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report %1 could not be written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reports %1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>batch needs at least one project or field file; try furrow-cli batch --help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>batch needs --summary-csv FILE for its results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--paper expects a4 or letter, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--report-dir needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: error: the report folder cannot be made: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--threads expects at least 1, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned %1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -564,10 +740,6 @@ cannot be written, or no plan possible.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Furrow does not know files of type “%1”; use .furrow, .csv or .geojson.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>This is not valid JSON: %1.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -822,6 +994,396 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits is %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Furrow does not know files of type “%1”; use .furrow, .csv, .geojson, a GIS file (.shp, .gpkg, .kml, .gml) or ISOXML (.xml).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is not valid XML: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The XML file holds “%1”, not ISOXML task data (ISO11783_TaskData).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ISOXML task data holds no partfield (PFD).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>No partfield is called “%1”; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>No partfield is called “%1”; the file holds %n partfield.</numerusform>
+            <numerusform>No partfield is called “%1”; the file holds %n partfields.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no partfield %1; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>There is no partfield %1; the file holds %n partfield.</numerusform>
+            <numerusform>There is no partfield %1; the file holds %n partfields.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n partfields; the first one, “%1”, was taken as the field.</source>
+        <translation>
+            <numerusform>The file holds %n partfield; the first one, “%1”, was taken as the field.</numerusform>
+            <numerusform>The file holds %n partfields; the first one, “%1”, was taken as the field.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield “%1” has no boundary (a PLN of type 1 with an outer line string).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The partfield&apos;s boundary has %n separate parts; Furrow plans a field of one part only.</source>
+        <translation>
+            <numerusform>The partfield&apos;s boundary has %n separate part; Furrow plans a field of one part only.</numerusform>
+            <numerusform>The partfield&apos;s boundary has %n separate parts; Furrow plans a field of one part only.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The attribute %1 is missing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The attribute %1 is “%2”, not a valid value; a point needs its latitude (C) and longitude (D) in degrees.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 needs longitude and latitude, but this field is drawn in local metres; give a reference point (longitude, latitude) for its origin.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file cannot be read as a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The layer “%1” holds no polygon; a field needs one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file holds no polygon; a field needs one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” holds %n polygons; choose the feature to import.</source>
+        <translation>
+            <numerusform>The layer “%1” holds %n polygon; choose the feature to import.</numerusform>
+            <numerusform>The layer “%1” holds %n polygons; choose the feature to import.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n polygons; choose the layer and feature to import.</source>
+        <translation>
+            <numerusform>The file holds %n polygon; choose the layer and feature to import.</numerusform>
+            <numerusform>The file holds %n polygons; choose the layer and feature to import.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The file has no layer “%1”; its layers are: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The file has %n layers (%1); say which layer the feature is in.</source>
+        <translation>
+            <numerusform>The file has %n layer (%1); say which layer the feature is in.</numerusform>
+            <numerusform>The file has %n layers (%1); say which layer the feature is in.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” has no feature %2; it has %n features.</source>
+        <translation>
+            <numerusform>The layer “%1” has no feature %2; it has %n feature.</numerusform>
+            <numerusform>The layer “%1” has no feature %2; it has %n features.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
+        <translation>
+            <numerusform>The feature is a multipolygon of %n separate part; Furrow plans a field of one part only, for now.</numerusform>
+            <numerusform>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
+        <translation>
+            <numerusform>The polygon has %n hole; Furrow plans fields without holes only, for now.</numerusform>
+            <numerusform>The polygon has %n holes; Furrow plans fields without holes only, for now.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s %1 corners were simplified to %2 (within %3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The boundary has dents of up to %1; its convex hull is planned, which adds %2 m² to the %3 m² read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ReportPainter</name>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>any (Shieh&apos;s rules choose)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unnamed field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Furrow plan report · %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 · %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field: %1 · Date: %2 · Furrow %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is the last plan that could be made; the current inputs differ from it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <comment>north</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Geographic reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>origin at %1° E, %2° N (WGS 84)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>trailed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mounted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass-end turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: loops all the way in (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>along the guiding edge (corner 1 → 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the quickest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Work the strip left by rule 7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turns and why they were chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This plan makes no turns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This plan has no passes: its loops turn at the corners.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start of the pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End of the pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenario comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan to report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan to report: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print Preview · %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1336,6 +1898,181 @@ cannot be written, or no plan possible.
     </message>
 </context>
 <context>
+    <name>furrow::Exporter</name>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pa&amp;th as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the path sampled along its length: position, heading, kind and gear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF &amp;Report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the report: map, inputs, figures, every pass and turn, the charts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;ISOXML Task Data…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save TASKDATA.XML (ISO 11783-10) with the boundary, headland and guidance lines, for the tractor&apos;s terminal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;KML for Google Earth…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as placemarks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>KML files (*.kml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;GeoJSON…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoJSON features</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GeoJSON files (*.geojson)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;hapefiles…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save one Shapefile per layer: boundary, headland, passes, turns, path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapefiles (*.shp)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Geo&amp;Package…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoPackage tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GeoPackage files (*.gpkg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Print…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the report, after a preview of its pages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to print yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the Field on Earth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This field was drawn in local metres. KML and ISOXML need longitude and latitude: give the place of the field&apos;s origin (0, 0), in WGS 84 degrees.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Longitude (east +):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L&amp;atitude (north +):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the folder does not exist or cannot be written to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Customer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Farm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing “%1”…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldEditing</name>
     <message>
         <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
@@ -1409,6 +2146,80 @@ cannot be written, or no plan possible.
     </message>
 </context>
 <context>
+    <name>furrow::FieldImportDialog</name>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Polygons in the file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Simplify the boundary within:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan the convex hull over dents &amp;up to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GPS records thousands of corners; corners closer than this to the line through their neighbours are dropped. 0 keeps every corner.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A boundary whose dents are no deeper than this is planned as its convex hull; a deeper dent is refused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corners, %2.</source>
+        <translation>
+            <numerusform>%1: %n corner, %2.</numerusform>
+            <numerusform>%1: %n corners, %2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing can be imported from this file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This feature cannot be imported:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldView</name>
     <message>
         <source>Field view</source>
@@ -1429,6 +2240,33 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
+    <name>furrow::GisFeatureModel</name>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>furrow::Language</name>
     <message>
         <source>System language</source>
@@ -1437,10 +2275,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
 </context>
 <context>
     <name>furrow::MainWindow</name>
-    <message>
-        <source>Projects and fields (*.furrow *.csv *.geojson *.json);;Furrow projects (*.furrow);;Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>&amp;Open…</source>
         <translation type="unfinished"></translation>
@@ -1793,10 +2627,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Import field “%1”</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1841,47 +2671,11 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>View as &amp;PNG…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a picture</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>View as &amp;SVG…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a vector drawing</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export View as SVG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export View as PNG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>SVG drawings (*.svg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PNG pictures (*.png)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Cannot Export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1898,34 +2692,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>The least headland in which every turn fits, as the planner found it</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Plan &amp;Figures as CSV…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>P&amp;asses and Turns as CSV…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save one row per pass: its length, and at each end α and the turn</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export as CSV</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>There is no plan of the current project to export yet.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1954,6 +2720,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>Restored the unsaved changes of “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Projects and fields (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;Furrow projects (*.furrow);;%1;;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>;;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

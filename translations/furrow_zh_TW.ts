@@ -76,42 +76,6 @@
 <context>
     <name>FurrowCli</name>
     <message>
-        <source>Usage: furrow-cli COMMAND [OPTIONS]
-
-Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
-
-Commands:
-  validate FILE...   check fields (.csv, .geojson) and projects (.furrow); prints every
-                     problem and exits 2 if any file has an error
-  turns              CSV of every headland turn over a range of headland angles
-                     (furrow-cli turns --help)
-  plan               plan the path over a field (furrow-cli plan --help)
-
-Options:
-  --help             show this help
-  --version          show the version
-
-Exit status: 0 success, 2 invalid input, 1 other failure.
-</source>
-        <translation>用法：furrow-cli COMMAND [OPTIONS]
-
-規劃曳引機在田區中的整地作業路徑（Shieh 1993、Trendafilov 2018）。
-
-命令：
-  validate FILE...   檢查田區（.csv、.geojson）與專案（.furrow）；列出每個
-                     問題，任一檔案有錯誤時以 2 結束
-  turns              以 CSV 列出一段頭地夾角範圍內的每一種頭地轉彎
-                     （furrow-cli turns --help）
-  plan               規劃田區上的路徑（furrow-cli plan --help）
-
-選項：
-  --help             顯示此說明
-  --version          顯示版本
-
-結束狀態：0 成功，2 輸入無效，1 其他失敗。
-</translation>
-    </message>
-    <message>
         <source>unknown command “%1”; try furrow-cli --help</source>
         <translation>未知的命令「%1」；請試試 furrow-cli --help</translation>
     </message>
@@ -142,32 +106,6 @@ Exit status: 0 success, 2 invalid input, 1 other failure.
     <message>
         <source>--hitch expects one of %1, not “%2”</source>
         <translation>--hitch 需要 %1 其中之一，而非「%2」</translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli validate FILE...
-
-Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
-latitude) and projects (.furrow). Every problem is printed to standard error as
-FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
-FILE: OK (field NAME, N corners, AREA ha) on standard output.
-
-Options:
-  --help   show this help
-
-Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
-</source>
-        <translation>用法：furrow-cli validate FILE...
-
-檢查田區檔案（.csv：x,y 以公尺為單位；.geojson 或 .json：WGS 84 經度／
-緯度）與專案（.furrow）。每個問題都輸出到標準錯誤，格式為
-FILE:LINE:COLUMN 的 JSON-PATH: 錯誤|警告: MESSAGE；有效的檔案則在標準輸出
-印出一行 FILE: OK（田區：NAME，N 個節點，AREA 公頃）。
-
-選項：
-  --help   顯示此說明
-
-結束狀態：所有檔案都有效時（可有警告）為 0，任一檔案有錯誤時為 2。
-</translation>
     </message>
     <message>
         <source>validate needs at least one file; try furrow-cli validate --help</source>
@@ -327,13 +265,88 @@ headland_min_m,passes,headland_m,time_s,feasible（長度單位 m，時間單位
         <translation>--summary 需要 json，而非「%1」</translation>
     </message>
     <message>
+        <source>Usage: furrow-cli COMMAND [OPTIONS]
+
+Plans the tillage path of a tractor in a field (Shieh 1993, Trendafilov 2018).
+
+Commands:
+  validate FILE...   check fields (.csv .geojson .shp .gpkg .kml .gml .xml) and projects
+                     (.furrow); prints every problem and exits 2 if any file has an error
+  turns              CSV of every headland turn over a range of headland angles
+                     (furrow-cli turns --help)
+  plan               plan the path over a field (furrow-cli plan --help)
+  import FILE        a field from a GIS file (Shapefile, GeoPackage, KML, GML,
+                     GeoJSON) as a project (furrow-cli import --help)
+  batch FILE...      plan many projects or fields at once into one summary CSV
+                     (furrow-cli batch --help)
+
+Options:
+  --help             show this help
+  --version          show the version
+
+Exit status: 0 success, 2 invalid input, 1 other failure.
+</source>
+        <translation>用法：furrow-cli COMMAND [OPTIONS]
+
+規劃曳引機在田區中的整地作業路徑（Shieh 1993、Trendafilov 2018）。
+
+命令：
+  validate FILE...   檢查田區（.csv .geojson .shp .gpkg .kml .gml .xml）與專案
+                     （.furrow）；列出每個問題，任一檔案有錯誤時以 2 結束
+  turns              以 CSV 列出一段頭地夾角範圍內的每一種頭地轉彎
+                     （furrow-cli turns --help）
+  plan               規劃田區上的路徑（furrow-cli plan --help）
+  import FILE        將 GIS 檔案（Shapefile、GeoPackage、KML、GML、GeoJSON）中的
+                     田區匯入為專案（furrow-cli import --help）
+  batch FILE...      一次規劃多個專案或田區，並輸出成一個摘要 CSV
+                     （furrow-cli batch --help）
+
+選項：
+  --help             顯示此說明
+  --version          顯示版本
+
+結束狀態：0 成功，2 輸入無效，1 其他失敗。
+</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli validate FILE...
+
+Checks field files (.csv with x,y in metres; .geojson or .json in WGS 84 longitude/
+latitude; .shp, .gpkg, .kml, .gml with one polygon; ISOXML TASKDATA.XML) and
+projects (.furrow). Every problem is printed to standard error as
+FILE:LINE:COLUMN at JSON-PATH: error|warning: MESSAGE; a valid file gets a line
+FILE: OK (field NAME, N corners, AREA ha) on standard output.
+
+Options:
+  --help   show this help
+
+Exit status: 0 when every file is valid (warnings allowed), 2 when any file has an error.
+</source>
+        <translation>用法：furrow-cli validate FILE...
+
+檢查田區檔案（.csv：x,y 以公尺為單位；.geojson 或 .json：WGS 84 經度／
+緯度；.shp、.gpkg、.kml、.gml：含一個多邊形；ISOXML TASKDATA.XML）與專案
+（.furrow）。每個問題都輸出到標準錯誤，格式為
+FILE:LINE:COLUMN 的 JSON-PATH: 錯誤|警告: MESSAGE；有效的檔案則在標準輸出
+印出一行 FILE: OK（田區：NAME，N 個節點，AREA 公頃）。
+
+選項：
+  --help   顯示此說明
+
+結束狀態：所有檔案都有效時（可有警告）為 0，任一檔案有錯誤時為 2。
+</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a convex field: headland loops, passes and every
 turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
 Without a project, the machine and plan come from --preset (default shieh1993).
 
-  --field FILE               the field (.csv x,y in metres, or .geojson)
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -354,6 +367,22 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --pass-csv FILE            write one row per pass: its length, and at each end
                              the headland angle and the turn with its length, time
                              and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
   machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
     --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
     --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
@@ -368,7 +397,10 @@ cannot be written, or no plan possible.
 Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
 未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
 
-  --field FILE               田區（.csv：x,y 以公尺為單位，或 .geojson）
+  --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
+                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；含多個時
+                             請用 furrow-cli import），或 ISOXML TASKDATA.XML
+                             （取其第一個田塊）
   --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
   --method continuous|return
   --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
@@ -389,6 +421,22 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
   --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角與轉彎
                              （含長度、時間與原因）（CSV 檔：RFC 4180、CRLF、
                              C 地區設定）
+  --report-pdf FILE          以 PDF 寫出規劃報表：地圖、輸入參數、數據、各迴路
+                             明細表與圖表（--paper a4|letter）
+  --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
+                             終端使用：邊界、頭地、每條迴路一條導引線
+  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成帶樣式的地標，
+                             供 Google Earth 使用（以局部公尺繪製的田區需要
+                             --reference）
+  --geojson FILE             同上，寫成含屬性（kind、pass、turn、length_m、
+                             time_s）的 GeoJSON FeatureCollection（WGS 84；局部
+                             CRS 的田區則使用其本身的公尺座標）
+  --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
+                             headland、passes、turns、path；或 FILE_boundary.shp 等
+  --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
+  --reference LON,LAT        以局部公尺繪製的田區在地球上的位置：其 (0,0) 的
+                             WGS 84 度數，供需要經度與緯度的匯出使用（已有地理
+                             參考的田區會略過此選項）
   機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
     --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
     --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
@@ -396,6 +444,194 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
 
 結束狀態：0 已規劃，2 田區、機具、選項或檔案無效、輸出檔無法寫入，或無法規劃。
 </translation>
+    </message>
+    <message>
+        <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
+        <translation>--reference 需要以度為單位的 LONGITUDE,LATITUDE（經度,緯度），而非「%1」</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported. Holes, multipolygons and deeper dents
+are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5)
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
+KML、GML 或 GeoJSON，可為任何座標參考系統；並以預設的機具與規劃
+（Shieh 1993 預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS
+記錄的邊界會先簡化；若其凹陷都在凸包容許值之內，則規劃其凸包，並回報因此
+增加的面積。孔洞、多重多邊形與更深的凹陷會被拒絕並說明原因。
+
+  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
+  --layer NAME           含有田區的圖層
+  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
+                         （預設：該圖層或檔案中唯一的多邊形）
+  --simplify M           在 M 公尺以內簡化邊界（預設 0.1；0 保留所有節點）
+  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
+                         （預設 0.5）
+  -o, --output FILE      要寫入的專案（以原子操作寫入）
+  --help                 顯示此說明
+
+結束狀態：0 成功，2 檔案、圖徵或選項被拒絕。
+</translation>
+    </message>
+    <message>
+        <source>%1 expects a length of 0 m or more, not %2</source>
+        <translation>%1 需要 0 公尺以上的長度，而非 %2</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>「%1」</translation>
+    </message>
+    <message>
+        <source>no coordinate reference system</source>
+        <translation>無座標參考系統</translation>
+    </message>
+    <message numerus="yes">
+        <source>layer “%1” (%2): %n polygons</source>
+        <translation>
+            <numerusform>圖層「%1」（%2）：%n 個多邊形</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 ha</source>
+        <translation>%1 公頃</translation>
+    </message>
+    <message>
+        <source>area unknown</source>
+        <translation>面積未知</translation>
+    </message>
+    <message>
+        <source>  feature %1: %2, %3, %4 corners, %5</source>
+        <translation>  圖徵 %1：%2，%3，%4 個節點，%5</translation>
+    </message>
+    <message>
+        <source>(only the first %1 polygons are listed)</source>
+        <translation>（僅列出前 %1 個多邊形）</translation>
+    </message>
+    <message>
+        <source>import needs one GIS file; try furrow-cli import --help</source>
+        <translation>import 需要一個 GIS 檔案；請試試 furrow-cli import --help</translation>
+    </message>
+    <message>
+        <source>import needs the project to write: -o FIELD.furrow</source>
+        <translation>import 需要指定要寫入的專案：-o FIELD.furrow</translation>
+    </message>
+    <message>
+        <source>--feature counts from 1, not %1</source>
+        <translation>--feature 從 1 起算，而非 %1</translation>
+    </message>
+    <message>
+        <source>%1, layer “%2”, feature %3 (%4)</source>
+        <translation>%1，圖層「%2」，圖徵 %3（%4）</translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: not imported</source>
+        <translation>furrow-cli: %1: 未匯入</translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3 (%4): %5 corners, %6 ha written to %7</source>
+        <translation>%1: 圖層「%2」，圖徵 %3（%4）：%5 個節點，%6 公頃，已寫入 %7</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli batch PROJECT_OR_FIELD... --summary-csv FILE [OPTIONS]
+
+Plans every project (.furrow) or field file (those validate opens, planned with the
+shieh1993 machine and plan) given, several at once, and writes one summary CSV with a
+row per input in the order given: the file (name), the keys of plan --summary json,
+the turn counts as turns_&lt;name&gt;, and a last column problem saying why an input was
+not planned. An input that cannot be read or planned does not stop the others.
+Progress goes to standard error, then every problem found.
+
+  --summary-csv FILE  the summary (RFC 4180, CRLF, C locale); required
+  --threads N         how many inputs are planned at once (default: one per processor)
+  --report-dir DIR    also write each planned input&apos;s PDF report there, as
+                      STEM.pdf after its file (STEM-2.pdf for a second of that stem);
+                      the folder is made if missing (needs the desktop libraries)
+  --paper a4|letter   the reports&apos; paper (default a4)
+  --help              show this help
+
+Exit status: 0 when every input was planned, 2 when any was not (the CSV is still
+written) or the CSV or a report cannot be written.
+</source>
+        <translation>用法：furrow-cli batch PROJECT_OR_FIELD... --summary-csv FILE [OPTIONS]
+
+同時規劃所給的每個專案（.furrow）或田區檔案（validate 可開啟的檔案，以
+shieh1993 的機具與規劃進行規劃），並寫出一個摘要 CSV，依所給順序每個輸入一列：
+檔案（name）、plan --summary json 的各鍵、轉彎次數 turns_&lt;name&gt;，以及最後一欄
+problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入不會中斷其他輸入。
+進度輸出到標準錯誤，接著列出發現的每個問題。
+
+  --summary-csv FILE  摘要（RFC 4180、CRLF、C 地區設定）；必要
+  --threads N         同時規劃的輸入數目（預設：每個處理器一個）
+  --report-dir DIR    另將每個已規劃輸入的 PDF 報表寫到此處，依其檔名存為
+                      STEM.pdf（同一 STEM 的第二個為 STEM-2.pdf）；資料夾不存在
+                      時會自動建立（需要桌面程式庫）
+  --paper a4|letter   報表的紙張（預設 a4）
+  --help              顯示此說明
+
+結束狀態：所有輸入都已規劃時為 0；任一輸入未能規劃（CSV 仍會寫出），或 CSV
+或報表無法寫入時為 2。
+</translation>
+    </message>
+    <message>
+        <source>the report %1 could not be written</source>
+        <translation>無法寫入報表 %1</translation>
+    </message>
+    <message>
+        <source>reports %1 / %2</source>
+        <translation>報表 %1 / %2</translation>
+    </message>
+    <message>
+        <source>batch needs at least one project or field file; try furrow-cli batch --help</source>
+        <translation>batch 至少需要一個專案或田區檔案；請試試 furrow-cli batch --help</translation>
+    </message>
+    <message>
+        <source>batch needs --summary-csv FILE for its results</source>
+        <translation>batch 需要 --summary-csv FILE 來存放結果</translation>
+    </message>
+    <message>
+        <source>--paper expects a4 or letter, not “%1”</source>
+        <translation>--paper 需要 a4 或 letter，而非「%1」</translation>
+    </message>
+    <message>
+        <source>--report-dir needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation>--report-dir 需要以桌面程式庫建置的 furrow-cli（FURROW_BUILD_GUI）</translation>
+    </message>
+    <message>
+        <source>%1: error: the report folder cannot be made: %2</source>
+        <translation>%1: 錯誤: 無法建立報表資料夾：%2</translation>
+    </message>
+    <message>
+        <source>--threads expects at least 1, not %1</source>
+        <translation>--threads 至少需要 1，而非 %1</translation>
+    </message>
+    <message>
+        <source>planned %1 / %2</source>
+        <translation>已規劃 %1 / %2</translation>
+    </message>
+    <message>
+        <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation>--report-pdf 需要以桌面程式庫建置的 furrow-cli（FURROW_BUILD_GUI）</translation>
     </message>
 </context>
 <context>
@@ -658,10 +894,6 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <translation>檔案大小為 %1 MB，超過田區或專案檔案的上限 %2 MB。</translation>
     </message>
     <message>
-        <source>Furrow does not know files of type “%1”; use .furrow, .csv or .geojson.</source>
-        <translation>Furrow 不認識「%1」類型的檔案；請使用 .furrow、.csv 或 .geojson。</translation>
-    </message>
-    <message>
         <source>This is not valid JSON: %1.</source>
         <translation>這不是有效的 JSON：%1。</translation>
     </message>
@@ -914,6 +1146,386 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>No turn fits in the %1 headland at the end of pass %2 (tried: %3); the least headland that fits is %4.</source>
         <translation>在第 %2 條迴路末端，%1 的頭地容納不下任何轉彎（已嘗試：%3）；每個轉彎都容納得下的最窄頭地為 %4。</translation>
+    </message>
+    <message>
+        <source>Furrow does not know files of type “%1”; use .furrow, .csv, .geojson, a GIS file (.shp, .gpkg, .kml, .gml) or ISOXML (.xml).</source>
+        <translation>Furrow 不認識「%1」類型的檔案；請使用 .furrow、.csv、.geojson、GIS 檔案（.shp、.gpkg、.kml、.gml）或 ISOXML（.xml）。</translation>
+    </message>
+    <message>
+        <source>This is not valid XML: %1.</source>
+        <translation>這不是有效的 XML：%1。</translation>
+    </message>
+    <message>
+        <source>The XML file holds “%1”, not ISOXML task data (ISO11783_TaskData).</source>
+        <translation>XML 檔案含有的是「%1」，而非 ISOXML 作業資料（ISO11783_TaskData）。</translation>
+    </message>
+    <message>
+        <source>The ISOXML task data holds no partfield (PFD).</source>
+        <translation>ISOXML 作業資料中沒有田塊（PFD）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>No partfield is called “%1”; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>沒有名為「%1」的田塊；檔案中有 %n 個田塊。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no partfield %1; the file holds %n partfields.</source>
+        <translation>
+            <numerusform>沒有第 %1 個田塊；檔案中有 %n 個田塊。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n partfields; the first one, “%1”, was taken as the field.</source>
+        <translation>
+            <numerusform>檔案含有 %n 個田塊；已採用第一個「%1」作為田區。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield “%1” has no boundary (a PLN of type 1 with an outer line string).</source>
+        <translation>田塊「%1」沒有邊界（類型 1 且含外環線串的 PLN）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The partfield&apos;s boundary has %n separate parts; Furrow plans a field of one part only.</source>
+        <translation>
+            <numerusform>田塊的邊界有 %n 個分開的部分；Furrow 只能規劃由單一部分構成的田區。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
+        <translation>田塊的邊界含有孔洞（類型 2 的線串）；Furrow 目前只能規劃沒有孔洞的田區。</translation>
+    </message>
+    <message>
+        <source>The attribute %1 is missing.</source>
+        <translation>缺少屬性 %1。</translation>
+    </message>
+    <message>
+        <source>The attribute %1 is “%2”, not a valid value; a point needs its latitude (C) and longitude (D) in degrees.</source>
+        <translation>屬性 %1 為「%2」，不是有效的值；點需要以度為單位的緯度（C）與經度（D）。</translation>
+    </message>
+    <message>
+        <source>%1 needs longitude and latitude, but this field is drawn in local metres; give a reference point (longitude, latitude) for its origin.</source>
+        <translation>%1 需要經度與緯度，但此田區是以局部公尺座標繪製的；請為其原點指定參考點（經度、緯度）。</translation>
+    </message>
+    <message>
+        <source>The file cannot be read as a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): %1.</source>
+        <translation>無法將檔案讀取為 GIS 向量檔（Shapefile、GeoPackage、KML、GML、GeoJSON）：%1。</translation>
+    </message>
+    <message>
+        <source>The layer “%1” holds no polygon; a field needs one.</source>
+        <translation>圖層「%1」中沒有多邊形；田區需要一個多邊形。</translation>
+    </message>
+    <message>
+        <source>The file holds no polygon; a field needs one.</source>
+        <translation>檔案中沒有多邊形；田區需要一個多邊形。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” holds %n polygons; choose the feature to import.</source>
+        <translation>
+            <numerusform>圖層「%1」含有 %n 個多邊形；請選擇要匯入的圖徵。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The file holds %n polygons; choose the layer and feature to import.</source>
+        <translation>
+            <numerusform>檔案含有 %n 個多邊形；請選擇要匯入的圖層與圖徵。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The file has no layer “%1”; its layers are: %2.</source>
+        <translation>檔案中沒有圖層「%1」；其圖層為：%2。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The file has %n layers (%1); say which layer the feature is in.</source>
+        <translation>
+            <numerusform>檔案有 %n 個圖層（%1）；請指定圖徵所在的圖層。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The layer “%1” has no feature %2; it has %n features.</source>
+        <translation>
+            <numerusform>圖層「%1」中沒有圖徵 %2；該圖層有 %n 個圖徵。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
+        <translation>圖層「%2」的圖徵 %1 是 %3，不是多邊形；田區需要多邊形。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
+        <translation>
+            <numerusform>此圖徵是由 %n 個分開部分組成的多重多邊形；Furrow 目前只能規劃由單一部分構成的田區。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
+        <translation>
+            <numerusform>多邊形含有 %n 個孔洞；Furrow 目前只能規劃沒有孔洞的田區。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
+        <translation>圖層「%1」未註明所用的座標參考系統（可能缺少 Shapefile 的 .prj），因此無法得知其大小與位置；請為其指定座標參考系統，或將田區改以公尺為單位的 CSV 匯入。</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s %1 corners were simplified to %2 (within %3).</source>
+        <translation>邊界的 %1 個節點已簡化為 %2 個（容許誤差 %3）。</translation>
+    </message>
+    <message>
+        <source>The boundary has dents of up to %1; its convex hull is planned, which adds %2 m² to the %3 m² read.</source>
+        <translation>邊界有深達 %1 的凹陷；已改為規劃其凸包，使讀入的 %3 平方公尺增加了 %2 平方公尺。</translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
+        <translation>田區不是凸多邊形：在節點 %1（x %2 公尺，y %3 公尺）處，邊界凹入其凸包 %4，超過容許的 %5。目前只能規劃凸多邊形田區。</translation>
+    </message>
+</context>
+<context>
+    <name>ReportPainter</name>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 公尺</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 公里/小時</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>any (Shieh&apos;s rules choose)</source>
+        <translation>不限（依 Shieh 的規則選擇）</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>第 %1 頁</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 頁，共 %2 頁</translation>
+    </message>
+    <message>
+        <source>Unnamed field</source>
+        <translation>未命名田區</translation>
+    </message>
+    <message>
+        <source>Furrow plan report · %1</source>
+        <translation>Furrow 規劃報表 · %1</translation>
+    </message>
+    <message>
+        <source>%1 · %2 %3</source>
+        <translation>%1 · %2 %3</translation>
+    </message>
+    <message>
+        <source>Field: %1 · Date: %2 · Furrow %3</source>
+        <translation>田區：%1 · 日期：%2 · Furrow %3</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>This is the last plan that could be made; the current inputs differ from it.</source>
+        <translation>此為最後一次成功的規劃；目前的輸入已與其不同。</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <comment>north</comment>
+        <translation>北</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>輸入參數</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>田區</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>Geographic reference</source>
+        <translation>地理參考</translation>
+    </message>
+    <message>
+        <source>origin at %1° E, %2° N (WGS 84)</source>
+        <translation>原點：經度 %1°、緯度 %2°（WGS 84）</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>機具</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>（未命名）</translation>
+    </message>
+    <message>
+        <source>Hitch</source>
+        <translation>附掛方式</translation>
+    </message>
+    <message>
+        <source>trailed</source>
+        <translation>拖曳式</translation>
+    </message>
+    <message>
+        <source>mounted</source>
+        <translation>懸掛式</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>耕犁工作法</translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation>分區</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <source>Pass-end turns</source>
+        <translation>迴路端轉彎</translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation>自動：%1</translation>
+    </message>
+    <message>
+        <source>Corner turns</source>
+        <translation>角落轉彎</translation>
+    </message>
+    <message>
+        <source>auto: loops all the way in (%1)</source>
+        <translation>自動：一路繞圈到中央（%1）</translation>
+    </message>
+    <message>
+        <source>Turn policy</source>
+        <translation>轉彎策略</translation>
+    </message>
+    <message>
+        <source>along the guiding edge (corner 1 → 2)</source>
+        <translation>沿基準邊（節點 1 → 2）</translation>
+    </message>
+    <message>
+        <source>the quickest</source>
+        <translation>最快的方向</translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <translation>指定角度</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Work the strip left by rule 7</source>
+        <translation>作業規則 7 留下的條帶</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>規劃數據</translation>
+    </message>
+    <message>
+        <source>Turns and why they were chosen</source>
+        <translation>轉彎及其選用原因</translation>
+    </message>
+    <message>
+        <source>Turn</source>
+        <translation>轉彎</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation>次數</translation>
+    </message>
+    <message>
+        <source>This plan makes no turns.</source>
+        <translation>此規劃沒有任何轉彎。</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>Passes</source>
+        <translation>迴路</translation>
+    </message>
+    <message>
+        <source>This plan has no passes: its loops turn at the corners.</source>
+        <translation>此規劃沒有迴路：各圈都在角落轉彎。</translation>
+    </message>
+    <message>
+        <source>Start of the pass</source>
+        <translation>迴路起點</translation>
+    </message>
+    <message>
+        <source>End of the pass</source>
+        <translation>迴路終點</translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation>迴路</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>長度</translation>
+    </message>
+    <message>
+        <source>α</source>
+        <translation>α</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>圖表</translation>
+    </message>
+    <message>
+        <source>Scenario comparison</source>
+        <translation>情境比較</translation>
+    </message>
+    <message>
+        <source>There is no plan to report.</source>
+        <translation>沒有可製作報表的規劃。</translation>
+    </message>
+    <message>
+        <source>There is no plan to report: %1</source>
+        <translation>沒有可製作報表的規劃：%1</translation>
+    </message>
+    <message>
+        <source>Print Preview · %1</source>
+        <translation>預覽列印 · %1</translation>
     </message>
 </context>
 <context>
@@ -1426,6 +2038,181 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     </message>
 </context>
 <context>
+    <name>furrow::Exporter</name>
+    <message>
+        <source>View as &amp;PNG…</source>
+        <translation>檢視畫面存為 PNG(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a picture</source>
+        <translation>將目前顯示的田區與路徑存為圖片</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>PNG 圖片 (*.png)</translation>
+    </message>
+    <message>
+        <source>View as &amp;SVG…</source>
+        <translation>檢視畫面存為 SVG(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Save the field and its path as shown, as a vector drawing</source>
+        <translation>將目前顯示的田區與路徑存為向量圖</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>SVG 向量圖 (*.svg)</translation>
+    </message>
+    <message>
+        <source>Plan &amp;Figures as CSV…</source>
+        <translation>規劃數據存為 CSV(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
+        <translation>將規劃數據存為一列 CSV，供試算表使用</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 檔案 (*.csv)</translation>
+    </message>
+    <message>
+        <source>P&amp;asses and Turns as CSV…</source>
+        <translation>迴路與轉彎存為 CSV(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Save one row per pass: its length, and at each end α and the turn</source>
+        <translation>每條迴路存為一列：長度，以及兩端的 α 與轉彎</translation>
+    </message>
+    <message>
+        <source>Pa&amp;th as CSV…</source>
+        <translation>路徑存為 CSV(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Save the path sampled along its length: position, heading, kind and gear</source>
+        <translation>儲存沿路徑長度取樣的路徑：位置、航向、類型與檔位</translation>
+    </message>
+    <message>
+        <source>PDF &amp;Report…</source>
+        <translation>PDF 報表(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Save the report: map, inputs, figures, every pass and turn, the charts</source>
+        <translation>儲存報表：地圖、輸入參數、數據、每條迴路與轉彎，以及圖表</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文件 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>&amp;ISOXML Task Data…</source>
+        <translation>ISOXML 作業資料(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Save TASKDATA.XML (ISO 11783-10) with the boundary, headland and guidance lines, for the tractor&apos;s terminal</source>
+        <translation>儲存含邊界、頭地與導引線的 TASKDATA.XML（ISO 11783-10），供曳引機終端使用</translation>
+    </message>
+    <message>
+        <source>&amp;KML for Google Earth…</source>
+        <translation>Google Earth 用 KML(&amp;K)…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as placemarks</source>
+        <translation>將邊界、頭地、迴路、轉彎與路徑存為地標</translation>
+    </message>
+    <message>
+        <source>KML files (*.kml)</source>
+        <translation>KML 檔案 (*.kml)</translation>
+    </message>
+    <message>
+        <source>&amp;GeoJSON…</source>
+        <translation>GeoJSON(&amp;G)…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoJSON features</source>
+        <translation>將邊界、頭地、迴路、轉彎與路徑存為 GeoJSON 圖徵</translation>
+    </message>
+    <message>
+        <source>GeoJSON files (*.geojson)</source>
+        <translation>GeoJSON 檔案 (*.geojson)</translation>
+    </message>
+    <message>
+        <source>S&amp;hapefiles…</source>
+        <translation>Shapefile(&amp;H)…</translation>
+    </message>
+    <message>
+        <source>Save one Shapefile per layer: boundary, headland, passes, turns, path</source>
+        <translation>每個圖層存為一個 Shapefile：邊界、頭地、迴路、轉彎、路徑</translation>
+    </message>
+    <message>
+        <source>Shapefiles (*.shp)</source>
+        <translation>Shapefile 檔案 (*.shp)</translation>
+    </message>
+    <message>
+        <source>Geo&amp;Package…</source>
+        <translation>GeoPackage(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Save the boundary, headland, passes, turns and path as GeoPackage tables</source>
+        <translation>將邊界、頭地、迴路、轉彎與路徑存為 GeoPackage 資料表</translation>
+    </message>
+    <message>
+        <source>GeoPackage files (*.gpkg)</source>
+        <translation>GeoPackage 檔案 (*.gpkg)</translation>
+    </message>
+    <message>
+        <source>&amp;Print…</source>
+        <translation>列印(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Print the report, after a preview of its pages</source>
+        <translation>先預覽報表的頁面，再列印報表</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to print yet.</source>
+        <translation>目前的專案尚無可列印的規劃。</translation>
+    </message>
+    <message>
+        <source>Place the Field on Earth</source>
+        <translation>指定田區的地理位置</translation>
+    </message>
+    <message>
+        <source>This field was drawn in local metres. KML and ISOXML need longitude and latitude: give the place of the field&apos;s origin (0, 0), in WGS 84 degrees.</source>
+        <translation>此田區是以局部公尺座標繪製的。KML 與 ISOXML 需要經度與緯度：請以 WGS 84 度數指定田區原點 (0, 0) 的位置。</translation>
+    </message>
+    <message>
+        <source>&amp;Longitude (east +):</source>
+        <translation>經度（東為正）(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>L&amp;atitude (north +):</source>
+        <translation>緯度（北為正）(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>There is no plan of the current project to export yet.</source>
+        <translation>目前的專案尚無可匯出的規劃。</translation>
+    </message>
+    <message>
+        <source>the folder does not exist or cannot be written to</source>
+        <translation>資料夾不存在或無法寫入</translation>
+    </message>
+    <message>
+        <source>Customer</source>
+        <translation>客戶</translation>
+    </message>
+    <message>
+        <source>Farm</source>
+        <translation>農場</translation>
+    </message>
+    <message>
+        <source>Writing “%1”…</source>
+        <translation>正在寫入「%1」…</translation>
+    </message>
+    <message>
+        <source>Exporting</source>
+        <translation>匯出中</translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldEditing</name>
     <message>
         <source>Click to place the field&apos;s corners; Enter, a double click or a click on the first corner closes the field; Esc removes the last corner.</source>
@@ -1497,6 +2284,79 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     </message>
 </context>
 <context>
+    <name>furrow::FieldImportDialog</name>
+    <message>
+        <source> m</source>
+        <translation> 公尺</translation>
+    </message>
+    <message>
+        <source>&amp;Polygons in the file:</source>
+        <translation>檔案中的多邊形(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Import Field</source>
+        <translation>匯入田區</translation>
+    </message>
+    <message>
+        <source>File: %1</source>
+        <translation>檔案：%1</translation>
+    </message>
+    <message>
+        <source>Import result</source>
+        <translation>匯入結果</translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation>匯入(&amp;I)</translation>
+    </message>
+    <message>
+        <source>&amp;Simplify the boundary within:</source>
+        <translation>簡化邊界的容許誤差(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>Plan the convex hull over dents &amp;up to:</source>
+        <translation>凹陷不超過此深度時規劃凸包(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>GPS records thousands of corners; corners closer than this to the line through their neighbours are dropped. 0 keeps every corner.</source>
+        <translation>GPS 會記錄數以千計的節點；與相鄰兩節點連線的距離小於此值的節點會被捨去。0 保留所有節點。</translation>
+    </message>
+    <message>
+        <source>A boundary whose dents are no deeper than this is planned as its convex hull; a deeper dent is refused.</source>
+        <translation>凹陷深度不超過此值的邊界會以其凸包規劃；更深的凹陷則會被拒絕。</translation>
+    </message>
+    <message>
+        <source>The field</source>
+        <translation>此田區</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>「%1」</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corners, %2.</source>
+        <translation>
+            <numerusform>%1：%n 個節點，%2。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing can be imported from this file:</source>
+        <translation>此檔案中沒有可匯入的內容：</translation>
+    </message>
+    <message>
+        <source>This feature cannot be imported:</source>
+        <translation>此圖徵無法匯入：</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>錯誤：%1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+</context>
+<context>
     <name>furrow::FieldView</name>
     <message>
         <source>Field view</source>
@@ -1518,6 +2378,33 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
 </context>
 <context>
+    <name>furrow::GisFeatureModel</name>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>Layer</source>
+        <translation>圖層</translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation>圖徵</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名稱</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>節點數</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>面積</translation>
+    </message>
+</context>
+<context>
     <name>furrow::Language</name>
     <message>
         <source>System language</source>
@@ -1526,10 +2413,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
 </context>
 <context>
     <name>furrow::MainWindow</name>
-    <message>
-        <source>Projects and fields (*.furrow *.csv *.geojson *.json);;Furrow projects (*.furrow);;Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation>專案與田區 (*.furrow *.csv *.geojson *.json);;Furrow 專案 (*.furrow);;田區 (*.csv *.geojson *.json);;所有檔案 (*)</translation>
-    </message>
     <message>
         <source>&amp;Open…</source>
         <translation>開啟(&amp;O)…</translation>
@@ -1881,10 +2764,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>匯入田區</translation>
     </message>
     <message>
-        <source>Fields (*.csv *.geojson *.json);;All files (*)</source>
-        <translation>田區 (*.csv *.geojson *.json);;所有檔案 (*)</translation>
-    </message>
-    <message>
         <source>Import field “%1”</source>
         <translation>匯入田區「%1」</translation>
     </message>
@@ -1929,48 +2808,12 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <translation>顯示讓曳引機沿路徑行駛的播放列</translation>
     </message>
     <message>
-        <source>View as &amp;PNG…</source>
-        <translation>檢視畫面存為 PNG(&amp;P)…</translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a picture</source>
-        <translation>將目前顯示的田區與路徑存為圖片</translation>
-    </message>
-    <message>
-        <source>View as &amp;SVG…</source>
-        <translation>檢視畫面存為 SVG(&amp;S)…</translation>
-    </message>
-    <message>
-        <source>Save the field and its path as shown, as a vector drawing</source>
-        <translation>將目前顯示的田區與路徑存為向量圖</translation>
-    </message>
-    <message>
-        <source>Export View as SVG</source>
-        <translation>將檢視畫面匯出為 SVG</translation>
-    </message>
-    <message>
-        <source>Export View as PNG</source>
-        <translation>將檢視畫面匯出為 PNG</translation>
-    </message>
-    <message>
-        <source>SVG drawings (*.svg)</source>
-        <translation>SVG 向量圖 (*.svg)</translation>
-    </message>
-    <message>
-        <source>PNG pictures (*.png)</source>
-        <translation>PNG 圖片 (*.png)</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>已匯出 %1</translation>
     </message>
     <message>
         <source>Cannot Export</source>
         <translation>無法匯出</translation>
-    </message>
-    <message>
-        <source>The view could not be written to “%1”. Check that the folder exists and can be written to.</source>
-        <translation>無法將檢視畫面寫入「%1」。請確認資料夾存在且可以寫入。</translation>
     </message>
     <message>
         <source>Plan Fi&amp;gures</source>
@@ -1987,34 +2830,6 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>The least headland in which every turn fits, as the planner found it</source>
         <translation>規劃程式找到的、每個轉彎都容納得下的最窄頭地</translation>
-    </message>
-    <message>
-        <source>Plan &amp;Figures as CSV…</source>
-        <translation>規劃數據存為 CSV(&amp;F)…</translation>
-    </message>
-    <message>
-        <source>Save the plan&apos;s figures as one CSV row, for a spreadsheet</source>
-        <translation>將規劃數據存為一列 CSV，供試算表使用</translation>
-    </message>
-    <message>
-        <source>P&amp;asses and Turns as CSV…</source>
-        <translation>迴路與轉彎存為 CSV(&amp;A)…</translation>
-    </message>
-    <message>
-        <source>Save one row per pass: its length, and at each end α and the turn</source>
-        <translation>每條迴路存為一列：長度，以及兩端的 α 與轉彎</translation>
-    </message>
-    <message>
-        <source>Export as CSV</source>
-        <translation>匯出為 CSV</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV 檔案 (*.csv)</translation>
-    </message>
-    <message>
-        <source>There is no plan of the current project to export yet.</source>
-        <translation>目前的專案尚無可匯出的規劃。</translation>
     </message>
     <message>
         <source>The report could not be written to “%1”:</source>
@@ -2043,6 +2858,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Restored the unsaved changes of “%1”.</source>
         <translation>已還原「%1」未儲存的變更。</translation>
+    </message>
+    <message>
+        <source>Projects and fields (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;Furrow projects (*.furrow);;%1;;All files (*)</source>
+        <translation>專案與田區 (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;Furrow 專案 (*.furrow);;%1;;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Fields (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)</source>
+        <translation>田區 (*.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml)</translation>
+    </message>
+    <message>
+        <source>;;All files (*)</source>
+        <translation>;;所有檔案 (*)</translation>
     </message>
 </context>
 <context>
