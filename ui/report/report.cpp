@@ -199,14 +199,47 @@ struct ReportPainter::Layout {
         y += h + kCellPadding;
     }
 
-    std::vector<double> columnWidths(const Table &table) const
+    /// Each column as wide as its widest cell on one line, the room left shared by the
+    /// weights; when the content is wider than the page, the text (left-aligned) columns give
+    /// way and wrap, so numbers with their units never break (Chinese units are wide).
+    std::vector<double> columnWidths(const Table &table, const QFont &font, const QFont &bold) const
     {
-        double sum = 0.0;
-        for (const double w : table.weights)
-            sum += w;
-        std::vector<double> widths;
-        for (const double w : table.weights)
-            widths.push_back(body.width() * w / sum);
+        const std::size_t count = table.weights.size();
+        std::vector<double> needed(count, 0.0);
+        const QFontMetricsF metrics(font, device);
+        const QFontMetricsF boldMetrics(bold, device);
+        for (const QStringList &row : table.rows)
+            for (std::size_t c = 0; c < count && c < std::size_t(row.size()); ++c)
+                needed[c] = std::max(needed[c], metrics.horizontalAdvance(row[int(c)]) + 2 * kCellPadding + 1.0);
+        for (const std::vector<Cell> &row : table.header) {
+            std::size_t column = 0;
+            for (const Cell &cell : row) {
+                if (cell.span == 1 && column < count)
+                    needed[column] = std::max(needed[column], boldMetrics.horizontalAdvance(cell.text) + 2 * kCellPadding + 1.0);
+                column += std::size_t(cell.span);
+            }
+        }
+        double weightSum = 0.0, neededSum = 0.0;
+        for (std::size_t c = 0; c < count; ++c) {
+            weightSum += table.weights[c];
+            neededSum += needed[c];
+        }
+        std::vector<double> widths(count);
+        if (neededSum <= body.width()) {
+            for (std::size_t c = 0; c < count; ++c)
+                widths[c] = needed[c] + (body.width() - neededSum) * table.weights[c] / weightSum;
+            return widths;
+        }
+        const auto isText = [&](std::size_t c) { return c < table.alignments.size() && (table.alignments[c] & Qt::AlignLeft); };
+        double fixed = 0.0, text = 0.0;
+        for (std::size_t c = 0; c < count; ++c)
+            (isText(c) ? text : fixed) += needed[c];
+        const double room = body.width() - fixed;
+        // The text columns keep at least a third of their need; else everything shrinks.
+        const bool textGivesWay = text > 0.0 && room >= text / 3.0;
+        for (std::size_t c = 0; c < count; ++c)
+            widths[c] = textGivesWay ? (isText(c) ? needed[c] * room / text : needed[c])
+                                     : needed[c] * body.width() / neededSum;
         return widths;
     }
 
@@ -257,7 +290,7 @@ struct ReportPainter::Layout {
     {
         const QFont font = reportFont(kTableFontPoints);
         const QFont bold = reportFont(kTableFontPoints, true);
-        const std::vector<double> widths = columnWidths(table);
+        const std::vector<double> widths = columnWidths(table, font, bold);
         std::vector<double> headerHeights;
         double headerHeight = 0.0;
         for (const std::vector<Cell> &row : table.header) {
