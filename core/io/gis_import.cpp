@@ -24,6 +24,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <utility>
 
 namespace furrow {
@@ -274,34 +275,58 @@ struct OpenedFile {
     std::optional<Problem> problem;
 };
 
-OpenedFile openVectorFile(const std::string &path)
+// Why a file cannot be opened before GDAL gets to it, if it cannot. GDAL's virtual file
+// systems (/vsimem/, /vsizip/, ...) are not on the disk: GDAL alone knows whether such a
+// file is there.
+std::optional<Problem> unopenable(const std::string &path)
 {
-    OpenedFile opened;
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
     Problem unreadable {ProblemCode::FileUnreadable};
     unreadable.file = path;
+    if (path.starts_with("/vsi")) {
+        VSIStatBufL status;
+        if (VSIStatExL(path.c_str(), &status, VSI_STAT_EXISTS_FLAG | VSI_STAT_NATURE_FLAG) != 0) {
+            unreadable.detail = std::make_error_code(std::errc::no_such_file_or_directory).message();
+            return unreadable;
+        }
+        if (VSI_ISDIR(status.st_mode)) {
+            unreadable.detail = std::make_error_code(std::errc::is_a_directory).message();
+            return unreadable;
+        }
+        return std::nullopt;
+    }
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) {
         unreadable.detail = std::make_error_code(std::errc::no_such_file_or_directory).message();
-        opened.problem = unreadable;
-        return opened;
+        return unreadable;
     }
     // GDAL would read a folder as a set of Shapefiles; Furrow opens files.
     if (std::filesystem::is_directory(status)) {
         unreadable.detail = std::make_error_code(std::errc::is_a_directory).message();
-        opened.problem = unreadable;
-        return opened;
+        return unreadable;
     }
     if (std::FILE *file = std::fopen(path.c_str(), "rb")) {
         std::fclose(file);
-    } else {
-        unreadable.detail = std::strerror(errno);
-        opened.problem = unreadable;
-        return opened;
+        return std::nullopt;
     }
+    unreadable.detail = std::strerror(errno);
+    return unreadable;
+}
+
+OpenedFile openVectorFile(const std::string &path)
+{
+    OpenedFile opened;
     gdal::ensureRegistered();
+    opened.problem = unopenable(path);
+    if (opened.problem)
+        return opened;
+    // Only the drivers of the formats Furrow reads: GDAL picks a driver by the content, and
+    // one of its ~80 others could take the file (a GML holding <JCSDataFile went to the
+    // OpenJUMP driver, which leaks its XML parser: found by fuzz_gis_import).
+    static const char *const kAllowedDrivers[] = {"ESRI Shapefile", "GPKG", "KML", "LIBKML", "GML", "GeoJSON",
+                                                  nullptr};
     gdal::ErrorCapture capture;
-    opened.dataset.reset(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    opened.dataset.reset(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, kAllowedDrivers));
     if (!opened.dataset) {
         Problem p {ProblemCode::GisUnreadable};
         p.file = path;
@@ -309,6 +334,38 @@ OpenedFile openVectorFile(const std::string &path)
         opened.problem = p;
     }
     return opened;
+}
+
+// The CRSs that PROJ could not take to WGS 84, with its reason. PROJ may take most of a
+// second to give up (a datum that carries WGS 84's EPSG code over another ellipsoid or prime
+// meridian recurses to its depth limit; found by fuzz_gis_import): such a CRS is tried once
+// per process, not at every listing and import of its file.
+class UntransformableCrss {
+public:
+    std::optional<std::string> failure(const std::string &wkt)
+    {
+        const std::lock_guard lock(mutex_);
+        const auto found = failures_.find(wkt);
+        return found != failures_.end() ? std::optional(found->second) : std::nullopt;
+    }
+    void remember(const std::string &wkt, const std::string &failure)
+    {
+        const std::lock_guard lock(mutex_);
+        if (failures_.size() == kMostRemembered)
+            failures_.clear(); // a bound, not a policy: such files are rare
+        failures_.emplace(wkt, failure);
+    }
+
+private:
+    static constexpr std::size_t kMostRemembered = 64; // [CRSs]
+    std::mutex mutex_;
+    std::map<std::string, std::string> failures_;
+};
+
+UntransformableCrss &untransformableCrss()
+{
+    static UntransformableCrss crss;
+    return crss;
 }
 
 // Takes a layer's coordinates to WGS 84 longitude/latitude.
@@ -325,9 +382,21 @@ public:
         crsName_ = name != nullptr ? name : "";
         target_ = gdal::wgs84LongitudeLatitude();
         gdal::ErrorCapture capture;
+        std::string wkt; // empty when it cannot be written: then it is not remembered
+        char *text = nullptr;
+        if (source_->exportToWkt(&text) == OGRERR_NONE && text != nullptr)
+            wkt = text;
+        CPLFree(text);
+        if (std::optional<std::string> known = wkt.empty() ? std::nullopt : untransformableCrss().failure(wkt)) {
+            failure_ = *known;
+            return;
+        }
         transformation_.reset(OGRCreateCoordinateTransformation(source_.get(), &target_));
-        if (!transformation_)
+        if (!transformation_) {
             failure_ = capture.lastErrorOr("no transformation to WGS 84");
+            if (!wkt.empty())
+                untransformableCrss().remember(wkt, failure_);
+        }
     }
 
     bool hasReference() const { return source_ != nullptr; }

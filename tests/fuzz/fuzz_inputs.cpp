@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fuzz_inputs.h"
+#include "fuzz_loaded.h"
 
 #include "io/field_import.h"
 #include "io/project_file.h"
@@ -21,17 +22,6 @@ constexpr const char *kFileName = "fuzz-input";
 std::string_view asText(const std::uint8_t *data, std::size_t size)
 {
     return {reinterpret_cast<const char *>(data), size};
-}
-
-/// Loaded's promise: a value comes with warnings at most, no value comes with an error.
-template <typename T>
-std::string checkLoaded(const Loaded<T> &loaded)
-{
-    if (loaded.ok() && hasErrors(loaded.problems))
-        return "a value was returned together with an error";
-    if (!loaded.ok() && !hasErrors(loaded.problems))
-        return "no value was returned and no error says why";
-    return {};
 }
 
 /// Reads the fuzz input as a stream of bounded numbers; past its end every read gives the

@@ -19,5 +19,11 @@ std::string checkGeoJsonInput(const std::uint8_t *data, std::size_t size);
 /// Decodes a field, a machine, settings and options from the bytes, validates them as the
 /// application does, and plans only what is valid.
 std::string checkPlannerInput(const std::uint8_t *data, std::size_t size);
+/// The bytes as a TASKDATA.XML: its partfields listed, and each (the first few) read.
+std::string checkIsoxmlInput(const std::uint8_t *data, std::size_t size);
+/// The first byte picks a GIS format (kGisFormats in fuzz_exchange_inputs.cpp), the rest is
+/// the file, in GDAL's memory file system: listed, imported without a choice, and each listed
+/// polygon (the first few) imported by its layer and position.
+std::string checkGisImportInput(const std::uint8_t *data, std::size_t size);
 
 } // namespace furrow::fuzz

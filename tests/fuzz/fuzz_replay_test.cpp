@@ -27,6 +27,8 @@ const Target kTargets[] = {
     {"fuzz_csv", furrow::fuzz::checkCsvInput},
     {"fuzz_geojson", furrow::fuzz::checkGeoJsonInput},
     {"fuzz_planner", furrow::fuzz::checkPlannerInput},
+    {"fuzz_isoxml", furrow::fuzz::checkIsoxmlInput},
+    {"fuzz_gis_import", furrow::fuzz::checkGisImportInput},
 };
 
 // The seed corpus must not shrink to nothing unnoticed (a replay of no files cannot fail).

@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<ISO11783_TaskData VersionMajor="4" VersionMinor="3" ManagementSoftwareManufacturer="AgroOffice"
+                   ManagementSoftwareVersion="12.4.1" DataTransferOrigin="1">
+  <PFD A="PFD1" C="Swapped" D="20000">
+    <PLN A="1">
+      <LSG A="1">
+        <PNT A="2" C="42.150" D="24.750"/>
+        <PNT A="2" C="142.150" D="24.752"/>
+        <PNT A="2" C="42.151" D="24.752"/>
+      </LSG>
+    </PLN>
+  </PFD>
+</ISO11783_TaskData>
