@@ -23,6 +23,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <tuple>
 
 namespace furrow {
@@ -527,6 +528,19 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
     return plan;
 }
 
+// What the bounds of one direction search learn at one headland and use at the next wider
+// one (the automatic headland re-runs the search for each): the loops of each direction,
+// which are the narrower headland's plus one more, and the pass ends where no turn fitted.
+struct DirectionMemo {
+    struct DirectionLoops {
+        std::vector<LoopPolygon> loops; ///< at the offsets computed so far, outermost first
+        bool ended {false};            ///< the next offset left nothing: loopPolygons stops here
+    };
+    std::map<double, DirectionLoops> loops; ///< by direction [rad], pass frame
+    /// Pass ends where no turn fitted: the order index from the first pass, from the last.
+    std::vector<std::pair<std::size_t, std::size_t>> stuck;
+};
+
 // A lower bound of what the direction search minimises, a quick plan's total time, at a
 // direction, without building the path: the passes' work and the turn at each pass end as
 // the plan chooses them (choosePassEnd, which weighs the turns' fit), the loops' own time
@@ -534,8 +548,9 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
 // every move between them at no less than the straight line at the highest speed.
 class TimeBound {
 public:
-    TimeBound(const Machine &machine, const PlanSettings &settings, const Prepared &prepared, double headland)
-        : ctx_(machine, settings), prepared_(prepared)
+    TimeBound(const Machine &machine, const PlanSettings &settings, const Prepared &prepared, double headland,
+              DirectionMemo *memo = nullptr)
+        : ctx_(machine, settings), prepared_(prepared), memo_(memo)
     {
         configure(ctx_, headland, PlanOptions {false, false});
         fastest_ = std::max({machine.forwardSpeed, machine.effectiveCurveSpeed(), machine.effectiveStraightSpeed(),
@@ -550,10 +565,12 @@ public:
         const bool returnMethod = ctx.settings.method == Method::Return;
         if (!returnMethod && ctx.headland <= 0.0)
             return 0.0; // no passes; the search does not need a bound there
+        // Each direction meets its own turns (the headland's angles, casting's spacings): one
+        // cache over every direction grows large and slow, so each starts afresh, as a plan does.
+        ctx.cache = TurnCache(ctx.machine);
+        ctx.circles.clear();
         ctx.field = rotated(prepared_.frame.normalised, -direction);
-        const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
-        const std::vector<LoopPolygon> loops
-            = loopPolygons(ctx.field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
+        const std::span<const LoopPolygon> loops = loopsAt(direction);
         if (loops.empty())
             return kInfinity;
         const ConvexPolygon central = offsetInward(ctx.field, ctx.headland);
@@ -567,6 +584,8 @@ public:
 
         double total = 0.0;
         if (returnMethod) {
+            if (surelyStuck(lines, central))
+                return kInfinity;
             Vec2 end(0, 0);
             const double passes = lines.empty() ? 0.0 : passTime(lines, central, 1.0, end);
             int source = -1; // no passes: the headland as computed
@@ -782,7 +801,7 @@ private:
     {
         Context &ctx = ctx_;
         const auto [order, zoneOfOrder] = passOrder(ctx, lines, central);
-        double work = 0.0, turns = 0.0, x = 0.0;
+        double work = 0.0, turns = 0.0, x = 0.0, moves = 0.0;
         auto workTo = [&](double to) {
             work += std::max(0.0, (to - x) * dir);
             x = to;
@@ -791,8 +810,12 @@ private:
         const double connector = kPi * ctx.R / ctx.machine.effectiveCurveSpeed();
         for (std::size_t k = 0; k < order.size(); ++k) {
             const PassLine &a = lines[std::size_t(order[k])];
-            if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1])
+            if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1]) {
                 x = (dir > 0 ? a.workLo : a.workHi) + dir * ctx.trail;
+                // The move from the last zone's end: no shorter than the straight line.
+                if (k > 0)
+                    moves += (Vec2(x, a.y) - end).norm() / fastest_;
+            }
             const bool turnNext = k + 1 < order.size() && zoneOfOrder[k + 1] == zoneOfOrder[k];
             if (!turnNext) {
                 workTo((dir > 0 ? a.workHi : a.workLo) + dir * ctx.trail);
@@ -807,28 +830,68 @@ private:
                 const double startB = (dir > 0 ? b.workHi : b.workLo) - dir * ctx.trail;
                 if ((endA - x) * dir >= 0.0) {
                     workTo(endA);
-                    turns += connector;
+                    // The move is no shorter than the straight line (casting's passes lie far apart).
+                    turns += std::max(connector, (Vec2(startB, b.y) - Vec2(endA, a.y)).norm() / fastest_);
                     x = startB;
                     dir = -dir;
                     continue;
                 }
             }
-            if (!choice.option)
+            if (!choice.option) {
+                noteStuck(k, order.size());
                 return std::numeric_limits<double>::infinity();
+            }
             workTo(choice.option->endA);
             turns += choice.option->turn->time;
             x = choice.option->startB;
             dir = -dir;
         }
-        return work / ctx.machine.forwardSpeed + turns;
+        return work / ctx.machine.forwardSpeed + turns + moves;
+    }
+
+    // Whether a pass end where no turn fitted at another direction or a narrower headland has
+    // none here either: then the plan surely fails, and the passes before it need no turn.
+    // Only where the walk's position on each pass does not depend on the turns chosen (no
+    // trailed turns, no plain moves instead of turns), so the check is the walk's own.
+    bool surelyStuck(const std::vector<PassLine> &lines, const ConvexPolygon &central)
+    {
+        Context &ctx = ctx_;
+        if (!memo_ || memo_->stuck.empty() || ctx.connectors || trailedTurns() || lines.size() < 2)
+            return false;
+        const auto [order, zoneOfOrder] = passOrder(ctx, lines, central);
+        const std::size_t n = order.size();
+        std::vector<char> wanted(n, 0);
+        for (const auto &[fromFirst, fromLast] : memo_->stuck) {
+            if (fromFirst < n)
+                wanted[fromFirst] = 1;
+            if (fromLast < n)
+                wanted[n - 1 - fromLast] = 1;
+        }
+        // The walk of passTime, each turn leaving the path where rule 5 aligns the passes.
+        double dir = 1.0, x = 0.0;
+        for (std::size_t k = 0; k < n; ++k, dir = -dir) {
+            const PassLine &a = lines[std::size_t(order[k])];
+            if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1])
+                x = (dir > 0 ? a.workLo : a.workHi) + dir * ctx.trail;
+            if (k + 1 == n || zoneOfOrder[k + 1] != zoneOfOrder[k])
+                continue;
+            const PassLine &b = lines[std::size_t(order[k + 1])];
+            if (wanted[k] && !choosePassEnd(ctx, a, b, dir, x).option)
+                return true;
+            const double aligned = dir > 0 ? std::max({a.workHi, b.workHi, x - ctx.trail})
+                                           : std::min({a.workLo, b.workLo, x + ctx.trail});
+            x = aligned - dir * ctx.trail;
+        }
+        return false;
     }
 
     // The loops' time: the return headland from that source corner (-1: as computed), or
     // the continuous method's band. Computed once, in the first direction that needs it.
-    const std::optional<Loops> &loopsFrom(int source, double direction, std::vector<LoopPolygon> loops)
+    const std::optional<Loops> &loopsFrom(int source, double direction, std::span<const LoopPolygon> computed)
     {
         if (auto it = loops_.find(source); it != loops_.end())
             return it->second;
+        std::vector<LoopPolygon> loops(computed.begin(), computed.end());
         std::optional<Loops> out;
         Context &ctx = ctx_;
         const bool returnMethod = ctx.settings.method == Method::Return;
@@ -850,17 +913,60 @@ private:
         return loops_.emplace(source, out).first->second;
     }
 
+    // The loops of the direction, as loopPolygons gives them: from the memo where a narrower
+    // headland computed them (the offsets are the same numbers, one more per step).
+    std::span<const LoopPolygon> loopsAt(double direction)
+    {
+        Context &ctx = ctx_;
+        const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
+        const std::vector<double> offsets = bandOffsets(ctx.headland, ctx.w, ctx.s);
+        if (!memo_) {
+            scratchLoops_ = loopPolygons(ctx.field, offsets, kShortestLoopEdge * ctx.R, bulge);
+            return scratchLoops_;
+        }
+        DirectionMemo::DirectionLoops &known = memo_->loops[direction];
+        while (!known.ended && known.loops.size() < offsets.size()) {
+            const std::vector<LoopPolygon> next = loopPolygons(
+                ctx.field, {offsets[known.loops.size()]}, kShortestLoopEdge * ctx.R, bulge);
+            if (next.empty())
+                known.ended = true;
+            else
+                known.loops.push_back(next.front());
+        }
+        return std::span<const LoopPolygon>(known.loops).first(std::min(known.loops.size(), offsets.size()));
+    }
+
+    void noteStuck(std::size_t k, std::size_t count)
+    {
+        constexpr std::size_t kKeptStuck = 8; // the most recent; each costs one turn choice per bound
+        if (!memo_)
+            return;
+        const std::pair<std::size_t, std::size_t> at {k, count - 1 - k};
+        auto &stuck = memo_->stuck;
+        if (std::find(stuck.begin(), stuck.end(), at) != stuck.end())
+            return;
+        stuck.insert(stuck.begin(), at);
+        if (stuck.size() > kKeptStuck)
+            stuck.pop_back();
+    }
+
+    // Whether the pass ends may take a trailed turn (built at the headland's angle, not where
+    // rule 5 aligns the passes).
+    bool trailedTurns() const
+    {
+        const ReturnTurns restriction = ctx_.settings.returnTurns;
+        return ctx_.trailed || restriction == ReturnTurns::OblongPear || restriction == ReturnTurns::ShortenedPear
+            || restriction == ReturnTurns::Eight;
+    }
+
     void setUpQuick()
     {
         quickSetUp_ = true;
         Context &ctx = ctx_;
-        const ReturnTurns restriction = ctx.settings.returnTurns;
-        const bool trailedTurns = ctx.trailed || restriction == ReturnTurns::OblongPear
-            || restriction == ReturnTurns::ShortenedPear || restriction == ReturnTurns::Eight;
         const std::vector<ZoneMethod> &zones = ctx.settings.zones;
         const bool inOrder = zones.empty() || (zones.size() == 1 && zones.front() == ZoneMethod::Sequencing);
         const bool returnMethod = ctx.settings.method == Method::Return;
-        quickHolds_ = !trailedTurns && inOrder && (returnMethod || ctx.headland > 0.0);
+        quickHolds_ = !trailedTurns() && inOrder && (returnMethod || ctx.headland > 0.0);
         if (!quickHolds_)
             return;
         ctx.field = prepared_.frame.normalised;
@@ -896,6 +1002,8 @@ private:
 
     Context ctx_;
     const Prepared &prepared_;
+    DirectionMemo *memo_ {nullptr};
+    std::vector<LoopPolygon> scratchLoops_; ///< the loops of the last direction, without a memo
     double fastest_ {1.0}; // [m/s]
     std::map<int, std::optional<Loops>> loops_;
     // The quick bound's: the direction's only effect on the loops is their rotation.
@@ -956,6 +1064,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         : prepared.guidingDirection;
 
     Problems lastProblems;
+    DirectionMemo memo;
     for (double headland : headlands) {
         std::optional<Plan> best;
         auto consider = [&](double direction, const PlanOptions &opts) {
@@ -978,7 +1087,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             // The continuous method without a band has no passes: its loops and core are the
             // same in every direction.
             const bool noPasses = !returnMethod && headland <= 0.0;
-            TimeBound bound(machine, settings, prepared, headland);
+            TimeBound bound(machine, settings, prepared, headland, &memo);
             DirectionCosts costs;
             costs.bound = [&](double direction) { return bound.at(direction); };
             if (bound.quickHolds())

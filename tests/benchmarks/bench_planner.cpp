@@ -106,6 +106,54 @@ void BM_PentagonAutoDirectionExhaustive(benchmark::State &state)
 }
 BENCHMARK(BM_PentagonAutoDirectionExhaustive)->Unit(benchmark::kMillisecond);
 
+// --direction auto on the pentagon scaled to 1 000 ha, return method: with the 12 m headland
+// (arg 0), with it and two zones, casting then sequencing (arg 1: the bound must count the
+// moves between far passes), and with the automatic headland and a gathering zone (arg 2: the
+// headland grows until the turns between far passes fit, a search per headland). Counters as
+// BM_PentagonAutoDirection's, plans_worth against one plan in the guiding direction.
+void BM_LargeAutoDirection(benchmark::State &state)
+{
+    using Clock = std::chrono::steady_clock;
+    constexpr double kHectares = 1000.0;
+    const Machine m = bench::pentagonMachine();
+    const Field field = pentagon(std::sqrt(kHectares / 99.3));
+    PlanSettings settings = bench::pentagonSettings(DrivingDirection::Mode::Auto);
+    if (state.range(0) == 1)
+        settings.zones = {ZoneMethod::Casting, ZoneMethod::Sequencing};
+    if (state.range(0) == 2) {
+        settings.headlandWidth.reset();
+        settings.zones = {ZoneMethod::Gathering};
+    }
+    PlanSettings guiding = settings;
+    guiding.direction.mode = DrivingDirection::Mode::GuidingEdge;
+    planning::DirectionSearchStats stats;
+    double searchSeconds = 0.0, planSeconds = 0.0;
+    for (auto _ : state) {
+        stats = {};
+        PlanOptions options {false};
+        options.directionStats = &stats;
+        const auto start = Clock::now();
+        auto plan = planField(field, m, settings, options);
+        const auto searched = Clock::now();
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        benchmark::DoNotOptimize(plan);
+        state.PauseTiming();
+        const auto one = Clock::now();
+        auto single = planField(field, m, guiding, PlanOptions {false});
+        planSeconds += std::chrono::duration<double>(Clock::now() - one).count();
+        benchmark::DoNotOptimize(single);
+        state.ResumeTiming();
+        searchSeconds += std::chrono::duration<double>(searched - start).count();
+    }
+    state.counters["full_plans"] = stats.fullPlans;
+    state.counters["bounds"] = stats.bounds;
+    state.counters["plans_worth"] = planSeconds > 0.0 ? searchSeconds / planSeconds : 0.0;
+}
+BENCHMARK(BM_LargeAutoDirection)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // Plan time against field size, 1 ha to 1 000 ha: the pentagon scaled.
 void BM_PlanBySize(benchmark::State &state)
 {

@@ -2,7 +2,9 @@
 // `--direction auto` (planning/direction_search): the branch-and-bound search finds a plan as
 // quick as the exhaustive search's (every direction planned) over random convex fields (fixed
 // seed, both methods, both policies, mounted and trailed), its lower bounds never exceed the
-// plan's total time, and on the issue's pentagon it builds at most 20 plans.
+// plan's total time, and on the issue's pentagon it builds at most 20 plans. On a large
+// field of the return method (zones whose passes lie far apart, an automatic headland that
+// grows until their turns fit) it still finds the exhaustive search's plan with few plans.
 #include "model/presets.h"
 #include "planning/direction_search.h"
 #include "planning/planner.h"
@@ -18,13 +20,16 @@ namespace {
 
 constexpr double kRelativeTolerance = 1e-9; // the same plan, its times added in another order
 constexpr int kMostPlans = 20;              // the issue's budget for the pentagon
+constexpr int kMostPlansLarge = 30;         // issue 10's budget for a large field
+constexpr double kLargeArea = 300.0;        // [ha] the large field: the pentagon scaled
+constexpr double kPentagonArea = 99.3;      // [ha]
 
-Field pentagon()
+Field pentagon(double scale = 1.0)
 {
     Field field;
     field.name = "pentagon";
     for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
-        field.boundary.push_back(p);
+        field.boundary.push_back(p * scale);
     return field;
 }
 
@@ -59,6 +64,8 @@ class TestDirectionSearch : public QObject {
 
 private slots:
     void pentagonWithinBudget();
+    void largeReturnFieldWithinBudget_data();
+    void largeReturnFieldWithinBudget();
     void sameAsExhaustive();
     void boundsBelowPlans();
 };
@@ -82,6 +89,49 @@ void TestDirectionSearch::pentagonWithinBudget()
     QVERIFY2(fast.fullPlans <= kMostPlans, QByteArray::number(fast.fullPlans).constData());
     QCOMPARE(fast.directions, every.directions);
     QCOMPARE(every.fullPlans, every.directions + 1); // the last one with its explanations
+}
+
+void TestDirectionSearch::largeReturnFieldWithinBudget_data()
+{
+    QTest::addColumn<bool>("automaticHeadland");
+    QTest::addColumn<QList<int>>("zones");
+    // Casting pairs the outermost passes first: plain moves join them across the field.
+    QTest::newRow("12 m headland, casting then sequencing")
+        << false << QList<int> {int(ZoneMethod::Casting), int(ZoneMethod::Sequencing)};
+    // Gathering turns between passes ever farther apart: the headland grows until they fit.
+    QTest::newRow("automatic headland, gathering") << true << QList<int> {int(ZoneMethod::Gathering)};
+}
+
+void TestDirectionSearch::largeReturnFieldWithinBudget()
+{
+    QFETCH(bool, automaticHeadland);
+    QFETCH(QList<int>, zones);
+    const Field field = pentagon(std::sqrt(kLargeArea / kPentagonArea));
+    const Machine machine = pentagonMachine();
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    if (automaticHeadland)
+        settings.headlandWidth.reset();
+    settings.zones.clear();
+    for (int zone : zones)
+        settings.zones.push_back(ZoneMethod(zone));
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    planning::DirectionSearchStats fast, every;
+    PlanOptions options {false, false};
+    options.directionStats = &fast;
+    const auto plan = planField(field, machine, settings, options);
+    options.exhaustiveDirectionSearch = true;
+    options.directionStats = &every;
+    const auto exhaustive = planField(field, machine, settings, options);
+    QVERIFY(plan.ok() && exhaustive.ok());
+    QCOMPARE(plan.value().statistics.totalTime, exhaustive.value().statistics.totalTime);
+    QCOMPARE(plan.value().direction, exhaustive.value().direction);
+    QCOMPARE(plan.value().headlandWidth, exhaustive.value().headlandWidth);
+    if (automaticHeadland) // not vacuous: the narrowest headlands were refused
+        QVERIFY(plan.value().headlandWidth > machine.implementWidth);
+    QVERIFY2(fast.fullPlans <= kMostPlansLarge, QByteArray::number(fast.fullPlans).constData());
+    QCOMPARE(fast.directions, every.directions);
 }
 
 void TestDirectionSearch::sameAsExhaustive()
