@@ -23,7 +23,7 @@ constexpr int kDefaultInputs = 1000;
 constexpr unsigned kDefaultSeed = 2018;
 constexpr double kSmallestArea = 0.1e4;  // [m2] 0.1 ha
 constexpr double kLargestArea = 10000e4; // [m2] 10 000 ha
-constexpr double kLargestAutoDirectionArea = 100e4; // [m2] 100 ha
+constexpr double kLargestAutoDirectionArea = 1000e4; // [m2] 1 000 ha
 
 int environmentNumber(const char *name, int fallback)
 {
