@@ -981,10 +981,6 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <source>Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.</source>
         <translation>Географска дължина %1 и ширина %2 не са място на Земята; очакват се градуси в WGS 84, първо дължината.</translation>
     </message>
-    <message>
-        <source>The polygon has holes; Furrow plans the outer boundary only, for now.</source>
-        <translation>Полигонът има дупки; засега Furrow планира само външната граница.</translation>
-    </message>
     <message numerus="yes">
         <source>The file holds %n polygons; the first one was taken as the field.</source>
         <translation>

@@ -786,10 +786,6 @@ written) or the CSV or a report cannot be written.
         <source>Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>The polygon has holes; Furrow plans the outer boundary only, for now.</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message numerus="yes">
         <source>The file holds %n polygons; the first one was taken as the field.</source>
         <translation>

@@ -939,10 +939,6 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <source>Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.</source>
         <translation>經度 %1、緯度 %2 不是地球上的位置；應為 WGS 84 度數，經度在前。</translation>
     </message>
-    <message>
-        <source>The polygon has holes; Furrow plans the outer boundary only, for now.</source>
-        <translation>多邊形含有孔洞；Furrow 目前只規劃外邊界。</translation>
-    </message>
     <message numerus="yes">
         <source>The file holds %n polygons; the first one was taken as the field.</source>
         <translation>

@@ -214,6 +214,13 @@ public:
                 wrongType(*coordinates, at, "an array of polygons");
                 return;
             }
+            if (coordinates->items().size() > 1) {
+                // Parts apart are fields apart: one plan cannot drive from one to the other.
+                Problem p = problemAt(ProblemCode::GeoJsonMultiPolygon, coordinates->items()[1], json::pointer(at, 1));
+                p.values = {double(coordinates->items().size())};
+                problems_.add(std::move(p));
+                return;
+            }
             for (std::size_t i = 0; i < coordinates->items().size(); ++i)
                 polygons.push_back(FoundPolygon {&coordinates->items()[i], json::pointer(at, i), name});
         } else {
@@ -235,8 +242,9 @@ public:
             return {};
         }
         if (rings.items().size() > 1) {
-            Problem p = problemAt(ProblemCode::GeoJsonHolesIgnored, rings.items()[1], json::pointer(polygon.path, 1));
-            p.severity = Severity::Warning;
+            // A hole is a pond or a building: planning over it is worse than not planning.
+            Problem p = problemAt(ProblemCode::GeoJsonHoles, rings.items()[1], json::pointer(polygon.path, 1));
+            p.values = {double(rings.items().size() - 1)};
             problems_.add(std::move(p));
         }
         const json::Value &ring = rings.items()[0];

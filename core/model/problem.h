@@ -46,7 +46,8 @@ enum class ProblemCode {
     CsvNoVertices,
     GeoJsonUnsupportedType,   ///< detail: the type found
     GeoJsonCoordinateOutOfRange, ///< values[0]: longitude, values[1]: latitude
-    GeoJsonHolesIgnored,      ///< warning: interior rings dropped
+    GeoJsonHoles,             ///< a polygon with interior rings: refused; values[0]: holes
+    GeoJsonMultiPolygon,      ///< a MultiPolygon of several parts: refused; values[0]: parts
     GeoJsonSeveralPolygons,   ///< warning: only the first polygon was taken; values[0]: count
     ProjectionFailed,         ///< detail: PROJ's reason
     JsonDuplicateKey,         ///< subject: the key that appears a second time

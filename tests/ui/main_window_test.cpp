@@ -276,19 +276,18 @@ void MainWindowTest::opensFieldFile()
 
 void MainWindowTest::warningsAreShownButFileOpens()
 {
-    // A 100 m square near 42.5 N 26.5 E with a hole: Furrow takes the outer ring and says so.
+    // A 100 m square near 42.5 N 26.5 E and a second field: Furrow takes the first and says so.
     QTemporaryDir dir;
-    const QString path = writeFile(dir, QStringLiteral("holed.geojson"), R"({
-  "type": "Polygon",
-  "coordinates": [
-    [[26.5, 42.5], [26.5012, 42.5], [26.5012, 42.5009], [26.5, 42.5009], [26.5, 42.5]],
-    [[26.5004, 42.5003], [26.5006, 42.5003], [26.5006, 42.5005], [26.5004, 42.5003]]
-  ]
-})");
+    const QString path = writeFile(dir, QStringLiteral("two.geojson"), R"({"type": "FeatureCollection", "features": [
+  {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates":
+    [[[26.5, 42.5], [26.5012, 42.5], [26.5012, 42.5009], [26.5, 42.5009], [26.5, 42.5]]]}},
+  {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates":
+    [[[26.6, 42.5], [26.6012, 42.5], [26.6012, 42.5009], [26.6, 42.5]]]}}
+]})");
     const Loaded<Project> expected = furrow::openFile(QFile::encodeName(path).toStdString());
     QVERIFY(expected.ok());
     QCOMPARE(expected.problems.size(), std::size_t(1));
-    QCOMPARE(expected.problems.front().code, ProblemCode::GeoJsonHolesIgnored);
+    QCOMPARE(expected.problems.front().code, ProblemCode::GeoJsonSeveralPolygons);
 
     MainWindow window;
     window.show();

@@ -179,8 +179,12 @@ QString ProblemText::message(const Problem &p)
         return tr("Longitude %1, latitude %2 is not a place on Earth; expected WGS 84 degrees, longitude first.")
             .arg(plain.toString(valueAt(p, 0), 'g', 10), plain.toString(valueAt(p, 1), 'g', 10));
     }
-    case ProblemCode::GeoJsonHolesIgnored:
-        return tr("The polygon has holes; Furrow plans the outer boundary only, for now.");
+    case ProblemCode::GeoJsonHoles:
+        return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
+                  int(valueAt(p, 0)));
+    case ProblemCode::GeoJsonMultiPolygon:
+        return tr("The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.",
+                  nullptr, int(valueAt(p, 0)));
     case ProblemCode::GeoJsonSeveralPolygons:
         return tr("The file holds %n polygons; the first one was taken as the field.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::ProjectionFailed:

@@ -166,8 +166,8 @@ void TestCliValidate::everyBadFixtureAtOnce()
             named = named || line.startsWith(file + ':');
         QVERIFY2(named, qPrintable(file));
     }
-    // Exactly the three warning-only files are OK.
-    QCOMPARE(run.out.size(), 3);
+    // Exactly the two warning-only files are OK (geojson-two-fields, furrow-comment-key).
+    QCOMPARE(run.out.size(), 2);
 }
 
 void TestCliValidate::hostileInputNeverCrashes_data()

@@ -81,7 +81,8 @@ void TestFileProblems::badFiles_data()
     row("geojson-no-polygon.geojson", C::GeoJsonNoPolygon, Severity::Error, 1, 1, "", -1, false, 1);
     row("geojson-line-string.geojson", C::GeoJsonUnsupportedType, Severity::Error, 2, 62, "/features/0/geometry/type", -1, false, 1);
     row("geojson-utm-metres.geojson", C::GeoJsonCoordinateOutOfRange, Severity::Error, 2, 3, "/coordinates/0/0", -1, false, 7);
-    row("geojson-hole.geojson", C::GeoJsonHolesIgnored, Severity::Warning, 19, 11, "/features/0/geometry/coordinates/1", -1, true, 1);
+    row("geojson-hole.geojson", C::GeoJsonHoles, Severity::Error, 19, 11, "/features/0/geometry/coordinates/1", -1, false, 1);
+    row("geojson-multipolygon.geojson", C::GeoJsonMultiPolygon, Severity::Error, 4, 5, "/coordinates/1", -1, false, 1);
     row("geojson-two-fields.geojson", C::GeoJsonSeveralPolygons, Severity::Warning, 25, 54, "/features/1/geometry/coordinates", -1, true, 1);
     row("geojson-binary.geojson", C::JsonSyntax, Severity::Error, 1, 1, "", -1, false, 1);
     row("furrow-newer-version.furrow", C::SchemaVersionUnsupported, Severity::Error, 2, 21, "/schema_version", -1, false, 1);
