@@ -24,9 +24,14 @@ namespace furrow::fuzz {
 namespace {
 
 constexpr const char *kFileName = "fuzz-input";
-// Each partfield or polygon found is read again on its own, the first few of them: enough to
-// reach the choice code, few enough to keep an input fast.
+// Partfields found are read again on their own, the first few of them: enough to reach the
+// choice code, few enough to keep an input fast.
 constexpr std::size_t kMostChoicesTried = 3;
+// Of a GIS file only the first polygon listed is imported again by its layer and position:
+// each import opens the file anew, and GDAL identifies an odd .prj's CRS in PROJ's database
+// at every open (0.4 s without sanitizers, found by fuzz_gis_import); list, import and one
+// chosen import are what the import dialog does.
+constexpr std::size_t kMostGisChoicesTried = 1;
 
 bool hasCode(const Problems &problems, ProblemCode code)
 {
@@ -210,7 +215,7 @@ std::string checkGisImportInput(const std::uint8_t *data, std::size_t size)
     std::size_t tried = 0;
     for (const GisLayer &layer : listing.value->layers) {
         for (const GisFeature &listed : layer.polygons) {
-            if (tried++ == kMostChoicesTried)
+            if (tried++ == kMostGisChoicesTried)
                 return {};
             GisChoice choice;
             choice.layer = listed.layer;
