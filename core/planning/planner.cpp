@@ -635,7 +635,7 @@ public:
         if (!quickSetUp_)
             setUpQuick();
         if (!quickHolds_)
-            return std::numeric_limits<double>::quiet_NaN();
+            return coarseHolds_ ? coarse(direction) : std::numeric_limits<double>::quiet_NaN();
         if (!std::isfinite(quickLoops_))
             return std::numeric_limits<double>::infinity();
         Context &ctx = ctx_;
@@ -771,11 +771,41 @@ public:
         return lines;
     }
 
+    // Whether quick() gives a bound (its own or the coarse one).
     bool quickHolds()
     {
         if (!quickSetUp_)
             setUpQuick();
-        return quickHolds_;
+        return quickHolds_ || coarseHolds_;
+    }
+
+    // Where the quick bound does not hold (zones, whose passes lie far apart) but the turns are
+    // mounted: each pass worked over its swath's extent at least (it starts before and ends
+    // beyond it, rule 5), and each pass end's turn or move no quicker than the straight line
+    // across to the next pass at the highest speed. The loops and moves count nothing.
+    double coarse(double direction)
+    {
+        constexpr double kCoarseRounding = 1e-6; // relative: below the bound, whose sums differ
+        Context &ctx = ctx_;
+        ctx.field = rotated(prepared_.frame.normalised, -direction);
+        const std::span<const LoopPolygon> loops = loopsAt(direction);
+        const ConvexPolygon central = offsetInward(ctx.field, ctx.headland);
+        if (loops.empty() || central.empty())
+            return 0.0;
+        ctx.central = central;
+        const std::vector<PassLine> lines = passLines(ctx, central, loops.back().polygon);
+        if (ctx.settings.method == Method::Return && surelyStuck(lines, central))
+            return std::numeric_limits<double>::infinity(); // as the bound: the plan fails
+        const auto [order, zoneOfOrder] = passOrder(ctx, lines, central);
+        double work = 0.0, across = 0.0;
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const PassLine &a = lines[std::size_t(order[k])];
+            work += std::max(0.0, a.coverHi - a.coverLo);
+            if (k + 1 < order.size() && zoneOfOrder[k + 1] == zoneOfOrder[k])
+                across += std::abs(lines[std::size_t(order[k + 1])].y - a.y);
+        }
+        const double total = work / ctx.machine.forwardSpeed + across / fastest_;
+        return total - kCoarseRounding * total;
     }
 
 private:
@@ -967,6 +997,7 @@ private:
         const bool inOrder = zones.empty() || (zones.size() == 1 && zones.front() == ZoneMethod::Sequencing);
         const bool returnMethod = ctx.settings.method == Method::Return;
         quickHolds_ = !trailedTurns() && inOrder && (returnMethod || ctx.headland > 0.0);
+        coarseHolds_ = !trailedTurns() && !inOrder && (returnMethod || ctx.headland > 0.0);
         if (!quickHolds_)
             return;
         ctx.field = prepared_.frame.normalised;
@@ -978,6 +1009,7 @@ private:
             return; // no plan in any direction: quickLoops_ stays infinite
         if (central0_.empty()) {
             quickHolds_ = false;
+            coarseHolds_ = true;
             return;
         }
         innermost0_ = loops.back().polygon;
@@ -1009,6 +1041,7 @@ private:
     // The quick bound's: the direction's only effect on the loops is their rotation.
     bool quickSetUp_ {false};
     bool quickHolds_ {false};
+    bool coarseHolds_ {false}; ///< quick() gives the coarse bound instead
     ConvexPolygon central0_;   ///< the central region, normalised frame
     ConvexPolygon innermost0_; ///< the innermost loop, normalised frame
     std::array<double, 2> quickestTurn_ {std::numeric_limits<double>::infinity(),

@@ -188,7 +188,7 @@ void TestDirectionSearch::boundsBelowPlans()
     constexpr unsigned kSeed = 1993;
     constexpr int kDirections = 36; // every 5 degrees
     std::mt19937 random(kSeed);
-    int checked = 0, quickChecked = 0;
+    int checked = 0, quickChecked = 0, zonedChecked = 0;
     auto check = [&](const Field &field, const Machine &machine, PlanSettings settings, const QByteArray &where) {
         settings.direction.mode = DrivingDirection::Mode::Angle;
         for (int d = 0; d < kDirections; ++d) {
@@ -229,9 +229,19 @@ void TestDirectionSearch::boundsBelowPlans()
                       "field " + QByteArray::number(i) + " method " + QByteArray::number(method)
                           + (fastest ? " fastest" : " paper"));
             }
+        if (machine.hitch == Hitch::Mounted) {
+            // Zones whose passes lie far apart: the quick bound's coarse form.
+            PlanSettings zoned = combination(2, false, machine);
+            zoned.headlandWidth = 2.0 * machine.implementWidth;
+            zoned.zones = {ZoneMethod::Casting, ZoneMethod::Gathering};
+            const int before = quickChecked;
+            check(field, machine, zoned, "field " + QByteArray::number(i) + " casting, gathering");
+            zonedChecked += quickChecked - before;
+        }
     }
     QVERIFY(checked >= 200);
     QVERIFY(quickChecked >= 100);
+    QVERIFY(zonedChecked >= 100);
 }
 
 QTEST_GUILESS_MAIN(TestDirectionSearch)
