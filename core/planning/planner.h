@@ -41,7 +41,9 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
 double planTimeLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction);
 
 /// The cheaper and looser lower bound the search orders its directions by first, where it
-/// holds (mounted turns, the passes in order across the field); NaN where it does not.
+/// holds: with mounted turns, for passes in order across the field, or for zones whose passes
+/// lie far apart the coarse bound (the swaths, the straight line across to each next pass at
+/// the highest speed, +infinity at a pass end known to have no turn); NaN with trailed turns.
 double planTimeQuickBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction);
 
 } // namespace furrow
