@@ -3,6 +3,7 @@
 // example's figures those of planning it directly in core, a broken input's row saying what
 // is wrong with exit 2, exit 0 when all are planned, the progress line reaching the total,
 // and a CSV that cannot be written naming the file with exit 2.
+#include "process_run.h"
 #include "csv_reader.h"
 #include "io/field_import.h"
 #include "io/plan_export.h"
@@ -20,22 +21,9 @@ const QString kCli = QStringLiteral(FURROW_CLI_PATH);
 const QString kExamples = QStringLiteral(FURROW_EXAMPLES_DIR);
 const QString kBroken = QStringLiteral(FURROW_FIXTURES_DIR "/bad/furrow-missing-radius.furrow");
 
-struct Run {
-    int exitCode {-1};
-    QByteArray out;
-    QByteArray err;
-};
+using Run = furrow::testing::ProcessRun;
 
-Run run(const QStringList &arguments)
-{
-    QProcess process;
-    process.setProgram(kCli);
-    process.setArguments(arguments);
-    process.start();
-    process.waitForFinished(120000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
-            process.readAllStandardError()};
-}
+Run run(const QStringList &arguments) { return furrow::testing::runProcess(kCli, arguments); }
 
 QStringList examples()
 {

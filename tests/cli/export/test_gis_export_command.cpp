@@ -3,6 +3,7 @@
 // one run and read back with OGR (one pass feature per pass of the plan, the boundary where
 // the reference point puts it), a field in local metres kept in its metres, and exit 2 for
 // KML without a reference and for a file that cannot be written, naming the file.
+#include "process_run.h"
 #include "io/gdal_support.h"
 #include "io/gis_export.h"
 #include "io/project_file.h"
@@ -29,22 +30,9 @@ constexpr double kMetresPerDegree = 111'320; // [m] on the ground, for differenc
 constexpr double kLongitude = 24.75;         // [deg] the reference point given
 constexpr double kLatitude = 42.14;          // [deg]
 
-struct Run {
-    int exitCode {-1};
-    QByteArray out;
-    QByteArray err;
-};
+using Run = furrow::testing::ProcessRun;
 
-Run run(const QStringList &arguments)
-{
-    QProcess process;
-    process.setProgram(kCli);
-    process.setArguments(arguments);
-    process.start();
-    process.waitForFinished(120000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
-            process.readAllStandardError()};
-}
+Run run(const QStringList &arguments) { return furrow::testing::runProcess(kCli, arguments); }
 
 std::string utf8(const QString &text) { return QFile::encodeName(text).toStdString(); }
 

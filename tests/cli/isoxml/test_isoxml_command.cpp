@@ -3,6 +3,7 @@
 // that validates against the ISO 11783-10 schema and reads back to the field; a field in
 // local metres without --reference, a bad --reference and a directory that cannot be written
 // exit 2 with the reason.
+#include "process_run.h"
 #include "io/isoxml.h"
 #include "io/project_file.h"
 #include "planning/planner.h"
@@ -22,22 +23,9 @@ const QString kTaskData = QStringLiteral(FURROW_FIXTURES_DIR "/isoxml/two-partfi
 const QString kSchema = QStringLiteral(FURROW_ISOXML_SCHEMA);
 const QString kXmllint = QStringLiteral(FURROW_XMLLINT);
 
-struct Run {
-    int exitCode {-1};
-    QByteArray out;
-    QByteArray err;
-};
+using Run = furrow::testing::ProcessRun;
 
-Run run(const QString &program, const QStringList &arguments)
-{
-    QProcess process;
-    process.setProgram(program);
-    process.setArguments(arguments);
-    process.start();
-    process.waitForFinished(120000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
-            process.readAllStandardError()};
-}
+Run run(const QString &program, const QStringList &arguments) { return furrow::testing::runProcess(program, arguments); }
 
 Run cli(const QStringList &arguments) { return run(kCli, QStringList {QStringLiteral("plan")} + arguments); }
 

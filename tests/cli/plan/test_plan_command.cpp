@@ -2,6 +2,7 @@
 // furrow-cli plan as a user runs it: the summary parses as JSON with every key, the path CSV
 // parses back and is dense enough, the report's CSVs parse back to the plan's figures, and bad
 // input (also an output file that cannot be written) exits 2 with a reason.
+#include "process_run.h"
 #include "csv_reader.h"
 #include "io/project_file.h"
 #include "planning/planner.h"
@@ -18,22 +19,9 @@ namespace {
 const QString kCli = QStringLiteral(FURROW_CLI_PATH);
 const QString kExample = QStringLiteral(FURROW_EXAMPLES_DIR "/shieh1993-hexagon.furrow");
 
-struct Run {
-    int exitCode {-1};
-    QByteArray out;
-    QByteArray err;
-};
+using Run = furrow::testing::ProcessRun;
 
-Run run(const QStringList &arguments)
-{
-    QProcess process;
-    process.setProgram(kCli);
-    process.setArguments(arguments);
-    process.start();
-    process.waitForFinished(120000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
-            process.readAllStandardError()};
-}
+Run run(const QStringList &arguments) { return furrow::testing::runProcess(kCli, arguments); }
 
 } // namespace
 

@@ -5,6 +5,7 @@
 // them, worded as the window words them, in English and in Bulgarian; the pages are not
 // blank and the map shows the path's colours; a file that cannot be written is named with
 // the reason and an existing file is left as it was. furrow-cli plan --report-pdf as well.
+#include "process_run.h"
 #include "benchmarks/pentagon.h"
 #include "io/pass_table.h"
 #include "planning/planner.h"
@@ -38,21 +39,12 @@ namespace {
 
 const QString kCli = QStringLiteral(FURROW_CLI_PATH);
 
-struct Run {
-    int exitCode {-1};
-    QByteArray out;
-    QByteArray err;
-};
+using Run = furrow::testing::ProcessRun;
 
-Run run(const QString &program, const QStringList &arguments, const QProcessEnvironment &environment =
-                                                                   QProcessEnvironment::systemEnvironment())
+Run run(const QString &program, const QStringList &arguments,
+        const QProcessEnvironment &environment = QProcessEnvironment::systemEnvironment())
 {
-    QProcess process;
-    process.setProcessEnvironment(environment);
-    process.start(program, arguments);
-    process.waitForFinished(120000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
-            process.readAllStandardError()};
+    return furrow::testing::runProcess(program, arguments, environment);
 }
 
 // A quarter-size pentagon (about 6 ha): enough passes for the table to run over pages.
