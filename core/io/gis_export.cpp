@@ -6,6 +6,7 @@
 #include "io/gdal_support.h"
 #include "io/json.h"
 #include "io/pass_table.h"
+#include "io/plan_export.h"
 #include "io/projection.h"
 #include "model/timing.h"
 #include "turns/turn.h"
@@ -260,14 +261,6 @@ Run runOf(const Plan &plan, const PathPiece &piece)
     return run;
 }
 
-std::vector<Vec2> counterClockwise(const Field &field)
-{
-    std::vector<Vec2> points = field.boundary;
-    if (field.orientation() == Orientation::Clockwise)
-        std::reverse(points.begin(), points.end());
-    return points;
-}
-
 // The plan's features in its local metres.
 std::vector<Feature> planFeatures(const Plan &plan)
 {
@@ -278,16 +271,11 @@ std::vector<Feature> planFeatures(const Plan &plan)
     boundary.set("area_m2", plan.field.area());
     features.push_back(std::move(boundary));
 
-    // The headland's inner edge is the central region the planner works with passes: the
-    // field moved inward by the headland (or band) width (planning/planner.cpp).
-    if (plan.headlandWidth > 0.0) {
-        const ConvexPolygon inner = offsetInward(makeConvexPolygon(counterClockwise(plan.field)), plan.headlandWidth);
-        if (!inner.empty()) {
-            Feature headland(Layer::Headland, inner.vertices, "style_headland", "headland");
-            headland.set("width_m", plan.headlandWidth);
-            headland.set("area_m2", inner.area());
-            features.push_back(std::move(headland));
-        }
+    if (const ConvexPolygon inner = headlandInnerEdge(plan); !inner.empty()) {
+        Feature headland(Layer::Headland, inner.vertices, "style_headland", "headland");
+        headland.set("width_m", plan.headlandWidth);
+        headland.set("area_m2", inner.area());
+        features.push_back(std::move(headland));
     }
 
     const double workingSpeed = speedOf(SpeedClass::Working, plan.machine); // [m/s]
@@ -648,10 +636,10 @@ Problems writeGisExport(GisFormat format, const std::string &path, const Plan &p
     // Where on the Earth: the field's own reference, or the point given for its (0,0).
     std::optional<GeoReference> reference = plan.field.geo;
     if (!reference && options.referencePoint) {
-        const Vec2 &at = *options.referencePoint;
-        reference = GeoReference {at.x(), at.y(), localPlaneDefinition(at.x(), at.y())};
-        if (Problems problems = checkGeoReference(*reference); !problems.empty())
-            return withFile(std::move(problems));
+        Expected<GeoReference, Problems> placed = geoReferenceAt(*options.referencePoint);
+        if (!placed.ok())
+            return withFile(placed.error());
+        reference = placed.value();
     }
     if (!reference && format == GisFormat::Kml)
         return withFile({fileProblem(ProblemCode::ExportNeedsGeoReference, path, "KML")});

@@ -4,6 +4,7 @@
 #include "geometry/convex_polygon.h"
 #include "io/file_access.h"
 #include "io/json.h"
+#include "io/plan_export.h"
 #include "io/projection.h"
 #include "io/reading.h"
 
@@ -99,31 +100,6 @@ void ring(pugi::xml_node polygon, const char *type, const std::vector<Vec2> &lon
         point(lsg, kPointOther, longitudeLatitude.front());
 }
 
-std::vector<Vec2> counterClockwise(const Field &field)
-{
-    std::vector<Vec2> points = field.boundary;
-    if (field.orientation() == Orientation::Clockwise)
-        std::reverse(points.begin(), points.end());
-    return points;
-}
-
-// The headland's inner edge: the field shrunk by the plan's headland (or band), the region
-// the planner works with passes (planner.cpp: central = offsetInward(field, headland)).
-std::vector<Vec2> headlandInnerEdge(const Plan &plan)
-{
-    if (plan.headlandWidth <= 0.0)
-        return {};
-    return offsetInward(makeConvexPolygon(counterClockwise(plan.field)), plan.headlandWidth).vertices;
-}
-
-double polygonArea(const std::vector<Vec2> &points)
-{
-    double twice = 0.0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-        twice += cross(points[i], points[(i + 1) % points.size()]);
-    return std::abs(0.5 * twice);
-}
-
 Expected<GeoReference, Problems> exportReference(const Field &field, const IsoxmlExportOptions &options)
 {
     if (field.geo)
@@ -133,13 +109,7 @@ Expected<GeoReference, Problems> exportReference(const Field &field, const Isoxm
         p.detail = "ISOXML";
         return Problems {p};
     }
-    GeoReference reference;
-    reference.originLongitude = options.referencePoint->x();
-    reference.originLatitude = options.referencePoint->y();
-    reference.projection = localPlaneDefinition(reference.originLongitude, reference.originLatitude);
-    if (Problems problems = checkGeoReference(reference); !problems.empty())
-        return problems;
-    return reference;
+    return geoReferenceAt(*options.referencePoint);
 }
 
 // --- reading -------------------------------------------------------------------------------
@@ -278,7 +248,8 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
 
     // Every point goes back to WGS 84 in one call: the boundary, the headland's inner edge,
     // then each pass's start and end.
-    const std::vector<Vec2> inner = headlandInnerEdge(plan);
+    const ConvexPolygon innerLocal = headlandInnerEdge(plan);
+    const std::vector<Vec2> &inner = innerLocal.vertices;
     std::vector<Vec2> local = plan.field.boundary;
     local.insert(local.end(), inner.begin(), inner.end());
     for (const PlanPass &pass : plan.passes) {
@@ -334,7 +305,7 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
         pugi::xml_node headland = partfield.append_child("PLN");
         set(headland, "A", kPolygonHeadland);
         set(headland, "B", "Headland");
-        set(headland, "C", whole(area - polygonArea(inner)));
+        set(headland, "C", whole(area - innerLocal.area()));
         set(headland, "E", "PLN2");
         ring(headland, kLineExterior, boundary);
         ring(headland, kLineInterior, innerEdge);

@@ -3,6 +3,7 @@
 
 #include "io/json.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace furrow {
@@ -103,6 +104,16 @@ std::string pathCsv(const Plan &plan)
         }
     }
     return out;
+}
+
+ConvexPolygon headlandInnerEdge(const Plan &plan)
+{
+    if (plan.headlandWidth <= 0.0)
+        return {};
+    std::vector<Vec2> counterClockwise = plan.field.boundary;
+    if (plan.field.orientation() == Orientation::Clockwise)
+        std::reverse(counterClockwise.begin(), counterClockwise.end());
+    return offsetInward(makeConvexPolygon(counterClockwise), plan.headlandWidth);
 }
 
 } // namespace furrow

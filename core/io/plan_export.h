@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "geometry/convex_polygon.h"
 #include "planning/plan.h"
 
 #include <map>
@@ -45,5 +46,10 @@ inline constexpr double kPathCsvStep = 0.25;
 /// apart along the path and every piece's first and last point. heading_deg is the
 /// tractor's yaw (where it faces, also when reversing), in [0, 360), counter-clockwise from +x.
 std::string pathCsv(const Plan &plan);
+
+/// The headland's (continuous method: the band's) inner edge, the central region the planner
+/// works with passes: the field moved inward by Plan::headlandWidth (planning/planner.cpp).
+/// Empty when the plan has no headland. For the exports that draw it (GIS, ISOXML PLN 10).
+ConvexPolygon headlandInnerEdge(const Plan &plan);
 
 } // namespace furrow

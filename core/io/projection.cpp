@@ -198,4 +198,13 @@ Problems checkGeoReference(const GeoReference &reference)
     return back.problems;
 }
 
+Expected<GeoReference, Problems> geoReferenceAt(const Vec2 &longitudeLatitude)
+{
+    GeoReference reference {longitudeLatitude.x(), longitudeLatitude.y(),
+                            localPlaneDefinition(longitudeLatitude.x(), longitudeLatitude.y())};
+    if (Problems problems = checkGeoReference(reference); !problems.empty())
+        return problems;
+    return reference;
+}
+
 } // namespace furrow

@@ -3,6 +3,7 @@
 
 #include "geometry/vec2.h"
 #include "io/loaded.h"
+#include "util/expected.h"
 #include "model/field.h"
 
 #include <string>
@@ -25,6 +26,11 @@ Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const G
 /// Mercator (conformal, so angles on the field are kept) with scale 1 on the meridian
 /// through the point and the point at (0,0), on the WGS 84 datum.
 std::string localPlaneDefinition(double originLongitude, double originLatitude);
+
+/// Where a field drawn in local metres lies when its (0,0) is put at `longitudeLatitude`
+/// (WGS 84 degrees): Furrow's local plane there, for the exports that need the Earth (KML,
+/// ISOXML). Problems (checkGeoReference) when the point is not on the Earth.
+Expected<GeoReference, Problems> geoReferenceAt(const Vec2 &longitudeLatitude);
 
 /// Problems with a reference read from a file: an origin that is not on the Earth, or a
 /// projection PROJ cannot use. Empty when exports can go back to WGS 84 through it.
