@@ -4,4 +4,5 @@ target_sources(furrow_core PRIVATE
     piece_distance.h piece_distance.cpp
     convex_polygon.h convex_polygon.cpp
     dubins.h dubins.cpp
+    implement_track.h implement_track.cpp
 )

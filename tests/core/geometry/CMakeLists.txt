@@ -1,1 +1,2 @@
 furrow_add_test(test_geometry SOURCES test_geometry.cpp)
+furrow_add_test(test_implement_track SOURCES test_implement_track.cpp)
