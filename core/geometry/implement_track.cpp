@@ -14,6 +14,9 @@ constexpr double kStepsPerKinematicLength = 10.0;
 // Arcs are sampled so that the chord of the working width's outer edge stays this close to
 // the arc (coverage flattens the footprint with the same error). [m]
 constexpr double kChordError = 0.01;
+// Without a step limit of the caller's, a straight is sampled finely only while the
+// implement's centre is more than this off the tractor's line. [m]
+constexpr double kAlignedOffset = 1e-4;
 // Runge-Kutta substeps per sample on an arc: the ODE's scale is l_a, a sample is <= l_a / 10.
 constexpr int kSubsteps = 2;
 
@@ -107,8 +110,16 @@ std::vector<ImplementPose> implementTrack(const std::vector<PathPiece> &pieces, 
         }
         sample(piece, index, 0.0);
         const int steps = piece.length > 0.0 ? stepsFor(piece, machine, trailed, maxStep) : 0;
+        const bool uniform = std::isfinite(maxStep) && maxStep > 0.0;
         for (int k = 1; k <= steps; ++k) {
             const double h = piece.length / steps;
+            if (trailed && forward && !piece.isArc() && !uniform && la * std::abs(std::sin(phi)) <= kAlignedOffset) {
+                // Aligned on a straight: the rest of it is the tractor's line (the decay is
+                // exact over any length), so its end is the only sample needed.
+                phi = straightStep(phi, la, piece.length * (steps - k + 1) / steps);
+                sample(piece, index, piece.length);
+                break;
+            }
             if (trailed && forward) {
                 if (!piece.isArc()) {
                     phi = straightStep(phi, la, h);

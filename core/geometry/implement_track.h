@@ -43,9 +43,11 @@ struct ImplementPose {
 ///
 /// Every piece gives its start and its end and samples in between (so a sample at a piece
 /// boundary appears twice, once for each piece), no further apart than `maxStep` metres of
-/// the path (none if `maxStep` <= 0 or infinite), nor than a tenth of the kinematic length
-/// of a trailed unit, nor than an arc's angle whose chord leaves the outer edge of the
-/// working width 1 cm off the arc.
+/// the path, nor than a tenth of the kinematic length of a trailed unit, nor than an arc's
+/// angle whose chord leaves the outer edge of the working width 1 cm off the arc. Without a
+/// step limit (`maxStep` <= 0 or infinite), the rest of a straight is not sampled once a
+/// trailed implement's centre is within 0.1 mm of the tractor's line (coverage needs no
+/// more; the envelope passes its own limit and gets uniform samples).
 ///
 /// Trailed units follow the no-slip law dtheta_i/ds = sin(theta - theta_i) / l_a moving
 /// forward: exactly on straights (phi(s) = 2 atan(tan(phi0/2) e^(-s/l_a))), by fourth-order

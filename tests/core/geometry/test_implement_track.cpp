@@ -215,9 +215,27 @@ void TestImplementTrack::stepsAreFineEnough()
     }
     QCOMPARE(track.front().working, true);
     QCOMPARE(track.back().working, false);
-    // No limit but the trailed one: 10 m at l_a / 10.
-    const auto coarse = implementTrack({straightPiece({0, 0}, 0.0, 10.0)}, trailedMachine(), 0.0);
-    QCOMPARE(int(coarse.size()), 1 + 34);
+    // With a limit, l_a / 10 holds even where the implement is aligned: 10 m in 34 steps.
+    const auto uniform = implementTrack({straightPiece({0, 0}, 0.0, 10.0)}, trailedMachine(), 1.0);
+    QCOMPARE(int(uniform.size()), 1 + 34);
+    // Without one, an aligned straight needs its ends only; swinging in, l_a / 10 again.
+    const auto aligned = implementTrack({straightPiece({0, 0}, 0.0, 10.0)}, trailedMachine(), 0.0);
+    QCOMPARE(int(aligned.size()), 2);
+    const PathPiece quarter = arcPiece({0, 0}, 0.0, 5.0, kPi / 2);
+    const auto swinging = implementTrack({quarter, straightPiece(quarter.end(), kPi / 2, 100.0)}, trailedMachine(), 0.0);
+    int onStraight = 0;
+    double lastGap = 0.0;
+    for (std::size_t i = 1; i < swinging.size(); ++i) {
+        if (swinging[i].piece != 1 || swinging[i - 1].piece != 1)
+            continue;
+        ++onStraight;
+        lastGap = swinging[i].s - swinging[i - 1].s;
+        if (i + 1 < swinging.size())
+            QVERIFY(lastGap <= 0.1 * kKinematicLength + 1e-9);
+    }
+    QVERIFY(onStraight > 20 && onStraight < 200); // about 10 l_a of swinging in, then the end
+    QVERIFY(lastGap > 50.0);
+    QVERIFY(std::abs(swinging.back().hitchAngle()) < 1e-4 / kKinematicLength);
 }
 
 void TestImplementTrack::mountedIsRigid()
