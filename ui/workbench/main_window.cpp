@@ -282,7 +282,7 @@ void MainWindow::createActions()
         action->setObjectName(QStringLiteral("actionSnap%1").arg(int(std::lround(step * 10.0))));
         action->setStatusTip(step > 0.0 ? tr("Place corners on a %1 m grid").arg(QLocale().toString(step))
                                         : tr("Place corners where clicked"));
-        connect(action, &QAction::triggered, this, [this, step] { setSnapStep(step); });
+        connect(action, &QAction::triggered, this, [this, step = step] { setSnapStep(step); });
     }
 
     preferencesAction_ = new QAction(themeIcon(QStringLiteral("preferences-system")), tr("&Preferences…"), this);
