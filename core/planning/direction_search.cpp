@@ -87,6 +87,19 @@ void searchStage(const std::vector<double> &directions, const DirectionCosts &co
 
 } // namespace
 
+namespace {
+
+// The first stage's directions after `start`, in the exhaustive search's order.
+std::vector<double> coarseDirections(double start)
+{
+    std::vector<double> coarse;
+    for (int degree = 1; degree < kCoarseSteps; ++degree)
+        coarse.push_back(start + degree * kDegree);
+    return coarse;
+}
+
+} // namespace
+
 DirectionSearchResult searchDirection(double start, const DirectionCosts &costs, bool exhaustive,
                                       DirectionSearchStats &stats)
 {
@@ -99,10 +112,7 @@ DirectionSearchResult searchDirection(double start, const DirectionCosts &costs,
         best = {start, *time};
     else if (costs.hopeless && costs.hopeless())
         return {};
-    std::vector<double> coarse;
-    for (int degree = 1; degree < kCoarseSteps; ++degree)
-        coarse.push_back(start + degree * kDegree);
-    searchStage(coarse, costs, exhaustive, stats, best);
+    searchStage(coarseDirections(start), costs, exhaustive, stats, best);
     for (double step : {0.1, 0.01}) {
         if (!std::isfinite(best.time))
             break;
@@ -116,6 +126,50 @@ DirectionSearchResult searchDirection(double start, const DirectionCosts &costs,
     if (!std::isfinite(best.time))
         return {};
     return {best.direction, best.time};
+}
+
+DirectionSearchResult searchAnyDirection(double start, const DirectionCosts &costs, DirectionSearchStats &stats)
+{
+    ++stats.directions;
+    ++stats.fullPlans;
+    if (const auto time = costs.plan(start))
+        return {start, *time};
+    if (costs.hopeless && costs.hopeless())
+        return {};
+    const std::vector<double> coarse = coarseDirections(start);
+    stats.directions += int(coarse.size());
+    // As searchStage does with no plan yet: a direction whose bound (either) is infinite is
+    // never planned; the rest in the order of the bound, the likeliest to plan first.
+    struct Candidate {
+        double bound;
+        std::size_t order;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t i = 0; i < coarse.size(); ++i) {
+        double first = 0.0;
+        if (costs.quickBound) {
+            ++stats.quickBounds;
+            first = costs.quickBound(coarse[i]);
+        } else {
+            ++stats.bounds;
+            first = costs.bound(coarse[i]);
+        }
+        if (first < std::numeric_limits<double>::infinity())
+            candidates.push_back({first, i});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate &a, const Candidate &b) { return a.bound < b.bound; });
+    for (const Candidate &c : candidates) {
+        if (costs.quickBound) {
+            ++stats.bounds;
+            if (!(costs.bound(coarse[c.order]) < std::numeric_limits<double>::infinity()))
+                continue;
+        }
+        ++stats.fullPlans;
+        if (const auto time = costs.plan(coarse[c.order]))
+            return {coarse[c.order], *time};
+    }
+    return {};
 }
 
 } // namespace furrow::planning

@@ -42,4 +42,10 @@ struct DirectionSearchResult {
 DirectionSearchResult searchDirection(double start, const DirectionCosts &costs, bool exhaustive,
                                       DirectionSearchStats &stats);
 
+/// The first direction that gives a plan, whatever its time: `start`, then the first
+/// stage's directions in the order of their bound, those the bound shows cannot be planned
+/// left out. It finds a plan exactly when searchDirection does (whose refinements only follow
+/// a plan), so it answers whether any direction plans, which is all the least headland needs.
+DirectionSearchResult searchAnyDirection(double start, const DirectionCosts &costs, DirectionSearchStats &stats);
+
 } // namespace furrow::planning

@@ -141,6 +141,7 @@ void addLeastHeadland(Problems &problems, const Field &field, const Machine &mac
     PlanOptions quick;
     quick.coverage = false;
     quick.explain = false;
+    quick.anyDirection = true; // whether a headland plans, not its quickest direction
     const auto plan = planField(field, machine, automatic, quick);
     if (!plan.ok())
         return;

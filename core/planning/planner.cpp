@@ -836,6 +836,7 @@ private:
             work += std::max(0.0, (to - x) * dir);
             x = to;
         };
+        bool trailedBefore = false; // a trailed turn was chosen on the way here
         // A move that reverses the heading turns half a turn on arcs of radius R at least.
         const double connector = kPi * ctx.R / ctx.machine.effectiveCurveSpeed();
         for (std::size_t k = 0; k < order.size(); ++k) {
@@ -858,7 +859,14 @@ private:
             if (!choice.option && ctx.connectors) {
                 const double endA = (dir > 0 ? a.workHi : a.workLo) + dir * ctx.trail;
                 const double startB = (dir > 0 ? b.workHi : b.workLo) - dir * ctx.trail;
-                if ((endA - x) * dir >= 0.0) {
+                // The plan's own move, which depends on the pass lines alone: where it leaves
+                // the field the plan fails here, if the walk so far is the plan's (no trailed
+                // turn, which places the path by its own geometry, came before).
+                const double headingA = dir > 0 ? 0.0 : kPi;
+                const bool moves = (endA - x) * dir >= 0.0
+                    && (trailedBefore
+                        || transitionInside(ctx.field, {endA, a.y}, headingA, {startB, b.y}, headingA + kPi, ctx.R));
+                if (moves) {
                     workTo(endA);
                     // The move is no shorter than the straight line (casting's passes lie far apart).
                     turns += std::max(connector, (Vec2(startB, b.y) - Vec2(endA, a.y)).norm() / fastest_);
@@ -872,6 +880,7 @@ private:
                 return std::numeric_limits<double>::infinity();
             }
             workTo(choice.option->endA);
+            trailedBefore = trailedBefore || isTrailedType(choice.option->turn->type);
             turns += choice.option->turn->time;
             x = choice.option->startB;
             dir = -dir;
@@ -1140,6 +1149,8 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                 ++stats.fullPlans;
                 if (const auto time = costs.plan(prepared.guidingDirection))
                     found = {prepared.guidingDirection, *time};
+            } else if (options.anyDirection && !options.exhaustiveDirectionSearch) {
+                found = planning::searchAnyDirection(prepared.guidingDirection, costs, stats);
             } else {
                 found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
             }

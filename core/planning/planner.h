@@ -24,6 +24,10 @@ struct PlanOptions {
     /// `--direction auto`: plan every direction the search weighs instead of only those whose
     /// lower bound could beat the best (the same plan; kept to check the bound against).
     bool exhaustiveDirectionSearch {false};
+    /// `--direction auto` only asks whether a direction plans: the search stops at the first
+    /// that does, in the order of its bound, not at the quickest (the same headland is
+    /// found, not the same plan). What the least headland needs.
+    bool anyDirection {false};
     /// If set, `--direction auto` adds what it did here (plans built, bounds computed).
     planning::DirectionSearchStats *directionStats {nullptr};
 };

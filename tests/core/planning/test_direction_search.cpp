@@ -68,6 +68,8 @@ private slots:
     void largeReturnFieldWithinBudget();
     void sameAsExhaustive();
     void boundsBelowPlans();
+    void fixedNarrowHeadlandSameAsExhaustive();
+    void anyDirectionPlansWhereTheSearchDoes();
 };
 
 void TestDirectionSearch::pentagonWithinBudget()
@@ -242,6 +244,96 @@ void TestDirectionSearch::boundsBelowPlans()
     QVERIFY(checked >= 200);
     QVERIFY(quickChecked >= 100);
     QVERIFY(zonedChecked >= 100);
+}
+
+// A headland the user fixed too narrow for the turns: pass ends joined by plain moves, where
+// the bound follows the plan's own move and is infinite where that move leaves the field
+// (and mounted machines restricted to a trailed turn, which fits nowhere). The plan found, or
+// its absence, is the exhaustive search's.
+void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
+{
+    constexpr int kFields = 10;
+    constexpr unsigned kSeed = 1010;
+    std::mt19937 random(kSeed);
+    int planned = 0, refused = 0, pruned = 0, refusedPruned = 0;
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 80.0, 250.0);
+        Machine machine = testing::randomMachine(random);
+        machine.hitch = Hitch::Mounted;
+        machine.turningRadius = 4.0 + 2.0 * (i % 3);
+        for (ReturnTurns turns : {ReturnTurns::Any, ReturnTurns::ShortenedPear}) {
+            PlanSettings settings = combination(2, i % 2 == 1, machine);
+            // Some narrower than the turns need, some as wide as the largest need.
+            settings.headlandWidth = (i % 2 == 0 ? 0.8 : 1.0) * machine.implementWidth + (i % 2 == 0 ? 0.0 : machine.turningRadius);
+            settings.returnTurns = turns;
+            settings.zones = {ZoneMethod::Sequencing, ZoneMethod::Casting};
+            planning::DirectionSearchStats fast, every;
+            PlanOptions options {false, false};
+            options.directionStats = &fast;
+            const auto plan = planField(field, machine, settings, options);
+            options.exhaustiveDirectionSearch = true;
+            options.directionStats = &every;
+            const auto exhaustive = planField(field, machine, settings, options);
+            const QByteArray where = "field " + QByteArray::number(i) + " turns " + QByteArray::number(int(turns));
+            QVERIFY2(plan.ok() == exhaustive.ok(), where.constData());
+            QVERIFY2(fast.fullPlans <= every.fullPlans, where.constData());
+            pruned += fast.fullPlans < every.fullPlans / 2 ? 1 : 0;
+            if (!plan.ok()) {
+                ++refused;
+                refusedPruned += fast.fullPlans < every.fullPlans / 2 ? 1 : 0;
+                continue;
+            }
+            ++planned;
+            const double best = exhaustive.value().statistics.totalTime;
+            QVERIFY2(std::abs(plan.value().statistics.totalTime - best) <= kRelativeTolerance * best, where.constData());
+        }
+    }
+    // Both outcomes met, and the bound spared most plans, the refused directions' too.
+    QVERIFY(planned >= 3);
+    QVERIFY(refused >= 3);
+    QVERIFY(pruned >= kFields);
+    QVERIFY(refusedPruned >= refused / 2);
+}
+
+// The least headland asks only whether a direction plans (PlanOptions::anyDirection): the
+// automatic headland it finds is the full search's, with far fewer plans.
+void TestDirectionSearch::anyDirectionPlansWhereTheSearchDoes()
+{
+    constexpr int kFields = 10;
+    constexpr unsigned kSeed = 77;
+    std::mt19937 random(kSeed);
+    int compared = 0, fewer = 0;
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 60.0, 250.0);
+        Machine machine = testing::randomMachine(random);
+        if (i % 2 == 0)
+            machine.hitch = Hitch::Mounted;
+        for (bool fastest : {false, true}) {
+            PlanSettings settings = combination(2, fastest, machine);
+            settings.zones = i % 3 == 0 ? std::vector<ZoneMethod> {ZoneMethod::Casting} : std::vector<ZoneMethod> {};
+            if (settings.zones.empty())
+                settings.zones = {ZoneMethod::Sequencing};
+            planning::DirectionSearchStats full, any;
+            PlanOptions options {false, false};
+            options.directionStats = &full;
+            const auto quickest = planField(field, machine, settings, options);
+            options.anyDirection = true;
+            options.directionStats = &any;
+            const auto first = planField(field, machine, settings, options);
+            const QByteArray where = "field " + QByteArray::number(i) + (fastest ? " fastest" : " paper");
+            QVERIFY2(quickest.ok() == first.ok(), where.constData());
+            if (!first.ok())
+                continue;
+            QCOMPARE(first.value().headlandWidth, quickest.value().headlandWidth);
+            QVERIFY2(first.value().statistics.totalTime >= quickest.value().statistics.totalTime * (1.0 - kRelativeTolerance),
+                     where.constData());
+            QVERIFY2(any.fullPlans <= full.fullPlans, where.constData());
+            fewer += any.fullPlans < full.fullPlans ? 1 : 0;
+            ++compared;
+        }
+    }
+    QVERIFY(compared >= kFields);
+    QVERIFY(fewer >= compared / 2);
 }
 
 QTEST_GUILESS_MAIN(TestDirectionSearch)

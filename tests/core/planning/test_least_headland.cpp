@@ -57,6 +57,7 @@ private slots:
     void withoutALeastHeadlandTheWordingStays();
     void automaticHeadlandAddsNothing();
     void implementTooWideForAnyHeadlandSaysSo();
+    void leastHeadlandWithTheQuickestDirection();
 };
 
 void TestLeastHeadland::initTestCase()
@@ -171,6 +172,39 @@ void TestLeastHeadland::implementTooWideForAnyHeadlandSaysSo()
     QCOMPARE(problem.code, ProblemCode::PlanHeadlandTooWide);
     QCOMPARE(problem.values.front(), 12.0);
     QVERIFY(!ProblemText::message(problem).isEmpty());
+}
+
+// With `--direction auto` the least headland is found by asking only whether some direction
+// plans at each k·B: it is still the planner's own answer, the headland the full search of
+// the automatic headland picks, and it plans with the quickest direction where one B less does not.
+void TestLeastHeadland::leastHeadlandWithTheQuickestDirection()
+{
+    const Field field = shiehRectangleField();
+    const Machine machine = wideTurningMachine();
+    PlanSettings settings = returnSettings(3.0);
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    const auto refused = planField(field, machine, settings);
+    QVERIFY(!refused.ok());
+    const Problem *problem = find(refused.error(), ProblemCode::PlanTurnDoesNotFit);
+    QVERIFY(problem);
+    QVERIFY(problem->values.size() > kLeastHeadlandValue);
+    const double least = problem->values[kLeastHeadlandValue];
+
+    PlanSettings automatic = settings;
+    automatic.headlandWidth.reset();
+    const auto quickest = planField(field, machine, automatic);
+    QVERIFY(quickest.ok());
+    QCOMPARE(least, quickest.value().headlandWidth);
+
+    PlanSettings applied = settings;
+    applied.headlandWidth = least;
+    const auto plan = planField(field, machine, applied);
+    QVERIFY(plan.ok());
+    QVERIFY(!hasConnector(plan.value()));
+    applied.headlandWidth = least - machine.implementWidth;
+    // One B less: refused, or driven only with a plain move where no turn fits.
+    const auto narrower = planField(field, machine, applied);
+    QVERIFY(!narrower.ok() || hasConnector(narrower.value()));
 }
 
 QTEST_APPLESS_MAIN(TestLeastHeadland)
