@@ -24,6 +24,7 @@ constexpr unsigned kDefaultSeed = 2018;
 constexpr double kSmallestArea = 0.1e4;  // [m2] 0.1 ha
 constexpr double kLargestArea = 10000e4; // [m2] 10 000 ha
 constexpr double kLargestAutoDirectionArea = 1000e4; // [m2] 1 000 ha
+constexpr qint64 kSlowInput = 5000; // [ms] an input slower than this is named in the log
 
 int environmentNumber(const char *name, int fallback)
 {
@@ -95,6 +96,8 @@ void TestRandomInputs::planOrRefuseWithAReason()
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, invalidSettings = 0;
     double smallest = kLargestArea, largest = 0.0;
+    qint64 slowest = 0; // [ms]
+    int slowestInput = -1;
     for (int i = 0; i < inputs; ++i) {
         // Areas spread evenly on a log scale; the random hull of an ellipse of semi-axis a
         // covers roughly a² (its other axis and the hull take about 1/π of the ellipse).
@@ -112,7 +115,19 @@ void TestRandomInputs::planOrRefuseWithAReason()
             ++invalidSettings;
             continue;
         }
+        QElapsedTimer timer;
+        timer.start();
         const auto plan = planField(field, machine, settings);
+        const qint64 elapsed = timer.elapsed();
+        if (elapsed > slowest) {
+            slowest = elapsed;
+            slowestInput = i;
+        }
+        if (elapsed > kSlowInput)
+            qInfo("slow: %s took %lld ms (%s, %s direction, %s headland)", where.constData(), elapsed,
+                  machine.hitch == Hitch::Trailed ? "trailed" : "mounted",
+                  settings.direction.mode == DrivingDirection::Mode::Auto ? "automatic" : "given",
+                  settings.headlandWidth ? "given" : "automatic");
         if (!plan.ok()) {
             QVERIFY2(!plan.error().empty(), where.constData());
             QVERIFY2(isPlanningRefusal(plan.error().back().code), where.constData());
@@ -138,6 +153,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
     qInfo("%d inputs (seed %u), %.2f–%.0f ha: planned %d, refused with a planning reason %d, "
           "settings refused before planning %d",
           inputs, seed, smallest / 1e4, largest / 1e4, planned, refused, invalidSettings);
+    qInfo("slowest: input %d, %lld ms", slowestInput, slowest);
     // The sample reaches both ends of the range, and most inputs are planned.
     QVERIFY(smallest < 0.5e4 && largest > 2000e4);
     QVERIFY(planned > inputs / 2);
