@@ -238,8 +238,12 @@ public:
             }
         }
         if (machineOk)
-            for (Problem p : validate(project.machine))
-                problems_.add(placed(std::move(p), placeOf(machinePlaces_, p.subject, machinePlace_)));
+            for (Problem p : validate(project.machine)) {
+                // Looked up before p is moved: the order of a call's arguments is unspecified
+                // (clang read the moved-from subject and placed every machine problem at /machine).
+                const Place place = placeOf(machinePlaces_, p.subject, machinePlace_);
+                problems_.add(placed(std::move(p), place));
+            }
         if (planOk) {
             for (Problem p : validate(project.settings, fieldOk ? &project.field : nullptr)) {
                 const std::string key = p.subject == "direction_deg" ? "direction" : p.subject;
