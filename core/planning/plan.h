@@ -83,6 +83,8 @@ struct UnworkedArea {
                           ///< region's farthest node; the strip beyond the last swath is left
         TooTightForLoops, ///< inside the innermost loop the machine can turn in (continuous method)
         Unexplained,      ///< none of the above: a gap the planner did not mean to leave
+        ImplementOffTrack, ///< beside a trailed implement working off the tractor's line: still
+                          ///< swinging in behind it after a turn, or cutting inside on a curve
     };
     Reason reason {Reason::Unexplained};
     std::vector<Vec2> polygon; // [m]

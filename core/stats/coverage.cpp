@@ -4,9 +4,12 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/multi_point.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 
 namespace furrow {
 
@@ -18,8 +21,6 @@ using Point = bg::model::d2::point_xy<double>;
 using Polygon = bg::model::polygon<Point>; // clockwise, closed
 using MultiPolygon = bg::model::multi_polygon<Polygon>;
 
-// Arcs are flattened to chords no more than this far from the arc. [m]
-constexpr double kChordError = 0.01;
 // Footprints are grown by this much on every side. Neighbouring swaths touch exactly (the
 // spacing equals the width), and Boost.Geometry 1.74's union loses area where edges of two
 // polygons coincide; a tenth of a millimetre of overlap makes them cross cleanly. It adds at
@@ -35,6 +36,84 @@ Polygon toPolygon(const std::vector<Vec2> &points)
         bg::append(polygon.outer(), Point(points.front().x(), points.front().y()));
     bg::correct(polygon);
     return polygon;
+}
+
+// Polygons (twice their area) smaller than this are not footprints but rounding. [m2]
+constexpr double kSmallestPolygon = 1e-10;
+
+// Where the working-width segments of two consecutive samples cross (strictly inside both):
+// the segment's turning centre lies within the width, so the strip between them would be a
+// bow tie.
+std::optional<Vec2> crossing(const WidthSegment &a, const WidthSegment &b)
+{
+    const Vec2 da = a.right - a.left;
+    const Vec2 db = b.right - b.left;
+    const double sideB1 = cross(da, b.left - a.left);
+    const double sideB2 = cross(da, b.right - a.left);
+    const double sideA1 = cross(db, a.left - b.left);
+    const double sideA2 = cross(db, a.right - b.left);
+    if (!(sideB1 * sideB2 < 0.0 && sideA1 * sideA2 < 0.0))
+        return std::nullopt;
+    const double t = cross(b.left - a.left, db) / cross(da, db);
+    return a.left + t * da;
+}
+
+// A trailed implement's centre further than this off the tractor's line is off its track. [m]
+constexpr double kOffTrack = 0.01;
+// Off-track outlines follow the track in hulls of this many samples (a tenth of l_a apart).
+constexpr std::size_t kOffTrackHullSamples = 10;
+
+std::vector<Vec2> outlineOf(const Polygon &polygon)
+{
+    std::vector<Vec2> outline;
+    for (const Point &p : polygon.outer())
+        outline.emplace_back(p.x(), p.y());
+    if (outline.size() > 1)
+        outline.pop_back(); // Boost's rings are closed
+    return outline;
+}
+
+// The convex outlines of Coverage::offTrack over the working samples of `track`.
+std::vector<std::vector<Vec2>> offTrackOutlines(const std::vector<ImplementPose> &track, const Machine &machine)
+{
+    std::vector<std::vector<Vec2>> outlines;
+    if (machine.hitch != Hitch::Trailed)
+        return outlines;
+    const double la = machine.kinematicLength;
+    auto offset = [&](const ImplementPose &pose) { return la * std::abs(std::sin(pose.hitchAngle())); };
+    bg::model::multi_point<Point> points;
+    std::size_t samples = 0;
+    auto flush = [&]() {
+        if (samples > 0) {
+            Polygon hull;
+            bg::convex_hull(points, hull);
+            outlines.push_back(outlineOf(hull));
+        }
+        bg::clear(points);
+        samples = 0;
+    };
+    for (std::size_t k = 0; k < track.size(); ++k) {
+        const ImplementPose &pose = track[k];
+        const bool off = pose.working && offset(pose) > kOffTrack;
+        if (!off || (samples > 0 && track[k - 1].piece != pose.piece)) {
+            flush();
+            if (!off)
+                continue;
+        }
+        const double half = 0.5 * machine.implementWidth + offset(pose) + kOffTrack;
+        const Vec2 line = pose.hitch - la * unitVector(pose.tractorHeading);
+        const Vec2 acrossImplement = half * leftNormal(unitVector(pose.heading));
+        const Vec2 acrossLine = half * leftNormal(unitVector(pose.tractorHeading));
+        for (const Vec2 &p : std::initializer_list<Vec2> {pose.centre + acrossImplement, pose.centre - acrossImplement,
+                                                          line + acrossLine, line - acrossLine})
+            bg::append(points, Point(p.x(), p.y()));
+        if (++samples == kOffTrackHullSamples) {
+            flush();
+            --k; // the last sample starts the next hull too
+        }
+    }
+    flush();
+    return outlines;
 }
 
 // Union of many polygons, pairwise in a balanced tree: far cheaper than adding one at a time.
@@ -59,53 +138,72 @@ MultiPolygon unionOf(std::vector<MultiPolygon> parts)
 
 } // namespace
 
-std::vector<Vec2> footprint(const PathPiece &piece, double width, double trail)
+std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &track, double width)
 {
     const double half = 0.5 * width + kOverlap;
-    const double direction = piece.motionHeading();
-    // The implement is `trail` behind the reference point along the direction of travel.
-    const Vec2 shift = -trail * unitVector(direction);
-    std::vector<Vec2> left, right;
-    int steps = 1;
-    if (piece.curvature != 0.0) {
-        const double radius = 1.0 / std::abs(piece.curvature);
-        const double outer = radius + half;
-        const double sweep = std::abs(piece.sweep());
-        const double step = 2.0 * std::acos(std::max(0.0, 1.0 - kChordError / outer));
-        steps = std::max(1, int(std::ceil(sweep / std::max(step, 1e-3))));
+    std::vector<std::vector<Vec2>> polygons;
+    // Right edge forward, left edge back: the strip's outline over samples [from, to].
+    auto strip = [&](std::size_t from, std::size_t to) {
+        if (to <= from)
+            return;
+        std::vector<Vec2> right, left;
+        for (std::size_t k = from; k <= to; ++k) {
+            WidthSegment segment = widthSegment(track[k], half);
+            // Grow the ends too, so that strips end to end overlap.
+            const double grow = k == from ? -kOverlap : (k == to ? kOverlap : 0.0);
+            const Vec2 shift = grow * unitVector(track[k].heading);
+            right.push_back(segment.right + shift);
+            left.push_back(segment.left + shift);
+        }
+        std::vector<Vec2> outline = std::move(right);
+        outline.insert(outline.end(), left.rbegin(), left.rend());
+        polygons.push_back(std::move(outline));
+    };
+    // One end's sweep about the crossing x, its two positions pushed apart.
+    auto fan = [&](const Vec2 &a, const Vec2 &b, const Vec2 &x) {
+        const Vec2 along = b - a;
+        if (std::abs(cross(along, x - a)) < kSmallestPolygon)
+            return;
+        const Vec2 apart = kOverlap * along.normalized();
+        polygons.push_back({a - apart, b + apart, x});
+    };
+    std::size_t k = 0;
+    while (k < track.size()) {
+        std::size_t end = k;
+        while (end + 1 < track.size() && track[end + 1].piece == track[k].piece)
+            ++end;
+        if (track[k].working) {
+            std::size_t from = k;
+            for (std::size_t i = k; i < end; ++i) {
+                const WidthSegment a = widthSegment(track[i], half);
+                const WidthSegment b = widthSegment(track[i + 1], half);
+                const auto x = crossing(a, b);
+                if (!x)
+                    continue;
+                strip(from, i);
+                fan(a.left, b.left, *x);
+                fan(a.right, b.right, *x);
+                from = i + 1;
+            }
+            strip(from, end);
+        }
+        k = end + 1;
     }
-    for (int i = 0; i <= steps; ++i) {
-        const double s = piece.length * i / steps;
-        const Vec2 p = piece.pointAt(s) + shift;
-        const double theta = direction + piece.curvature * s;
-        const Vec2 normal = leftNormal(unitVector(theta));
-        left.push_back(p + half * normal);
-        right.push_back(p - half * normal);
-    }
-    // Grow the ends too, so that pieces end to end overlap.
-    const Vec2 back = -kOverlap * unitVector(direction);
-    const Vec2 ahead = kOverlap * unitVector(direction + piece.sweep());
-    right.front() += back;
-    left.front() += back;
-    right.back() += ahead;
-    left.back() += ahead;
-    std::vector<Vec2> outline = right;
-    outline.insert(outline.end(), left.rbegin(), left.rend());
-    return outline;
+    return polygons;
 }
 
-Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &workPieces, double width,
-                         double trail)
+Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces, const Machine &machine)
 {
     Coverage result;
     const Polygon field = toPolygon(fieldBoundary);
     const double fieldArea = std::abs(bg::area(field));
+    const std::vector<ImplementPose> track = implementTrack(pieces, machine, 0.0);
+    const std::vector<std::vector<Vec2>> outlines = footprints(track, machine.implementWidth);
+    result.offTrack = offTrackOutlines(track, machine);
     std::vector<MultiPolygon> parts;
-    parts.reserve(workPieces.size());
-    for (const PathPiece &piece : workPieces) {
-        if (piece.length <= 0.0)
-            continue;
-        Polygon polygon = toPolygon(footprint(piece, width, trail));
+    parts.reserve(outlines.size());
+    for (const std::vector<Vec2> &outline : outlines) {
+        Polygon polygon = toPolygon(outline);
         result.footprintArea += std::abs(bg::area(polygon));
         parts.push_back(MultiPolygon {polygon});
     }
@@ -122,12 +220,9 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
         const double area = std::abs(bg::area(gap));
         if (area < kSmallestGap)
             continue;
-        std::vector<Vec2> outline;
-        for (const Point &p : gap.outer())
-            outline.emplace_back(p.x(), p.y());
-        if (outline.size() > 1)
-            outline.pop_back(); // Boost's rings are closed
-        result.gaps.push_back({std::move(outline), area});
+        Point centroid;
+        bg::centroid(gap, centroid);
+        result.gaps.push_back({outlineOf(gap), area, Vec2(centroid.x(), centroid.y())});
     }
     return result;
 }

@@ -1,23 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "geometry/implement_track.h"
 #include "geometry/path_piece.h"
 #include "geometry/vec2.h"
+#include "model/machine.h"
 
 #include <vector>
 
 namespace furrow {
 
-/// The implement's footprint on one working piece: the strip of `width` centred on the
-/// piece, shifted back by `trail` (how far the path's reference point leads the implement).
-std::vector<Vec2> footprint(const PathPiece &piece, double width, double trail);
+/// The implement's footprint while it is lowered: the union of its working-width segment
+/// (across its heading at its centre) swept along its track (implementTrack), as polygons.
+/// One strip per working piece; where the segment's turning centre lies within the working
+/// width (a trailed implement swinging in hard: |tan phi| > 2 l_a / width), the strip is
+/// split and each step of that fold is the two triangles the segment sweeps about its
+/// crossing with the next. Every polygon is grown a tenth of a millimetre where it meets the
+/// next (Boost.Geometry's union needs edges that cross, not coincide).
+std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &track, double width);
 
 /// Gaps smaller than this are rounding, not unworked land. [m2]
 inline constexpr double kSmallestGap = 1e-3;
 
 struct Gap {
-    std::vector<Vec2> polygon; // [m]
-    double area {0.0};         // [m2]
+    std::vector<Vec2> polygon;   // [m]
+    double area {0.0};           // [m2]
+    Vec2 centroid {0.0, 0.0};    // [m] of its area (a long sliver's vertices crowd at its thin end)
 };
 
 struct Coverage {
@@ -26,10 +34,16 @@ struct Coverage {
     double doubleWorkedArea {0.0}; // [m2] footprintArea - union: worked more than once
     double unworkedArea {0.0};     // [m2] field area - workedArea
     std::vector<Gap> gaps;         ///< the unworked parts of the field, largest first not implied
+    /// Where a trailed implement works off the tractor's line by more than a centimetre
+    /// (swinging in behind it after a turn, cutting inside on a curve): convex outlines of
+    /// its footprint and of the strip the tractor's line stands for, each side grown by the
+    /// offset, so that a gap left beside it can be put down to it. [m]
+    std::vector<std::vector<Vec2>> offTrack;
 };
 
-/// Coverage of a field by the footprints of the given working pieces (Boost.Geometry).
-Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &workPieces, double width,
-                         double trail);
+/// Coverage of a field by the machine's footprint along the whole path `pieces` (the turns
+/// too: a trailed implement comes out of them still swinging in), worked where the pieces are
+/// driven at the working speed (Boost.Geometry).
+Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces, const Machine &machine);
 
 } // namespace furrow

@@ -11,17 +11,6 @@ namespace furrow {
 
 namespace {
 
-std::vector<PathPiece> workingPieces(const Plan &plan)
-{
-    std::vector<PathPiece> working;
-    for (const PathPiece &piece : plan.pieces)
-        if (piece.speed == SpeedClass::Working)
-            working.push_back(piece);
-    return working;
-}
-
-double trailOf(const Machine &m) { return m.hitch == Hitch::Trailed ? m.kinematicLength : 0.0; }
-
 bool contains(const std::vector<Vec2> &convex, const Vec2 &p)
 {
     // Either orientation: p is inside when it is on the same side of every edge.
@@ -38,14 +27,20 @@ bool contains(const std::vector<Vec2> &convex, const Vec2 &p)
     return convex.size() >= 3;
 }
 
+// The mean of a gap's corners: where its reason is looked up.
+Vec2 centreOf(const std::vector<Vec2> &polygon)
+{
+    Vec2 centre(0.0, 0.0);
+    for (const Vec2 &v : polygon)
+        centre += v;
+    return centre / double(std::max<std::size_t>(1, polygon.size()));
+}
+
 // The reason for a gap: a region the planner said it leaves (rule 7), or the corner turn
 // nearest to it when the gap lies within that corner's reach.
 UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea> &expected, const Gap &gap)
 {
-    Vec2 centre(0.0, 0.0);
-    for (const Vec2 &v : gap.polygon)
-        centre += v;
-    centre /= double(std::max<std::size_t>(1, gap.polygon.size()));
+    const Vec2 centre = centreOf(gap.polygon);
     for (const UnworkedArea &area : expected)
         if (contains(area.polygon, centre))
             return area.reason;
@@ -75,6 +70,26 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
     }
 }
 
+// Whether a gap lies where a trailed implement worked off the tractor's line: its centroid,
+// or most of its corners (a sliver's tail runs on past where the offset drops to 1 cm).
+bool besideOffTrack(const Coverage &coverage, const Gap &gap)
+{
+    auto inside = [&](const Vec2 &p) {
+        for (const std::vector<Vec2> &outline : coverage.offTrack)
+            if (contains(outline, p))
+                return true;
+        return false;
+    };
+    if (coverage.offTrack.empty())
+        return false;
+    if (inside(gap.centroid))
+        return true;
+    std::size_t corners = 0;
+    for (const Vec2 &corner : gap.polygon)
+        corners += inside(corner) ? 1 : 0;
+    return 2 * corners > gap.polygon.size();
+}
+
 } // namespace
 
 void finishPlan(Plan &plan, bool coverage)
@@ -85,7 +100,7 @@ void finishPlan(Plan &plan, bool coverage)
     if (!coverage)
         return;
     const Machine &m = plan.machine;
-    const Coverage c = computeCoverage(plan.field.boundary, workingPieces(plan), m.implementWidth, trailOf(m));
+    const Coverage c = computeCoverage(plan.field.boundary, plan.pieces, m);
     PlanStatistics &stats = plan.statistics;
     stats.workedArea = c.workedArea;
     stats.doubleWorkedArea = c.doubleWorkedArea;
@@ -94,6 +109,8 @@ void finishPlan(Plan &plan, bool coverage)
     for (const Gap &gap : c.gaps) {
         UnworkedArea area;
         area.reason = reasonFor(plan, expected, gap);
+        if (area.reason == UnworkedArea::Reason::Unexplained && besideOffTrack(c, gap))
+            area.reason = UnworkedArea::Reason::ImplementOffTrack;
         area.polygon = gap.polygon;
         area.area = gap.area;
         if (area.reason != UnworkedArea::Reason::Unexplained)
@@ -109,7 +126,6 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
     stats.fieldArea = plan.field.area();
     stats.passes = int(plan.passes.size());
     stats.loops = int(plan.loops.size());
-    std::vector<PathPiece> working;
     // The playback's timeline: one booking of every piece's time and of the gear shifts.
     const Timeline timeline(plan.pieces, m);
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) {
@@ -118,7 +134,6 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
         if (piece.speed == SpeedClass::Working) {
             stats.netLength += piece.length;
             stats.netTime += time;
-            working.push_back(piece);
         } else {
             stats.turningLength += piece.length;
             stats.turningTime += time;
@@ -134,7 +149,7 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
     for (const PlanTurn &turn : plan.turns)
         ++stats.turns[name(turn.type)];
     if (coverage) {
-        const Coverage c = computeCoverage(plan.field.boundary, working, m.implementWidth, trailOf(m));
+        const Coverage c = computeCoverage(plan.field.boundary, plan.pieces, m);
         stats.workedArea = c.workedArea;
         stats.doubleWorkedArea = c.doubleWorkedArea;
         stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;

@@ -174,6 +174,8 @@ QString StatisticsPanel::unworkedReasonText(UnworkedArea::Reason reason)
         return tr("Centre too tight for loops");
     case UnworkedArea::Reason::Unexplained:
         return tr("Unexplained gaps");
+    case UnworkedArea::Reason::ImplementOffTrack:
+        return tr("Beside a trailed implement off the tractor's line");
     }
     return tr("Other gaps");
 }
@@ -194,6 +196,9 @@ QString StatisticsPanel::unworkedReasonExplanation(UnworkedArea::Reason reason)
         return tr("Inside the innermost loop the machine can turn in.");
     case UnworkedArea::Reason::Unexplained:
         return tr("A gap the planner did not mean to leave; please report it with this field.");
+    case UnworkedArea::Reason::ImplementOffTrack:
+        return tr("A trailed implement follows its hitch: after a turn it swings in behind the tractor for a "
+                  "few kinematic lengths, and on a curve it cuts inside, so it misses land beside its pass.");
     }
     return QString();
 }
@@ -213,6 +218,8 @@ QString StatisticsPanel::unworkedReasonKey(UnworkedArea::Reason reason)
         return QStringLiteral("too_tight_for_loops");
     case UnworkedArea::Reason::Unexplained:
         return QStringLiteral("unexplained");
+    case UnworkedArea::Reason::ImplementOffTrack:
+        return QStringLiteral("implement_off_track");
     }
     return QStringLiteral("other");
 }
