@@ -36,6 +36,20 @@ constexpr int kLeastSeedsPerTarget = 3;
 constexpr std::string_view kKnownPrefix = "known-";
 // What the fuzzers count as a hang (-timeout=2); here without sanitizers, so with room. [ms]
 constexpr qint64 kMostMillisecondsPerInput = 2000;
+// In a sanitized build every input costs several times as much, and a wall-clock limit would
+// only measure the machine's load: there .ci/fuzz replays the same files under libFuzzer's own
+// -timeout instead, and this test checks only what the inputs do.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
 
 std::vector<std::filesystem::path> filesIn(const std::filesystem::path &folder)
 {
@@ -96,7 +110,7 @@ private slots:
         std::string failure =
             kTargets[target].check(reinterpret_cast<const std::uint8_t *>(bytes.data()), bytes.size());
         const qint64 elapsed = timer.elapsed();
-        if (failure.empty() && elapsed > kMostMillisecondsPerInput)
+        if (!kSanitized && failure.empty() && elapsed > kMostMillisecondsPerInput)
             failure = "took " + std::to_string(elapsed) + " ms";
         // A finding not fixed yet is named known-*: it must keep failing until it is fixed
         // (then QtTest reports XPASS, and the file is renamed without the prefix).

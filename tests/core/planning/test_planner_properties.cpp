@@ -5,6 +5,7 @@
 #include "geometry/convex_polygon.h"
 #include "planning/planner.h"
 #include "random_fields.h"
+#include "test_scale.h"
 
 #include <QtTest>
 
@@ -19,7 +20,7 @@ private slots:
 
 void TestPlannerProperties::randomFields()
 {
-    constexpr int kFields = 1000;
+    const int kFields = testing::scaledCount(1000, 100);
     constexpr unsigned kSeed = 1993;
     // Gaps nobody explains: rounding of the union, slivers where swaths meet at angles.
     constexpr double kUnexplainedShare = 0.01;
