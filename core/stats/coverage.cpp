@@ -8,6 +8,7 @@
 #include <boost/geometry/geometries/multi_polygon.hpp>
 
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 
@@ -37,9 +38,6 @@ Polygon toPolygon(const std::vector<Vec2> &points)
     bg::correct(polygon);
     return polygon;
 }
-
-// Polygons (twice their area) smaller than this are not footprints but rounding. [m2]
-constexpr double kSmallestPolygon = 1e-10;
 
 // Where the working-width segments of two consecutive samples cross (strictly inside both):
 // the segment's turning centre lies within the width, so the strip between them would be a
@@ -116,6 +114,9 @@ std::vector<std::vector<Vec2>> offTrackOutlines(const std::vector<ImplementPose>
     return outlines;
 }
 
+// Relative loss of area beyond which a union counts as failed (rounding is far below).
+constexpr double kUnionTolerance = 1e-9;
+
 // Union of many polygons, pairwise in a balanced tree: far cheaper than adding one at a time.
 MultiPolygon unionOf(std::vector<MultiPolygon> parts)
 {
@@ -127,6 +128,16 @@ MultiPolygon unionOf(std::vector<MultiPolygon> parts)
         for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
             MultiPolygon merged;
             bg::union_(parts[i], parts[i + 1], merged);
+            // A union is never smaller than either part: where Boost.Geometry 1.74 loses one
+            // in a near-degenerate meeting of edges, try the other order, else keep the larger
+            // part (at worst a footprint triangle's few square metres go uncounted).
+            const double larger = std::max(std::abs(bg::area(parts[i])), std::abs(bg::area(parts[i + 1])));
+            if (std::abs(bg::area(merged)) < larger * (1.0 - kUnionTolerance)) {
+                merged.clear();
+                bg::union_(parts[i + 1], parts[i], merged);
+                if (std::abs(bg::area(merged)) < larger * (1.0 - kUnionTolerance))
+                    merged = std::abs(bg::area(parts[i])) >= std::abs(bg::area(parts[i + 1])) ? parts[i] : parts[i + 1];
+            }
             next.push_back(std::move(merged));
         }
         if (parts.size() % 2 == 1)
@@ -143,7 +154,7 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
     const double half = 0.5 * width + kOverlap;
     std::vector<std::vector<Vec2>> polygons;
     // Right edge forward, left edge back: the strip's outline over samples [from, to].
-    auto strip = [&](std::size_t from, std::size_t to) {
+    std::function<void(std::size_t, std::size_t)> strip = [&](std::size_t from, std::size_t to) {
         if (to <= from)
             return;
         std::vector<Vec2> right, left;
@@ -157,16 +168,21 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
         }
         std::vector<Vec2> outline = std::move(right);
         outline.insert(outline.end(), left.rbegin(), left.rend());
-        polygons.push_back(std::move(outline));
+        if (bg::is_valid(toPolygon(outline))) {
+            polygons.push_back(std::move(outline));
+        } else if (to - from >= 2) {
+            // The strip overlaps itself further along (a wide implement turning hard about a
+            // point just outside its width): step by step, each quad is simple.
+            for (std::size_t k = from; k < to; ++k)
+                strip(k, k + 1);
+        } else {
+            // A step too short or too skewed to be a proper quad: its convex hull.
+            Polygon hull;
+            bg::convex_hull(toPolygon(outline), hull);
+            polygons.push_back(outlineOf(hull));
+        }
     };
     // One end's sweep about the crossing x, its two positions pushed apart.
-    auto fan = [&](const Vec2 &a, const Vec2 &b, const Vec2 &x) {
-        const Vec2 along = b - a;
-        if (std::abs(cross(along, x - a)) < kSmallestPolygon)
-            return;
-        const Vec2 apart = kOverlap * along.normalized();
-        polygons.push_back({a - apart, b + apart, x});
-    };
     std::size_t k = 0;
     while (k < track.size()) {
         std::size_t end = k;
@@ -181,8 +197,11 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
                 if (!x)
                     continue;
                 strip(from, i);
-                fan(a.left, b.left, *x);
-                fan(a.right, b.right, *x);
+                // The segment turns about a point inside the width: the step's convex hull,
+                // not a bow tie (two triangles meeting there break Boost.Geometry's union).
+                Polygon hull;
+                bg::convex_hull(toPolygon({a.left, a.right, b.right, b.left}), hull);
+                polygons.push_back(outlineOf(hull));
                 from = i + 1;
             }
             strip(from, end);

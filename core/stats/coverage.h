@@ -14,9 +14,12 @@ namespace furrow {
 /// (across its heading at its centre) swept along its track (implementTrack), as polygons.
 /// One strip per working piece; where the segment's turning centre lies within the working
 /// width (a trailed implement swinging in hard: |tan phi| > 2 l_a / width), the strip is
-/// split and each step of that fold is the two triangles the segment sweeps about its
-/// crossing with the next. Every polygon is grown a tenth of a millimetre where it meets the
-/// next (Boost.Geometry's union needs edges that cross, not coincide).
+/// split and each step of that fold is the convex hull of the segment's two positions (it
+/// claims a sliver of (d1 d2) dtheta beside the turning centre, d1 and d2 its distances to
+/// the width's ends: within 0.1 % of the worked area on the tested fields, and robust where
+/// the exact two triangles were not). A strip that overlaps itself goes step by step. Every
+/// polygon is grown a tenth of a millimetre where it meets the next (Boost.Geometry's union
+/// needs edges that cross, not coincide).
 std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &track, double width);
 
 /// Gaps smaller than this are rounding, not unworked land. [m2]

@@ -172,7 +172,7 @@ void TestCoverage::foldIsSweptNotBowTied()
     const std::vector<PathPiece> path {lead, workStraight({10, 0}, kPi / 2, 25.0)};
     const auto track = implementTrack(path, m, 0.0);
     const auto polygons = footprints(track, m.implementWidth);
-    QVERIFY(polygons.size() > 3); // strips split around the fold's triangles
+    QVERIFY(polygons.size() > 3); // strips split around the fold's steps
     const std::vector<Vec2> field {{-20, -20}, {40, -20}, {40, 40}, {-20, 40}};
     const Coverage c = computeCoverage(field, path, m);
     Raster raster({-20, -20}, {40, 40});
@@ -184,6 +184,7 @@ void TestCoverage::foldIsSweptNotBowTied()
         raster.markSegment(q, std::atan2(drawbar.y(), drawbar.x()), 6.0);
     }
     const double reference = raster.area();
+    qInfo("fold: coverage %.3f m2, raster %.3f m2", c.workedArea, reference);
     QVERIFY2(std::abs(c.workedArea - reference) < 0.01 * reference,
              qPrintable(QString("coverage %1 m2, raster %2 m2").arg(c.workedArea).arg(reference)));
     // No polygon is a bow tie: no two edges that do not share a corner cross.
