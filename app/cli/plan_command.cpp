@@ -55,6 +55,11 @@ void printHelp()
         "  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle\n"
         "  --cover-remainder yes|no   work the strip Shieh's rule 7 leaves with one more pass\n"
         "                             (default yes; the shieh1993 preset: no, as Table 1)\n"
+        "  --boundary hard|soft       hard: the turns keep the whole machine, tractor and\n"
+        "                             implement, inside (a warning says where none can); soft\n"
+        "                             (default): a passable edge (a farm road), only the path\n"
+        "                             is kept inside and turns may cross it\n"
+        "  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)\n"
         "  --summary json             print the plan's figures as one JSON object\n"
         "  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece\n"
         "  --summary-csv FILE         write the summary as CSV: a name column, the keys of\n"
@@ -140,7 +145,7 @@ int runPlan(const std::vector<std::string> &argv)
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
                           "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
-                          "--kml", "--geojson", "--shapefile", "--gpkg"})
+                          "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -221,6 +226,10 @@ int runPlan(const std::vector<std::string> &argv)
             throw UsageError {utf8(FurrowCli::tr("--cover-remainder expects yes or no, not “%1”").arg(QString::fromStdString(*v)))};
         s.coverRemainder = *v == "yes";
     }
+    if (const auto v = args.value("--boundary"))
+        s.boundary = parseChoice<BoundaryKind>("--boundary", *v, parseBoundaryKind, allowedBoundaryKinds());
+    if (const auto margin = args.number("--boundary-margin"))
+        s.boundaryMargin = *margin;
     const std::optional<Vec2> reference = referenceOption(args);
     if (const auto v = args.value("--summary"); v && *v != "json")
         throw UsageError {utf8(FurrowCli::tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};

@@ -172,6 +172,8 @@ json::Value settingsToJson(const PlanSettings &settings)
     out.insert("return_turns", json::Value(name(settings.returnTurns)));
     out.insert("policy", json::Value(name(settings.policy)));
     out.insert("cover_remainder", json::Value(settings.coverRemainder));
+    out.insert("boundary", json::Value(name(settings.boundary)));
+    out.insert("boundary_margin_m", json::Value(settings.boundaryMargin));
     switch (settings.direction.mode) {
     case DrivingDirection::Mode::GuidingEdge: out.insert("direction", json::Value(kGuidingEdge)); break;
     case DrivingDirection::Mode::Auto: out.insert("direction", json::Value(kAuto)); break;
@@ -518,7 +520,8 @@ private:
         if (!expectObject(value, path, "an object with the plan settings"))
             return;
         unknownKeys(value, path, {"method", "headland_width_m", "band_width_m", "zones", "start_node", "continuous_turns",
-                                  "return_turns", "policy", "direction", "cover_remainder"});
+                                  "return_turns", "policy", "direction", "cover_remainder", "boundary",
+                                  "boundary_margin_m"});
         for (const json::Member &m : value.members())
             planPlaces_[m.key] = Place {json::pointer(path, m.key), m.value.position()};
 
@@ -553,6 +556,9 @@ private:
         readName(value, path, "continuous_turns", &parseContinuousTurns, &allowedContinuousTurns, settings.continuousTurns, false);
         readName(value, path, "return_turns", &parseReturnTurns, &allowedReturnTurns, settings.returnTurns, false);
         readName(value, path, "policy", &parseTurnPolicy, &allowedTurnPolicies, settings.policy, false);
+        // Files from before the boundary setting have neither: soft (as they were planned), no margin.
+        readName(value, path, "boundary", &parseBoundaryKind, &allowedBoundaryKinds, settings.boundary, false);
+        readNumber(value, path, "boundary_margin_m", settings.boundaryMargin, false);
         if (const json::Value *cover = value.find("cover_remainder")) {
             if (cover->isBoolean())
                 settings.coverRemainder = cover->boolean();

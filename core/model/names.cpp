@@ -29,6 +29,7 @@ constexpr Table<ReturnTurns, 8> kReturnTurns {{{ReturnTurns::Any, "any"},
                                               {ReturnTurns::Eight, "eight"}}};
 constexpr Table<TurnPolicy, 2> kPolicies {{{TurnPolicy::Paper, "paper"}, {TurnPolicy::Fastest, "fastest"}}};
 constexpr Table<Hitch, 2> kHitches {{{Hitch::Mounted, "mounted"}, {Hitch::Trailed, "trailed"}}};
+constexpr Table<BoundaryKind, 2> kBoundaryKinds {{{BoundaryKind::Hard, "hard"}, {BoundaryKind::Soft, "soft"}}};
 
 template <typename E, std::size_t N>
 const char *lookup(const Table<E, N> &table, E value)
@@ -67,6 +68,7 @@ const char *name(ZoneMethod value) { return lookup(kZoneMethods, value); }
 const char *name(ContinuousTurns value) { return lookup(kContinuousTurns, value); }
 const char *name(ReturnTurns value) { return lookup(kReturnTurns, value); }
 const char *name(TurnPolicy value) { return lookup(kPolicies, value); }
+const char *name(BoundaryKind value) { return lookup(kBoundaryKinds, value); }
 const char *name(Hitch value) { return lookup(kHitches, value); }
 
 std::optional<Method> parseMethod(std::string_view text) { return parse(kMethods, text); }
@@ -74,6 +76,7 @@ std::optional<ZoneMethod> parseZoneMethod(std::string_view text) { return parse(
 std::optional<ContinuousTurns> parseContinuousTurns(std::string_view text) { return parse(kContinuousTurns, text); }
 std::optional<ReturnTurns> parseReturnTurns(std::string_view text) { return parse(kReturnTurns, text); }
 std::optional<TurnPolicy> parseTurnPolicy(std::string_view text) { return parse(kPolicies, text); }
+std::optional<BoundaryKind> parseBoundaryKind(std::string_view text) { return parse(kBoundaryKinds, text); }
 std::optional<Hitch> parseHitch(std::string_view text) { return parse(kHitches, text); }
 
 std::string allowedMethods() { return allowed(kMethods); }
@@ -81,6 +84,7 @@ std::string allowedZoneMethods() { return allowed(kZoneMethods); }
 std::string allowedContinuousTurns() { return allowed(kContinuousTurns); }
 std::string allowedReturnTurns() { return allowed(kReturnTurns); }
 std::string allowedTurnPolicies() { return allowed(kPolicies); }
+std::string allowedBoundaryKinds() { return allowed(kBoundaryKinds); }
 std::string allowedHitches() { return allowed(kHitches); }
 
 } // namespace furrow

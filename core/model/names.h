@@ -17,6 +17,7 @@ const char *name(ContinuousTurns value);
 const char *name(ReturnTurns value);
 const char *name(TurnPolicy value);
 const char *name(Hitch value);
+const char *name(BoundaryKind value);
 
 std::optional<Method> parseMethod(std::string_view text);
 std::optional<ZoneMethod> parseZoneMethod(std::string_view text);
@@ -24,6 +25,7 @@ std::optional<ContinuousTurns> parseContinuousTurns(std::string_view text);
 std::optional<ReturnTurns> parseReturnTurns(std::string_view text);
 std::optional<TurnPolicy> parseTurnPolicy(std::string_view text);
 std::optional<Hitch> parseHitch(std::string_view text);
+std::optional<BoundaryKind> parseBoundaryKind(std::string_view text);
 
 /// The allowed names of an enumeration, comma-separated, for messages.
 std::string allowedMethods();
@@ -32,5 +34,6 @@ std::string allowedContinuousTurns();
 std::string allowedReturnTurns();
 std::string allowedTurnPolicies();
 std::string allowedHitches();
+std::string allowedBoundaryKinds();
 
 } // namespace furrow

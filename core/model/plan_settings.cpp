@@ -46,6 +46,17 @@ Problems validate(const PlanSettings &settings, const Field *field)
         p.values = {settings.direction.angle};
         problems.push_back(p);
     }
+    if (!std::isfinite(settings.boundaryMargin) || settings.boundaryMargin < 0.0
+        || settings.boundaryMargin > kMaximumBoundaryMargin) {
+        Problem p {ProblemCode::ParameterNotFinite};
+        p.subject = "boundary_margin_m";
+        p.values = {settings.boundaryMargin};
+        if (std::isfinite(settings.boundaryMargin))
+            p.code = settings.boundaryMargin < 0.0 ? ProblemCode::ParameterNegative : ProblemCode::ParameterTooLarge;
+        if (p.code == ProblemCode::ParameterTooLarge)
+            p.values.push_back(kMaximumBoundaryMargin);
+        problems.push_back(p);
+    }
     const int vertices = field ? int(field->boundary.size()) : -1;
     if (settings.startNode < 1 || (field && settings.startNode > vertices)) {
         Problem p {ProblemCode::StartNodeOutOfRange};

@@ -31,6 +31,15 @@ enum class ReturnTurns { Any, U, Reverse, Figure8, Omega, OblongPear, ShortenedP
 /// `paper`: Shieh's rules; `fastest`: the quickest turn that fits at every pass end.
 enum class TurnPolicy { Paper, Fastest };
 
+/// Whether the whole machine must stay inside the field's boundary (issue 9, part 3).
+enum class BoundaryKind {
+    Hard, ///< a fence, a ditch, a neighbour's crop: no part of the machine may cross it
+    Soft, ///< a passable edge such as a farm road: turns may swing the machine over it
+};
+
+/// Largest boundary margin: beyond it the margin is a unit mistake, not a strip kept clear. [m]
+inline constexpr double kMaximumBoundaryMargin = 100.0;
+
 /// Where the working passes point.
 struct DrivingDirection {
     enum class Mode { GuidingEdge, Angle, Auto };
@@ -57,6 +66,13 @@ struct PlanSettings {
     /// this set, one more, overlapping pass works that strip; without, it is left and
     /// reported (as the paper's Table 1 counts its passes).
     bool coverRemainder {true};
+    /// Hard: the turns keep the tractor's and the implement's outlines `boundaryMargin`
+    /// inside the boundary; where no manoeuvre can, the plan warns how far and where the
+    /// machine leaves it. Soft: the path alone is checked, as before, with the margin.
+    /// Soft by default while the hard boundary leaves the field on most plans of a long
+    /// tractor (the Fig. 1 corners have no forward-only replacement yet).
+    BoundaryKind boundary {BoundaryKind::Soft};
+    double boundaryMargin {0.0}; // [m] strip along the boundary the machine keeps clear of
 
     bool operator==(const PlanSettings &) const = default;
 };

@@ -101,6 +101,7 @@ enum class ProblemCode {
     PlanCornerDoesNotFit,     ///< index: loop (0-based); values[0]: exterior angle [deg], values[1]: R [m]
     PlanConnectorUsed,        ///< warning: no turn fits the headland at some pass ends; values[0]: headland [m]
     PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
+    PlanMachineLeavesField,   ///< warning, hard boundary: no manoeuvre keeps the machine's outline inside; it leaves the field or its margin; values[0]: by how much [m], values[1], values[2]: where (x, y) [m], values[3]: the margin [m]; index: the turn or -1; detail: "tractor" or "implement"
 };
 
 /// Where PlanTurnDoesNotFit and PlanHeadlandTooWide keep the least headland that fits the

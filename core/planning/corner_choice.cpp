@@ -4,6 +4,7 @@
 #include "geometry/dubins.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace furrow::planning {
@@ -25,7 +26,28 @@ std::optional<TurnType> restrictedCornerType(ContinuousTurns restriction)
 
 } // namespace
 
+namespace {
+
+CornerChoice chooseCornerWithin(Context &ctx, const Corner &corner);
+
+} // namespace
+
 CornerChoice chooseCorner(Context &ctx, const Corner &corner)
+{
+    CornerChoice choice = chooseCornerWithin(ctx, corner);
+    if (choice.turn || choice.cut || !ctx.hardBoundary)
+        return choice;
+    // No manoeuvre keeps the whole machine inside here: the turn that keeps the path inside,
+    // as on a soft boundary; the plan then warns where the machine leaves the field.
+    ctx.hardBoundary = false;
+    choice = chooseCornerWithin(ctx, corner);
+    ctx.hardBoundary = true;
+    return choice;
+}
+
+namespace {
+
+CornerChoice chooseCornerWithin(Context &ctx, const Corner &corner)
 {
     const double phi = corner.exteriorAngle;
     const Placement at = placementAt(corner.vertex, corner.headingIn);
@@ -111,9 +133,25 @@ CornerChoice chooseCorner(Context &ctx, const Corner &corner)
         const double roomIn = std::max(0.0, corner.roomIn);
         const double roomOut = std::max(0.0, corner.roomOut);
         const double fillet = ctx.R * std::tan(0.5 * std::min(phi, kPi - 1e-3));
-        for (double share : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 1e9}) {
-            const double a = std::min(roomIn, share * std::max(fillet, ctx.R));
-            const double b = std::min(roomOut, share * std::max(fillet, ctx.R));
+        constexpr std::array kShares {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 1e9};
+        // Equal cuts first; on a hard boundary also unequal ones: the tractor's front swings
+        // out in a fillet, so it turns early and joins the next edge at a shallow angle.
+        std::vector<std::pair<double, double>> cuts;
+        for (double share : kShares)
+            cuts.emplace_back(share, share);
+        if (ctx.hardBoundary)
+            for (double in : kShares)
+                for (double out : kShares)
+                    if (in != out)
+                        cuts.emplace_back(in, out);
+        double lastA = -1.0, lastB = -1.0;
+        for (const auto &[shareIn, shareOut] : cuts) {
+            const double a = std::min(roomIn, shareIn * std::max(fillet, ctx.R));
+            const double b = std::min(roomOut, shareOut * std::max(fillet, ctx.R));
+            if (a == lastA && b == lastB)
+                continue;
+            lastA = a;
+            lastB = b;
             const auto move = shortestDubins(corner.vertex - a * uIn, corner.headingIn, corner.vertex + b * uOut,
                                              corner.headingIn + phi, ctx.R, PieceKind::Turn, SpeedClass::Curve,
                                              SpeedClass::Straight,
@@ -126,8 +164,6 @@ CornerChoice chooseCorner(Context &ctx, const Corner &corner)
                 choice.reason = TurnReason::FallbackFits;
                 return choice;
             }
-            if (a >= roomIn && b >= roomOut)
-                break;
         }
     }
     if (!fallback)
@@ -142,5 +178,7 @@ CornerChoice chooseCorner(Context &ctx, const Corner &corner)
     choice.reason = TurnReason::FallbackFits;
     return choice;
 }
+
+} // namespace
 
 } // namespace furrow::planning

@@ -101,14 +101,14 @@ std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vec
     return loops;
 }
 
-std::vector<double> bandOffsets(double width, double implementWidth, double spacing)
+std::vector<double> bandOffsets(double width, double implementWidth, double spacing, double inset)
 {
-    // Loop j runs at w/2 + j s and works out to w + j s from the boundary.
+    // Loop j runs at inset + w/2 + j s and works out to inset + w + j s from the boundary.
     constexpr double kRounding = 1e-9;
-    const int count = std::max(1, int(std::ceil((width - implementWidth) / spacing - kRounding)) + 1);
+    const int count = std::max(1, int(std::ceil((width - inset - implementWidth) / spacing - kRounding)) + 1);
     std::vector<double> offsets;
     for (int j = 0; j < count; ++j)
-        offsets.push_back(0.5 * implementWidth + j * spacing);
+        offsets.push_back(inset + 0.5 * implementWidth + j * spacing);
     return offsets;
 }
 
@@ -135,11 +135,11 @@ bool isSliver(const ConvexPolygon &polygon, double implementWidth)
 } // namespace
 
 std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit,
-                                     double shortestEdge, double largestBulge)
+                                     double shortestEdge, double largestBulge, double inset)
 {
     std::vector<LoopPolygon> loops;
     for (int j = 0; j < limit; ++j) {
-        const double offset = 0.5 * implementWidth + j * spacing;
+        const double offset = inset + 0.5 * implementWidth + j * spacing;
         ConvexPolygon polygon = offsetInward(field, offset);
         if (polygon.empty() || (j > 0 && isSliver(polygon, implementWidth)))
             break;

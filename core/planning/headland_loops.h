@@ -28,14 +28,16 @@ std::vector<LoopPolygon> loopPolygons(const ConvexPolygon &field, const std::vec
                                       double shortestEdge, double largestBulge);
 
 /// Loop offsets for a band (or headland) of `width` worked by loops: w/2, w/2 + s, ... until
-/// the loops' swaths cover the band (Shieh 1993, rules 1 and 2). At least one loop.
-std::vector<double> bandOffsets(double width, double implementWidth, double spacing);
+/// the loops' swaths cover the band (Shieh 1993, rules 1 and 2). At least one loop. `inset`
+/// moves every loop that much further in (a boundary margin, a tractor wider than the
+/// implement on a hard boundary).
+std::vector<double> bandOffsets(double width, double implementWidth, double spacing, double inset = 0.0);
 
 /// Loops inward until Shieh's rule 6 ends continuous plowing: the next loop has fewer than 3
 /// edges, or 3 edges with the third vertex closer than half the implement width to the
 /// longest edge. `limit` bounds the count; short edges are merged as in loopPolygons.
 std::vector<LoopPolygon> spiralLoops(const ConvexPolygon &field, double implementWidth, double spacing, int limit,
-                                     double shortestEdge, double largestBulge);
+                                     double shortestEdge, double largestBulge, double inset = 0.0);
 
 /// The polygon's vertices rotated so that vertex 0 starts the edge with the smallest source.
 ConvexPolygon rotatedToStartEdge(const ConvexPolygon &polygon);

@@ -111,6 +111,14 @@ struct PlanStatistics {
     double efficiency {0.0};         ///< netTime / totalTime
     double unworkedArea {0.0};       // [m2] fieldArea - workedArea
     double unworkedExplained {0.0};  // [m2] the part of it put down to a turn (Plan::unworked)
+    /// The whole machine's outline (tractor and implement) along the path against the
+    /// field's boundary (stats/envelope.h): the least signed distance, positive inside.
+    double boundaryClearance {0.0};  // [m]
+    double boundaryExcursion {0.0};  // [m] how far the outline gets past the boundary (0: inside)
+    int excursionPiece {-1};         ///< the piece where the outline comes nearest, -1 without a path
+    int excursionTurn {-1};          ///< the turn of that piece, -1 if it is not a turn's
+    bool excursionByImplement {false}; ///< the implement's outline, not the tractor's, is nearest
+    Vec2 excursionAt {0.0, 0.0};     // [m] the outline's point nearest to (or farthest past) the boundary
 };
 
 /// A plan: everything a view, a chart, a report and an exporter read; nothing downstream

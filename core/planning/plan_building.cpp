@@ -67,9 +67,25 @@ Assembler reversedInTime(const Assembler &path)
     return out;
 }
 
+std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &pieces)
+{
+    std::vector<PathPiece> tracks = rigidOutlineTracks(ctx.shape, pieces);
+    for (const ImplementPose &pose : trailedImplementTrack(ctx.machine, pieces)) {
+        for (const Vec2 &corner :
+             machineOutline(ctx.shape, pose.hitch, pose.tractorHeading, pose.centre, pose.heading).implement) {
+            PathPiece point;
+            point.start = corner;
+            tracks.push_back(point);
+        }
+    }
+    return tracks;
+}
+
 bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double margin)
 {
-    return insideMargin(ctx.field, pieces) >= margin - kFitTolerance;
+    if (ctx.hardBoundary)
+        return insideMargin(ctx.field, outlineTracks(ctx, pieces)) >= ctx.boundaryMargin - kFitTolerance;
+    return insideMargin(ctx.field, pieces) >= margin + ctx.boundaryMargin - kFitTolerance;
 }
 
 namespace {
@@ -120,9 +136,16 @@ bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin
     if (it == ctx.circles.end())
         it = ctx.circles.emplace(&turn, enclosingCircle(turn)).first;
     const Circle &circle = it->second;
-    if (ctx.field.insideMargin(at.apply(circle.centre)) >= circle.radius + margin)
+    // The outline reaches no farther from the path than the shape's reach.
+    const double clearance = ctx.hardBoundary ? ctx.shape.reach() + ctx.boundaryMargin : margin + ctx.boundaryMargin;
+    if (ctx.field.insideMargin(at.apply(circle.centre)) >= circle.radius + clearance)
         return true;
-    return fitsInside(ctx, placed(turn.pieces, at), margin);
+    if (!ctx.hardBoundary)
+        return fitsInside(ctx, placed(turn.pieces, at), margin);
+    auto tracks = ctx.outlines.find(&turn);
+    if (tracks == ctx.outlines.end())
+        tracks = ctx.outlines.emplace(&turn, outlineTracks(ctx, turn.pieces)).first;
+    return insideMargin(ctx.field, placed(tracks->second, at)) >= ctx.boundaryMargin - kFitTolerance;
 }
 
 void addLeastHeadland(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings)

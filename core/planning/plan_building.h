@@ -9,9 +9,11 @@
 #include "model/machine.h"
 #include "model/plan_settings.h"
 #include "planning/plan.h"
+#include "stats/envelope.h"
 #include "turns/turn.h"
 #include "util/expected.h"
 
+#include <algorithm>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -20,6 +22,7 @@ namespace furrow::planning {
 
 inline constexpr double kFitTolerance = 1e-6;  // [m]
 inline constexpr double kJoinTolerance = 1e-6; // [m] where a piece must start where the last ended
+inline constexpr double kBoundaryTolerance = 1e-3; // [m] how far a plan's machine may get past a hard boundary (1 mm)
 
 // Turns are the same wherever the same turn is needed: build each once per plan.
 class TurnCache {
@@ -72,8 +75,23 @@ struct Context {
     bool explain {true}; ///< weigh and keep every candidate turn (off while searching)
     bool connectors {false}; ///< join passes by a plain move where no turn fits the headland
     std::map<const Turn *, Circle> circles; ///< enclosing circles of the cached turns
+    /// Hard boundary (issue 9, part 3): turns keep the machine's outline, not only the
+    /// path, `boundaryMargin` inside the field; soft: the path, with the margin added.
+    bool hardBoundary {true};
+    double boundaryMargin {0.0}; // [m]
+    MachineShape shape;          ///< the outline around the path's reference point
+    /// How much further in than w/2 the loops run: the margin, and on a hard boundary the
+    /// part of the tractor wider than the implement.
+    double loopInset {0.0};      // [m]
+    std::map<const Turn *, std::vector<PathPiece>> outlines; ///< the cached turns' outline tracks, own frame
 
-    Context(const Machine &m, const PlanSettings &ps) : machine(m), settings(ps), cache(m) {}
+    Context(const Machine &m, const PlanSettings &ps)
+        : machine(m), settings(ps), cache(m), hardBoundary(ps.boundary == BoundaryKind::Hard),
+          boundaryMargin(ps.boundaryMargin), shape(machineShape(m)),
+          loopInset(ps.boundaryMargin
+                    + (hardBoundary ? std::max(0.0, 0.5 * (m.tractorWidth - m.implementWidth)) : 0.0))
+    {
+    }
 };
 
 // The path as it is put together, piece by piece, always continuous.
@@ -155,10 +173,15 @@ inline Placement placementAt(const Vec2 &origin, double heading) { return {origi
 
 /// The same path driven backwards in time (see the definition).
 Assembler reversedInTime(const Assembler &path);
-/// Whether placed pieces stay `margin` inside the field.
+/// Whether placed pieces stay inside the field: with a hard boundary the machine's outline
+/// `boundaryMargin` inside; with a soft one the path `margin` + `boundaryMargin` inside.
 bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double margin);
-/// Whether a turn placed there stays `margin` inside the field.
+/// Whether a turn placed there stays inside the field, as fitsInside (a trailed
+/// implement's outline from its track through the turn, starting aligned).
 bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin);
+/// The tracks of the outline's corners over pieces (stats/envelope.h), and the trailed
+/// implement's corners at its samples as points.
+std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &pieces);
 
 /// Where the return method's headland fixed by the user is refused (PlanTurnDoesNotFit,
 /// PlanHeadlandTooWide), the least headland k·B that gives a plan, found by the automatic

@@ -243,9 +243,9 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
     // Short loop edges are merged where the bulge stays within the swaths' overlap.
     const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
     if (returnMethod || ctx.headland > 0.0)
-        loops = loopPolygons(field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
+        loops = loopPolygons(field, bandOffsets(ctx.headland, ctx.w, ctx.s, ctx.loopInset), kShortestLoopEdge * ctx.R, bulge);
     else
-        loops = spiralLoops(field, ctx.w, ctx.s, kMaximumLoops, kShortestLoopEdge * ctx.R, bulge);
+        loops = spiralLoops(field, ctx.w, ctx.s, kMaximumLoops, kShortestLoopEdge * ctx.R, bulge, ctx.loopInset);
     if (loops.empty()) {
         Problem p {ProblemCode::PlanHeadlandTooWide};
         p.subject = returnMethod ? "headland_width_m" : "band_width_m";
@@ -525,6 +525,18 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
         plan.warnings.push_back(p);
     }
     finishPlan(plan, options.coverage);
+    // Issue 9, part 3: where no manoeuvre keeps the whole machine inside a hard boundary,
+    // the plan says how far and where it leaves the field (or its margin).
+    const PlanStatistics &clear = plan.statistics;
+    if (settings.boundary == BoundaryKind::Hard && clear.excursionPiece >= 0
+        && clear.boundaryClearance < settings.boundaryMargin - kBoundaryTolerance) {
+        Problem p {ProblemCode::PlanMachineLeavesField, Severity::Warning};
+        p.index = clear.excursionTurn;
+        p.values = {settings.boundaryMargin - clear.boundaryClearance, clear.excursionAt.x(), clear.excursionAt.y(),
+                    settings.boundaryMargin};
+        p.detail = clear.excursionByImplement ? "implement" : "tractor";
+        plan.warnings.push_back(p);
+    }
     return plan;
 }
 
@@ -958,7 +970,7 @@ private:
     {
         Context &ctx = ctx_;
         const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
-        const std::vector<double> offsets = bandOffsets(ctx.headland, ctx.w, ctx.s);
+        const std::vector<double> offsets = bandOffsets(ctx.headland, ctx.w, ctx.s, ctx.loopInset);
         if (!memo_) {
             scratchLoops_ = loopPolygons(ctx.field, offsets, kShortestLoopEdge * ctx.R, bulge);
             return scratchLoops_;
@@ -1012,7 +1024,7 @@ private:
         ctx.field = prepared_.frame.normalised;
         const double bulge = std::max(ctx.w - ctx.s, kSmallestBulge * ctx.w);
         const std::vector<LoopPolygon> loops
-            = loopPolygons(ctx.field, bandOffsets(ctx.headland, ctx.w, ctx.s), kShortestLoopEdge * ctx.R, bulge);
+            = loopPolygons(ctx.field, bandOffsets(ctx.headland, ctx.w, ctx.s, ctx.loopInset), kShortestLoopEdge * ctx.R, bulge);
         central0_ = offsetInward(ctx.field, ctx.headland);
         if (loops.empty() || (central0_.empty() && returnMethod))
             return; // no plan in any direction: quickLoops_ stays infinite

@@ -3,4 +3,5 @@ target_sources(furrow_core PRIVATE
     coverage.h coverage.cpp
     time_budget.h time_budget.cpp
     timeline.h timeline.cpp
+    envelope.h envelope.cpp
 )

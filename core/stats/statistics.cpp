@@ -2,8 +2,10 @@
 #include "stats/statistics.h"
 
 #include "stats/coverage.h"
+#include "stats/envelope.h"
 #include "stats/timeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -92,9 +94,34 @@ bool besideOffTrack(const Coverage &coverage, const Gap &gap)
 
 } // namespace
 
+void setBoundaryClearance(Plan &plan, bool trailedTrack)
+{
+    std::vector<Vec2> boundary = plan.field.boundary;
+    if (plan.field.orientation() == Orientation::Clockwise)
+        std::reverse(boundary.begin(), boundary.end());
+    const ConvexPolygon field = makeConvexPolygon(boundary);
+    const BoundaryClearance nearest = trailedTrack ? boundaryClearance(field, plan.machine, plan.pieces)
+                                                   : rigidBoundaryClearance(field, plan.machine, plan.pieces);
+    PlanStatistics &stats = plan.statistics;
+    stats.boundaryClearance = nearest.piece >= 0 ? nearest.clearance : 0.0;
+    stats.boundaryExcursion = nearest.excursion();
+    stats.excursionPiece = nearest.piece;
+    stats.excursionAt = nearest.point;
+    stats.excursionByImplement = nearest.part == BoundaryClearance::Part::Implement;
+    stats.excursionTurn = -1;
+    if (nearest.piece >= 0) {
+        const PathPiece &piece = plan.pieces[std::size_t(nearest.piece)];
+        if (piece.kind == PieceKind::Turn && piece.group >= 0)
+            stats.excursionTurn = piece.group;
+    }
+}
+
 void finishPlan(Plan &plan, bool coverage)
 {
     plan.statistics = computeStatistics(plan, false);
+    // The trailed implement's track only where it is wanted: the plan shown, or a hard
+    // boundary (the plans a search compares skip it).
+    setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
     const std::vector<UnworkedArea> expected = std::move(plan.unworked);
     plan.unworked.clear();
     if (!coverage)

@@ -12,6 +12,11 @@ namespace furrow {
 /// working), the coverage ratio and the double-worked area.
 PlanStatistics computeStatistics(const Plan &plan, bool coverage);
 
+/// Sets the statistics' boundary clearance and excursion: the whole machine's outline along
+/// the plan's path against the field's boundary (stats/envelope.h); a trailed implement
+/// from its track with `trailedTrack`, else the tractor alone.
+void setBoundaryClearance(Plan &plan, bool trailedTrack = true);
+
 /// Sets the plan's statistics and, with `coverage`, its unworked areas: every gap in the
 /// union of the footprints with the reason for it.
 void finishPlan(Plan &plan, bool coverage);

@@ -2,9 +2,10 @@
 // FieldView: the field to scale and whole in the window, its corners numbered in input
 // order, the guiding edge marked; wheel zoom around the cursor, drag to pan, double click
 // to fit; bad fields drawn without crashing; the plan's path drawn where core put it,
-// faded while out of date, hidden on request.
+// faded while out of date, hidden on request; the machine's swept envelope on request.
 #include "model/field.h"
 #include "model/presets.h"
+#include "stats/envelope.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
 
@@ -69,6 +70,7 @@ private slots:
     void drawsBadFieldsWithoutCrashing_data();
     void drawsBadFieldsWithoutCrashing();
     void drawsThePlansPath();
+    void drawsTheMachineEnvelopeOnDemand();
 
 private:
     std::unique_ptr<ProjectDocument> document_;
@@ -361,6 +363,51 @@ void FieldViewTest::drawsThePlansPath()
     QCOMPARE(view_->picture().pathPieces, 0);
     QVERIFY(view_->picture().pathBounds.isNull());
     QVERIFY(!view_->picture().legend.contains(QStringLiteral("working path")));
+}
+
+void FieldViewTest::drawsTheMachineEnvelopeOnDemand()
+{
+    Project project;
+    project.field = shiehHexagonField();
+    project.machine = shiehPreset().machine;
+    project.settings = shiehPreset().settings;
+    document_->setProject(project, QString());
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    QVERIFY(plan);
+    view_->repaint();
+    QVERIFY(!view_->isEnvelopeVisible());
+    QVERIFY(!view_->picture().envelopeDrawn);
+    QVERIFY(view_->envelopeDrawing().isEmpty());
+    const QImage without = view_->grab().toImage();
+
+    view_->setEnvelopeVisible(true);
+    view_->repaint();
+    QVERIFY(view_->picture().envelopeDrawn);
+    const QPainterPath &envelope = view_->envelopeDrawing();
+    QVERIFY(!envelope.isEmpty());
+    QCOMPARE(envelope.fillRule(), Qt::WindingFill);
+    // The envelope holds the machine's outline (core's) at the start and at the end of
+    // every piece, the tractor's front ahead of the path included.
+    const MachineShape shape = machineShape(plan->machine);
+    const QRectF box = envelope.boundingRect().adjusted(-1e-6, -1e-6, 1e-6, 1e-6);
+    for (const PathPiece &piece : plan->pieces)
+        for (double s : {0.0, piece.length})
+            for (const Vec2 &corner : machineOutline(shape, piece.pointAt(s), piece.headingAt(s)).tractor)
+                QVERIFY(box.contains(QPointF(corner.x(), corner.y())));
+    // At the tractor's middle at the start it is tinted, and the picture differs from the
+    // one without it.
+    const PathPiece &first = plan->pieces.front();
+    const Vec2 middle = first.start + unitVector(first.heading) * (0.5 * (shape.tractor.rear + shape.tractor.front));
+    QVERIFY(envelope.contains(QPointF(middle.x(), middle.y())));
+    const QImage with = view_->grab().toImage();
+    QCOMPARE(with.size(), without.size());
+    QVERIFY(with != without);
+
+    view_->setEnvelopeVisible(false);
+    view_->repaint();
+    QVERIFY(!view_->picture().envelopeDrawn);
+    QVERIFY(view_->envelopeDrawing().isEmpty());
 }
 
 QTEST_MAIN(FieldViewTest)

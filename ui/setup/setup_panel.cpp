@@ -519,6 +519,21 @@ void SetupPanel::buildTurns(QGroupBox *box)
         form, "policy", QStringLiteral("policy"), tr("Turn choice"),
         {{tr("Shieh's rules"), TurnPolicy::Paper}, {tr("Fastest turn that fits"), TurnPolicy::Fastest}},
         &PlanSettings::policy, tr("Change turn choice"));
+    // Issue 9, part 3: whether the turns must keep the whole machine inside the field.
+    boundary_ = addSettingsChoice<BoundaryKind>(
+        form, "boundary", QStringLiteral("boundary"), tr("Field boundary"),
+        {{tr("Hard: the whole machine stays inside"), BoundaryKind::Hard},
+         {tr("Soft: passable (a farm road), turns may cross it"), BoundaryKind::Soft}},
+        &PlanSettings::boundary, tr("Change field boundary"));
+    boundary_->setToolTip(tr("Hard: the tractor's and the implement's outlines never leave the field. "
+                             "Soft: only the path is kept inside; the machine may swing over the edge in turns."));
+    boundaryMargin_ = makeSpinBox(QStringLiteral("boundaryMargin"), Quantity::Length, kMaximumBoundaryMargin);
+    addRow(form, "boundary_margin_m", tr("Boundary margin"), boundaryMargin_);
+    boundaryMargin_->setToolTip(tr("A strip along the boundary that the machine keeps clear of."));
+    connect(boundaryMargin_, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+        settings_.boundaryMargin = value;
+        commitSettings(tr("Change boundary margin"), QStringLiteral("settings/boundary_margin_m"));
+    });
 }
 
 template <typename E>
@@ -717,6 +732,7 @@ void SetupPanel::readSettings()
     for (auto [combo, value] : {std::pair {continuousTurns_, int(settings_.continuousTurns)},
                                 std::pair {returnTurns_, int(settings_.returnTurns)},
                                 std::pair {policy_, int(settings_.policy)},
+                                std::pair {boundary_, int(settings_.boundary)},
                                 std::pair {directionMode_, int(settings_.direction.mode)}}) {
         const QSignalBlocker blocker(combo);
         selectData(combo, value);
@@ -725,6 +741,7 @@ void SetupPanel::readSettings()
     // not a number (core's reason is shown) as 0.
     const double angle = std::fmod(degrees(settings_.direction.angle), kFullTurn);
     showValue(directionAngle_, std::isfinite(angle) ? angle : 0.0);
+    showValue(boundaryMargin_, std::isfinite(settings_.boundaryMargin) ? settings_.boundaryMargin : 0.0);
     updateEnabled();
     showProblems();
 }

@@ -173,6 +173,8 @@ private:
     QComboBox *continuousTurns_ {nullptr};
     QComboBox *returnTurns_ {nullptr};
     QComboBox *policy_ {nullptr};
+    QComboBox *boundary_ {nullptr};
+    QDoubleSpinBox *boundaryMargin_ {nullptr};
     QComboBox *directionMode_ {nullptr};
     QDoubleSpinBox *directionAngle_ {nullptr};
     QComboBox *preset_ {nullptr};

@@ -81,6 +81,8 @@ QString ProblemText::parameterLabel(const std::string &subject)
         {"straight_speed_mps", QT_TR_NOOP("speed on the straight parts of a turn")},
         {"headland_width_m", QT_TR_NOOP("headland width")},
         {"band_width_m", QT_TR_NOOP("band width")},
+        {"boundary_margin_m", QT_TR_NOOP("boundary margin")},
+        {"boundary", QT_TR_NOOP("boundary (hard or soft)")},
         {"direction_deg", QT_TR_NOOP("driving direction")},
         {"start_node", QT_TR_NOOP("start node")},
         {"zones", QT_TR_NOOP("zones")},
@@ -360,6 +362,19 @@ QString ProblemText::message(const Problem &p)
     case ProblemCode::PlanNoAutoHeadland:
         return tr("No headland up to %1 fits every turn of this plan; choose the turns or the headland by hand.")
             .arg(valueWithUnit("_m", valueAt(p, 0)));
+    case ProblemCode::PlanMachineLeavesField: {
+        const QString part = p.detail == "implement" ? tr("the implement") : tr("the tractor");
+        const QString where = p.index >= 0 ? tr("in turn %1").arg(p.index + 1) : tr("on the path");
+        if (valueAt(p, 3) > 0.0)
+            return tr("With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); "
+                      "widen the headland or the band, or make the boundary soft.")
+                .arg(valueWithUnit("_m", valueAt(p, 3)), part, valueWithUnit("_m", valueAt(p, 0)), where,
+                     valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 2)));
+        return tr("With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); "
+                  "widen the headland or the band, or make the boundary soft.")
+            .arg(part, valueWithUnit("_m", valueAt(p, 0)), where, valueWithUnit("_m", valueAt(p, 1)),
+                 valueWithUnit("_m", valueAt(p, 2)));
+    }
     }
     return tr("Unknown problem.");
 }

@@ -179,6 +179,25 @@ void drawLinesInPixels(QPainter &painter, const QList<QLineF> &lines, const QPen
 
 } // namespace
 
+void FieldPainter::paintEnvelope(QPainter &painter, const QPainterPath &envelope, bool outOfDate,
+                                 const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const
+{
+    if (envelope.isEmpty())
+        return;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setClipRect(viewport);
+    painter.setTransform(view.toQTransform(), true);
+    if (outOfDate)
+        painter.setOpacity(style_.outOfDateOpacity);
+    // One fill of the winding path: the union, evenly tinted however often it overlaps.
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(style_.envelope);
+    painter.drawPath(envelope);
+    painter.restore();
+    picture.envelopeDrawn = true;
+}
+
 void FieldPainter::paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
                              const QRectF &viewport, FieldPicture &picture) const
 {

@@ -37,6 +37,7 @@ struct FieldStyle {
     QColor unworked {0xc6, 0x28, 0x28};
     QColor invalid {0xd3, 0x1b, 0x1b};   ///< a field that cannot be planned, and why
     QColor selection {0x1e, 0x6f, 0xd9}; ///< the selected corner, the corners being drawn
+    QColor envelope {0xe0, 0x8a, 0x1c, 0x60}; ///< the machine's swept envelope, semi-transparent
     double boundaryWidth {2.0};    // [px]
     double guidingEdgeWidth {5.0}; // [px]
     double nodeRadius {4.5};       // [px]
@@ -61,6 +62,7 @@ struct FieldPicture {
     QList<PlanDrawing::Stroke> strokes; ///< the path's strokes drawn, in drawing order
     QRectF pathBounds;             ///< box of the drawn path; null when none was drawn
     bool unworkedDrawn {false};
+    bool envelopeDrawn {false};    ///< the machine's swept envelope was drawn
     bool planOutOfDate {false};    ///< the path drawn is of older inputs (faded)
     QStringList legend;            ///< the legend's entries, top to bottom
     bool fieldInvalid {false};     ///< the boundary was drawn red: it cannot be planned
@@ -96,6 +98,10 @@ public:
                    const QRectF &viewport, FieldPicture &picture) const;
     void paintNodes(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                     FieldPicture &picture) const;
+    /// The whole machine's swept envelope (PlanDrawing::envelopePath, metres) filled
+    /// semi-transparent with a thin outline, over the path.
+    void paintEnvelope(QPainter &painter, const QPainterPath &envelope, bool outOfDate, const ViewTransform &view,
+                       const QRectF &viewport, FieldPicture &picture) const;
     /// Title (name and area), scale bar and legend, in pixels on top of everything.
     void paintAnnotations(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                           FieldPicture &picture) const;

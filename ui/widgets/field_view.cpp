@@ -109,6 +109,7 @@ void FieldView::onPlanChanged()
     if (plan != drawnPlan_) {
         drawnPlan_ = plan;
         drawing_ = plan ? PlanDrawing(*plan) : PlanDrawing();
+        envelope_ = plan && envelopeVisible_ ? PlanDrawing::envelopePath(*plan) : QPainterPath();
         overlay_.setPlan(plan);
         emit pathChanged();
     }
@@ -120,6 +121,15 @@ void FieldView::setPathVisible(bool visible)
     if (visible == pathVisible_)
         return;
     pathVisible_ = visible;
+    update();
+}
+
+void FieldView::setEnvelopeVisible(bool visible)
+{
+    if (visible == envelopeVisible_)
+        return;
+    envelopeVisible_ = visible;
+    envelope_ = visible && drawnPlan_ ? PlanDrawing::envelopePath(*drawnPlan_) : QPainterPath();
     update();
 }
 
@@ -320,6 +330,8 @@ FieldPicture FieldView::paintPicture(QPainter &painter, const QRectF &viewport, 
     const bool outOfDate = !document_->isPlanCurrent();
     FieldPicture picture =
         painter_.paint(painter, document_->field(), showPlan ? &drawing_ : nullptr, outOfDate, view_, viewport);
+    if (showPlan && envelopeVisible_)
+        painter_.paintEnvelope(painter, envelope_, outOfDate, view_, viewport, picture);
     PathPicture marks;
     if (showPlan)
         marks = overlay_.paint(painter, painter_.style(), outOfDate, view_, viewport);

@@ -48,6 +48,11 @@ public:
     /// The plan's path as drawn, built once per plan (in metres).
     const PlanDrawing &planDrawing() const { return drawing_; }
     bool isPathVisible() const { return pathVisible_; }
+    /// Whether the whole machine's swept envelope is drawn over the path (off by default).
+    bool isEnvelopeVisible() const { return envelopeVisible_; }
+    /// The envelope as drawn (PlanDrawing::envelopePath of the drawn plan, metres); empty
+    /// while it is hidden.
+    const QPainterPath &envelopeDrawing() const { return envelope_; }
 
     /// The path's marks (PathOverlay): pass numbers, arrows, highlight, the machine at the
     /// playback time; what the last paint drew of them, in widget pixels.
@@ -89,6 +94,8 @@ public slots:
     /// Zooms by `factor` keeping the world point under `pixel` in place.
     void zoomAt(QPointF pixel, double factor);
     void setPathVisible(bool visible);
+    /// Shows or hides the machine's swept envelope (a checkable "Machine envelope" action).
+    void setEnvelopeVisible(bool visible);
     /// Drawing mode: clicks place corners; Enter, a double click or a click on the first
     /// corner closes the field (one "Draw field" step); Esc removes the last corner, then
     /// cancels.
@@ -147,6 +154,8 @@ private:
     std::shared_ptr<const Plan> drawnPlan_; ///< the plan drawing_ was built from
     PlanDrawing drawing_;
     bool pathVisible_ {true};
+    bool envelopeVisible_ {false};
+    QPainterPath envelope_; ///< of drawnPlan_, built while the envelope is shown
     FieldEditing *editing_ {nullptr};
     PathOverlay overlay_;
     PathPicture pathPicture_;

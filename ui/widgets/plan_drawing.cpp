@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/plan_drawing.h"
 
+#include "stats/envelope.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -117,6 +119,26 @@ PlanDrawing::PlanDrawing(const Plan &plan)
             unworked_.closeSubpath();
         }
     }
+}
+
+QPainterPath PlanDrawing::envelopePath(const Plan &plan)
+{
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    const SweptEnvelope envelope = sweptEnvelope(plan.machine, plan.pieces);
+    for (const auto *polygons : {&envelope.implement, &envelope.tractor})
+        for (const std::vector<Vec2> &polygon : *polygons) {
+            // Every hull is counter-clockwise: windings add up and never cancel.
+            QPolygonF points;
+            for (const Vec2 &p : polygon)
+                if (std::isfinite(p.x()) && std::isfinite(p.y()))
+                    points << QPointF(p.x(), p.y());
+            if (points.size() < 3)
+                continue;
+            path.addPolygon(points);
+            path.closeSubpath();
+        }
+    return path;
 }
 
 } // namespace furrow

@@ -60,6 +60,12 @@ public:
     /// The indices into Plan::pieces of every piece the strokes hold, in order.
     const std::vector<int> &drawnPieces() const { return drawnPieces_; }
 
+    /// The whole machine's swept envelope (core's sweptEnvelope: tractor and implement
+    /// outlines along the path) as one winding-filled path in metres, so that a
+    /// semi-transparent fill shows the union evenly. Built on demand: it is costlier than
+    /// the strokes and shown only when asked for.
+    static QPainterPath envelopePath(const Plan &plan);
+
 private:
     std::vector<int> drawnPieces_;
     std::array<QPainterPath, kStrokeCount> strokes_;

@@ -424,6 +424,23 @@ void StatisticsPanel::fill(const Plan &plan)
         addRow(turns, QStringLiteral("turns/%1").arg(QString::fromStdString(type)), ProblemText::turnName(type),
                locale.toString(count));
     turns->setExpanded(true);
+    // The whole machine against the boundary (core's envelope): how far it gets past, or
+    // how close it stays, and where.
+    const bool hard = plan.settings.boundary == BoundaryKind::Hard;
+    QTreeWidgetItem *excursion = addRow(
+        driving, QStringLiteral("boundaryExcursion"),
+        hard ? tr("Machine past the boundary (hard)") : tr("Machine past the boundary (soft)"),
+        lengthText(stats.boundaryExcursion, locale));
+    if (stats.excursionPiece >= 0) {
+        const QString part = stats.excursionByImplement ? tr("the implement") : tr("the tractor");
+        const QString where = stats.excursionTurn >= 0 ? turnTitle(plan, stats.excursionTurn) : tr("the path");
+        excursion->setToolTip(0, stats.boundaryExcursion > 0.0
+                                     ? tr("Farthest out: %1 in %2, at (%3 m, %4 m)")
+                                           .arg(part, where, locale.toString(stats.excursionAt.x(), 'f', 1),
+                                                locale.toString(stats.excursionAt.y(), 'f', 1))
+                                     : tr("Nearest to the boundary: %1 in %2, %3 inside")
+                                           .arg(part, where, lengthText(stats.boundaryClearance, locale)));
+    }
 
     QTreeWidgetItem *area = addSection(tr("Area"));
     addRow(area, QStringLiteral("fieldArea"), tr("Field area"), FieldPainter::areaText(stats.fieldArea, locale));

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include <csignal>
@@ -74,6 +75,8 @@ void compareProjects(const Project &a, const Project &b)
     QCOMPARE(s.returnTurns, t.returnTurns);
     QCOMPARE(s.policy, t.policy);
     QCOMPARE(s.coverRemainder, t.coverRemainder);
+    QCOMPARE(s.boundary, t.boundary);
+    COMPARE_BITS(s.boundaryMargin, t.boundaryMargin);
     QCOMPARE(s.direction.mode, t.direction.mode);
     if (s.direction.mode == DrivingDirection::Mode::Angle)
         COMPARE_BITS(s.direction.angle, t.direction.angle);
@@ -161,6 +164,7 @@ private slots:
     void writtenTextIsStableAndReadable();
     void missingOptionalKeysTakeTheDefaults();
     void everyProblemIsFound();
+    void boundarySettingsAreChecked();
     void saveAndLoadAFile();
     void saveIntoMissingDirectoryFails();
     void saveOverADirectoryFailsAndLeavesNoTemporaryFile();
@@ -204,6 +208,8 @@ void TestProjectFile::roundTripIsExact_data()
         p.settings.startNode = 1 + int(k % 6);
         p.machine.hitch = k % 2 ? Hitch::Trailed : Hitch::Mounted;
         p.machine.kinematicLength = k % 2 ? 2.75 : 0.0;
+        p.settings.boundary = (k / 2) % 2 ? BoundaryKind::Soft : BoundaryKind::Hard;
+        p.settings.boundaryMargin = 0.1 * double(k);
         QTest::addRow("enumerations %zu", k) << p;
     }
 
@@ -218,6 +224,7 @@ void TestProjectFile::roundTripIsExact_data()
         p.settings.headlandWidth = width(random);
         p.settings.bandWidth = width(random);
         p.settings.direction = DrivingDirection {DrivingDirection::Mode::Angle, angle(random)};
+        p.settings.boundaryMargin = std::uniform_real_distribution<double>(0.0, kMaximumBoundaryMargin)(random);
         const double lon = longitude(random), lat = latitude(random);
         p.field.geo = GeoReference {lon, lat, localPlaneDefinition(lon, lat)};
         QTest::addRow("random %d", i) << p;
@@ -324,6 +331,46 @@ void TestProjectFile::everyProblemIsFound()
     QCOMPARE(loaded.problems[2].subject, std::string("paper, fastest"));
     for (const Problem &p : loaded.problems)
         QCOMPARE(p.file, std::string("several.furrow"));
+}
+
+void TestProjectFile::boundarySettingsAreChecked()
+{
+    // Written as words and C-locale numbers; a file without them is soft with no margin, as
+    // it was planned (missingOptionalKeysTakeTheDefaults); wrong values are found where they are.
+    QCOMPARE(PlanSettings {}.boundary, BoundaryKind::Soft);
+    QCOMPARE(PlanSettings {}.boundaryMargin, 0.0);
+    Project project = shiehProject();
+    project.settings.boundary = BoundaryKind::Soft;
+    project.settings.boundaryMargin = 0.75;
+    std::string text = projectToJson(project);
+    QVERIFY(text.find("\"boundary\": \"soft\"") != std::string::npos);
+    QVERIFY(text.find("\"boundary_margin_m\": 0.75") != std::string::npos);
+    auto replace = [&](const std::string &from, const std::string &to) {
+        const auto at = text.find(from);
+        QVERIFY(at != std::string::npos);
+        text.replace(at, from.size(), to);
+    };
+    replace("\"boundary\": \"soft\"", "\"boundary\": \"fence\"");
+    replace("\"boundary_margin_m\": 0.75", "\"boundary_margin_m\": \"wide\"");
+    const Loaded<Project> loaded = projectFromJson(text, "boundary.furrow");
+    QVERIFY(!loaded.ok());
+    QCOMPARE(loaded.problems.size(), std::size_t(2));
+    QCOMPARE(loaded.problems[0].code, ProblemCode::JsonUnknownValue);
+    QCOMPARE(loaded.problems[0].jsonPath, std::string("/plan/boundary"));
+    QCOMPARE(loaded.problems[0].subject, std::string("hard, soft"));
+    QCOMPARE(loaded.problems[1].code, ProblemCode::JsonWrongType);
+    QCOMPARE(loaded.problems[1].jsonPath, std::string("/plan/boundary_margin_m"));
+    // A negative margin is a number, refused by the settings' validation with its name.
+    PlanSettings negative;
+    negative.boundaryMargin = -0.5;
+    const Problems problems = validate(negative);
+    QCOMPARE(problems.size(), std::size_t(1));
+    QCOMPARE(problems[0].code, ProblemCode::ParameterNegative);
+    QCOMPARE(problems[0].subject, std::string("boundary_margin_m"));
+    negative.boundaryMargin = 2.0 * kMaximumBoundaryMargin;
+    QCOMPARE(validate(negative).at(0).code, ProblemCode::ParameterTooLarge);
+    negative.boundaryMargin = std::numeric_limits<double>::quiet_NaN();
+    QCOMPARE(validate(negative).at(0).code, ProblemCode::ParameterNotFinite);
 }
 
 void TestProjectFile::saveAndLoadAFile()

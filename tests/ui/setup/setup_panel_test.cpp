@@ -169,6 +169,7 @@ private slots:
     void automaticHeadlandShowsThePlansWidth();
     void fieldWithFewerCornersFlagsStartNode();
     void everyControlIsNamedByItsLabel();
+    void boundaryControlsWriteAndShowTheSettings();
     void tabWalksDownThePanel();
     void builtInPresetAppliesInOneStep();
     void presetsAreSavedRenamedAndDeleted();
@@ -620,6 +621,42 @@ void SetupPanelTest::everyControlIsNamedByItsLabel()
         QVERIFY2(control->focusPolicy() & Qt::TabFocus, qPrintable(control->objectName()));
         QVERIFY2(!control->objectName().isEmpty(), qPrintable(control->accessibleName()));
     }
+}
+
+void SetupPanelTest::boundaryControlsWriteAndShowTheSettings()
+{
+    Fixture f;
+    auto *boundary = f.find<QComboBox>(QStringLiteral("boundary"));
+    auto *margin = f.find<QDoubleSpinBox>(QStringLiteral("boundaryMargin"));
+    QVERIFY(boundary && margin);
+    QCOMPARE(f.panel->control("boundary"), boundary);
+    QCOMPARE(f.panel->control("boundary_margin_m"), margin);
+    QCOMPARE(boundary->accessibleName(), QStringLiteral("Field boundary"));
+    QCOMPARE(margin->accessibleName(), QStringLiteral("Boundary margin"));
+    QCOMPARE(boundary->currentData().toInt(), int(BoundaryKind::Soft));
+
+    // Chosen and typed: one undo step each, the typed margin one step however many keys.
+    choose(boundary, int(BoundaryKind::Hard));
+    QCOMPARE(f.document.settings().boundary, BoundaryKind::Hard);
+    QCOMPARE(f.steps(), 1);
+    typeInto(margin, QStringLiteral("1.25"));
+    QCOMPARE(f.document.settings().boundaryMargin, 1.25);
+    QCOMPARE(f.steps(), 2);
+    QCOMPARE(f.document.undoStack()->undoText(), QStringLiteral("Change boundary margin"));
+    f.document.undoStack()->undo();
+    QVERIFY(shows(margin, 0.0));
+    f.document.undoStack()->undo();
+    QCOMPARE(boundary->currentData().toInt(), int(BoundaryKind::Soft));
+
+    // A project's settings are shown, and showing them is no edit.
+    Project project = exampleProject();
+    project.settings.boundary = BoundaryKind::Hard;
+    project.settings.boundaryMargin = 0.75;
+    f.document.setProject(project, QString());
+    QCOMPARE(boundary->currentData().toInt(), int(BoundaryKind::Hard));
+    QVERIFY(shows(margin, 0.75));
+    QCOMPARE(f.steps(), 0);
+    QVERIFY(f.document.settings() == project.settings);
 }
 
 void SetupPanelTest::tabWalksDownThePanel()

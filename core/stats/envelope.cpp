@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "stats/envelope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace furrow {
+
+namespace {
+
+Vec2 rotated(const Vec2 &v, double angle)
+{
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+std::array<Vec2, 4> placedCorners(const BodyRectangle &rectangle, const Vec2 &origin, double heading)
+{
+    std::array<Vec2, 4> out = rectangle.corners();
+    for (Vec2 &p : out)
+        p = origin + rotated(p, heading);
+    return out;
+}
+
+// Andrew's monotone chain; counter-clockwise, collinear points dropped.
+std::vector<Vec2> convexHull(std::vector<Vec2> points)
+{
+    std::sort(points.begin(), points.end(),
+              [](const Vec2 &a, const Vec2 &b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    if (points.size() < 3)
+        return points;
+    std::vector<Vec2> hull(2 * points.size());
+    std::size_t k = 0;
+    for (const Vec2 &p : points) {
+        while (k >= 2 && cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0)
+            --k;
+        hull[k++] = p;
+    }
+    for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+        const Vec2 &p = points[i];
+        while (k >= lower && cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0)
+            --k;
+        hull[k++] = p;
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
+void keepNearest(BoundaryClearance &best, const TrackClearance &found, int piece, BoundaryClearance::Part part)
+{
+    if (best.piece < 0 || found.clearance < best.clearance) {
+        best.clearance = found.clearance;
+        best.point = found.point;
+        best.piece = piece;
+        best.part = part;
+    }
+}
+
+} // namespace
+
+std::array<Vec2, 4> BodyRectangle::corners() const
+{
+    return {Vec2(rear, -halfWidth), Vec2(front, -halfWidth), Vec2(front, halfWidth), Vec2(rear, halfWidth)};
+}
+
+double MachineShape::reach() const
+{
+    double far = 0.0;
+    for (const Vec2 &p : tractor.corners())
+        far = std::max(far, p.norm());
+    for (const Vec2 &p : implement.corners())
+        far = std::max(far, trailed ? trail + p.norm() : p.norm());
+    return far;
+}
+
+MachineShape machineShape(const Machine &machine)
+{
+    MachineShape shape;
+    shape.trailed = machine.hitch == Hitch::Trailed;
+    shape.trail = shape.trailed ? machine.kinematicLength : 0.0;
+    // The same picture as the playback's machine: mounted, the tractor starts the offset
+    // ahead of the implement's middle; trailed, at the hitch.
+    const double tractorRear = shape.trailed ? 0.0 : machine.implementOffset;
+    shape.tractor = {tractorRear, tractorRear + machine.tractorLength, 0.5 * machine.tractorWidth};
+    shape.implement = {-0.5 * kImplementDepth, 0.5 * kImplementDepth, 0.5 * machine.implementWidth};
+    return shape;
+}
+
+MachineOutline machineOutline(const MachineShape &shape, const Vec2 &position, double heading,
+                              const Vec2 &implementCentre, double implementHeading)
+{
+    return {placedCorners(shape.tractor, position, heading),
+            placedCorners(shape.implement, implementCentre, implementHeading)};
+}
+
+MachineOutline machineOutline(const MachineShape &shape, const Vec2 &position, double heading)
+{
+    return machineOutline(shape, position, heading, position - shape.trail * unitVector(heading), heading);
+}
+
+PathPiece bodyPointTrack(const PathPiece &piece, const Vec2 &bodyPoint)
+{
+    PathPiece track;
+    track.start = piece.start + rotated(bodyPoint, piece.heading);
+    track.gear = Gear::Forward;
+    track.kind = piece.kind;
+    track.speed = piece.speed;
+    track.group = piece.group;
+    if (!piece.isArc()) {
+        // A translation: the point moves as the reference point does.
+        track.heading = piece.motionHeading();
+        track.length = piece.length;
+        return track;
+    }
+    // The body turns by the yaw change about the centre of the reference point's arc.
+    const Vec2 centre = piece.start + leftNormal(unitVector(piece.motionHeading())) / piece.curvature;
+    const double turn = piece.sweep();
+    const Vec2 radial = track.start - centre;
+    const double radius = radial.norm();
+    if (radius < 1e-12 || turn == 0.0)
+        return track; // the point at the centre of turning stays where it is
+    const double sense = turn > 0.0 ? 1.0 : -1.0;
+    const Vec2 velocity = sense * leftNormal(radial);
+    track.heading = std::atan2(velocity.y(), velocity.x());
+    track.curvature = sense / radius;
+    track.length = radius * std::abs(turn);
+    return track;
+}
+
+std::vector<PathPiece> rigidOutlineTracks(const MachineShape &shape, const std::vector<PathPiece> &pieces)
+{
+    std::vector<PathPiece> tracks;
+    tracks.reserve(pieces.size() * (shape.trailed ? 4 : 8));
+    for (const PathPiece &piece : pieces) {
+        for (const Vec2 &corner : shape.tractor.corners())
+            tracks.push_back(bodyPointTrack(piece, corner));
+        if (!shape.trailed)
+            for (const Vec2 &corner : shape.implement.corners())
+                tracks.push_back(bodyPointTrack(piece, corner));
+    }
+    return tracks;
+}
+
+TrackClearance trackClearance(const ConvexPolygon &boundary, const PathPiece &track)
+{
+    TrackClearance best {std::numeric_limits<double>::infinity(), track.start};
+    const Vec2 end = track.end();
+    const bool arc = track.isArc() && track.length > 0.0;
+    Vec2 centre(0.0, 0.0);
+    double radius = 0.0, startAngle = 0.0;
+    if (arc) {
+        centre = track.start + leftNormal(unitVector(track.motionHeading())) / track.curvature;
+        radius = 1.0 / std::abs(track.curvature);
+        const Vec2 r0 = track.start - centre;
+        startAngle = std::atan2(r0.y(), r0.x());
+    }
+    auto consider = [&](std::size_t edge, const Vec2 &p) {
+        const double d = boundary.edgeDistance(edge, p);
+        if (d < best.clearance)
+            best = {d, p};
+    };
+    for (std::size_t i = 0; i < boundary.size(); ++i) {
+        consider(i, track.start);
+        consider(i, end);
+        if (!arc)
+            continue;
+        // On an arc the point nearest the edge's line is where the radius points outward.
+        const Vec2 inward = leftNormal((boundary.vertex(i + 1) - boundary.vertex(i)).normalized());
+        const double outwardAngle = std::atan2(-inward.y(), -inward.x());
+        double along = track.curvature > 0.0 ? outwardAngle - startAngle : startAngle - outwardAngle;
+        along = std::fmod(along, kTwoPi);
+        if (along < 0.0)
+            along += kTwoPi;
+        if (along * radius <= track.length)
+            consider(i, centre - radius * inward);
+    }
+    return best;
+}
+
+std::vector<ImplementPose> trailedImplementTrack(const Machine &machine, const std::vector<PathPiece> &pieces)
+{
+    if (machine.hitch != Hitch::Trailed || machine.kinematicLength <= 0.0)
+        return {};
+    // implementTrack's own sampling: at most a tenth of l_a apart where the implement
+    // swings, only the ends of straights it runs aligned on (a straight's corners are
+    // nearest to a line at an end).
+    return implementTrack(pieces, machine, 0.0);
+}
+
+BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
+                                    const std::vector<PathPiece> &pieces)
+{
+    BoundaryClearance best = rigidBoundaryClearance(boundary, machine, pieces);
+    if (boundary.empty())
+        return best;
+    const MachineShape shape = machineShape(machine);
+    // Between samples a trailed implement's corners are taken to move straight, and a
+    // straight is nearest to a line at one of its ends: the samples are the test.
+    for (const ImplementPose &sample : trailedImplementTrack(machine, pieces))
+        for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading)) {
+            PathPiece point;
+            point.start = corner;
+            keepNearest(best, trackClearance(boundary, point), sample.piece, BoundaryClearance::Part::Implement);
+        }
+    return best;
+}
+
+BoundaryClearance rigidBoundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
+                                         const std::vector<PathPiece> &pieces)
+{
+    BoundaryClearance best;
+    if (boundary.empty())
+        return best;
+    const MachineShape shape = machineShape(machine);
+    const std::array<Vec2, 4> tractor = shape.tractor.corners();
+    const std::array<Vec2, 4> implement = shape.implement.corners();
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        for (const Vec2 &corner : tractor)
+            keepNearest(best, trackClearance(boundary, bodyPointTrack(pieces[i], corner)), int(i),
+                        BoundaryClearance::Part::Tractor);
+        if (!shape.trailed)
+            for (const Vec2 &corner : implement)
+                keepNearest(best, trackClearance(boundary, bodyPointTrack(pieces[i], corner)), int(i),
+                            BoundaryClearance::Part::Implement);
+    }
+    return best;
+}
+
+SweptEnvelope sweptEnvelope(const Machine &machine, const std::vector<PathPiece> &pieces)
+{
+    SweptEnvelope envelope;
+    const MachineShape shape = machineShape(machine);
+    auto hullOf = [](const std::array<Vec2, 4> &a, const std::array<Vec2, 4> &b) {
+        std::vector<Vec2> points(a.begin(), a.end());
+        points.insert(points.end(), b.begin(), b.end());
+        return convexHull(std::move(points));
+    };
+    for (const PathPiece &piece : pieces) {
+        if (piece.length <= 0.0)
+            continue;
+        // A straight is one translation (the hull of its two ends is exact); an arc is cut
+        // so that the hulls follow its curve.
+        int steps = 1;
+        if (piece.isArc())
+            steps = std::max(1, int(std::ceil(std::max(std::abs(piece.sweep()) / kEnvelopeAngleStep,
+                                                       piece.length / kEnvelopeStep))));
+        MachineOutline previous = machineOutline(shape, piece.start, piece.heading);
+        for (int j = 1; j <= steps; ++j) {
+            const double s = piece.length * double(j) / double(steps);
+            const MachineOutline next = machineOutline(shape, piece.pointAt(s), piece.headingAt(s));
+            envelope.tractor.push_back(hullOf(previous.tractor, next.tractor));
+            if (!shape.trailed)
+                envelope.implement.push_back(hullOf(previous.implement, next.implement));
+            previous = next;
+        }
+    }
+    const std::vector<ImplementPose> samples = trailedImplementTrack(machine, pieces);
+    for (std::size_t i = 1; i < samples.size(); ++i)
+        envelope.implement.push_back(
+            hullOf(placedCorners(shape.implement, samples[i - 1].centre, samples[i - 1].heading),
+                   placedCorners(shape.implement, samples[i].centre, samples[i].heading)));
+    return envelope;
+}
+
+} // namespace furrow
