@@ -114,6 +114,9 @@ std::vector<std::vector<Vec2>> offTrackOutlines(const std::vector<ImplementPose>
     return outlines;
 }
 
+// Chords of the footprint's edges stay this close to the swept curve (as implementTrack's
+// arcs do). [m]
+constexpr double kChordError = 0.01;
 // Relative loss of area beyond which a union counts as failed (rounding is far below).
 constexpr double kUnionTolerance = 1e-9;
 
@@ -154,27 +157,37 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
     const double half = 0.5 * width + kOverlap;
     std::vector<std::vector<Vec2>> polygons;
     // Right edge forward, left edge back: the strip's outline over samples [from, to].
-    std::function<void(std::size_t, std::size_t)> strip = [&](std::size_t from, std::size_t to) {
-        if (to <= from)
+    // The strip's outline over the samples `kept` (right edge forward, left edge back).
+    std::function<void(const std::vector<std::size_t> &)> outlineOver = [&](const std::vector<std::size_t> &kept) {
+        if (kept.size() < 2)
             return;
         std::vector<Vec2> right, left;
-        for (std::size_t k = from; k <= to; ++k) {
-            WidthSegment segment = widthSegment(track[k], half);
+        bool forward = true; // every step moves both ends ahead of the width
+        for (std::size_t j = 0; j < kept.size(); ++j) {
+            const ImplementPose &pose = track[kept[j]];
+            const WidthSegment segment = widthSegment(pose, half);
             // Grow the ends too, so that strips end to end overlap.
-            const double grow = k == from ? -kOverlap : (k == to ? kOverlap : 0.0);
-            const Vec2 shift = grow * unitVector(track[k].heading);
+            const double grow = j == 0 ? -kOverlap : (j + 1 == kept.size() ? kOverlap : 0.0);
+            const Vec2 shift = grow * unitVector(pose.heading);
+            if (j > 0) {
+                const Vec2 ahead = unitVector(track[kept[j - 1]].heading);
+                forward = forward && (segment.right - (right.back() - shift)).dot(ahead) > 0.0
+                    && (segment.left - (left.back() - shift)).dot(ahead) > 0.0;
+            }
             right.push_back(segment.right + shift);
             left.push_back(segment.left + shift);
         }
+        const double turned = std::abs(wrapAngle(track[kept.back()].heading - track[kept.front()].heading));
         std::vector<Vec2> outline = std::move(right);
         outline.insert(outline.end(), left.rbegin(), left.rend());
-        if (bg::is_valid(toPolygon(outline))) {
+        // Ends that only move ahead through less than a right angle cannot meet again.
+        if ((forward && turned < 0.5 * kPi) || bg::is_valid(toPolygon(outline))) {
             polygons.push_back(std::move(outline));
-        } else if (to - from >= 2) {
+        } else if (kept.size() > 2) {
             // The strip overlaps itself further along (a wide implement turning hard about a
             // point just outside its width): step by step, each quad is simple.
-            for (std::size_t k = from; k < to; ++k)
-                strip(k, k + 1);
+            for (std::size_t j = 0; j + 1 < kept.size(); ++j)
+                outlineOver({kept[j], kept[j + 1]});
         } else {
             // A step too short or too skewed to be a proper quad: its convex hull.
             Polygon hull;
@@ -182,7 +195,25 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
             polygons.push_back(outlineOf(hull));
         }
     };
-    // One end's sweep about the crossing x, its two positions pushed apart.
+    // Samples [from, to], leaving out those the chords between their neighbours pass within
+    // kChordError of (the swing-in tail of a trailed implement is sampled every l_a / 10).
+    auto strip = [&](std::size_t from, std::size_t to) {
+        if (to <= from)
+            return;
+        std::vector<std::size_t> kept {from};
+        for (std::size_t k = from + 1; k < to; ++k) {
+            const ImplementPose &last = track[kept.back()];
+            const ImplementPose &next = track[k + 1];
+            // An arc of length h turning by dtheta strays h dtheta / 8 from its chord; the
+            // width's ends travel up to half the width times dtheta further.
+            const double turned = std::abs(wrapAngle(next.heading - last.heading));
+            const double travelled = (next.centre - last.centre).norm() + 0.5 * width * turned;
+            if (travelled * turned / 8.0 > kChordError)
+                kept.push_back(k);
+        }
+        kept.push_back(to);
+        outlineOver(kept);
+    };
     std::size_t k = 0;
     while (k < track.size()) {
         std::size_t end = k;

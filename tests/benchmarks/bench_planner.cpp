@@ -50,6 +50,30 @@ void BM_PentagonPlanWithCoverage(benchmark::State &state)
 }
 BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
 
+// The same field with a trailed implement (l_a 3 m, the least headland that fits), without
+// and with coverage: the implement's track through every turn and its swept footprint.
+void runTrailed(benchmark::State &state, bool coverage)
+{
+    Machine m = bench::pentagonMachine();
+    m.hitch = Hitch::Trailed;
+    m.kinematicLength = 3.0;
+    PlanSettings s = bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge);
+    s.headlandWidth.reset();
+    const Field field = pentagon();
+    for (auto _ : state) {
+        auto plan = planField(field, m, s, PlanOptions {coverage});
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        benchmark::DoNotOptimize(plan);
+    }
+}
+void BM_PentagonTrailedPlan(benchmark::State &state) { runTrailed(state, false); }
+BENCHMARK(BM_PentagonTrailedPlan)->Unit(benchmark::kMillisecond);
+void BM_PentagonTrailedPlanWithCoverage(benchmark::State &state) { runTrailed(state, true); }
+BENCHMARK(BM_PentagonTrailedPlanWithCoverage)->Unit(benchmark::kMillisecond);
+
 // --direction auto: every degree over 180, refined to 0.01 degree, planned in the order of a
 // lower bound of their time until it exceeds the best; the best plan in full. Counters: the
 // plans it built, the bounds it computed, and its time in plans of the guiding direction
