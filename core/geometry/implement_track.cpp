@@ -69,6 +69,7 @@ std::vector<ImplementPose> implementTrack(const std::vector<PathPiece> &pieces, 
     const bool trailed = machine.hitch == Hitch::Trailed && machine.kinematicLength > 0.0;
     const double la = trailed ? machine.kinematicLength : 0.0;
     std::vector<ImplementPose> track;
+    track.reserve(2 * pieces.size());
     // The implement's heading is the state (it does not jump where the path's yaw would);
     // within a piece the hitch angle phi = yaw - heading is integrated.
     double implementHeading = pieces.empty() ? 0.0 : pieces.front().heading; // [rad] starts aligned

@@ -7,8 +7,10 @@
 #include <boost/geometry/geometries/multi_point.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <initializer_list>
 #include <optional>
 
@@ -247,7 +249,12 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
     Coverage result;
     const Polygon field = toPolygon(fieldBoundary);
     const double fieldArea = std::abs(bg::area(field));
-    const std::vector<ImplementPose> track = implementTrack(pieces, machine, 0.0);
+    // A mounted implement's place depends on its piece alone: the working pieces suffice.
+    std::vector<PathPiece> working;
+    if (machine.hitch != Hitch::Trailed)
+        std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(working),
+                     [](const PathPiece &piece) { return piece.speed == SpeedClass::Working; });
+    const std::vector<ImplementPose> track = implementTrack(machine.hitch == Hitch::Trailed ? pieces : working, machine, 0.0);
     const std::vector<std::vector<Vec2>> outlines = footprints(track, machine.implementWidth);
     result.offTrack = offTrackOutlines(track, machine);
     std::vector<MultiPolygon> parts;

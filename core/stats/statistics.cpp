@@ -76,14 +76,32 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
 // or most of its corners (a sliver's tail runs on past where the offset drops to 1 cm).
 bool besideOffTrack(const Coverage &coverage, const Gap &gap)
 {
+    if (coverage.offTrack.empty() || gap.polygon.empty())
+        return false;
+    // Only the outlines whose bounding boxes meet the gap's (a big field has thousands).
+    auto boxOf = [](const std::vector<Vec2> &points) {
+        Vec2 low = points.front(), high = points.front();
+        for (const Vec2 &p : points) {
+            low = low.cwiseMin(p);
+            high = high.cwiseMax(p);
+        }
+        return std::pair {low, high};
+    };
+    const auto [gapLow, gapHigh] = boxOf(gap.polygon);
+    std::vector<const std::vector<Vec2> *> near;
+    for (const std::vector<Vec2> &outline : coverage.offTrack) {
+        if (outline.empty())
+            continue;
+        const auto [low, high] = boxOf(outline);
+        if ((low.array() <= gapHigh.array()).all() && (gapLow.array() <= high.array()).all())
+            near.push_back(&outline);
+    }
     auto inside = [&](const Vec2 &p) {
-        for (const std::vector<Vec2> &outline : coverage.offTrack)
-            if (contains(outline, p))
+        for (const std::vector<Vec2> *outline : near)
+            if (contains(*outline, p))
                 return true;
         return false;
     };
-    if (coverage.offTrack.empty())
-        return false;
     if (inside(gap.centroid))
         return true;
     std::size_t corners = 0;
