@@ -165,6 +165,7 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
             return;
         std::vector<Vec2> right, left;
         bool forward = true; // every step moves both ends ahead of the width
+        WidthSegment previous;
         for (std::size_t j = 0; j < kept.size(); ++j) {
             const ImplementPose &pose = track[kept[j]];
             const WidthSegment segment = widthSegment(pose, half);
@@ -173,9 +174,10 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
             const Vec2 shift = grow * unitVector(pose.heading);
             if (j > 0) {
                 const Vec2 ahead = unitVector(track[kept[j - 1]].heading);
-                forward = forward && (segment.right - (right.back() - shift)).dot(ahead) > 0.0
-                    && (segment.left - (left.back() - shift)).dot(ahead) > 0.0;
+                forward = forward && (segment.right - previous.right).dot(ahead) > 0.0
+                    && (segment.left - previous.left).dot(ahead) > 0.0;
             }
+            previous = segment;
             right.push_back(segment.right + shift);
             left.push_back(segment.left + shift);
         }
