@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One QtTest executable per class or module; all run headless.
 set(FURROW_FIXTURES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+# A test running longer than this has hung. The sanitized builds of .ci/sanitize run several
+# times slower and give more.
+set(FURROW_TEST_TIMEOUT 600 CACHE STRING "Seconds a test may take before CTest stops it")
 
 # furrow_add_test(NAME SOURCES... [LIBRARIES libs...])
 function(furrow_add_test name)
@@ -11,7 +14,7 @@ function(furrow_add_test name)
     target_compile_definitions(${name} PRIVATE FURROW_FIXTURES_DIR="${FURROW_FIXTURES_DIR}"
                                                FURROW_CLI_PATH="$<TARGET_FILE:furrow-cli>")
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${FURROW_TEST_TIMEOUT})
 endfunction()
 
 add_subdirectory(core)
