@@ -50,7 +50,11 @@ std::vector<Vec2> convexHull(std::vector<Vec2> points)
 
 void keepNearest(BoundaryClearance &best, const TrackClearance &found, int piece, BoundaryClearance::Part part)
 {
-    if (best.piece < 0 || found.clearance < best.clearance) {
+    // The same clearance (within rounding) is kept where the path gets there first, so the
+    // order the pieces are tried in does not change the answer.
+    constexpr double kTie = 1e-9; // [m]
+    if (best.piece < 0 || found.clearance < best.clearance - kTie
+        || (found.clearance <= best.clearance + kTie && piece < best.piece)) {
         best.clearance = found.clearance;
         best.point = found.point;
         best.piece = piece;
@@ -198,12 +202,18 @@ BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine
     const MachineShape shape = machineShape(machine);
     // Between samples a trailed implement's corners are taken to move straight, and a
     // straight is nearest to a line at one of its ends: the samples are the test.
-    for (const ImplementPose &sample : trailedImplementTrack(machine, pieces))
+    double implementReach = 0.0;
+    for (const Vec2 &p : shape.implement.corners())
+        implementReach = std::max(implementReach, p.norm());
+    for (const ImplementPose &sample : trailedImplementTrack(machine, pieces)) {
+        if (boundary.insideMargin(sample.centre) - implementReach >= best.clearance)
+            continue; // no corner of it can be nearer than the nearest found
         for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading)) {
             PathPiece point;
             point.start = corner;
             keepNearest(best, trackClearance(boundary, point), sample.piece, BoundaryClearance::Part::Implement);
         }
+    }
     return best;
 }
 
@@ -216,7 +226,29 @@ BoundaryClearance rigidBoundaryClearance(const ConvexPolygon &boundary, const Ma
     const MachineShape shape = machineShape(machine);
     const std::array<Vec2, 4> tractor = shape.tractor.corners();
     const std::array<Vec2, 4> implement = shape.implement.corners();
+    const double reach = shape.reach();
+    // Every piece's lower bound on the clearance of the outline over it: its points lie
+    // within `reach` of the reference point, a straight's are no nearer than its ends, an
+    // arc's no farther from its chord than its sagitta (within its diameter of the start
+    // past a half turn). Pieces in the order of that bound, until it exceeds the nearest found.
+    std::vector<std::pair<double, std::size_t>> order;
+    order.reserve(pieces.size());
     for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const PathPiece &piece = pieces[i];
+        const double startMargin = boundary.insideMargin(piece.start);
+        double lowerBound = std::min(startMargin, boundary.insideMargin(piece.end())) - reach;
+        if (piece.isArc()) {
+            const double radius = 1.0 / std::abs(piece.curvature);
+            const double turn = std::abs(piece.sweep());
+            lowerBound = turn <= kPi ? lowerBound - radius * (1.0 - std::cos(0.5 * turn))
+                                     : startMargin - reach - 2.0 * radius;
+        }
+        order.emplace_back(lowerBound, i);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto &[lowerBound, i] : order) {
+        if (best.piece >= 0 && lowerBound > best.clearance + 1e-9)
+            break;
         for (const Vec2 &corner : tractor)
             keepNearest(best, trackClearance(boundary, bodyPointTrack(pieces[i], corner)), int(i),
                         BoundaryClearance::Part::Tractor);

@@ -166,7 +166,7 @@ void EnvelopePlanningTest::hardBoundaryKeepsTheMachineInside()
 void EnvelopePlanningTest::statisticsNameTheExcursion()
 {
     // The Fig. 1 sequence on a square with a soft boundary: the excursion is the tractor's,
-    // at a turn, on the corner's side.
+    // at a corner, past the boundary by what the statistics say.
     Field field;
     field.boundary = {{0, 0}, {60, 0}, {60, 60}, {0, 60}};
     PlanSettings settings;
@@ -177,8 +177,15 @@ void EnvelopePlanningTest::statisticsNameTheExcursion()
     QVERIFY(s.boundaryExcursion > 1.0);
     QCOMPARE(s.boundaryExcursion, -s.boundaryClearance);
     QVERIFY(!s.excursionByImplement);
-    QVERIFY(s.excursionTurn >= 0);
-    QCOMPARE(plan.value().pieces[std::size_t(s.excursionPiece)].kind, PieceKind::Turn);
+    // At a corner: in its turn, or at the end of the work that runs into it (the same pose,
+    // the first in the path is named).
+    const auto &pieces = plan.value().pieces;
+    const std::size_t at = std::size_t(s.excursionPiece);
+    QVERIFY(at < pieces.size());
+    if (pieces[at].kind == PieceKind::Turn)
+        QCOMPARE(s.excursionTurn, pieces[at].group);
+    else
+        QVERIFY(at + 1 < pieces.size() && pieces[at + 1].kind == PieceKind::Turn && s.excursionTurn == -1);
     const double outside = std::max({-s.excursionAt.x(), -s.excursionAt.y(), s.excursionAt.x() - 60.0, s.excursionAt.y() - 60.0});
     QVERIFY(std::abs(outside - s.boundaryExcursion) < 1e-9);
     // The same field with a hard boundary: the corners cut early, the machine inside.
