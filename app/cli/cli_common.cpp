@@ -104,7 +104,7 @@ std::set<std::string> machineOptions()
     return {"--preset", "--implement-width", "--kinematic-length", "--radius", "--spacing",
             "--curve-speed", "--straight-speed", "--reverse-speed", "--shift-time",
             "--tractor-length", "--tractor-width", "--forward-speed", "--turn-speed",
-            "--implement-offset", "--hitch"};
+            "--implement-offset", "--hitch", "--setup-time"};
 }
 
 Machine machineFromArguments(const Arguments &args, const std::string &fallbackPreset, const Machine *base)
@@ -140,6 +140,7 @@ Machine machineFromArguments(const Arguments &args, const std::string &fallbackP
     set("--forward-speed", m.forwardSpeed, kMetresPerSecondPerKmh);
     set("--turn-speed", m.turningSpeed, kMetresPerSecondPerKmh);
     set("--implement-offset", m.implementOffset);
+    set("--setup-time", m.unworkedSetUpTime);
     if (const auto v = args.number("--curve-speed"))
         m.curveSpeed = *v * kMetresPerSecondPerKmh;
     if (const auto v = args.number("--straight-speed"))

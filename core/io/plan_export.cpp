@@ -57,6 +57,9 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
         {"headland_m", figures.headlandWidth},
         {"unworked_area_m2", s.unworkedArea},
         {"unworked_explained_m2", s.unworkedExplained},
+        {"unworked_places", s.unworkedPlaces},
+        {"cleanup_time_s", s.cleanupTime},
+        {"objective_s", s.objective},
     };
 }
 

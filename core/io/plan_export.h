@@ -36,7 +36,8 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures);
 /// --summary json`: field_area_m2, passes, loops, net_length_m, turning_length_m,
 /// net_time_s, turning_time_s, total_time_s, reverse_length_m, gear_shifts, turns,
 /// worked_area_m2, coverage_ratio, double_worked_area_m2, efficiency, direction_deg,
-/// headland_m, unworked_area_m2, unworked_explained_m2 (summaryEntries()).
+/// headland_m, unworked_area_m2, unworked_explained_m2, unworked_places, cleanup_time_s,
+/// objective_s (summaryEntries(); the last two: stats/objective.h).
 std::string planSummaryJson(const Plan &plan);
 
 /// Largest distance between two points of the path CSV along the path. [m]

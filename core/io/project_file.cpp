@@ -43,6 +43,8 @@ constexpr std::array<MachineNumber, 11> kMachineNumbers {{
     {"implement_offset_m", &Machine::implementOffset},
     {"kinematic_length_m", &Machine::kinematicLength},
 }};
+// Files from before the objective of the automatic choices (issue 9 part 4) lack it: the default.
+constexpr const char *kUnworkedSetUpKey = "unworked_setup_time_s";
 struct OptionalMachineNumber {
     const char *key;
     std::optional<double> Machine::*member;
@@ -154,6 +156,7 @@ json::Value machineToJson(const Machine &machine)
     for (const OptionalMachineNumber &number : kOptionalMachineNumbers)
         if (machine.*number.member)
             out.insert(number.key, json::Value(*(machine.*number.member)));
+    out.insert(kUnworkedSetUpKey, json::Value(machine.unworkedSetUpTime));
     return out;
 }
 
@@ -478,7 +481,7 @@ private:
         machinePlace_ = Place {path, value.position()};
         if (!expectObject(value, path, "an object with the machine's parameters"))
             return;
-        std::vector<std::string_view> known {"name", "hitch"};
+        std::vector<std::string_view> known {"name", "hitch", kUnworkedSetUpKey};
         for (const MachineNumber &n : kMachineNumbers)
             known.push_back(n.key);
         for (const OptionalMachineNumber &n : kOptionalMachineNumbers)
@@ -495,6 +498,7 @@ private:
             if (value.find(n.key) && readNumber(value, path, n.key, number, false))
                 machine.*n.member = number;
         }
+        readNumber(value, path, kUnworkedSetUpKey, machine.unworkedSetUpTime, false);
         readName(value, path, "hitch", &parseHitch, &allowedHitches, machine.hitch, true);
     }
 

@@ -52,6 +52,7 @@ Problems validate(const Machine &m)
         check(problems, "curve_speed_mps", *m.curveSpeed, Rule::Positive, kMaximumSpeed);
     if (m.straightSpeed)
         check(problems, "straight_speed_mps", *m.straightSpeed, Rule::Positive, kMaximumSpeed);
+    check(problems, "unworked_setup_time_s", m.unworkedSetUpTime, Rule::NonNegative, kMaximumUnworkedSetUpTime);
 
     // Shieh (1993), rule 1: a spacing wider than the implement leaves unworked strips.
     if (widthOk && spacingOk && m.passSpacing > m.implementWidth + 1e-9) {

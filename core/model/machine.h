@@ -33,6 +33,9 @@ struct Machine {
     double kinematicLength {0.0};    // [m] l_a of a trailed unit (Trendafilov 2018)
     std::optional<double> curveSpeed;    // [m/s] arcs of headland turns; default: turningSpeed
     std::optional<double> straightSpeed; // [m/s] straights of headland turns; default: forwardSpeed
+    /// Coming back to one place the plan leaves unworked and setting up to work it, what the
+    /// automatic choices add per place to the time to work the unworked land (issue 9 part 4).
+    double unworkedSetUpTime {60.0}; // [s]
 
     double effectiveCurveSpeed() const { return curveSpeed.value_or(turningSpeed); }
     double effectiveStraightSpeed() const { return straightSpeed.value_or(forwardSpeed); }
@@ -44,6 +47,7 @@ struct Machine {
 inline constexpr double kMaximumMachineDimension = 100.0; // [m]
 inline constexpr double kMaximumSpeed = fromKmh(60.0);    // [m/s]
 inline constexpr double kMaximumGearShiftTime = 600.0;    // [s]
+inline constexpr double kMaximumUnworkedSetUpTime = 600.0; // [s] ten minutes to come back to a place
 
 /// Every problem with the machine; parameters are named as in project files.
 Problems validate(const Machine &machine);

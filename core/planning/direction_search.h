@@ -7,7 +7,9 @@
 // exhaustive search finds (same objective, same ties) while building few plans.
 
 #include <functional>
+#include <limits>
 #include <optional>
+#include <vector>
 
 namespace furrow::planning {
 
@@ -17,11 +19,16 @@ struct DirectionSearchStats {
     int bounds {0};     ///< directions whose lower bound was computed
     int quickBounds {0}; ///< directions whose cheaper bound was computed
     int directions {0}; ///< directions the search weighed (the exhaustive search plans them all)
+    /// [s] the least total time of a plan the search found (at any headland tried)
+    double quickestTime {std::numeric_limits<double>::infinity()};
+    /// The directions planned in full [rad, on the field's plane], the candidates planField's
+    /// objective picks among (the final plan's own rebuild not counted).
+    std::vector<double> planned;
 };
 
-/// The search's two views of a direction [rad]: a lower bound of its plan's total time
-/// (+infinity when the plan surely cannot be built), and the plan's time itself (none when
-/// it cannot be built).
+/// The search's two views of a direction [rad]: a lower bound of its plan's cost (+infinity
+/// when the plan surely cannot be built), and the plan's cost itself (none when it cannot be
+/// built). planField's cost is the objective of stats/objective.h, its bound the total time's.
 struct DirectionCosts {
     std::function<double(double direction)> bound;
     /// Optional: a cheaper bound no greater than `bound`, to order and prune by before it.

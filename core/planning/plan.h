@@ -105,6 +105,10 @@ struct PlanStatistics {
     double reverseLength {0.0};      // [m]
     int gearShifts {0};
     std::map<std::string, int> turns; ///< turn name -> count (transitions are not turns)
+    /// What the automatic choices minimise (stats/objective.h), with coverage computed:
+    int unworkedPlaces {0};          ///< the unworked parts of the field (Plan::unworked)
+    double cleanupTime {0.0};        // [s] working them afterwards: area / (B v) + set-up per place
+    double objective {0.0};          // [s] totalTime + cleanupTime (totalTime without coverage)
     double workedArea {0.0};         // [m2] union of the implement's footprint while working
     double coverageRatio {0.0};      ///< workedArea / fieldArea
     double doubleWorkedArea {0.0};   // [m2] footprint area beyond the union (worked twice or more)

@@ -15,6 +15,7 @@
 #include "planning/transitions.h"
 #include "planning/zones.h"
 #include "stats/coverage.h"
+#include "stats/objective.h"
 #include "stats/statistics.h"
 
 #include <algorithm>
@@ -553,8 +554,9 @@ struct DirectionMemo {
     std::vector<std::pair<std::size_t, std::size_t>> stuck;
 };
 
-// A lower bound of what the direction search minimises, a quick plan's total time, at a
-// direction, without building the path: the passes' work and the turn at each pass end as
+// A lower bound of a quick plan's total time at a direction, and so of what the direction
+// search minimises, the objective (stats/objective.h: the time and the clean-up time, never
+// negative), without building the path: the passes' work and the turn at each pass end as
 // the plan chooses them (choosePassEnd, which weighs the turns' fit), the loops' own time
 // (the same in every direction, but for the corner the return headland starts from), and
 // every move between them at no less than the straight line at the highest speed.
@@ -1119,8 +1121,25 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
 
     Problems lastProblems;
     DirectionMemo memo;
+    // The automatic choices minimise the objective (stats/objective.h: the total time and the
+    // time to work the unworked land afterwards); the least headland asks only whether a plan
+    // exists. The direction search stays a search of the total time (its bounds bound the time, so the
+    // directions it plans in full are the exhaustive search's best by time and those whose bound
+    // could beat it); the objective picks among those. Coverage costs several plans' time
+    // (BM_PentagonPlanWithCoverage), so a plan gets it only where its time alone does not
+    // already lose to the best objective found.
+    const bool weighUnworked = options.weighUnworkedLand && !options.anyDirection && (searchDirection || autoHeadland);
+    const PlanOptions quick {false, false};
+    const PlanOptions &chosenOptions = options;
+    // The automatic headland's candidates: the least k·B that plans and the next two.
+    constexpr int kFurtherHeadlands = 2;
+    std::optional<Plan> chosen;
+    int further = 0;
     for (double headland : headlands) {
+        if (chosen && further++ >= kFurtherHeadlands)
+            break;
         std::optional<Plan> best;
+        std::optional<double> bestDirection; // where `best` was planned (pass frame)
         auto consider = [&](double direction, const PlanOptions &opts) {
             auto plan = planAt(field, machine, settings, prepared, direction, headland, opts);
             if (!plan.ok()) {
@@ -1131,12 +1150,23 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                     lastProblems = plan.error();
                 return std::optional<double>();
             }
-            const double time = plan.value().statistics.totalTime;
-            if (!best || time < best->statistics.totalTime)
-                best = std::move(plan).value();
+            Plan &candidate = plan.value();
+            const double time = candidate.statistics.totalTime;
+            const bool compared = &opts == &quick; // one of the search's, not the plan returned
+            if (compared && options.directionStats)
+                options.directionStats->planned.push_back(prepared.frame.mirrored ? -direction : direction);
+            // The plan returned without coverage weighs it only to be compared across headlands.
+            if (weighUnworked && !opts.coverage && (compared || autoHeadland)) {
+                if (compared && best && time >= best->statistics.objective)
+                    return std::optional<double>(time); // surely worse by the objective
+                weighUnworkedLand(candidate);
+            }
+            if (!best || candidate.statistics.objective < best->statistics.objective) {
+                best = std::move(candidate);
+                bestDirection = direction;
+            }
             return std::optional<double>(time);
         };
-        const PlanOptions quick {false, false};
         if (searchDirection) {
             // The continuous method without a band has no passes: its loops and core are the
             // same in every direction.
@@ -1166,11 +1196,15 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             } else {
                 found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
             }
+            // The least objective among the directions planned in full (the quickest without it).
+            const std::optional<double> direction = weighUnworked ? bestDirection : found.direction;
             best.reset();
-            if (found.direction) {
+            if (found.direction && direction) {
                 ++stats.fullPlans;
-                consider(*found.direction, options);
+                consider(*direction, chosenOptions);
             }
+            if (options.directionStats && found.direction)
+                options.directionStats->quickestTime = std::min(options.directionStats->quickestTime, found.time);
             if (options.directionStats) {
                 options.directionStats->fullPlans += stats.fullPlans;
                 options.directionStats->bounds += stats.bounds;
@@ -1178,13 +1212,17 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                 options.directionStats->directions += stats.directions;
             }
         } else {
-            consider(fixedDirection, options);
+            consider(fixedDirection, chosenOptions);
         }
-        if (best)
+        if (best && (!autoHeadland || !weighUnworked))
             return std::move(*best);
+        if (best && (!chosen || best->statistics.objective < chosen->statistics.objective))
+            chosen = std::move(best);
         if (!autoHeadland)
             break;
     }
+    if (chosen)
+        return std::move(*chosen);
     if (autoHeadland && headlands.empty()) {
         // Even one implement width of headland is half the field or more: say so, rather
         // than fail without a reason (found by fuzz_planner).

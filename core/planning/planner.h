@@ -28,6 +28,10 @@ struct PlanOptions {
     /// that does, in the order of its bound, not at the quickest (the same headland is
     /// found, not the same plan). What the least headland needs.
     bool anyDirection {false};
+    /// The automatic direction and headland minimise the objective of stats/objective.h (the
+    /// total time and the time to work the unworked land afterwards); off: the total time
+    /// alone (what the direction search's tests check it against the exhaustive search by).
+    bool weighUnworkedLand {true};
     /// If set, `--direction auto` adds what it did here (plans built, bounds computed).
     planning::DirectionSearchStats *directionStats {nullptr};
 };

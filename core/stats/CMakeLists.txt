@@ -3,5 +3,6 @@ target_sources(furrow_core PRIVATE
     coverage.h coverage.cpp
     time_budget.h time_budget.cpp
     timeline.h timeline.cpp
+    objective.h objective.cpp
     envelope.h envelope.cpp
 )

@@ -2,6 +2,7 @@
 #include "stats/statistics.h"
 
 #include "stats/coverage.h"
+#include "stats/objective.h"
 #include "stats/envelope.h"
 #include "stats/timeline.h"
 
@@ -162,6 +163,9 @@ void finishPlan(Plan &plan, bool coverage)
             stats.unworkedExplained += area.area;
         plan.unworked.push_back(std::move(area));
     }
+    stats.unworkedPlaces = int(plan.unworked.size());
+    stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
+    stats.objective = stats.totalTime + stats.cleanupTime;
 }
 
 PlanStatistics computeStatistics(const Plan &plan, bool coverage)
@@ -191,6 +195,7 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
         stats.turningTime += entry.shift;
     stats.totalTime = stats.netTime + stats.turningTime;
     stats.efficiency = stats.totalTime > 0.0 ? stats.netTime / stats.totalTime : 0.0;
+    stats.objective = stats.totalTime; // without coverage the clean-up is not known
     for (const PlanTurn &turn : plan.turns)
         ++stats.turns[name(turn.type)];
     if (coverage) {
@@ -199,6 +204,9 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
         stats.doubleWorkedArea = c.doubleWorkedArea;
         stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
         stats.unworkedArea = c.unworkedArea;
+        stats.unworkedPlaces = int(c.gaps.size());
+        stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
+        stats.objective = stats.totalTime + stats.cleanupTime;
     }
     return stats;
 }

@@ -302,6 +302,13 @@ void SetupPanel::buildTractor(QGroupBox *box)
                      QStringLiteral("turningRadius"), tr("Turning radius"), tr("Change turning radius"));
     addMachineNumber(form, "gear_shift_time_s", &Machine::gearShiftTime, Quantity::Time,
                      QStringLiteral("gearShiftTime"), tr("Gear-shift time"), tr("Change gear-shift time"));
+    // The automatic choices' objective (core's stats/objective.h) counts it per unworked place.
+    addMachineNumber(form, "unworked_setup_time_s", &Machine::unworkedSetUpTime, Quantity::Time,
+                     QStringLiteral("unworkedSetUpTime"), tr("Set-up time per unworked place"),
+                     tr("Change set-up time per unworked place"));
+    rows_["unworked_setup_time_s"].control->setToolTip(
+        tr("Coming back to one place the plan leaves unworked and setting up to work it: the automatic direction "
+           "and headland add it for every such place to the time to work the unworked land"));
 }
 
 void SetupPanel::buildImplement(QGroupBox *box)

@@ -72,6 +72,7 @@ QString ProblemText::parameterLabel(const std::string &subject)
         {"reverse_speed_mps", QT_TR_NOOP("reverse speed")},
         {"turning_speed_mps", QT_TR_NOOP("turning speed")},
         {"gear_shift_time_s", QT_TR_NOOP("gear-shift time")},
+        {"unworked_setup_time_s", QT_TR_NOOP("set-up time per unworked place")},
         {"turning_radius_m", QT_TR_NOOP("turning radius")},
         {"implement_width_m", QT_TR_NOOP("implement width")},
         {"pass_spacing_m", QT_TR_NOOP("pass spacing")},

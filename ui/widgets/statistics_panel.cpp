@@ -406,6 +406,17 @@ void StatisticsPanel::fill(const Plan &plan)
     addRow(figures, QStringLiteral("totalTime"), tr("Total time"), durationText(stats.totalTime, locale));
     addRow(figures, QStringLiteral("efficiency"), tr("Field efficiency (net / total time)"),
            percentText(stats.efficiency, locale));
+    // What the automatic choices minimise (core's stats/objective.h).
+    QTreeWidgetItem *cleanup = addRow(figures, QStringLiteral("cleanupTime"), tr("Working the unworked land afterwards"),
+                                      durationText(stats.cleanupTime, locale));
+    cleanup->setToolTip(0, tr("The unworked area at the implement's width and the working speed, and %1 to come back "
+                              "and set up at each of the %n unworked place(s)",
+                              nullptr, stats.unworkedPlaces)
+                               .arg(durationText(plan.machine.unworkedSetUpTime, locale)));
+    QTreeWidgetItem *objective = addRow(figures, QStringLiteral("objective"), tr("Total time with the unworked land"),
+                                        durationText(stats.objective, locale));
+    objective->setToolTip(0, tr("What the automatic direction and headland minimise: the total time and the time to "
+                                "work the unworked land afterwards"));
 
     QTreeWidgetItem *driving = addSection(tr("Driving"));
     addRow(driving, QStringLiteral("passes"), tr("Passes"), locale.toString(stats.passes));

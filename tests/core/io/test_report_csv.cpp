@@ -71,7 +71,10 @@ QList<QPair<QString, double>> expectedFigures(const Plan &plan)
             {"direction_deg", plan.direction * 180.0 / kPi},
             {"headland_m", plan.headlandWidth},
             {"unworked_area_m2", s.unworkedArea},
-            {"unworked_explained_m2", s.unworkedExplained}};
+            {"unworked_explained_m2", s.unworkedExplained},
+            {"unworked_places", double(s.unworkedPlaces)},
+            {"cleanup_time_s", s.cleanupTime},
+            {"objective_s", s.objective}};
 }
 
 } // namespace

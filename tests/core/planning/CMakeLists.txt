@@ -10,4 +10,5 @@ furrow_add_test(test_least_headland SOURCES test_least_headland.cpp LIBRARIES fu
 furrow_add_test(test_batch SOURCES test_batch.cpp random_fields.h)
 target_compile_definitions(test_batch PRIVATE FURROW_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/resources/examples")
 furrow_add_test(test_random_inputs SOURCES test_random_inputs.cpp random_fields.h)
+furrow_add_test(test_objective SOURCES test_objective.cpp random_fields.h)
 furrow_add_test(test_envelope_planning SOURCES test_envelope_planning.cpp random_fields.h)

@@ -9,6 +9,7 @@
 #include "planning/direction_search.h"
 #include "planning/planner.h"
 #include "random_fields.h"
+#include "test_scale.h"
 
 #include <QtTest>
 
@@ -80,6 +81,7 @@ void TestDirectionSearch::pentagonWithinBudget()
     settings.direction.mode = DrivingDirection::Mode::Auto;
     planning::DirectionSearchStats fast, every;
     PlanOptions options {false, false};
+    options.weighUnworkedLand = false; // the time search, against the exhaustive one
     options.directionStats = &fast;
     const auto plan = planField(pentagon(), pentagonMachine(), settings, options);
     options.exhaustiveDirectionSearch = true;
@@ -121,6 +123,7 @@ void TestDirectionSearch::largeReturnFieldWithinBudget()
     settings.direction.mode = DrivingDirection::Mode::Auto;
     planning::DirectionSearchStats fast, every;
     PlanOptions options {false, false};
+    options.weighUnworkedLand = false; // the time search, against the exhaustive one
     options.directionStats = &fast;
     const auto plan = planField(field, machine, settings, options);
     options.exhaustiveDirectionSearch = true;
@@ -138,7 +141,7 @@ void TestDirectionSearch::largeReturnFieldWithinBudget()
 
 void TestDirectionSearch::sameAsExhaustive()
 {
-    constexpr int kFields = 12;
+    const int kFields = testing::scaledCount(12, 4);
     constexpr unsigned kSeed = 2026;
     std::mt19937 random(kSeed);
     int compared = 0, trailed = 0, pruned = 0;
@@ -156,6 +159,7 @@ void TestDirectionSearch::sameAsExhaustive()
                 const PlanSettings settings = combination(method, fastest, machine);
                 planning::DirectionSearchStats fast, every;
                 PlanOptions options {false, false};
+                options.weighUnworkedLand = false; // the time search, against the exhaustive one
                 options.directionStats = &fast;
                 const auto plan = planField(field, machine, settings, options);
                 options.exhaustiveDirectionSearch = true;
@@ -269,6 +273,7 @@ void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
             settings.zones = {ZoneMethod::Sequencing, ZoneMethod::Casting};
             planning::DirectionSearchStats fast, every;
             PlanOptions options {false, false};
+            options.weighUnworkedLand = false; // the time search, against the exhaustive one
             options.directionStats = &fast;
             const auto plan = planField(field, machine, settings, options);
             options.exhaustiveDirectionSearch = true;
@@ -296,7 +301,8 @@ void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
 }
 
 // The least headland asks only whether a direction plans (PlanOptions::anyDirection): the
-// automatic headland it finds is the full search's, with far fewer plans.
+// headland it finds is the least k·B where the exhaustive search plans, with far fewer plans;
+// the quickest search weighs that one and the next two (the objective's candidates).
 void TestDirectionSearch::anyDirectionPlansWhereTheSearchDoes()
 {
     constexpr int kFields = 10;
@@ -320,12 +326,17 @@ void TestDirectionSearch::anyDirectionPlansWhereTheSearchDoes()
             options.anyDirection = true;
             options.directionStats = &any;
             const auto first = planField(field, machine, settings, options);
+            options.exhaustiveDirectionSearch = true;
+            options.directionStats = nullptr;
+            const auto least = planField(field, machine, settings, options);
             const QByteArray where = "field " + QByteArray::number(i) + (fastest ? " fastest" : " paper");
-            QVERIFY2(quickest.ok() == first.ok(), where.constData());
+            QVERIFY2(quickest.ok() == first.ok() && least.ok() == first.ok(), where.constData());
             if (!first.ok())
                 continue;
-            QCOMPARE(first.value().headlandWidth, quickest.value().headlandWidth);
-            QVERIFY2(first.value().statistics.totalTime >= quickest.value().statistics.totalTime * (1.0 - kRelativeTolerance),
+            QCOMPARE(first.value().headlandWidth, least.value().headlandWidth);
+            const double width = machine.implementWidth;
+            QVERIFY2(quickest.value().headlandWidth >= first.value().headlandWidth - 1e-9
+                         && quickest.value().headlandWidth <= first.value().headlandWidth + 2.0 * width + 1e-9,
                      where.constData());
             QVERIFY2(any.fullPlans <= full.fullPlans, where.constData());
             fewer += any.fullPlans < full.fullPlans ? 1 : 0;

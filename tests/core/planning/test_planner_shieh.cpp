@@ -236,11 +236,13 @@ void TestPlannerShieh::autoDirectionIsTheQuickest()
     settings.direction.mode = DrivingDirection::Mode::Auto;
     const Plan best = planOrFail(shiehHexagonField(), machine, settings);
     settings.direction.mode = DrivingDirection::Mode::Angle;
+    // Quickest by the automatic choices' objective (stats/objective.h): the time and the
+    // time to work the land left afterwards, which needs each plan's coverage.
     for (int degree = 0; degree < 180; degree += 15) {
         settings.direction.angle = radians(degree + 0.37);
-        const auto other = planField(shiehHexagonField(), machine, settings, PlanOptions {false});
+        const auto other = planField(shiehHexagonField(), machine, settings);
         if (other.ok())
-            QVERIFY2(best.statistics.totalTime <= other.value().statistics.totalTime + 1e-6, qPrintable(QString::number(degree)));
+            QVERIFY2(best.statistics.objective <= other.value().statistics.objective + 1e-6, qPrintable(QString::number(degree)));
     }
     // The paper: guiding the passes along the longest edge needs the fewest turns and the
     // least time. On the rectangle that is along the 180 m edges rather than the 120 m ones,

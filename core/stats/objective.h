@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The objective of the planner's automatic choices (issue 9 part 4): `--direction auto`,
+// `--headland auto` pick, among the candidates they plan in full, the plan with the least
+//     total time + clean-up time,
+//     clean-up time = unworked area / (implement width x working speed)
+//                     + set-up time per unworked place x unworked places,
+// the time to drive the plan and then to work, pass by pass at the working speed, the land it
+// leaves, coming back to each place it leaves once. A plan that works less land pays for it.
+
+#include "model/machine.h"
+#include "planning/plan.h"
+
+namespace furrow {
+
+/// [s] The time to work the unworked land after the plan: `unworkedArea` [m2] at the
+/// implement's width and the working speed, and the machine's set-up time for each place.
+double cleanupTime(double unworkedArea, int unworkedPlaces, const Machine &machine);
+
+/// The plan's coverage (computeStatistics) and from it its unworked area and places, clean-up
+/// time and objective, without the reasons of Plan::unworked: for the plans a search only
+/// compares, built without coverage.
+void weighUnworkedLand(Plan &plan);
+
+} // namespace furrow
