@@ -49,6 +49,7 @@ double *machineNumber(Machine &m, const QString &parameter)
     if (parameter == "tractor_width_m") return &m.tractorWidth;
     if (parameter == "turning_radius_m") return &m.turningRadius;
     if (parameter == "gear_shift_time_s") return &m.gearShiftTime;
+    if (parameter == "unworked_setup_time_s") return &m.unworkedSetUpTime;
     if (parameter == "implement_width_m") return &m.implementWidth;
     if (parameter == "pass_spacing_m") return &m.passSpacing;
     if (parameter == "implement_offset_m") return &m.implementOffset;
@@ -199,6 +200,7 @@ void SetupPanelTest::typedMachineNumberIsWritten_data()
     QTest::newRow("tractor width") << "tractorWidth" << "tractor_width_m" << "1.75" << 1.75;
     QTest::newRow("turning radius") << "turningRadius" << "turning_radius_m" << "2.6" << 2.6;
     QTest::newRow("gear-shift time") << "gearShiftTime" << "gear_shift_time_s" << "7.5" << 7.5;
+    QTest::newRow("set-up time per unworked place") << "unworkedSetUpTime" << "unworked_setup_time_s" << "90" << 90.0;
     QTest::newRow("implement width") << "implementWidth" << "implement_width_m" << "3.6" << 3.6;
     QTest::newRow("pass spacing") << "passSpacing" << "pass_spacing_m" << "2.8" << 2.8;
     QTest::newRow("implement offset") << "implementOffset" << "implement_offset_m" << "0.95" << 0.95;
