@@ -1139,7 +1139,8 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         if (chosen && further++ >= kFurtherHeadlands)
             break;
         std::optional<Plan> best;
-        std::optional<double> bestDirection; // where `best` was planned (pass frame)
+        // The quickest plans the direction search built in full, weighed after it (its time first).
+        std::vector<std::pair<Plan, double>> quickest; // plan, direction (pass frame)
         auto consider = [&](double direction, const PlanOptions &opts) {
             auto plan = planAt(field, machine, settings, prepared, direction, headland, opts);
             if (!plan.ok()) {
@@ -1155,16 +1156,21 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             const bool compared = &opts == &quick; // one of the search's, not the plan returned
             if (compared && options.directionStats)
                 options.directionStats->planned.push_back(prepared.frame.mirrored ? -direction : direction);
+            if (compared && weighUnworked) {
+                const auto slowest = std::max_element(quickest.begin(), quickest.end(), [](const auto &a, const auto &b) {
+                    return a.first.statistics.totalTime < b.first.statistics.totalTime;
+                });
+                if (int(quickest.size()) < kWeighedDirections)
+                    quickest.emplace_back(std::move(candidate), direction);
+                else if (time < slowest->first.statistics.totalTime)
+                    *slowest = {std::move(candidate), direction};
+                return std::optional<double>(time);
+            }
             // The plan returned without coverage weighs it only to be compared across headlands.
-            if (weighUnworked && !opts.coverage && (compared || autoHeadland)) {
-                if (compared && best && time >= best->statistics.objective)
-                    return std::optional<double>(time); // surely worse by the objective
+            if (weighUnworked && !opts.coverage && autoHeadland)
                 weighUnworkedLand(candidate);
-            }
-            if (!best || candidate.statistics.objective < best->statistics.objective) {
+            if (!best || candidate.statistics.objective < best->statistics.objective)
                 best = std::move(candidate);
-                bestDirection = direction;
-            }
             return std::optional<double>(time);
         };
         if (searchDirection) {
@@ -1196,8 +1202,24 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             } else {
                 found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
             }
-            // The least objective among the directions planned in full (the quickest without it).
-            const std::optional<double> direction = weighUnworked ? bestDirection : found.direction;
+            // The least objective among the quickest directions planned in full, in the order of
+            // their time: one whose time alone is no less than the best objective cannot win.
+            std::optional<double> direction = found.direction;
+            if (weighUnworked) {
+                std::sort(quickest.begin(), quickest.end(), [](const auto &a, const auto &b) {
+                    return a.first.statistics.totalTime < b.first.statistics.totalTime;
+                });
+                double least = std::numeric_limits<double>::infinity();
+                for (auto &[plan, at] : quickest) {
+                    if (plan.statistics.totalTime >= least)
+                        break;
+                    weighUnworkedLand(plan);
+                    if (plan.statistics.objective < least) {
+                        least = plan.statistics.objective;
+                        direction = at;
+                    }
+                }
+            }
             best.reset();
             if (found.direction && direction) {
                 ++stats.fullPlans;

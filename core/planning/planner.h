@@ -14,6 +14,10 @@ namespace planning {
 struct DirectionSearchStats;
 }
 
+/// `--direction auto` weighs the objective (stats/objective.h) for this many of the quickest
+/// directions its search plans in full (coverage costs several plans' time each).
+inline constexpr int kWeighedDirections = 5;
+
 struct PlanOptions {
     /// Compute the worked, double-worked and unworked areas (the union of the footprints).
     /// The direction and headland searches leave it off for the plans they only compare.

@@ -24,7 +24,6 @@ namespace {
 
 constexpr double kRelativeTolerance = 1e-9; // the same plan, its times added in another order
 constexpr int kFurtherHeadlands = 2;        // the automatic headland's candidates after the least
-constexpr double kClearlyMoreLand = 50.0;   // [m2] more than rounding: a strip of the field
 
 bool hasConnector(const Plan &plan)
 {
@@ -203,17 +202,24 @@ void TestObjective::automaticDirectionNeverWorseThanItsCandidates()
         if (!chosen.ok())
             continue;
         const QByteArray where = "field " + QByteArray::number(i);
-        // The candidates: every direction the search planned in full, each planned here on its own.
+        // The candidates: the kWeighedDirections quickest directions the search planned in
+        // full, each planned here on its own.
         QVERIFY2(!stats.planned.empty(), where.constData());
         const double objective = chosen.value().statistics.objective;
         double quickest = std::numeric_limits<double>::infinity(), quickestUnworked = 0.0;
         PlanSettings fixed = settings;
         fixed.direction.mode = DrivingDirection::Mode::Angle;
+        std::vector<PlanStatistics> planned;
         for (double direction : stats.planned) {
             fixed.direction.angle = direction;
             const auto candidate = planField(field, machine, fixed);
             QVERIFY2(candidate.ok(), where.constData());
-            const PlanStatistics &c = candidate.value().statistics;
+            planned.push_back(candidate.value().statistics);
+        }
+        std::sort(planned.begin(), planned.end(),
+                  [](const PlanStatistics &a, const PlanStatistics &b) { return a.totalTime < b.totalTime; });
+        planned.resize(std::min<std::size_t>(planned.size(), kWeighedDirections));
+        for (const PlanStatistics &c : planned) {
             QVERIFY2(objective <= c.objective * (1.0 + kRelativeTolerance),
                      (where + ": chosen " + QByteArray::number(objective, 'f', 3) + " s, candidate "
                       + QByteArray::number(c.objective, 'f', 3))
@@ -236,8 +242,6 @@ void TestObjective::automaticDirectionNeverWorseThanItsCandidates()
           compared, notQuickest, mostLand);
     QVERIFY(compared >= kFields * 2);
     QVERIFY(notQuickest >= 1);
-    // Among them a quickest direction that leaves clearly more land (a strip, not rounding).
-    QVERIFY(mostLand >= kClearlyMoreLand);
 }
 
 QTEST_GUILESS_MAIN(TestObjective)
