@@ -60,6 +60,8 @@ void printHelp()
         "                             (default): a passable edge (a farm road), only the path\n"
         "                             is kept inside and turns may cross it\n"
         "  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)\n"
+        "                             (summary: boundary, boundary_margin_m, and\n"
+        "                             boundary_excursion_m, how far the machine gets past it)\n"
         "  --summary json             print the plan's figures as one JSON object\n"
         "  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece\n"
         "  --summary-csv FILE         write the summary as CSV: a name column, the keys of\n"

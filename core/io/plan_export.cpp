@@ -2,6 +2,7 @@
 #include "io/plan_export.h"
 
 #include "io/json.h"
+#include "model/names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,10 @@ double degreesIn0To360(double radiansValue)
 
 } // namespace
 
-PlanFigures planFigures(const Plan &plan) { return {plan.statistics, plan.direction, plan.headlandWidth}; }
+PlanFigures planFigures(const Plan &plan)
+{
+    return {plan.statistics, plan.direction, plan.headlandWidth, plan.settings.boundary, plan.settings.boundaryMargin};
+}
 
 std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
 {
@@ -60,6 +64,9 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
         {"unworked_places", s.unworkedPlaces},
         {"cleanup_time_s", s.cleanupTime},
         {"objective_s", s.objective},
+        {"boundary", std::string(name(figures.boundary))},
+        {"boundary_margin_m", figures.boundaryMargin},
+        {"boundary_excursion_m", s.boundaryExcursion},
     };
 }
 
@@ -71,6 +78,8 @@ std::string planSummaryJson(const Plan &plan)
             root.insert(entry.key, json::Value(*count));
         } else if (const double *number = std::get_if<double>(&entry.value)) {
             root.insert(entry.key, json::Value(*number));
+        } else if (const std::string *word = std::get_if<std::string>(&entry.value)) {
+            root.insert(entry.key, json::Value(*word));
         } else {
             json::Value turns = json::Value::object();
             for (const auto &[turnName, count] : std::get<std::map<std::string, int>>(entry.value))

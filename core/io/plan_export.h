@@ -17,15 +17,18 @@ struct PlanFigures {
     PlanStatistics statistics;
     double direction {0.0};     // [rad] of the working passes
     double headlandWidth {0.0}; // [m] headland (return) or band (continuous), 0 if none
+    /// The settings the boundary excursion (PlanStatistics::boundaryExcursion) was planned under.
+    BoundaryKind boundary {BoundaryKind::Soft};
+    double boundaryMargin {0.0}; // [m]
 };
 
 PlanFigures planFigures(const Plan &plan);
 
-/// One key of the summary and its value: a count, a number in SI units, or the turn counts
-/// (turn name -> count) under "turns".
+/// One key of the summary and its value: a count, a number in SI units, the turn counts
+/// (turn name -> count) under "turns", or a setting's name (boundary: hard|soft).
 struct SummaryEntry {
     std::string key;
-    std::variant<int, double, std::map<std::string, int>> value;
+    std::variant<int, double, std::map<std::string, int>, std::string> value;
 };
 
 /// The summary's keys and values in the order `--summary json` writes them; the JSON and
@@ -37,7 +40,8 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures);
 /// net_time_s, turning_time_s, total_time_s, reverse_length_m, gear_shifts, turns,
 /// worked_area_m2, coverage_ratio, double_worked_area_m2, efficiency, direction_deg,
 /// headland_m, unworked_area_m2, unworked_explained_m2, unworked_places, cleanup_time_s,
-/// objective_s (summaryEntries(); the last two: stats/objective.h).
+/// objective_s (summaryEntries(); the last two: stats/objective.h), boundary (hard|soft),
+/// boundary_margin_m, boundary_excursion_m (stats/envelope.h; 0: the machine stays inside).
 std::string planSummaryJson(const Plan &plan);
 
 /// Largest distance between two points of the path CSV along the path. [m]

@@ -117,6 +117,8 @@ std::string summaryCsv(const std::vector<SummaryRow> &rows, const SummaryCsvOpti
                     fields.push_back(countText(*count));
                 } else if (const double *number = std::get_if<double>(&entry.value)) {
                     fields.push_back(csvNumber(*number));
+                } else if (const std::string *word = std::get_if<std::string>(&entry.value)) {
+                    fields.push_back(*word);
                 } else {
                     const auto &counts = std::get<std::map<std::string, int>>(entry.value);
                     for (const std::string &turnName : turns) {

@@ -4,6 +4,7 @@
 furrow_add_test(view_transform_test SOURCES view_transform_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(project_document_test SOURCES project_document_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(field_view_test SOURCES field_view_test.cpp LIBRARIES furrow_ui)
+furrow_add_test(statistics_boundary_test SOURCES statistics_boundary_test.cpp LIBRARIES furrow_ui)
 furrow_add_test(main_window_test SOURCES main_window_test.cpp LIBRARIES furrow_workbench)
 # The process main_window_test starts and kills to test crash recovery.
 add_executable(recovery_child recovery_child.cpp)

@@ -582,6 +582,11 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
         rows.emplace_back(label("direction_deg"),
                           tr("%1: %2").arg(direction, degreesText(degrees(plan.direction), locale)));
         rows.emplace_back(tr("Work the strip left by rule 7"), yesNo(s.coverRemainder));
+        // As the setup panel words them; how far the machine got past it is among the figures.
+        rows.emplace_back(tr("Field boundary"), s.boundary == BoundaryKind::Hard
+                                                    ? tr("hard: the whole machine stays inside")
+                                                    : tr("soft: passable, turns may cross it"));
+        rows.emplace_back(tr("Boundary margin"), metresText(s.boundaryMargin, locale));
         layout.table(keyValueTable(rows));
     }
 

@@ -117,6 +117,10 @@ void TestBatchCommand::examplesAndBrokenFile()
             }
             const qsizetype at = header.indexOf(QString::fromStdString(entry.key));
             QVERIFY2(at > 0, entry.key.c_str());
+            if (const auto *word = std::get_if<std::string>(&entry.value)) {
+                QCOMPARE(row[at], QString::fromStdString(*word));
+                continue;
+            }
             bool ok = false;
             const double value = row[at].toDouble(&ok);
             QVERIFY2(ok, entry.key.c_str());

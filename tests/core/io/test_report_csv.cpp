@@ -12,6 +12,7 @@
 #include <QLocale>
 #include <QtTest>
 
+#include <algorithm>
 #include <locale>
 #include <set>
 #include <sstream>
@@ -27,10 +28,12 @@ struct GermanNumbers : std::numpunct<char> {
     std::string do_grouping() const override { return "\3"; }
 };
 
-Plan planOf(const Preset &preset, Method method)
+Plan planOf(const Preset &preset, Method method, BoundaryKind boundary = BoundaryKind::Soft, double margin = 0.0)
 {
     PlanSettings settings = preset.settings;
     settings.method = method;
+    settings.boundary = boundary;
+    settings.boundaryMargin = margin;
     auto plan = planField(shiehHexagonField(), preset.machine, settings);
     if (!plan.ok())
         qFatal("the test plan cannot be made");
@@ -48,6 +51,8 @@ double number(const QString &text)
 }
 
 QString text(const char *s) { return QString::fromUtf8(s); }
+
+constexpr double kHardMargin = 0.5; // [m] a margin no default has, so its column is checked
 
 // The summary's keys and values for a plan, written out here from PlanStatistics (not from
 // summaryEntries) so the CSV is checked against the plan itself.
@@ -74,7 +79,9 @@ QList<QPair<QString, double>> expectedFigures(const Plan &plan)
             {"unworked_explained_m2", s.unworkedExplained},
             {"unworked_places", double(s.unworkedPlaces)},
             {"cleanup_time_s", s.cleanupTime},
-            {"objective_s", s.objective}};
+            {"objective_s", s.objective},
+            {"boundary_margin_m", plan.settings.boundaryMargin},
+            {"boundary_excursion_m", s.boundaryExcursion}};
 }
 
 } // namespace
@@ -96,12 +103,14 @@ private slots:
 private:
     Plan continuous_; ///< Shieh's Fig. 10 plan: loops with corner turns, passes with U turns
     Plan trailed_;    ///< Trendafilov's machine, return method: pear and eight turns
+    Plan hard_;       ///< Shieh's, return method, a hard boundary with a margin
 };
 
 void TestReportCsv::initTestCase()
 {
     continuous_ = planOf(shiehPreset(), Method::Continuous);
     trailed_ = planOf(trendafilovPreset(), Method::Return);
+    hard_ = planOf(shiehPreset(), Method::Return, BoundaryKind::Hard, kHardMargin);
     QVERIFY(continuous_.passes.size() > 2 && trailed_.passes.size() > 2);
     // The two plans must use different turns, or the union of turns_ columns is not tested.
     std::set<std::string> a, b;
@@ -120,26 +129,31 @@ void TestReportCsv::cleanup()
 
 void TestReportCsv::summaryColumnsAreThePlansFigures()
 {
-    const std::vector<const Plan *> plans {&continuous_, &trailed_};
-    const QByteArray csv = QByteArray::fromStdString(
-        summaryCsv({{"continuous", planFigures(continuous_), {}}, {"trailed", planFigures(trailed_), {}}}));
+    const std::vector<const Plan *> plans {&continuous_, &trailed_, &hard_};
+    const QByteArray csv = QByteArray::fromStdString(summaryCsv({{"continuous", planFigures(continuous_), {}},
+                                                                 {"trailed", planFigures(trailed_), {}},
+                                                                 {"hard", planFigures(hard_), {}}}));
     QVERIFY(csv.endsWith("\r\n"));
     const auto records = test::readCsv(QString::fromUtf8(csv));
     QVERIFY(records);
-    QCOMPARE(records->size(), 3);
+    QCOMPARE(records->size(), 4);
     const QStringList &header = records->front();
     QCOMPARE(header.front(), text("name"));
 
-    // turns_<name> for every turn type in either plan, in the catalogue's order, where the
+    // turns_<name> for every turn type in any plan, in the catalogue's order, where the
     // JSON has its "turns" object (after gear_shifts).
     QStringList turnColumns;
     for (const TurnCatalogueEntry &entry : turnCatalogue())
-        if (continuous_.statistics.turns.count(name(entry.type)) || trailed_.statistics.turns.count(name(entry.type)))
+        if (std::any_of(plans.begin(), plans.end(),
+                        [&](const Plan *plan) { return plan->statistics.turns.count(name(entry.type)) > 0; }))
             turnColumns << text("turns_") + text(name(entry.type));
     QVERIFY(turnColumns.size() >= 3);
     const auto figures = expectedFigures(continuous_);
     QStringList expectedHeader {text("name")};
     for (const auto &[key, value] : figures) {
+        // The boundary's kind (a word, not a figure) comes just before its margin.
+        if (key == text("boundary_margin_m"))
+            expectedHeader << text("boundary");
         expectedHeader << key;
         if (key == text("gear_shifts"))
             expectedHeader << turnColumns;
@@ -150,12 +164,13 @@ void TestReportCsv::summaryColumnsAreThePlansFigures()
         const Plan &plan = *plans[row];
         const QStringList &record = records->at(qsizetype(row) + 1);
         QCOMPARE(record.size(), header.size());
-        QCOMPARE(record.front(), row == 0 ? text("continuous") : text("trailed"));
+        QCOMPARE(record.front(), text(row == 0 ? "continuous" : row == 1 ? "trailed" : "hard"));
         for (const auto &[key, value] : expectedFigures(plan)) {
             const QString cell = record.at(header.indexOf(key));
             QVERIFY2(number(cell) == value, qPrintable(key + text(": ") + cell)); // every digit: the same double
         }
         QCOMPARE(record.at(header.indexOf(text("passes"))).toInt(), int(plan.passes.size()));
+        QCOMPARE(record.at(header.indexOf(text("boundary"))), text(row == 2 ? "hard" : "soft"));
         for (const QString &column : turnColumns) {
             const std::string turnName = column.mid(6).toStdString();
             const auto it = plan.statistics.turns.find(turnName);

@@ -48,6 +48,8 @@ Run run(const QString &program, const QStringList &arguments,
 }
 
 // A quarter-size pentagon (about 6 ha): enough passes for the table to run over pages.
+constexpr double kReportBoundaryMargin = 0.75; // [m]
+
 Project testProject()
 {
     Project project;
@@ -55,6 +57,8 @@ Project testProject()
     project.field = bench::pentagon(0.25);
     project.machine = bench::pentagonMachine();
     project.settings = bench::pentagonSettings();
+    // A margin no default has, so the report's inputs must give the project's own.
+    project.settings.boundaryMargin = kReportBoundaryMargin;
     return project;
 }
 
@@ -230,6 +234,17 @@ void ReportTest::textHoldsThePlan()
          StatisticsPanel::durationText(stats.totalTime, locale)},
         {QCoreApplication::translate("furrow::StatisticsPanel", "Coverage"),
          StatisticsPanel::percentText(stats.coverageRatio, locale)},
+        // The whole machine against the boundary: the figure, and among the inputs the
+        // boundary's kind and margin it was planned under.
+        {plan.settings.boundary == BoundaryKind::Hard
+             ? QCoreApplication::translate("furrow::StatisticsPanel", "Machine past the boundary (hard)")
+             : QCoreApplication::translate("furrow::StatisticsPanel", "Machine past the boundary (soft)"),
+         StatisticsPanel::lengthText(stats.boundaryExcursion, locale)},
+        {ReportPainter::tr("Field boundary"), plan.settings.boundary == BoundaryKind::Hard
+                                                  ? ReportPainter::tr("hard: the whole machine stays inside")
+                                                  : ReportPainter::tr("soft: passable, turns may cross it")},
+        {ReportPainter::tr("Boundary margin"),
+         ReportPainter::tr("%1 m").arg(locale.toString(plan.settings.boundaryMargin, 'g', 6))},
     };
     for (const auto &[label, value] : figures) {
         const QRegularExpression line(QRegularExpression::escape(normalised(label)) + QStringLiteral("\\s+")
