@@ -235,7 +235,8 @@ QByteArray ScenarioTableModel::toCsv(const std::vector<int> &rows) const
         SummaryRow line;
         line.name = ScenarioText::scenarioName(result.scenario, locale).toStdString();
         if (planned(result))
-            line.figures = PlanFigures {*result.statistics, result.direction, result.headlandWidth};
+            line.figures = PlanFigures {*result.statistics, result.direction, result.headlandWidth,
+                                       result.scenario.settings.boundary, result.scenario.settings.boundaryMargin};
         else
             line.problem = problemsText(result.problems).toStdString();
         summary.push_back(std::move(line));
