@@ -22,7 +22,10 @@ namespace {
 // cannot be planned (a headland wider than the rectangle's half).
 std::vector<ScenarioResult> results()
 {
-    const PlanSettings base = shiehTable2Settings(shiehTable2().back());
+    PlanSettings base = shiehTable2Settings(shiehTable2().back());
+    // Not the defaults, so the CSV's boundary columns must come from each scenario.
+    base.boundary = BoundaryKind::Hard;
+    base.boundaryMargin = 0.25; // [m]
     const std::vector<ZoneMethod> three {ZoneMethod::Casting, ZoneMethod::Gathering, ZoneMethod::Casting};
     const auto made = scenarios(shiehPreset().machine, base,
                                 {ScenarioParameter::Zones, {std::vector<ZoneMethod> {ZoneMethod::Gathering}, three}},
@@ -163,6 +166,12 @@ void ScenarioTableModelTest::csvReadsBack()
             QCOMPARE(record.at(header.indexOf(QLatin1String("headland_m"))).toDouble(), result.headlandWidth);
             QCOMPARE(record.at(header.indexOf(QLatin1String("direction_deg"))).toDouble(), degrees(result.direction));
             QCOMPARE(record.at(header.indexOf(QLatin1String("turns_u"))).toInt(), result.statistics->turns.at("u"));
+            const PlanSettings &settings = result.scenario.settings;
+            QCOMPARE(record.at(header.indexOf(QLatin1String("boundary"))),
+                     QLatin1String(settings.boundary == BoundaryKind::Hard ? "hard" : "soft"));
+            QCOMPARE(record.at(header.indexOf(QLatin1String("boundary_margin_m"))).toDouble(), settings.boundaryMargin);
+            QCOMPARE(record.at(header.indexOf(QLatin1String("boundary_excursion_m"))).toDouble(),
+                     result.statistics->boundaryExcursion);
         }
     }
     // The zone plans' names hold commas: quoted, and read back whole.
