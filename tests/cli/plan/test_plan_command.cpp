@@ -49,7 +49,7 @@ void TestPlanCommand::summaryHasEveryKey()
     for (const char *key : {"field_area_m2", "passes", "loops", "net_length_m", "turning_length_m", "net_time_s",
                             "turning_time_s", "total_time_s", "reverse_length_m", "gear_shifts", "turns",
                             "worked_area_m2", "coverage_ratio", "double_worked_area_m2", "efficiency",
-                            "direction_deg", "headland_m"})
+                            "direction_deg", "headland_m", "boundary", "boundary_margin_m", "boundary_excursion_m"})
         QVERIFY2(o.contains(QLatin1String(key)), key);
     QVERIFY(o.value(QLatin1String("turns")).isObject());
 }
@@ -210,6 +210,11 @@ void TestPlanCommand::reportCsvFiles()
         }
         const qsizetype at = header.indexOf(it.key());
         QVERIFY2(at > 0, qPrintable(it.key()));
+        if (it.value().isString()) { // a setting's name: boundary
+            QCOMPARE(row.at(at), it.value().toString());
+            ++columns;
+            continue;
+        }
         bool ok = false;
         QCOMPARE(row.at(at).toDouble(&ok), it.value().toDouble());
         QVERIFY(ok);
