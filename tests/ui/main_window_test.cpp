@@ -739,6 +739,16 @@ void MainWindowTest::pathViewTogglesAndExports()
     action("actionPassNumbers")->setChecked(false);
     QVERIFY(!view->pathOverlay().passNumbersVisible());
 
+    // The machine's swept envelope, on demand from the View menu, drawn from the plan.
+    QVERIFY(!view->isEnvelopeVisible());
+    QVERIFY(view->envelopeDrawing().isEmpty());
+    action("actionMachineEnvelope")->setChecked(true);
+    QVERIFY(view->isEnvelopeVisible());
+    QVERIFY(!view->envelopeDrawing().isEmpty());
+    QVERIFY(view->envelopeDrawing().boundingRect().width() > 0.0);
+    action("actionMachineEnvelope")->setChecked(false);
+    QVERIFY(!view->isEnvelopeVisible());
+
     // The playback bar under the view shows and hides from the View menu.
     QVERIFY(window.playbackBar()->isVisible());
     action("actionPlaybackBar")->setChecked(false);

@@ -72,6 +72,7 @@ const char *const kShowPathKey = "view/showPath";
 const char *const kRecentFilesKey = "files/recent";
 const char *const kPassNumbersKey = "view/passNumbers";
 const char *const kArrowsKey = "view/directionArrows";
+const char *const kEnvelopeKey = "view/machineEnvelope";
 const char *const kPlaybackKey = "view/playbackBar";
 const char *const kProjectSuffix = "furrow";
 // Bumped when the docks change, so an old layout is not restored over new docks.
@@ -335,6 +336,13 @@ void MainWindow::createActions()
     arrowsAction_->setStatusTip(tr("Mark each pass with the direction it is driven"));
     connect(arrowsAction_, &QAction::toggled, fieldView_, &FieldView::setDirectionArrowsVisible);
 
+    envelopeAction_ = new QAction(tr("Machine &Envelope"), this);
+    envelopeAction_->setObjectName(QStringLiteral("actionMachineEnvelope"));
+    envelopeAction_->setCheckable(true);
+    envelopeAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    envelopeAction_->setStatusTip(tr("Draw the ground the whole machine, tractor and implement, sweeps along the path"));
+    connect(envelopeAction_, &QAction::toggled, fieldView_, &FieldView::setEnvelopeVisible);
+
     playbackAction_ = new QAction(tr("Play&back Bar"), this);
     playbackAction_->setObjectName(QStringLiteral("actionPlaybackBar"));
     playbackAction_->setCheckable(true);
@@ -411,6 +419,7 @@ void MainWindow::createMenus()
     viewMenu_->addAction(showPathAction_);
     viewMenu_->addAction(passNumbersAction_);
     viewMenu_->addAction(arrowsAction_);
+    viewMenu_->addAction(envelopeAction_);
     viewMenu_->addAction(playbackAction_);
     viewMenu_->addAction(playbackBar_->playAction());
     docksSeparator_ = viewMenu_->addSeparator();
@@ -548,6 +557,7 @@ void MainWindow::readSettings()
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
     passNumbersAction_->setChecked(settings.value(kPassNumbersKey, false).toBool());
     arrowsAction_->setChecked(settings.value(kArrowsKey, false).toBool());
+    envelopeAction_->setChecked(settings.value(kEnvelopeKey, false).toBool());
     playbackAction_->setChecked(settings.value(kPlaybackKey, true).toBool());
 }
 
@@ -559,6 +569,7 @@ void MainWindow::writeSettings() const
     settings.setValue(kShowPathKey, showPathAction_->isChecked());
     settings.setValue(kPassNumbersKey, passNumbersAction_->isChecked());
     settings.setValue(kArrowsKey, arrowsAction_->isChecked());
+    settings.setValue(kEnvelopeKey, envelopeAction_->isChecked());
     settings.setValue(kPlaybackKey, playbackAction_->isChecked());
 }
 

@@ -146,6 +146,7 @@ private:
     QAction *preferencesAction_ {nullptr};
     QAction *passNumbersAction_ {nullptr};
     QAction *arrowsAction_ {nullptr};
+    QAction *envelopeAction_ {nullptr};
     QAction *playbackAction_ {nullptr};
     PlaybackBar *playbackBar_ {nullptr};
     QPushButton *leastHeadlandButton_ {nullptr};
