@@ -351,128 +351,6 @@ TASKDATA.XML) и проекти (.furrow). Всеки проблем се изв
 </translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
-
-Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
-ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
-2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
-вземат от --preset (по подразбиране shieh1993).
-
-  --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
-                             полигон (.shp .gpkg .kml .gml; при няколко използвайте
-                             furrow-cli import) или ISOXML TASKDATA.XML (първият
-                             парцел в него)
-  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
-                             на плана
-  --method continuous|return
-  --headland M|auto          при return: ширината на ивицата за завиване; auto =
-                             най-малкото k·B, в което се побира всеки избран завой;
-                             при continuous: лентата от обиколки около централната
-                             част, обработвана совалково (auto: само обиколки)
-  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
-  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
-  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
-                             ъгъл
-  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
-                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
-                             както в таблица 1)
-  --summary json             извеждане на показателите на плана като един JSON обект
-  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv ФАЙЛ         записване на обобщението като CSV: колона с име,
-                             ключовете на --summary json, броят на завоите като
-                             turns_&lt;име&gt;
-  --pass-csv ФАЙЛ            записване на по един ред за всеки ход: дължината му и
-                             за всеки край ъгълът спрямо ивицата за завиване и
-                             завоят с дължината, времето и причината (CSV файлове:
-                             RFC 4180, CRLF, локал C)
-  --report-pdf ФАЙЛ          записване на отчета за плана като PDF: карта, входни
-                             данни, показатели, таблицата по ходове и диаграмите
-                             (--paper a4|letter)
-  --isoxml ПАПКА             записване на ПАПКА/TASKDATA.XML (ISO 11783-10 v4.3) за
-                             терминала на трактора: граница, ивица за завиване и по
-                             една линия за насочване за всеки ход
-  --kml ФАЙЛ                 записване на границата, ивицата за завиване, ходовете,
-                             завоите и пътя като оформени отметки за Google Earth
-                             (за нива в местни метри е нужен --reference)
-  --geojson ФАЙЛ             същото като GeoJSON FeatureCollection със свойства
-                             (kind, pass, turn, length_m, time_s; в WGS 84 или в
-                             собствените метри на нивата при местна координатна
-                             система)
-  --shapefile ПАПКА|ФАЙЛ.shp същото като по един Shapefile за всеки слой:
-                             ПАПКА/boundary.shp, headland, passes, turns, path; или
-                             ФАЙЛ_boundary.shp, ...
-  --gpkg ФАЙЛ                същото като GeoPackage, по един слой за всеки вид
-  --reference ДЪЛЖ,ШИР       къде на Земята се намира нива, начертана в местни метри:
-                             градусите в WGS 84 на нейната точка (0,0), за експорт,
-                             който изисква географска дължина и ширина (пренебрегва
-                             се за нива с географска привръзка)
-  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
-изходен файл, който не може да бъде записан, или когато план не е възможен.
-</translation>
-    </message>
-    <message>
         <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
         <translation>--reference очаква ДЪЛЖИНА,ШИРИНА в градуси, а не „%1“</translation>
     </message>
@@ -672,6 +550,158 @@ turns_&lt;име&gt; и последна колона problem с причина�
     <message>
         <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
         <translation>--report-pdf изисква furrow-cli, компилиран с библиотеките за работния плот (FURROW_BUILD_GUI)</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
+
+Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
+ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
+2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
+вземат от --preset (по подразбиране shieh1993).
+
+  --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
+                             полигон (.shp .gpkg .kml .gml; при няколко използвайте
+                             furrow-cli import) или ISOXML TASKDATA.XML (първият
+                             парцел в него)
+  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
+                             на плана
+  --method continuous|return
+  --headland M|auto          при return: ширината на ивицата за завиване; auto =
+                             най-малкото k·B, в което се побира всеки избран завой;
+                             при continuous: лентата от обиколки около централната
+                             част, обработвана совалково (auto: само обиколки)
+  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
+  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
+  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
+                             ъгъл
+  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
+                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
+                             както в таблица 1)
+  --boundary hard|soft       hard: при завоите целият агрегат, трактор и машина,
+                             остава вътре (предупреждение посочва къде това е
+                             невъзможно); soft (по подразбиране): проходим край
+                             (полски път), вътре се запазва само пътят и завоите
+                             може да го пресичат
+  --boundary-margin M        ивицата покрай границата, в която агрегатът не
+                             навлиза, в метри (по подразбиране 0) (обобщение:
+                             boundary, boundary_margin_m и boundary_excursion_m –
+                             колко агрегатът излиза извън нея)
+  --summary json             извеждане на показателите на плана като един JSON обект
+  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv ФАЙЛ         записване на обобщението като CSV: колона с име,
+                             ключовете на --summary json, броят на завоите като
+                             turns_&lt;име&gt;
+  --pass-csv ФАЙЛ            записване на по един ред за всеки ход: дължината му и
+                             за всеки край ъгълът спрямо ивицата за завиване и
+                             завоят с дължината, времето и причината (CSV файлове:
+                             RFC 4180, CRLF, локал C)
+  --report-pdf ФАЙЛ          записване на отчета за плана като PDF: карта, входни
+                             данни, показатели, таблицата по ходове и диаграмите
+                             (--paper a4|letter)
+  --isoxml ПАПКА             записване на ПАПКА/TASKDATA.XML (ISO 11783-10 v4.3) за
+                             терминала на трактора: граница, ивица за завиване и по
+                             една линия за насочване за всеки ход
+  --kml ФАЙЛ                 записване на границата, ивицата за завиване, ходовете,
+                             завоите и пътя като оформени отметки за Google Earth
+                             (за нива в местни метри е нужен --reference)
+  --geojson ФАЙЛ             същото като GeoJSON FeatureCollection със свойства
+                             (kind, pass, turn, length_m, time_s; в WGS 84 или в
+                             собствените метри на нивата при местна координатна
+                             система)
+  --shapefile ПАПКА|ФАЙЛ.shp същото като по един Shapefile за всеки слой:
+                             ПАПКА/boundary.shp, headland, passes, turns, path; или
+                             ФАЙЛ_boundary.shp, ...
+  --gpkg ФАЙЛ                същото като GeoPackage, по един слой за всеки вид
+  --reference ДЪЛЖ,ШИР       къде на Земята се намира нива, начертана в местни метри:
+                             градусите в WGS 84 на нейната точка (0,0), за експорт,
+                             който изисква географска дължина и ширина (пренебрегва
+                             се за нива с географска привръзка)
+  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (връщане и подготовка на едно необработено място, по
+    подразбиране 60)
+  Автоматичният избор (--direction auto, автоматична ивица за завиване) свежда до
+  минимум общото време плюс времето за последваща обработка на необработената
+  площ: площта ѝ / (работна ширина x работна скорост) + времето за подготовка на
+  всяко необработено място (обобщение: cleanup_time_s, objective_s).
+  Автоматичната ивица за завиване сравнява най-малкото k x ширина, което става, и
+  следващите две; --direction auto – всяка посока, която търсенето планира изцяло.
+
+Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
+изходен файл, който не може да бъде записан, или когато план не е възможен.
+</translation>
     </message>
 </context>
 <context>
@@ -1329,6 +1359,42 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
         <translation>Нивата не е изпъкнала: при ъгъл %1 (x %2 м, y %3 м) границата е вдлъбната с %4 навътре от изпъкналата си обвивка, повече от допустимите %5. Засега могат да се планират само изпъкнали ниви.</translation>
     </message>
+    <message>
+        <source>set-up time per unworked place</source>
+        <translation>време за подготовка на необработено място</translation>
+    </message>
+    <message>
+        <source>boundary margin</source>
+        <translation>отстъп от границата</translation>
+    </message>
+    <message>
+        <source>boundary (hard or soft)</source>
+        <translation>граница (твърда или мека)</translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation>машината</translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation>тракторът</translation>
+    </message>
+    <message>
+        <source>in turn %1</source>
+        <translation>в завой %1</translation>
+    </message>
+    <message>
+        <source>on the path</source>
+        <translation>по пътя</translation>
+    </message>
+    <message>
+        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
+        <translation>При твърда граница и отстъп %1 %2 се доближава до границата с %3 повече от допустимото %4 при (%5, %6); разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
+    </message>
+    <message>
+        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
+        <translation>При твърда граница %1 излиза с %2 извън границата %3 при (%4, %5); разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -1576,6 +1642,22 @@ turns_&lt;име&gt; и последна колона problem с причина�
     <message>
         <source>Print Preview · %1</source>
         <translation>Преглед преди печат · %1</translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation>Граница на нивата</translation>
+    </message>
+    <message>
+        <source>hard: the whole machine stays inside</source>
+        <translation>твърда: целият агрегат остава вътре</translation>
+    </message>
+    <message>
+        <source>soft: passable, turns may cross it</source>
+        <translation>мека: проходима, завоите може да я пресичат</translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
+        <translation>Отстъп от границата</translation>
     </message>
 </context>
 <context>
@@ -2926,6 +3008,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>;;All files (*)</source>
         <translation>;;Всички файлове (*)</translation>
     </message>
+    <message>
+        <source>Machine &amp;Envelope</source>
+        <translation>&amp;Габарит на агрегата</translation>
+    </message>
+    <message>
+        <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
+        <translation>Показване на площта, която целият агрегат (трактор и машина) обхваща по пътя</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>
@@ -3723,6 +3813,50 @@ Warnings: %2</source>
         <source>Deleted preset “%1”.</source>
         <translation>Изтрит е шаблонът „%1“.</translation>
     </message>
+    <message>
+        <source>Set-up time per unworked place</source>
+        <translation>Време за подготовка на необработено място</translation>
+    </message>
+    <message>
+        <source>Change set-up time per unworked place</source>
+        <translation>Промяна на времето за подготовка на необработено място</translation>
+    </message>
+    <message>
+        <source>Coming back to one place the plan leaves unworked and setting up to work it: the automatic direction and headland add it for every such place to the time to work the unworked land</source>
+        <translation>Връщане до едно място, което планът оставя необработено, и подготовка за обработката му: автоматичният избор на посока и ивица за завиване го добавя за всяко такова място към времето за обработка на необработената площ</translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation>Граница на нивата</translation>
+    </message>
+    <message>
+        <source>Hard: the whole machine stays inside</source>
+        <translation>Твърда: целият агрегат остава вътре</translation>
+    </message>
+    <message>
+        <source>Soft: passable (a farm road), turns may cross it</source>
+        <translation>Мека: проходима (полски път), завоите може да я пресичат</translation>
+    </message>
+    <message>
+        <source>Change field boundary</source>
+        <translation>Промяна на границата на нивата</translation>
+    </message>
+    <message>
+        <source>Hard: the tractor&apos;s and the implement&apos;s outlines never leave the field. Soft: only the path is kept inside; the machine may swing over the edge in turns.</source>
+        <translation>Твърда: очертанията на трактора и на машината никога не излизат от нивата. Мека: вътре се запазва само пътят; при завоите агрегатът може да излиза отвъд края.</translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
+        <translation>Отстъп от границата</translation>
+    </message>
+    <message>
+        <source>A strip along the boundary that the machine keeps clear of.</source>
+        <translation>Ивица покрай границата, в която агрегатът не навлиза.</translation>
+    </message>
+    <message>
+        <source>Change boundary margin</source>
+        <translation>Промяна на отстъпа от границата</translation>
+    </message>
 </context>
 <context>
     <name>furrow::StatisticsPanel</name>
@@ -3996,6 +4130,61 @@ Warnings: %2</source>
     <message>
         <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
         <translation>Правило 7 завършва ходовете до едно разстояние между ходовете преди най-далечния ъгъл; ивицата след последния ход остава необработена (вижте „Обработване на последната ивица с припокриващ се ход“ в параметрите).</translation>
+    </message>
+    <message>
+        <source>Beside a trailed implement off the tractor&apos;s line</source>
+        <translation>Встрани от прикачна машина, отклонена от следата на трактора</translation>
+    </message>
+    <message>
+        <source>A trailed implement follows its hitch: after a turn it swings in behind the tractor for a few kinematic lengths, and on a curve it cuts inside, so it misses land beside its pass.</source>
+        <translation>Прикачната машина следва точката на прикачване: след завой тя се изравнява зад трактора в продължение на няколко кинематични дължини, а по крива минава навътре, затова пропуска площ встрани от хода си.</translation>
+    </message>
+    <message>
+        <source>Working the unworked land afterwards</source>
+        <translation>Последваща обработка на необработената площ</translation>
+    </message>
+    <message numerus="yes">
+        <source>The unworked area at the implement&apos;s width and the working speed, and %1 to come back and set up at each of the %n unworked place(s)</source>
+        <translation>
+            <numerusform>Необработената площ при работната ширина и работната скорост и %1 за връщане и подготовка на %n необработено място</numerusform>
+            <numerusform>Необработената площ при работната ширина и работната скорост и %1 за връщане и подготовка на всяко от %n необработени места</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Total time with the unworked land</source>
+        <translation>Общо време с необработената площ</translation>
+    </message>
+    <message>
+        <source>What the automatic direction and headland minimise: the total time and the time to work the unworked land afterwards</source>
+        <translation>Това, което автоматичният избор на посока и ивица за завиване свежда до минимум: общото време и времето за последваща обработка на необработената площ</translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (hard)</source>
+        <translation>Агрегат извън границата (твърда)</translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (soft)</source>
+        <translation>Агрегат извън границата (мека)</translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation>машината</translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation>тракторът</translation>
+    </message>
+    <message>
+        <source>the path</source>
+        <translation>по пътя</translation>
+    </message>
+    <message>
+        <source>Farthest out: %1 in %2, at (%3 m, %4 m)</source>
+        <translation>Най-далеч навън: %1 (%2), при (%3 м, %4 м)</translation>
+    </message>
+    <message>
+        <source>Nearest to the boundary: %1 in %2, %3 inside</source>
+        <translation>Най-близо до границата: %1 (%2), на %3 навътре</translation>
     </message>
 </context>
 <context>

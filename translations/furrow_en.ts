@@ -270,63 +270,6 @@ Exit status: 0 when every file is valid (warnings allowed), 2 when any file has 
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
         <translation type="unfinished"></translation>
     </message>
@@ -476,6 +419,76 @@ written) or the CSV or a report cannot be written.
     </message>
     <message>
         <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1134,6 +1147,42 @@ written) or the CSV or a report cannot be written.
         <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>set-up time per unworked place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>boundary margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>boundary (hard or soft)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in turn %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>on the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -1380,6 +1429,22 @@ written) or the CSV or a report cannot be written.
     </message>
     <message>
         <source>Print Preview · %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard: the whole machine stays inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>soft: passable, turns may cross it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2730,6 +2795,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>;;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Machine &amp;Envelope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>
@@ -3525,6 +3598,50 @@ Warnings: %2</source>
         <source>Deleted preset “%1”.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Set-up time per unworked place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change set-up time per unworked place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coming back to one place the plan leaves unworked and setting up to work it: the automatic direction and headland add it for every such place to the time to work the unworked land</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard: the whole machine stays inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Soft: passable (a farm road), turns may cross it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change field boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard: the tractor&apos;s and the implement&apos;s outlines never leave the field. Soft: only the path is kept inside; the machine may swing over the edge in turns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A strip along the boundary that the machine keeps clear of.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change boundary margin</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::StatisticsPanel</name>
@@ -3797,6 +3914,61 @@ Warnings: %2</source>
     </message>
     <message>
         <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Beside a trailed implement off the tractor&apos;s line</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A trailed implement follows its hitch: after a turn it swings in behind the tractor for a few kinematic lengths, and on a curve it cuts inside, so it misses land beside its pass.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Working the unworked land afterwards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The unworked area at the implement&apos;s width and the working speed, and %1 to come back and set up at each of the %n unworked place(s)</source>
+        <translation>
+            <numerusform>The unworked area at the implement&apos;s width and the working speed, and %1 to come back and set up at the one unworked place</numerusform>
+            <numerusform>The unworked area at the implement&apos;s width and the working speed, and %1 to come back and set up at each of the %n unworked places</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Total time with the unworked land</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the automatic direction and headland minimise: the total time and the time to work the unworked land afterwards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (hard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (soft)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Farthest out: %1 in %2, at (%3 m, %4 m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nearest to the boundary: %1 in %2, %3 inside</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

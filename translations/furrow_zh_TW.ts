@@ -337,115 +337,6 @@ FILE:LINE:COLUMN 的 JSON-PATH: 錯誤|警告: MESSAGE；有效的檔案則在�
 </translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
-Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
-未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
-
-  --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
-                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；含多個時
-                             請用 furrow-cli import），或 ISOXML TASKDATA.XML
-                             （取其第一個田塊）
-  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
-  --method continuous|return
-  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
-                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
-                             寬度（auto：全部繞圈）
-  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
-  --start-node N             迴轉起始的節點（從 1 起算）
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
-  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
-  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
-                             （預設 yes；shieh1993 預設集：no，同表 1）
-  --summary json             以一個 JSON 物件輸出規劃數據
-  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         以 CSV 寫出摘要：名稱欄、--summary json 的各鍵，
-                             轉彎次數為 turns_&lt;name&gt;
-  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角與轉彎
-                             （含長度、時間與原因）（CSV 檔：RFC 4180、CRLF、
-                             C 地區設定）
-  --report-pdf FILE          以 PDF 寫出規劃報表：地圖、輸入參數、數據、各迴路
-                             明細表與圖表（--paper a4|letter）
-  --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
-                             終端使用：邊界、頭地、每條迴路一條導引線
-  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成帶樣式的地標，
-                             供 Google Earth 使用（以局部公尺繪製的田區需要
-                             --reference）
-  --geojson FILE             同上，寫成含屬性（kind、pass、turn、length_m、
-                             time_s）的 GeoJSON FeatureCollection（WGS 84；局部
-                             CRS 的田區則使用其本身的公尺座標）
-  --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
-                             headland、passes、turns、path；或 FILE_boundary.shp 等
-  --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
-  --reference LON,LAT        以局部公尺繪製的田區在地球上的位置：其 (0,0) 的
-                             WGS 84 度數，供需要經度與緯度的匯出使用（已有地理
-                             參考的田區會略過此選項）
-  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
-    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
-    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
-    --implement-offset M、--hitch mounted|trailed
-
-結束狀態：0 已規劃，2 田區、機具、選項或檔案無效、輸出檔無法寫入，或無法規劃。
-</translation>
-    </message>
-    <message>
         <source>--reference expects LONGITUDE,LATITUDE in degrees, not “%1”</source>
         <translation>--reference 需要以度為單位的 LONGITUDE,LATITUDE（經度,緯度），而非「%1」</translation>
     </message>
@@ -632,6 +523,139 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
     <message>
         <source>--report-pdf needs furrow-cli built with the desktop libraries (FURROW_BUILD_GUI)</source>
         <translation>--report-pdf 需要以桌面程式庫建置的 furrow-cli（FURROW_BUILD_GUI）</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a convex field: headland loops, passes and every
+turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield)
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
+Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
+未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
+
+  --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
+                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；含多個時
+                             請用 furrow-cli import），或 ISOXML TASKDATA.XML
+                             （取其第一個田塊）
+  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
+  --method continuous|return
+  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
+                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
+                             寬度（auto：全部繞圈）
+  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
+  --start-node N             迴轉起始的節點（從 1 起算）
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
+  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
+  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
+                             （預設 yes；shieh1993 預設集：no，同表 1）
+  --boundary hard|soft       hard：轉彎時整部機具（曳引機與作業機）都留在田區內
+                             （無法做到之處會發出警告）；soft（預設）：可通行的
+                             邊緣（如農路），只有路徑保持在田區內，轉彎可越過
+  --boundary-margin M        沿邊界保持淨空的條帶寬度，公尺（預設 0）
+                             （摘要：boundary、boundary_margin_m，以及
+                             boundary_excursion_m，即機具超出邊界的距離）
+  --summary json             以一個 JSON 物件輸出規劃數據
+  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         以 CSV 寫出摘要：名稱欄、--summary json 的各鍵，
+                             轉彎次數為 turns_&lt;name&gt;
+  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角與轉彎
+                             （含長度、時間與原因）（CSV 檔：RFC 4180、CRLF、
+                             C 地區設定）
+  --report-pdf FILE          以 PDF 寫出規劃報表：地圖、輸入參數、數據、各迴路
+                             明細表與圖表（--paper a4|letter）
+  --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
+                             終端使用：邊界、頭地、每條迴路一條導引線
+  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成帶樣式的地標，
+                             供 Google Earth 使用（以局部公尺繪製的田區需要
+                             --reference）
+  --geojson FILE             同上，寫成含屬性（kind、pass、turn、length_m、
+                             time_s）的 GeoJSON FeatureCollection（WGS 84；局部
+                             CRS 的田區則使用其本身的公尺座標）
+  --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
+                             headland、passes、turns、path；或 FILE_boundary.shp 等
+  --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
+  --reference LON,LAT        以局部公尺繪製的田區在地球上的位置：其 (0,0) 的
+                             WGS 84 度數，供需要經度與緯度的匯出使用（已有地理
+                             參考的田區會略過此選項）
+  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
+    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
+    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
+    --implement-offset M、--hitch mounted|trailed、
+    --setup-time S（返回一處未作業區並準備作業的時間，預設 60）
+  自動選擇（--direction auto、自動頭地）會最小化總時間加上事後補作未作業
+  土地的時間：其面積 /（作業機寬度 x 前進速度）+ 每處未作業區的準備時間
+  （摘要：cleanup_time_s、objective_s）。自動頭地會比較可行的最小 k x 寬度
+  及其後兩個值；--direction auto 則比較其搜尋中完整規劃的每個方向。
+
+結束狀態：0 已規劃，2 田區、機具、選項或檔案無效、輸出檔無法寫入，或無法規劃。
+</translation>
     </message>
 </context>
 <context>
@@ -1275,6 +1299,42 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
         <translation>田區不是凸多邊形：在節點 %1（x %2 公尺，y %3 公尺）處，邊界凹入其凸包 %4，超過容許的 %5。目前只能規劃凸多邊形田區。</translation>
     </message>
+    <message>
+        <source>set-up time per unworked place</source>
+        <translation>每處未作業區的準備時間</translation>
+    </message>
+    <message>
+        <source>boundary margin</source>
+        <translation>邊界緩衝距離</translation>
+    </message>
+    <message>
+        <source>boundary (hard or soft)</source>
+        <translation>邊界類型（硬或軟）</translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation>作業機</translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation>曳引機</translation>
+    </message>
+    <message>
+        <source>in turn %1</source>
+        <translation>在第 %1 次轉彎中</translation>
+    </message>
+    <message>
+        <source>on the path</source>
+        <translation>在路徑上</translation>
+    </message>
+    <message>
+        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
+        <translation>邊界為硬邊界且緩衝距離為 %1 時，%2%4於（%5, %6）處比容許範圍更靠近邊界 %3；請加寬頭地或繞圈帶，或將邊界改為軟邊界。</translation>
+    </message>
+    <message>
+        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
+        <translation>邊界為硬邊界時，%1%3於（%4, %5）處超出邊界 %2；請加寬頭地或繞圈帶，或將邊界改為軟邊界。</translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -1522,6 +1582,22 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
     <message>
         <source>Print Preview · %1</source>
         <translation>預覽列印 · %1</translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation>田區邊界</translation>
+    </message>
+    <message>
+        <source>hard: the whole machine stays inside</source>
+        <translation>硬：整部機具留在田區內</translation>
+    </message>
+    <message>
+        <source>soft: passable, turns may cross it</source>
+        <translation>軟：可通行，轉彎時可越過</translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
+        <translation>邊界緩衝距離</translation>
     </message>
 </context>
 <context>
@@ -2867,6 +2943,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>;;All files (*)</source>
         <translation>;;所有檔案 (*)</translation>
     </message>
+    <message>
+        <source>Machine &amp;Envelope</source>
+        <translation>機具掃掠範圍(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
+        <translation>繪製整部機具（曳引機與作業機）沿路徑掃過的地面</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>
@@ -3664,6 +3748,50 @@ Warnings: %2</source>
         <source>Deleted preset “%1”.</source>
         <translation>已刪除預設集「%1」。</translation>
     </message>
+    <message>
+        <source>Set-up time per unworked place</source>
+        <translation>每處未作業區的準備時間</translation>
+    </message>
+    <message>
+        <source>Change set-up time per unworked place</source>
+        <translation>變更每處未作業區的準備時間</translation>
+    </message>
+    <message>
+        <source>Coming back to one place the plan leaves unworked and setting up to work it: the automatic direction and headland add it for every such place to the time to work the unworked land</source>
+        <translation>返回規劃所留下的一處未作業區並準備作業所需的時間：自動選擇方向與頭地時，每一處這類區域都會將此時間計入未作業土地的作業時間</translation>
+    </message>
+    <message>
+        <source>Field boundary</source>
+        <translation>田區邊界</translation>
+    </message>
+    <message>
+        <source>Hard: the whole machine stays inside</source>
+        <translation>硬：整部機具留在田區內</translation>
+    </message>
+    <message>
+        <source>Soft: passable (a farm road), turns may cross it</source>
+        <translation>軟：可通行（如農路），轉彎時可越過</translation>
+    </message>
+    <message>
+        <source>Change field boundary</source>
+        <translation>變更田區邊界類型</translation>
+    </message>
+    <message>
+        <source>Hard: the tractor&apos;s and the implement&apos;s outlines never leave the field. Soft: only the path is kept inside; the machine may swing over the edge in turns.</source>
+        <translation>硬：曳引機與作業機的外廓絕不離開田區。軟：只有路徑保持在田區內；機具在轉彎時可能擺出邊界。</translation>
+    </message>
+    <message>
+        <source>Boundary margin</source>
+        <translation>邊界緩衝距離</translation>
+    </message>
+    <message>
+        <source>A strip along the boundary that the machine keeps clear of.</source>
+        <translation>沿邊界留出、機具不會進入的條帶。</translation>
+    </message>
+    <message>
+        <source>Change boundary margin</source>
+        <translation>變更邊界緩衝距離</translation>
+    </message>
 </context>
 <context>
     <name>furrow::StatisticsPanel</name>
@@ -3936,6 +4064,60 @@ Warnings: %2</source>
     <message>
         <source>Rule 7 ends the passes up to one spacing short of the farthest corner; the strip beyond the last pass is left (see “Work the last strip with an overlapping pass” in the setup).</source>
         <translation>規則 7 讓迴路在距最遠節點不到一個間距處結束；最後一條迴路外的條帶未作業（見「設定」中的「以一條重疊的迴路作業最後的條帶」）。</translation>
+    </message>
+    <message>
+        <source>Beside a trailed implement off the tractor&apos;s line</source>
+        <translation>拖曳式作業機偏離曳引機路線處的旁側</translation>
+    </message>
+    <message>
+        <source>A trailed implement follows its hitch: after a turn it swings in behind the tractor for a few kinematic lengths, and on a curve it cuts inside, so it misses land beside its pass.</source>
+        <translation>拖曳式作業機跟隨其牽引點：轉彎後需經過數個運動學長度才會擺回曳引機正後方，在彎道上則會向內切，因此會漏掉迴路旁的土地。</translation>
+    </message>
+    <message>
+        <source>Working the unworked land afterwards</source>
+        <translation>事後補作未作業土地</translation>
+    </message>
+    <message numerus="yes">
+        <source>The unworked area at the implement&apos;s width and the working speed, and %1 to come back and set up at each of the %n unworked place(s)</source>
+        <translation>
+            <numerusform>以作業機寬度與作業速度處理未作業面積的時間，加上在 %n 處未作業區各花 %1 返回並準備作業</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Total time with the unworked land</source>
+        <translation>含未作業土地的總時間</translation>
+    </message>
+    <message>
+        <source>What the automatic direction and headland minimise: the total time and the time to work the unworked land afterwards</source>
+        <translation>自動選擇方向與頭地時要最小化的量：總時間加上事後補作未作業土地的時間</translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (hard)</source>
+        <translation>機具超出邊界（硬）</translation>
+    </message>
+    <message>
+        <source>Machine past the boundary (soft)</source>
+        <translation>機具超出邊界（軟）</translation>
+    </message>
+    <message>
+        <source>the implement</source>
+        <translation>作業機</translation>
+    </message>
+    <message>
+        <source>the tractor</source>
+        <translation>曳引機</translation>
+    </message>
+    <message>
+        <source>the path</source>
+        <translation>路徑</translation>
+    </message>
+    <message>
+        <source>Farthest out: %1 in %2, at (%3 m, %4 m)</source>
+        <translation>最遠超出處：%1，於「%2」，位置（%3 公尺，%4 公尺）</translation>
+    </message>
+    <message>
+        <source>Nearest to the boundary: %1 in %2, %3 inside</source>
+        <translation>最接近邊界處：%1，於「%2」，在邊界內 %3</translation>
     </message>
 </context>
 <context>
