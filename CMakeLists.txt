@@ -13,6 +13,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache where it is installed (.ci/install-deps installs it) and no launcher was chosen. Paths
+# are taken relative to the checkout and the build folder is left out of the hash, so another
+# clone of the same tree gets the objects already compiled (CI builds a clean clone twice, plain
+# and sanitized). The tests' compiled-in paths are relative too (tests/CMakeLists.txt).
+find_program(FURROW_CCACHE ccache)
+if(FURROW_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true ${FURROW_CCACHE})
+endif()
+
 option(FURROW_BUILD_GUI "Build the desktop application and its tests" ON)
 option(FURROW_BUILD_TESTS "Build the test suite" ON)
 option(FURROW_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)

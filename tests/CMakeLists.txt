@@ -5,15 +5,42 @@ set(FURROW_FIXTURES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 # times slower and give more.
 set(FURROW_TEST_TIMEOUT 600 CACHE STRING "Seconds a test may take before CTest stops it")
 
+# Paths compiled into the tests are relative to the test's working directory, its own build
+# folder, where CTest starts it (run a test binary by hand from there too). The compile commands
+# are then the same in every clone of the tree, and ccache (top CMakeLists.txt) hands one clone's
+# objects to another, which keeps CI's clean clone from compiling the whole suite again.
+# furrow_test_path(OUT PATH): PATH relative to the test folder calling it.
+function(furrow_test_path out path)
+    file(RELATIVE_PATH relative ${CMAKE_CURRENT_BINARY_DIR} ${path})
+    if(relative STREQUAL "")
+        set(relative .)
+    endif()
+    set(${out} ${relative} PARENT_SCOPE)
+endfunction()
+# furrow_test_paths(TARGET NAME PATH [NAME PATH...]): compile definitions NAME="PATH", relative so.
+function(furrow_test_paths target)
+    set(pairs ${ARGN})
+    while(pairs)
+        list(POP_FRONT pairs name path)
+        furrow_test_path(relative ${path})
+        target_compile_definitions(${target} PRIVATE ${name}="${relative}")
+    endwhile()
+endfunction()
+# furrow_test_file(OUT TARGET): the generator expression of TARGET's file, relative the same way.
+function(furrow_test_file out target)
+    set(${out} "$<PATH:RELATIVE_PATH,$<TARGET_FILE:${target}>,${CMAKE_CURRENT_BINARY_DIR}>" PARENT_SCOPE)
+endfunction()
+
 # furrow_add_test(NAME SOURCES... [LIBRARIES libs...])
 function(furrow_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE furrow_core Qt6::Test ${ARG_LIBRARIES})
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_compile_definitions(${name} PRIVATE FURROW_FIXTURES_DIR="${FURROW_FIXTURES_DIR}"
-                                               FURROW_CLI_PATH="$<TARGET_FILE:furrow-cli>")
-    add_test(NAME ${name} COMMAND ${name})
+    furrow_test_path(fixtures ${FURROW_FIXTURES_DIR})
+    furrow_test_file(cli furrow-cli)
+    target_compile_definitions(${name} PRIVATE FURROW_FIXTURES_DIR="${fixtures}" FURROW_CLI_PATH="${cli}")
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${FURROW_TEST_TIMEOUT})
 endfunction()
 

@@ -20,5 +20,5 @@ endif()
 
 if(FURROW_BUILD_TESTS)
     furrow_add_test(fuzz_replay_test SOURCES fuzz_replay_test.cpp LIBRARIES furrow_fuzz_inputs)
-    target_compile_definitions(fuzz_replay_test PRIVATE FURROW_FUZZ_DIR="${FURROW_FUZZ_DIR}")
+    furrow_test_paths(fuzz_replay_test FURROW_FUZZ_DIR ${FURROW_FUZZ_DIR})
 endif()

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # furrow-cli plan, run as a process.
 furrow_add_test(test_plan_command SOURCES test_plan_command.cpp)
-target_compile_definitions(test_plan_command PRIVATE FURROW_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/resources/examples")
+furrow_test_paths(test_plan_command FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
 add_dependencies(test_plan_command furrow-cli)
 
 furrow_add_test(test_plan_boundary SOURCES test_plan_boundary.cpp)
-target_compile_definitions(test_plan_boundary PRIVATE FURROW_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/resources/examples")
+furrow_test_paths(test_plan_boundary FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
 add_dependencies(test_plan_boundary furrow-cli)

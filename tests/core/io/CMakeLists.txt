@@ -16,9 +16,9 @@ furrow_add_test(test_gis_import SOURCES test_gis_import.cpp LIBRARIES furrow_tex
 # (libxml2-utils), with the schema copied into the fixtures so a clean clone has it.
 find_program(FURROW_XMLLINT xmllint)
 furrow_add_test(test_isoxml SOURCES test_isoxml.cpp LIBRARIES furrow_text PROJ::proj)
+furrow_test_paths(test_isoxml FURROW_ISOXML_SCHEMA ${FURROW_FIXTURES_DIR}/isoxml/ISO11783_TaskFile_V4-3.xsd)
 target_compile_definitions(test_isoxml PRIVATE
-    FURROW_ISOXML_SCHEMA="${FURROW_FIXTURES_DIR}/isoxml/ISO11783_TaskFile_V4-3.xsd"
     FURROW_XMLLINT="$<$<BOOL:${FURROW_XMLLINT}>:${FURROW_XMLLINT}>")
 foreach(test test_field_import test_file_problems)
-    target_compile_definitions(${test} PRIVATE FURROW_EXAMPLES_DIR="${FURROW_EXAMPLES_DIR}")
+    furrow_test_paths(${test} FURROW_EXAMPLES_DIR ${FURROW_EXAMPLES_DIR})
 endforeach()
