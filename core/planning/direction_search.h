@@ -19,6 +19,7 @@ struct DirectionSearchStats {
     int bounds {0};     ///< directions whose lower bound was computed
     int quickBounds {0}; ///< directions whose cheaper bound was computed
     int directions {0}; ///< directions the search weighed (the exhaustive search plans them all)
+    int weighed {0};    ///< candidates whose unworked land planField weighed (a coverage each)
     /// [s] the least total time of a plan the search found (at any headland tried)
     double quickestTime {std::numeric_limits<double>::infinity()};
     /// The directions planned in full [rad, on the field's plane], the candidates planField's

@@ -525,7 +525,7 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
         p.values = {ctx.drift};
         plan.warnings.push_back(p);
     }
-    finishPlan(plan, options.coverage);
+    finishPlan(plan, options.coverage, options.clearance);
     // Issue 9, part 3: where no manoeuvre keeps the whole machine inside a hard boundary,
     // the plan says how far and where it leaves the field (or its margin).
     const PlanStatistics &clear = plan.statistics;
@@ -1129,14 +1129,31 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     // (BM_PentagonPlanWithCoverage), so a plan gets it only where its time alone does not
     // already lose to the best objective found.
     const bool weighUnworked = options.weighUnworkedLand && !options.anyDirection && (searchDirection || autoHeadland);
-    const PlanOptions quick {false, false};
+    // The plans the search compares: no coverage, explanations or soft boundary's clearance
+    // (the plan returned is made again with the caller's options).
+    const PlanOptions quick = [] {
+        PlanOptions o {false, false};
+        o.clearance = false;
+        return o;
+    }();
     const PlanOptions &chosenOptions = options;
     // The automatic headland's candidates: the least k·B that plans and the next two.
     constexpr int kFurtherHeadlands = 2;
     std::optional<Plan> chosen;
+    // The automatic headland with the direction search: the best candidate over every headland
+    // so far, planned in full once at the end (a headland whose candidates cannot beat it
+    // builds no plan of its own), and its objective, which each next headland's must beat.
+    struct Weighed {
+        double headland {0.0};
+        double direction {0.0}; ///< pass frame
+        PlanStatistics statistics; ///< with the unworked land weighed
+    };
+    std::optional<Weighed> winner;
+    double leastObjective = std::numeric_limits<double>::infinity();
+    double lastCleanup = 0.0; // [s] of the last candidate weighed
     int further = 0;
     for (double headland : headlands) {
-        if (chosen && further++ >= kFurtherHeadlands)
+        if ((chosen || winner) && further++ >= kFurtherHeadlands)
             break;
         std::optional<Plan> best;
         // The quickest plans the direction search built in full, weighed after it (its time first).
@@ -1203,25 +1220,45 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                 found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
             }
             // The least objective among the quickest directions planned in full, in the order of
-            // their time: one whose time alone is no less than the best objective cannot win.
+            // their time: one whose time alone is no less than the best objective (of any headland
+            // so far) cannot win, nor one whose time and clean-up bound reach it.
             std::optional<double> direction = found.direction;
             if (weighUnworked) {
                 std::sort(quickest.begin(), quickest.end(), [](const auto &a, const auto &b) {
                     return a.first.statistics.totalTime < b.first.statistics.totalTime;
                 });
-                double least = std::numeric_limits<double>::infinity();
+                // Unpruned, each headland's candidates are weighed against its own best alone.
+                double least = options.pruneWeighing ? leastObjective : std::numeric_limits<double>::infinity();
+                const Plan *headlandBest = nullptr;
                 for (auto &[plan, at] : quickest) {
                     if (plan.statistics.totalTime >= least)
                         break;
-                    weighUnworkedLand(plan);
+                    // The corners' bound costs a third of a coverage: tried only where the clean-up
+                    // of the last candidate weighed (a plan much like this one) would reach the best.
+                    if (!std::isfinite(least) || !options.pruneWeighing
+                        || plan.statistics.totalTime + lastCleanup < least)
+                        weighUnworkedLand(plan);
+                    else if (!weighUnworkedLandBelow(plan, least))
+                        continue;
+                    lastCleanup = plan.statistics.cleanupTime;
+                    if (options.directionStats)
+                        ++options.directionStats->weighed;
                     if (plan.statistics.objective < least) {
                         least = plan.statistics.objective;
                         direction = at;
+                        headlandBest = &plan;
                     }
+                }
+                if (headlandBest && headlandBest->statistics.objective < leastObjective) {
+                    leastObjective = headlandBest->statistics.objective;
+                    if (autoHeadland)
+                        winner = Weighed {headland, *direction, headlandBest->statistics};
                 }
             }
             best.reset();
-            if (found.direction && direction) {
+            if (weighUnworked && autoHeadland) {
+                // Planned in full after the last headland, if it is still the best.
+            } else if (found.direction && direction) {
                 ++stats.fullPlans;
                 consider(*direction, chosenOptions);
             }
@@ -1242,6 +1279,27 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             chosen = std::move(best);
         if (!autoHeadland)
             break;
+    }
+    if (winner) {
+        // The same plan as the candidate weighed, now with what the caller asked for.
+        if (options.directionStats)
+            ++options.directionStats->fullPlans;
+        auto plan = planAt(field, machine, settings, prepared, winner->direction, winner->headland, chosenOptions);
+        if (plan.ok()) {
+            if (!chosenOptions.coverage) {
+                PlanStatistics &stats = plan.value().statistics;
+                const PlanStatistics &weighed = winner->statistics;
+                stats.workedArea = weighed.workedArea;
+                stats.doubleWorkedArea = weighed.doubleWorkedArea;
+                stats.coverageRatio = weighed.coverageRatio;
+                stats.unworkedArea = weighed.unworkedArea;
+                stats.unworkedPlaces = weighed.unworkedPlaces;
+                stats.cleanupTime = weighed.cleanupTime;
+                stats.objective = stats.totalTime + stats.cleanupTime;
+            }
+            return plan;
+        }
+        lastProblems = plan.error();
     }
     if (chosen)
         return std::move(*chosen);

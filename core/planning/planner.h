@@ -36,6 +36,14 @@ struct PlanOptions {
     /// total time and the time to work the unworked land afterwards); off: the total time
     /// alone (what the direction search's tests check it against the exhaustive search by).
     bool weighUnworkedLand {true};
+    /// The soft boundary's clearance and excursion figures (a hard boundary always has them:
+    /// it refuses a plan by them). The plans a search only compares leave them out.
+    bool clearance {true};
+    /// Weighing the unworked land: skip a candidate whose time and a cheap bound of its clean-up
+    /// time (stats/objective.h cleanupLowerBound) reach the best objective found over every
+    /// headland so far. Off: each candidate of each headland weighed as before the bound (the
+    /// same plan, which test_objective checks it against).
+    bool pruneWeighing {true};
     /// If set, `--direction auto` adds what it did here (plans built, bounds computed).
     planning::DirectionSearchStats *directionStats {nullptr};
 };

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <initializer_list>
 #include <optional>
 
@@ -246,19 +247,34 @@ std::vector<std::vector<Vec2>> footprints(const std::vector<ImplementPose> &trac
     return polygons;
 }
 
-Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces, const Machine &machine)
+namespace {
+
+// The implement's track over the path, for its footprints: a mounted implement's place
+// depends on its piece alone, so its working pieces suffice.
+std::vector<ImplementPose> footprintTrack(const std::vector<PathPiece> &pieces, const Machine &machine)
+{
+    if (machine.hitch == Hitch::Trailed)
+        return implementTrack(pieces, machine, 0.0);
+    std::vector<PathPiece> working;
+    std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(working),
+                 [](const PathPiece &piece) { return piece.speed == SpeedClass::Working; });
+    return implementTrack(working, machine, 0.0);
+}
+
+} // namespace
+
+namespace {
+
+// computeCoverage from the footprints' outlines (of `track`); the off-track outlines only
+// where asked for (they explain gaps, which a search's weighing does not need).
+Coverage coverageOf(const std::vector<Vec2> &fieldBoundary, const std::vector<ImplementPose> &track,
+                    const std::vector<std::vector<Vec2>> &outlines, const Machine &machine, bool offTrack)
 {
     Coverage result;
     const Polygon field = toPolygon(fieldBoundary);
     const double fieldArea = std::abs(bg::area(field));
-    // A mounted implement's place depends on its piece alone: the working pieces suffice.
-    std::vector<PathPiece> working;
-    if (machine.hitch != Hitch::Trailed)
-        std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(working),
-                     [](const PathPiece &piece) { return piece.speed == SpeedClass::Working; });
-    const std::vector<ImplementPose> track = implementTrack(machine.hitch == Hitch::Trailed ? pieces : working, machine, 0.0);
-    const std::vector<std::vector<Vec2>> outlines = footprints(track, machine.implementWidth);
-    result.offTrack = offTrackOutlines(track, machine);
+    if (offTrack)
+        result.offTrack = offTrackOutlines(track, machine);
     std::vector<MultiPolygon> parts;
     parts.reserve(outlines.size());
     for (const std::vector<Vec2> &outline : outlines) {
@@ -284,6 +300,142 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
         result.gaps.push_back({outlineOf(gap), area, Vec2(centroid.x(), centroid.y())});
     }
     return result;
+}
+
+UnworkedAtCorners cornersOf(const std::vector<Vec2> &fieldBoundary, const std::vector<std::vector<Vec2>> &outlines,
+                            const Machine &machine)
+{
+    // [m] along each edge from the corner: the corners' gaps lie within a few turning radii
+    // and widths of it (a larger triangle finds more, at more cost; any size is a bound).
+    const double reach = 4.0 * machine.turningRadius + 2.0 * machine.implementWidth;
+    constexpr double kShareOfEdge = 0.45;   // two corners' triangles never meet on an edge
+    constexpr double kClearOfChord = 1e-6;  // [m] a part this far inside the chord is whole
+    // Boost.Geometry's overlays round their points to a grid of about 1e-7 of the inputs'
+    // extent, so an area comes out within that times its outline's length: each part's and the
+    // whole computation's own figure (along the field's boundary and the gaps') are taken this
+    // many grids short.
+    constexpr double kGrid = 1e-7;        // of the field's extent
+    constexpr double kGridsShort = 4.0;
+    const std::size_t n = fieldBoundary.size();
+    if (n < 3 || n > kMostCornerWindows)
+        return {};
+    // Convex (the triangles then lie in the field), either way round.
+    double turning = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 &a = fieldBoundary[i], &b = fieldBoundary[(i + 1) % n], &c = fieldBoundary[(i + 2) % n];
+        const double turn = cross(b - a, c - b);
+        if (turn * turning < 0.0)
+            return {};
+        if (turn != 0.0)
+            turning = turn;
+    }
+    // Each corner's reach, short enough that no two corners' discs (holding the triangles) meet.
+    std::vector<double> reaches(n, reach);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const double apart = kShareOfEdge * (fieldBoundary[i] - fieldBoundary[j]).norm();
+            reaches[i] = std::min(reaches[i], apart);
+            reaches[j] = std::min(reaches[j], apart);
+        }
+
+    struct Box {
+        Vec2 low, high;
+        bool meets(const Box &o) const { return (low.array() <= o.high.array()).all() && (o.low.array() <= high.array()).all(); }
+    };
+    auto boxOf = [](std::initializer_list<Vec2> first, const std::vector<Vec2> &points) {
+        Box box {Vec2::Constant(std::numeric_limits<double>::infinity()), Vec2::Constant(-std::numeric_limits<double>::infinity())};
+        for (const std::vector<Vec2> &some : {std::vector<Vec2>(first), points})
+            for (const Vec2 &p : some) {
+                box.low = box.low.cwiseMin(p);
+                box.high = box.high.cwiseMax(p);
+            }
+        return box;
+    };
+    const Box fieldBox = boxOf({}, fieldBoundary);
+    const double grid = kGridsShort * kGrid * (fieldBox.high - fieldBox.low).norm(); // [m]
+    auto perimeter = [](const auto &ring) {
+        double length = 0.0;
+        for (std::size_t k = 0; k + 1 < ring.size(); ++k)
+            length += std::hypot(ring[k + 1].x() - ring[k].x(), ring[k + 1].y() - ring[k].y());
+        return length;
+    };
+    std::vector<Box> boxes;
+    boxes.reserve(outlines.size());
+    for (const std::vector<Vec2> &outline : outlines)
+        boxes.push_back(boxOf({}, outline));
+    UnworkedAtCorners result;
+    bool partPlace = false; // a part of a gap that reaches past its triangle: one place at least
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 &corner = fieldBoundary[i];
+        const Vec2 &before = fieldBoundary[(i + n - 1) % n], &after = fieldBoundary[(i + 1) % n];
+        if ((before - corner).norm() <= 0.0 || (after - corner).norm() <= 0.0 || reaches[i] <= 0.0)
+            continue;
+        const Vec2 a = corner + reaches[i] * (before - corner).normalized();
+        const Vec2 b = corner + reaches[i] * (after - corner).normalized();
+        const double side = cross(b - a, corner - a); // the corner's side of the chord
+        if (std::abs(side) <= 0.0)
+            continue; // a straight corner
+        const Polygon window = toPolygon({corner, a, b});
+        const Box windowBox = boxOf({corner, a, b}, {});
+        std::vector<MultiPolygon> near;
+        for (std::size_t k = 0; k < outlines.size(); ++k)
+            if (boxes[k].meets(windowBox))
+                near.push_back(MultiPolygon {toPolygon(outlines[k])});
+        MultiPolygon left;
+        if (near.empty())
+            left.push_back(window);
+        else
+            bg::difference(window, unionOf(std::move(near)), left);
+        const Vec2 chord = (b - a).normalized();
+        for (const Polygon &part : left) {
+            double length = perimeter(part.outer());
+            for (const auto &hole : part.inners())
+                length += perimeter(hole);
+            const double area = std::abs(bg::area(part)) - grid * length;
+            if (area <= 0.0)
+                continue;
+            result.area += area;
+            bool whole = true;
+            for (const Point &p : part.outer())
+                whole = whole && cross(chord, Vec2(p.x(), p.y()) - a) * (side > 0.0 ? 1.0 : -1.0) > kClearOfChord;
+            if (area < kSmallestGap)
+                continue;
+            if (whole)
+                ++result.places;
+            else
+                partPlace = true;
+        }
+    }
+    result.places += partPlace ? 1 : 0;
+    std::vector<Vec2> closed = fieldBoundary;
+    closed.push_back(fieldBoundary.front());
+    result.area = std::max(0.0, result.area - grid * perimeter(closed));
+    return result;
+}
+
+} // namespace
+
+Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces, const Machine &machine)
+{
+    const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
+    return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true);
+}
+
+UnworkedAtCorners unworkedAtCorners(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,
+                                    const Machine &machine)
+{
+    return cornersOf(fieldBoundary, footprints(footprintTrack(pieces, machine), machine.implementWidth), machine);
+}
+
+std::optional<Coverage> computeCoverageUnless(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,
+                                              const Machine &machine,
+                                              const std::function<bool(const UnworkedAtCorners &)> &enough)
+{
+    const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
+    const std::vector<std::vector<Vec2>> outlines = footprints(track, machine.implementWidth);
+    if (enough(cornersOf(fieldBoundary, outlines, machine)))
+        return std::nullopt;
+    return coverageOf(fieldBoundary, track, outlines, machine, false);
 }
 
 } // namespace furrow

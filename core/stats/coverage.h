@@ -6,6 +6,9 @@
 #include "geometry/vec2.h"
 #include "model/machine.h"
 
+#include <cstddef>
+#include <functional>
+#include <optional>
 #include <vector>
 
 namespace furrow {
@@ -48,5 +51,30 @@ struct Coverage {
 /// too: a trailed implement comes out of them still swinging in), worked where the pieces are
 /// driven at the working speed (Boost.Geometry).
 Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces, const Machine &machine);
+
+/// What computeCoverage surely finds unworked, from the field's corners alone: no more area
+/// than its unworkedArea and no more places than its gaps.
+struct UnworkedAtCorners {
+    double area {0.0}; // [m2]
+    int places {0};
+};
+
+/// A lower bound of computeCoverage's unworked area and places, at a fraction of its cost
+/// (the automatic choices' objective prunes by it): the union of only the footprints that
+/// reach a small triangle at each corner of a convex field, and of the triangle what they
+/// leave. Each part left is unworked land; a part clear of the triangle's inner side is a
+/// whole gap of its own, one place. Nothing for a field that is not convex or has more than
+/// kMostCornerWindows corners.
+UnworkedAtCorners unworkedAtCorners(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces,
+                                    const Machine &machine);
+
+inline constexpr std::size_t kMostCornerWindows = 64;
+
+/// computeCoverage (without Coverage::offTrack) unless the corners' bound says enough: the
+/// footprints once, `enough` sees unworkedAtCorners' figures, and where it answers true
+/// nothing more is computed (none).
+std::optional<Coverage> computeCoverageUnless(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces,
+                                              const Machine &machine,
+                                              const std::function<bool(const UnworkedAtCorners &)> &enough);
 
 } // namespace furrow

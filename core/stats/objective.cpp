@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stats/objective.h"
 
+#include "stats/coverage.h"
 #include "stats/statistics.h"
 
 #include <algorithm>
@@ -26,6 +27,34 @@ void weighUnworkedLand(Plan &plan)
     stats.unworkedPlaces = covered.unworkedPlaces;
     stats.cleanupTime = covered.cleanupTime;
     stats.objective = stats.totalTime + stats.cleanupTime;
+}
+
+double cleanupLowerBound(const Plan &plan)
+{
+    const UnworkedAtCorners corners = unworkedAtCorners(plan.field.boundary, plan.pieces, plan.machine);
+    // cleanupTime grows with both.
+    return cleanupTime(corners.area, corners.places, plan.machine);
+}
+
+bool weighUnworkedLandBelow(Plan &plan, double least)
+{
+    PlanStatistics &stats = plan.statistics;
+    const Machine &m = plan.machine;
+    const auto covered = computeCoverageUnless(plan.field.boundary, plan.pieces, m, [&](const UnworkedAtCorners &corners) {
+        return stats.totalTime + cleanupTime(corners.area, corners.places, m) >= least;
+    });
+    if (!covered)
+        return false;
+    // As computeStatistics has them.
+    const Coverage &c = *covered;
+    stats.workedArea = c.workedArea;
+    stats.doubleWorkedArea = c.doubleWorkedArea;
+    stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
+    stats.unworkedArea = c.unworkedArea;
+    stats.unworkedPlaces = int(c.gaps.size());
+    stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
+    stats.objective = stats.totalTime + stats.cleanupTime;
+    return true;
 }
 
 } // namespace furrow

@@ -22,4 +22,14 @@ double cleanupTime(double unworkedArea, int unworkedPlaces, const Machine &machi
 /// compares, built without coverage.
 void weighUnworkedLand(Plan &plan);
 
+/// [s] A lower bound of the clean-up time weighUnworkedLand finds (the unworked land at the
+/// field's corners alone, stats/coverage.h unworkedAtCorners), at a fraction of its cost: a
+/// candidate whose time and this bound reach the best objective found cannot win.
+double cleanupLowerBound(const Plan &plan);
+
+/// weighUnworkedLand where the plan's objective may be below `least`: false, and the plan
+/// unchanged, where its time and cleanupLowerBound already reach it (then its objective
+/// does too); the footprints are computed once for both.
+bool weighUnworkedLandBelow(Plan &plan, double least);
+
 } // namespace furrow

@@ -135,12 +135,13 @@ void setBoundaryClearance(Plan &plan, bool trailedTrack)
     }
 }
 
-void finishPlan(Plan &plan, bool coverage)
+void finishPlan(Plan &plan, bool coverage, bool clearance)
 {
     plan.statistics = computeStatistics(plan, false);
     // The trailed implement's track only where it is wanted: the plan shown, or a hard
     // boundary (the plans a search compares skip it).
-    setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
+    if (clearance || coverage || plan.settings.boundary == BoundaryKind::Hard)
+        setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
     const std::vector<UnworkedArea> expected = std::move(plan.unworked);
     plan.unworked.clear();
     if (!coverage)

@@ -18,7 +18,8 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage);
 void setBoundaryClearance(Plan &plan, bool trailedTrack = true);
 
 /// Sets the plan's statistics and, with `coverage`, its unworked areas: every gap in the
-/// union of the footprints with the reason for it.
-void finishPlan(Plan &plan, bool coverage);
+/// union of the footprints with the reason for it. Without `clearance` a soft boundary's
+/// clearance is not computed (a hard boundary's always is: the plan is refused by it).
+void finishPlan(Plan &plan, bool coverage, bool clearance = true);
 
 } // namespace furrow

@@ -11,7 +11,9 @@
 #include "planning/direction_search.h"
 #include "planning/planner.h"
 #include "random_fields.h"
+#include "stats/coverage.h"
 #include "stats/objective.h"
+#include "test_scale.h"
 
 #include <QtTest>
 
@@ -53,6 +55,8 @@ private slots:
     void planStatesBothTerms();
     void automaticHeadlandNeverWorseThanItsCandidates();
     void automaticDirectionNeverWorseThanItsCandidates();
+    void cornerBoundBelowTheWeighedLand();
+    void automaticHeadlandAndDirectionNeverWorseThanTheirCandidates();
 };
 
 void TestObjective::cleanupTimeIsTheStatedFormula()
@@ -242,6 +246,136 @@ void TestObjective::automaticDirectionNeverWorseThanItsCandidates()
           compared, notQuickest, mostLand);
     QVERIFY(compared >= kFields * 2);
     QVERIFY(notQuickest >= 1);
+}
+
+// The bound the automatic choices prune their candidates by (stats/objective.h
+// cleanupLowerBound: the corners' unworked land alone) never exceeds the clean-up time the
+// weighing finds, over random fields, machines and both methods; where a candidate is weighed
+// after the bound, its figures are weighUnworkedLand's; the pentagon's five corner gaps are
+// all found whole.
+void TestObjective::cornerBoundBelowTheWeighedLand()
+{
+    const int kFields = testing::scaledCount(40, 10);
+    constexpr unsigned kSeed = 1211;
+    std::mt19937 random(kSeed);
+    int checked = 0, bounded = 0, placesFound = 0, trailed = 0;
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 40.0, 250.0);
+        const Machine machine = testing::randomMachine(random);
+        PlanSettings settings = returnSettings(machine, i % 2 == 0);
+        if (i % 3 == 2) {
+            settings.method = Method::Continuous;
+            settings.bandWidth = 2.0 * machine.implementWidth;
+        }
+        settings.direction.mode = DrivingDirection::Mode::Angle;
+        settings.direction.angle = 0.1 * i;
+        const auto planned = planField(field, machine, settings, PlanOptions {false, false});
+        if (!planned.ok())
+            continue;
+        Plan plan = planned.value();
+        const QByteArray where = "field " + QByteArray::number(i);
+        const double bound = cleanupLowerBound(plan);
+        const UnworkedAtCorners corners = unworkedAtCorners(plan.field.boundary, plan.pieces, machine);
+        Plan weighed = plan;
+        weighUnworkedLand(weighed);
+        const PlanStatistics &w = weighed.statistics;
+        QVERIFY2(corners.area <= w.unworkedArea, (where + " area " + QByteArray::number(corners.area) + " vs "
+                                                  + QByteArray::number(w.unworkedArea)).constData());
+        QVERIFY2(corners.places <= w.unworkedPlaces, (where + " places " + QByteArray::number(corners.places) + " vs "
+                                                      + QByteArray::number(w.unworkedPlaces)).constData());
+        QVERIFY2(bound <= w.cleanupTime, where.constData());
+        // Below the objective: weighed as weighUnworkedLand weighs; at its time: not weighed.
+        Plan below = plan;
+        QVERIFY2(weighUnworkedLandBelow(below, std::numeric_limits<double>::infinity()), where.constData());
+        QCOMPARE(below.statistics.unworkedArea, w.unworkedArea);
+        QCOMPARE(below.statistics.unworkedPlaces, w.unworkedPlaces);
+        QCOMPARE(below.statistics.objective, w.objective);
+        Plan reached = plan;
+        QVERIFY2(!weighUnworkedLandBelow(reached, plan.statistics.totalTime + bound), where.constData());
+        QCOMPARE(reached.statistics.objective, plan.statistics.objective);
+        ++checked;
+        bounded += bound > 0.0 ? 1 : 0;
+        placesFound += corners.places > 0 ? 1 : 0;
+        trailed += machine.hitch == Hitch::Trailed ? 1 : 0;
+    }
+    qInfo("%d plans: the bound above zero on %d, a whole corner gap found on %d (%d trailed)", checked, bounded,
+          placesFound, trailed);
+    QVERIFY(checked >= kFields / 2);
+    QVERIFY(bounded >= checked / 2);
+    QVERIFY(placesFound >= checked / 4);
+    QVERIFY(trailed >= 2);
+
+    // The pentagon (tests/benchmarks): its unworked places are its five corners' tips.
+    Field pentagon;
+    for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
+        pentagon.boundary.push_back(p);
+    Machine machine = shiehPreset().machine;
+    machine.implementWidth = machine.passSpacing = 3.0;
+    machine.turningRadius = 5.0;
+    PlanSettings settings;
+    settings.method = Method::Return;
+    settings.headlandWidth = 12.0;
+    const auto plan = planField(pentagon, machine, settings);
+    QVERIFY(plan.ok());
+    const UnworkedAtCorners corners = unworkedAtCorners(pentagon.boundary, plan.value().pieces, machine);
+    QCOMPARE(plan.value().statistics.unworkedPlaces, 5);
+    QCOMPARE(corners.places, 5);
+    QVERIFY(corners.area <= plan.value().statistics.unworkedArea);
+    // Short of it by the rounding it allows for (Boost.Geometry's grid along 3.7 km of boundary).
+    QVERIFY(corners.area >= 0.5 * plan.value().statistics.unworkedArea);
+}
+
+// `--direction auto`, with the headland fixed or automatic (the least k·B that plans and the
+// next two, each with its own direction search): weighing a candidate only where its time and
+// the corners' bound do not already reach the best objective found (over every headland so
+// far) picks the very plan that weighing every candidate of every headland picks, with fewer
+// coverages.
+void TestObjective::automaticHeadlandAndDirectionNeverWorseThanTheirCandidates()
+{
+    const int kFields = testing::scaledCount(12, 4);
+    constexpr unsigned kSeed = 3110;
+    std::mt19937 random(kSeed);
+    int compared = 0, fewer = 0, automatic = 0, trailed = 0;
+    int weighedPruned = 0, weighedAll = 0;
+    for (int i = 0; i < kFields; ++i) {
+        const Field field = testing::randomConvexField(random, 50.0, 150.0);
+        Machine machine = testing::randomMachine(random);
+        machine.unworkedSetUpTime = i % 2 == 0 ? 60.0 : 300.0;
+        PlanSettings settings = returnSettings(machine, i % 2 == 1);
+        if (i % 3 == 2)
+            settings.headlandWidth = 2.0 * machine.implementWidth + machine.turningRadius;
+        settings.direction.mode = DrivingDirection::Mode::Auto;
+        planning::DirectionSearchStats pruned, every;
+        PlanOptions options;
+        options.directionStats = &pruned;
+        const auto plan = planField(field, machine, settings, options);
+        options.pruneWeighing = false;
+        options.directionStats = &every;
+        const auto unpruned = planField(field, machine, settings, options);
+        const QByteArray where = "field " + QByteArray::number(i);
+        QVERIFY2(plan.ok() == unpruned.ok(), where.constData());
+        if (!plan.ok())
+            continue;
+        const PlanStatistics &s = plan.value().statistics;
+        QCOMPARE(plan.value().headlandWidth, unpruned.value().headlandWidth);
+        QCOMPARE(plan.value().direction, unpruned.value().direction);
+        QCOMPARE(s.totalTime, unpruned.value().statistics.totalTime);
+        QCOMPARE(s.objective, unpruned.value().statistics.objective);
+        QCOMPARE(s.unworkedPlaces, unpruned.value().statistics.unworkedPlaces);
+        QCOMPARE(s.objective, s.totalTime + s.cleanupTime);
+        QVERIFY2(pruned.weighed <= every.weighed, where.constData());
+        ++compared;
+        fewer += pruned.weighed < every.weighed ? 1 : 0;
+        automatic += settings.headlandWidth ? 0 : 1;
+        trailed += machine.hitch == Hitch::Trailed ? 1 : 0;
+        weighedPruned += pruned.weighed;
+        weighedAll += every.weighed;
+    }
+    qInfo("%d plans the same (%d with the automatic headland, %d trailed); %d coverages instead of %d, fewer on %d",
+          compared, automatic, trailed, weighedPruned, weighedAll, fewer);
+    QVERIFY(compared >= kFields / 2);
+    QVERIFY(automatic >= compared / 2);
+    QVERIFY(fewer >= 1);
 }
 
 QTEST_GUILESS_MAIN(TestObjective)
