@@ -9,13 +9,16 @@ set(FURROW_TEST_TIMEOUT 600 CACHE STRING "Seconds a test may take before CTest s
 # folder, where CTest starts it (run a test binary by hand from there too). The compile commands
 # are then the same in every clone of the tree, and ccache (top CMakeLists.txt) hands one clone's
 # objects to another, which keeps CI's clean clone from compiling the whole suite again.
+# For the same reason the absolute QT_TESTCASE_BUILDDIR and QT_TESTCASE_SOURCEDIR that Qt6::Test
+# puts on every test go: they only serve QFINDTESTDATA, which Furrow's tests do not use.
+get_target_property(furrow_qt_test_definitions Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER furrow_qt_test_definitions EXCLUDE REGEX "^QT_TESTCASE_")
+set_property(TARGET Qt6::Test PROPERTY INTERFACE_COMPILE_DEFINITIONS ${furrow_qt_test_definitions})
 # furrow_test_path(OUT PATH): PATH relative to the test folder calling it.
 function(furrow_test_path out path)
     file(RELATIVE_PATH relative ${CMAKE_CURRENT_BINARY_DIR} ${path})
-    if(relative STREQUAL "")
-        set(relative .)
-    endif()
-    set(${out} ${relative} PARENT_SCOPE)
+    # "./" ahead, so that a program in the test's own folder is not looked up on PATH.
+    set(${out} ./${relative} PARENT_SCOPE)
 endfunction()
 # furrow_test_paths(TARGET NAME PATH [NAME PATH...]): compile definitions NAME="PATH", relative so.
 function(furrow_test_paths target)
@@ -28,7 +31,7 @@ function(furrow_test_paths target)
 endfunction()
 # furrow_test_file(OUT TARGET): the generator expression of TARGET's file, relative the same way.
 function(furrow_test_file out target)
-    set(${out} "$<PATH:RELATIVE_PATH,$<TARGET_FILE:${target}>,${CMAKE_CURRENT_BINARY_DIR}>" PARENT_SCOPE)
+    set(${out} "./$<PATH:RELATIVE_PATH,$<TARGET_FILE:${target}>,${CMAKE_CURRENT_BINARY_DIR}>" PARENT_SCOPE)
 endfunction()
 
 # furrow_add_test(NAME SOURCES... [LIBRARIES libs...])

@@ -17,9 +17,10 @@
 
 namespace {
 
-const QString kCli = QStringLiteral(FURROW_CLI_PATH);
-const QString kExamples = QStringLiteral(FURROW_EXAMPLES_DIR);
-const QString kBroken = QStringLiteral(FURROW_FIXTURES_DIR "/bad/furrow-missing-radius.furrow");
+// Absolute: usage() runs the CLI in a folder of its own.
+const QString kCli = QFileInfo(QStringLiteral(FURROW_CLI_PATH)).absoluteFilePath();
+const QString kExamples = QFileInfo(QStringLiteral(FURROW_EXAMPLES_DIR)).absoluteFilePath();
+const QString kBroken = QFileInfo(QStringLiteral(FURROW_FIXTURES_DIR "/bad/furrow-missing-radius.furrow")).absoluteFilePath();
 
 using Run = furrow::testing::ProcessRun;
 

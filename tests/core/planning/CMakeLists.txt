@@ -10,5 +10,16 @@ furrow_add_test(test_least_headland SOURCES test_least_headland.cpp LIBRARIES fu
 furrow_add_test(test_batch SOURCES test_batch.cpp random_fields.h)
 furrow_test_paths(test_batch FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
 furrow_add_test(test_random_inputs SOURCES test_random_inputs.cpp random_fields.h)
+# The sample as two tests of alternate inputs, which ctest -j2 runs side by side.
+add_test(NAME test_random_inputs_2of2 COMMAND test_random_inputs WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_random_inputs PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FURROW_RANDOM_PART=1/2")
+set_tests_properties(test_random_inputs_2of2 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FURROW_RANDOM_PART=2/2"
+                                                        TIMEOUT ${FURROW_TEST_TIMEOUT})
 furrow_add_test(test_objective SOURCES test_objective.cpp random_fields.h)
 furrow_add_test(test_envelope_planning SOURCES test_envelope_planning.cpp random_fields.h)
+# The slowest tests first (seconds in the plain suite, README: Tests), so that the short ones fill
+# the other core while they run rather than leaving one long test alone at the end.
+set_tests_properties(test_random_inputs test_random_inputs_2of2 PROPERTIES COST 110)
+set_tests_properties(test_direction_search PROPERTIES COST 60)
+set_tests_properties(test_planner_properties PROPERTIES COST 60)
+set_tests_properties(test_envelope_planning PROPERTIES COST 16)

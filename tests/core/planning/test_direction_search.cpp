@@ -190,7 +190,7 @@ void TestDirectionSearch::sameAsExhaustive()
 
 void TestDirectionSearch::boundsBelowPlans()
 {
-    const int kFields = testing::scaledCount(16, 4);
+    const int kFields = testing::scaledCount(16, 8); // 4 mounted: the zoned count below
     constexpr unsigned kSeed = 1993;
     constexpr int kDirections = 36; // every 5 degrees
     std::mt19937 random(kSeed);
@@ -256,7 +256,7 @@ void TestDirectionSearch::boundsBelowPlans()
 // its absence, is the exhaustive search's.
 void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
 {
-    const int kFields = testing::scaledCount(10, 3);
+    const int kFields = testing::scaledCount(10, 6); // 3 wide headlands: the plans counted below
     constexpr unsigned kSeed = 1010;
     std::mt19937 random(kSeed);
     int planned = 0, refused = 0, pruned = 0, refusedPruned = 0;
@@ -305,7 +305,7 @@ void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
 // the quickest search weighs that one and the next two (the objective's candidates).
 void TestDirectionSearch::anyDirectionPlansWhereTheSearchDoes()
 {
-    const int kFields = testing::scaledCount(10, 3);
+    const int kFields = testing::scaledCount(10, 4);
     constexpr unsigned kSeed = 77;
     std::mt19937 random(kSeed);
     int compared = 0, fewer = 0;

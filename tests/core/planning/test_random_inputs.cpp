@@ -6,7 +6,9 @@
 // breaks or leaves the field.
 //
 // CI plans 1 000 inputs; the long run is FURROW_RANDOM_INPUTS=10000 (and FURROW_RANDOM_SEED
-// for another sample): see README.md, "Hardening".
+// for another sample): see README.md, "Hardening". FURROW_RANDOM_PART=k/n plans only the k-th
+// of every n inputs (the sample drawn is the same), so that n processes share one sample:
+// CTest runs the two halves of CI's side by side.
 #include "geometry/convex_polygon.h"
 #include "planning/planner.h"
 #include "random_fields.h"
@@ -24,6 +26,7 @@ constexpr unsigned kDefaultSeed = 2018;
 constexpr double kSmallestArea = 0.1e4;  // [m2] 0.1 ha
 constexpr double kLargestArea = 10000e4; // [m2] 10 000 ha
 constexpr double kLargestAutoDirectionArea = 1000e4; // [m2] 1 000 ha
+constexpr int kSampleReachingBothEnds = 100; // 1 in 7 inputs falls below 0.5 ha, 1 in 7 above 2 000 ha
 constexpr qint64 kSlowInput = 5000; // [ms] an input slower than this is named in the log
 
 int environmentNumber(const char *name, int fallback)
@@ -31,6 +34,24 @@ int environmentNumber(const char *name, int fallback)
     bool ok = false;
     const int value = qEnvironmentVariableIntValue(name, &ok);
     return ok && value > 0 ? value : fallback;
+}
+
+struct Part {
+    int index = 0; // 0-based
+    int count = 1;
+};
+
+// FURROW_RANDOM_PART "k/n" (1 <= k <= n); anything else is the whole sample.
+Part environmentPart()
+{
+    const QList<QByteArray> fields = qgetenv("FURROW_RANDOM_PART").split('/');
+    if (fields.size() != 2)
+        return {};
+    bool kOk = false, nOk = false;
+    const int k = fields[0].toInt(&kOk), n = fields[1].toInt(&nOk);
+    if (!kOk || !nOk || n < 1 || k < 1 || k > n)
+        return {};
+    return {k - 1, n};
 }
 
 PlanSettings randomSettings(std::mt19937 &random, const Field &field)
@@ -92,6 +113,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
 {
     const int inputs = environmentNumber("FURROW_RANDOM_INPUTS", kDefaultInputs);
     const auto seed = unsigned(environmentNumber("FURROW_RANDOM_SEED", int(kDefaultSeed)));
+    const Part part = environmentPart();
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, invalidSettings = 0;
@@ -106,6 +128,8 @@ void TestRandomInputs::planOrRefuseWithAReason()
         const Field field = testing::randomConvexField(random, semiAxis, semiAxis);
         const Machine machine = testing::randomMachine(random);
         const PlanSettings settings = randomSettings(random, field);
+        if (i % part.count != part.index)
+            continue; // another process's input
         smallest = std::min(smallest, field.area());
         largest = std::max(largest, field.area());
         const QByteArray where = QByteArray("input ") + QByteArray::number(i) + " (seed " + QByteArray::number(seed)
@@ -150,13 +174,17 @@ void TestRandomInputs::planOrRefuseWithAReason()
         QVERIFY2(std::isfinite(p.statistics.totalTime) && p.statistics.totalTime > 0.0, where.constData());
         QVERIFY2(p.statistics.efficiency > 0.0 && p.statistics.efficiency <= 1.0, where.constData());
     }
-    qInfo("%d inputs (seed %u), %.2f–%.0f ha: planned %d, refused with a planning reason %d, "
+    const int tried = (inputs - part.index + part.count - 1) / part.count;
+    qInfo("%d of %d inputs (seed %u, part %d/%d), %.2f–%.0f ha: planned %d, refused with a planning reason %d, "
           "settings refused before planning %d",
-          inputs, seed, smallest / 1e4, largest / 1e4, planned, refused, invalidSettings);
+          tried, inputs, seed, part.index + 1, part.count, smallest / 1e4, largest / 1e4, planned, refused,
+          invalidSettings);
     qInfo("slowest: input %d, %lld ms", slowestInput, slowest);
-    // The sample reaches both ends of the range, and most inputs are planned.
-    QVERIFY(smallest < 0.5e4 && largest > 2000e4);
-    QVERIFY(planned > inputs / 2);
+    // The sample reaches both ends of the range (a sample of 100 or more; the sanitized suite
+    // tries fewer), and most inputs are planned.
+    if (tried >= kSampleReachingBothEnds)
+        QVERIFY(smallest < 0.5e4 && largest > 2000e4);
+    QVERIFY(planned > tried / 2);
 }
 
 QTEST_APPLESS_MAIN(TestRandomInputs)
