@@ -101,12 +101,15 @@ enum class ProblemCode {
     PlanCornerDoesNotFit,     ///< index: loop (0-based); values[0]: exterior angle [deg], values[1]: R [m]
     PlanConnectorUsed,        ///< warning: no turn fits the headland at some pass ends; values[0]: headland [m]
     PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
-    PlanMachineLeavesField,   ///< warning, hard boundary: no manoeuvre keeps the machine's outline inside; it leaves the field or its margin; values[0]: by how much [m], values[1], values[2]: where (x, y) [m], values[3]: the margin [m]; index: the turn or -1; detail: "tractor" or "implement"
+    PlanMachineLeavesField,   ///< hard boundary, the plan refused: no manoeuvre keeps the machine's outline inside; it would leave the field or its margin; values[0]: by how much [m], values[1], values[2]: where (x, y) [m], values[3]: the margin [m]; values[kLeastWidthInsideValue], if present: the least headland or band (subject "headland_width_m" or "band_width_m") with which it stays inside [m] (width fixed); index: the turn or -1; detail: "tractor" or "implement"
 };
 
 /// Where PlanTurnDoesNotFit and PlanHeadlandTooWide keep the least headland that fits the
 /// plan (the automatic headland's answer), when the user fixed one that does not: values[1].
 inline constexpr std::size_t kLeastHeadlandValue = 1;
+/// Where PlanMachineLeavesField keeps the least headland or band that holds the machine
+/// inside a hard boundary, when the user fixed one that does not: values[4].
+inline constexpr std::size_t kLeastWidthInsideValue = 4;
 
 enum class Severity { Error, Warning };
 

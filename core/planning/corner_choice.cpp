@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace furrow::planning {
 
@@ -134,24 +136,49 @@ CornerChoice chooseCornerWithin(Context &ctx, const Corner &corner)
         const double roomOut = std::max(0.0, corner.roomOut);
         const double fillet = ctx.R * std::tan(0.5 * std::min(phi, kPi - 1e-3));
         constexpr std::array kShares {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 1e9};
-        // Equal cuts first; on a hard boundary also unequal ones: the tractor's front swings
-        // out in a fillet, so it turns early and joins the next edge at a shallow angle.
         std::vector<std::pair<double, double>> cuts;
-        for (double share : kShares)
-            cuts.emplace_back(share, share);
-        if (ctx.hardBoundary)
-            for (double in : kShares)
-                for (double out : kShares)
-                    if (in != out)
-                        cuts.emplace_back(in, out);
-        double lastA = -1.0, lastB = -1.0;
+        if (!ctx.hardBoundary) {
+            // Equal cuts, in the order of their length.
+            for (double share : kShares)
+                cuts.emplace_back(share, share);
+        } else {
+            // A hard boundary: the tractor's front swings out in a turn, so it turns early
+            // and joins the next edge at a shallow angle; unequal cuts on a finer grid, the
+            // least cut (in + out, what is left unworked along the edges) first.
+            constexpr std::array kHardShares {0.0, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0,
+                                              2.5, 3.0, 4.0, 5.0, 6.5, 8.0, 10.0, 1e9};
+            for (double in : kHardShares)
+                for (double out : kHardShares)
+                    cuts.emplace_back(in, out);
+            const double unit = std::max(fillet, ctx.R);
+            std::stable_sort(cuts.begin(), cuts.end(), [&](const auto &x, const auto &y) {
+                return std::min(roomIn, x.first * unit) + std::min(roomOut, x.second * unit)
+                    < std::min(roomIn, y.first * unit) + std::min(roomOut, y.second * unit);
+            });
+        }
+        std::set<std::pair<double, double>> tried; // shares the room clamps to the same cuts
+        // On a hard boundary the machine must stand inside where the cut leaves the edge and
+        // where it joins the next: poses tested once each, not once per pair of cuts.
+        std::map<double, bool> leaves, joins;
+        auto standsInside = [&](std::map<double, bool> &memo, double cut, const Vec2 &at, double heading) {
+            const auto [it, added] = memo.emplace(cut, false);
+            if (added) {
+                PathPiece pose;
+                pose.start = at;
+                pose.heading = heading;
+                it->second = fitsInside(ctx, {pose}, 0.0);
+            }
+            return it->second;
+        };
         for (const auto &[shareIn, shareOut] : cuts) {
             const double a = std::min(roomIn, shareIn * std::max(fillet, ctx.R));
             const double b = std::min(roomOut, shareOut * std::max(fillet, ctx.R));
-            if (a == lastA && b == lastB)
+            if (!tried.emplace(a, b).second)
                 continue;
-            lastA = a;
-            lastB = b;
+            if (ctx.hardBoundary
+                && (!standsInside(leaves, a, corner.vertex - a * uIn, corner.headingIn)
+                    || !standsInside(joins, b, corner.vertex + b * uOut, corner.headingIn + phi)))
+                continue;
             const auto move = shortestDubins(corner.vertex - a * uIn, corner.headingIn, corner.vertex + b * uOut,
                                              corner.headingIn + phi, ctx.R, PieceKind::Turn, SpeedClass::Curve,
                                              SpeedClass::Straight,

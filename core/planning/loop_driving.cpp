@@ -19,6 +19,47 @@ bool intersectLines(const Vec2 &p, const Vec2 &u, const Vec2 &q, const Vec2 &v, 
     return true;
 }
 
+Vec2 loopStart(const Context &ctx, const ConvexPolygon &outer)
+{
+    const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
+    const double firstEdge = (outer.vertex(1) - outer.vertex(0)).norm();
+    const double phi0 = outer.exteriorAngle(0);
+    const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
+    // Never past the boundary behind (the loop's corner may stand for two of the field's).
+    const double room = roomAlong(ctx.field, outer.vertex(0), -u0);
+    const double behind = std::min({back, 0.9 * room, 0.5 * firstEdge});
+    if (!ctx.hardBoundary)
+        return outer.vertex(0) - behind * u0;
+    // The machine standing there, its outline tested as a piece of no length (facing the
+    // corner where the loops are driven reversed in time).
+    const double heading = std::atan2(u0.y(), u0.x());
+    auto fits = [&](double along) {
+        PathPiece pose;
+        pose.start = outer.vertex(0) + along * u0;
+        pose.heading = heading;
+        return fitsInside(ctx, {pose}, 0.0);
+    };
+    // Steps along the edge: fine enough that the corner left unworked is small.
+    constexpr double kStartStep = 0.1; // [m]
+    for (double along = -behind; along <= 0.5 * firstEdge; along += kStartStep)
+        if (fits(along))
+            return outer.vertex(0) + along * u0;
+    return outer.vertex(0) - behind * u0; // nowhere: the plan is refused for the outline
+}
+
+std::optional<std::vector<PathPiece>> moveInside(const Context &ctx, const Vec2 &from, double fromHeading, const Vec2 &to,
+                                                 double toHeading)
+{
+    if (!ctx.hardBoundary)
+        return transitionInside(ctx.field, from, fromHeading, to, toHeading, ctx.R);
+    if (auto move = transitionInside(ctx.field, from, fromHeading, to, toHeading, ctx.R,
+                                     [&](const std::vector<PathPiece> &pieces) { return fitsInside(ctx, pieces, 0.0); }))
+        return move;
+    // None keeps the outline inside: the move that keeps the path inside, and the plan is
+    // made again with the loops further in, or refused, for where the outline leaves.
+    return transitionInside(ctx.field, from, fromHeading, to, toHeading, ctx.R);
+}
+
 // Drives the corner's turn; a problem when no turn can be driven inside the field there.
 std::optional<Problem> driveCorner(Context &ctx, Assembler &path, const Corner &corner)
 {
@@ -140,8 +181,7 @@ std::optional<Problem> driveLoops(Context &ctx, Assembler &path, const std::vect
             if (auto problem = closeLoop(enteredByTransition))
                 return problem;
             enteredByTransition = true;
-            const auto move = transitionInside(ctx.field, path.position, path.heading, next.vertex(0),
-                                               std::atan2(nextDir.y(), nextDir.x()), ctx.R);
+            const auto move = moveInside(ctx, path.position, path.heading, next.vertex(0), std::atan2(nextDir.y(), nextDir.x()));
             if (move) {
                 path.append(*move, -1);
                 continue;

@@ -67,8 +67,15 @@ Assembler reversedInTime(const Assembler &path)
     return out;
 }
 
-std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &pieces)
+std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &path)
 {
+    // Reversed in time, the same places are driven the other way round.
+    Assembler backwards;
+    if (ctx.reversedInTime) {
+        backwards.pieces = path;
+        backwards = reversedInTime(backwards);
+    }
+    const std::vector<PathPiece> &pieces = ctx.reversedInTime ? backwards.pieces : path;
     std::vector<PathPiece> tracks = rigidOutlineTracks(ctx.shape, pieces);
     for (const ImplementPose &pose : trailedImplementTrack(ctx.machine, pieces)) {
         for (const Vec2 &corner :
@@ -83,8 +90,18 @@ std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathP
 
 bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double margin)
 {
-    if (ctx.hardBoundary)
+    if (ctx.hardBoundary) {
+        // The outline holds a segment centred on the path's reference point (the mounted
+        // implement's width, the tractor's rear at a trailed unit's hitch), so it comes no
+        // nearer than the path does, and reaches no farther from it than the shape's reach:
+        // the path's own margin settles most moves without the outline's tracks.
+        const double path = insideMargin(ctx.field, pieces);
+        if (path < ctx.boundaryMargin - kFitTolerance)
+            return false;
+        if (path >= ctx.shape.reach() + ctx.boundaryMargin)
+            return true;
         return insideMargin(ctx.field, outlineTracks(ctx, pieces)) >= ctx.boundaryMargin - kFitTolerance;
+    }
     return insideMargin(ctx.field, pieces) >= margin + ctx.boundaryMargin - kFitTolerance;
 }
 
@@ -142,10 +159,22 @@ bool turnFits(Context &ctx, const Turn &turn, const Placement &at, double margin
         return true;
     if (!ctx.hardBoundary)
         return fitsInside(ctx, placed(turn.pieces, at), margin);
-    auto tracks = ctx.outlines.find(&turn);
-    if (tracks == ctx.outlines.end())
-        tracks = ctx.outlines.emplace(&turn, outlineTracks(ctx, turn.pieces)).first;
-    return insideMargin(ctx.field, placed(tracks->second, at)) >= ctx.boundaryMargin - kFitTolerance;
+    // Exactly: the field is convex, so the outline's margin is the least over the edges of
+    // the placement's origin's distance and how near the outline comes from it, which
+    // depends on the turn and its rotation only (the same at every pass end of the plan).
+    const auto key = std::tuple {&turn, at.rotation, at.mirrored, ctx.reversedInTime};
+    auto reach = ctx.outlineReach.find(key);
+    if (reach == ctx.outlineReach.end()) {
+        const std::vector<PathPiece> tracks = placed(outlineTracks(ctx, turn.pieces), {Vec2(0.0, 0.0), at.rotation, at.mirrored});
+        std::vector<double> nearest;
+        for (std::size_t i = 0; i < ctx.field.size(); ++i)
+            nearest.push_back(leastAlong(tracks, leftNormal((ctx.field.vertex(i + 1) - ctx.field.vertex(i)).normalized())));
+        reach = ctx.outlineReach.emplace(key, std::move(nearest)).first;
+    }
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ctx.field.size(); ++i)
+        least = std::min(least, ctx.field.edgeDistance(i, at.origin) + reach->second[i]);
+    return least >= ctx.boundaryMargin - kFitTolerance;
 }
 
 void addLeastHeadland(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings)
@@ -170,6 +199,43 @@ void addLeastHeadland(Problems &problems, const Field &field, const Machine &mac
         return;
     refusal->values.resize(kLeastHeadlandValue, *settings.headlandWidth);
     refusal->values.push_back(plan.value().headlandWidth);
+}
+
+void addLeastWidthInside(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings)
+{
+    const bool headland = settings.method == Method::Return && settings.headlandWidth;
+    const bool band = settings.method == Method::Continuous && settings.bandWidth && *settings.bandWidth > 0.0;
+    if (settings.boundary != BoundaryKind::Hard || (!headland && !band))
+        return;
+    const auto refusal = std::find_if(problems.begin(), problems.end(),
+                                      [](const Problem &p) { return p.code == ProblemCode::PlanMachineLeavesField; });
+    if (refusal == problems.end())
+        return;
+    // The planner's own answer: the next widths k·B, planned as the user's settings are
+    // otherwise (its search only asks whether a plan holds, and looks for no width itself).
+    const double fixed = headland ? *settings.headlandWidth : *settings.bandWidth;
+    const double step = machine.implementWidth;
+    const double limit = 0.5 * field.extent();
+    constexpr int kMostWidths = 40; // a bound on the plans this costs
+    PlanOptions quick;
+    quick.coverage = false;
+    quick.explain = false;
+    quick.anyDirection = true;
+    int tried = 0;
+    for (double width = (std::floor(fixed / step + 1e-9) + 1.0) * step; width < limit && tried < kMostWidths;
+         width += step, ++tried) {
+        PlanSettings wider = settings;
+        if (headland)
+            wider.headlandWidth = width;
+        else
+            wider.bandWidth = width;
+        if (!planField(field, machine, wider, quick).ok())
+            continue;
+        refusal->subject = headland ? "headland_width_m" : "band_width_m";
+        refusal->values.resize(kLeastWidthInsideValue, 0.0);
+        refusal->values.push_back(width);
+        return;
+    }
 }
 
 } // namespace furrow::planning

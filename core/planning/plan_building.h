@@ -83,7 +83,13 @@ struct Context {
     /// How much further in than w/2 the loops run: the margin, and on a hard boundary the
     /// part of the tractor wider than the implement.
     double loopInset {0.0};      // [m]
-    std::map<const Turn *, std::vector<PathPiece>> outlines; ///< the cached turns' outline tracks, own frame
+    /// The cached turns' outlines at a rotation (and mirror, and driven reversed in time):
+    /// for each edge of the field, how near they come to it from the turn's origin
+    /// (stats/envelope.h leastAlong with the edge's inward normal). [m]
+    std::map<std::tuple<const Turn *, double, bool, bool>, std::vector<double>> outlineReach;
+    /// The loops being driven are driven reversed in time (the return method's headland):
+    /// the outline is checked on the path as it is driven, the tractor facing the other way.
+    bool reversedInTime {false};
 
     Context(const Machine &m, const PlanSettings &ps)
         : machine(m), settings(ps), cache(m), hardBoundary(ps.boundary == BoundaryKind::Hard),
@@ -187,5 +193,12 @@ std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathP
 /// PlanHeadlandTooWide), the least headland k·B that gives a plan, found by the automatic
 /// headland's own search, as that problem's values[1]; nothing is added if none does.
 void addLeastHeadland(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings);
+
+/// Where a plan with a hard boundary and a headland (return) or band (continuous) fixed by
+/// the user is refused for the machine's outline (PlanMachineLeavesField), the least wider
+/// k·B with which the planner keeps the machine inside, as values[kLeastWidthInsideValue]
+/// and subject "headland_width_m" or "band_width_m"; nothing is added if none up to half
+/// the field's extent does.
+void addLeastWidthInside(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings);
 
 } // namespace furrow::planning

@@ -142,7 +142,7 @@ void driveCore(Context &ctx, Assembler &path, Built &built)
             const Vec2 b = d > 0 ? hi : lo;
             const double heading = std::atan2((b - a).y(), (b - a).x());
             const Vec2 start = a + ctx.trail * (b - a).normalized();
-            auto candidate = transitionInside(ctx.field, attempt.position, attempt.heading, start, heading, ctx.R);
+            auto candidate = moveInside(ctx, attempt.position, attempt.heading, start, heading);
             if (candidate && (!move || totalLength(*candidate) < totalLength(*move))) {
                 move = candidate;
                 from = a;
@@ -178,12 +178,7 @@ Expected<Assembler, Problem> driveLoopsOutsideIn(Context &ctx, std::vector<LoopP
     const double outermost = loops.front().offset;
     const ConvexPolygon &outer = loops.front().polygon;
     const Vec2 u0 = (outer.vertex(1) - outer.vertex(0)).normalized();
-    const double phi0 = outer.exteriorAngle(0);
-    const double back = std::max(0.0, (0.5 * ctx.w - ctx.machine.implementOffset)) / std::max(std::sin(phi0), 0.1);
-    // Never past the boundary behind (the loop's corner may stand for two of the field's).
-    const double room = roomAlong(field, outer.vertex(0), -u0);
-    const Vec2 start = outer.vertex(0)
-        - std::min({back, 0.9 * room, 0.5 * (outer.vertex(1) - outer.vertex(0)).norm()}) * u0;
+    const Vec2 start = loopStart(ctx, outer);
     for (;;) {
         Assembler attempt;
         attempt.begin(start, std::atan2(u0.y(), u0.x()));
@@ -275,7 +270,7 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
 
     Assembler &path = built.path;
     auto transit = [&](const Vec2 &to, double heading) -> std::optional<Problem> {
-        const auto move = transitionInside(ctx.field, path.position, path.heading, to, heading, ctx.R);
+        const auto move = moveInside(ctx, path.position, path.heading, to, heading);
         if (!move) {
             Problem stuck {ProblemCode::PlanTransitionLeavesField};
             return stuck;
@@ -328,7 +323,7 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
                 if ((endA - path.position.x()) * dir >= 0.0) {
                     const Vec2 from(endA, a.y);
                     const double headingA = dir > 0 ? 0.0 : kPi;
-                    if (auto move = transitionInside(ctx.field, from, headingA, {startB, b.y}, headingA + kPi, ctx.R)) {
+                    if (auto move = moveInside(ctx, from, headingA, {startB, b.y}, headingA + kPi)) {
                         path.work(from, int(built.passes.size()));
                         pass.end = path.position - dir * ctx.trail * Vec2(1, 0);
                         built.passes.push_back(pass);
@@ -388,7 +383,9 @@ Expected<Built, Problems> buildInFrame(Context &ctx, const Frame &frame)
                 loop.polygon = rotatedToSource(loop.polygon, source, int(frame.normalised.size()));
             built.loops = loops;
         }
+        ctx.reversedInTime = true;
         auto headland = loopsOutsideIn(false);
+        ctx.reversedInTime = false;
         if (!headland.ok())
             return Problems {headland.error()};
         Assembler reversed = reversedInTime(headland.value());
@@ -454,11 +451,14 @@ void configure(Context &ctx, double headland, const PlanOptions &options)
     ctx.connectors = ctx.settings.method == Method::Continuous || ctx.settings.headlandWidth.has_value();
 }
 
-Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, const PlanSettings &settings,
-                                const Prepared &prepared, double direction, double headland, const PlanOptions &options)
+// One plan, its loops `extraInset` further in than configure puts them.
+Expected<Plan, Problems> planOnce(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                  const Prepared &prepared, double direction, double headland, const PlanOptions &options,
+                                  double extraInset)
 {
     Context ctx(machine, settings);
     configure(ctx, headland, options);
+    ctx.loopInset += extraInset;
     Frame frame = prepared.frame;
     frame.rotation = direction;
     auto built = buildInFrame(ctx, frame);
@@ -526,19 +526,40 @@ Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, cons
         plan.warnings.push_back(p);
     }
     finishPlan(plan, options.coverage, options.clearance);
-    // Issue 9, part 3: where no manoeuvre keeps the whole machine inside a hard boundary,
-    // the plan says how far and where it leaves the field (or its margin).
-    const PlanStatistics &clear = plan.statistics;
-    if (settings.boundary == BoundaryKind::Hard && clear.excursionPiece >= 0
-        && clear.boundaryClearance < settings.boundaryMargin - kBoundaryTolerance) {
-        Problem p {ProblemCode::PlanMachineLeavesField, Severity::Warning};
-        p.index = clear.excursionTurn;
-        p.values = {settings.boundaryMargin - clear.boundaryClearance, clear.excursionAt.x(), clear.excursionAt.y(),
-                    settings.boundaryMargin};
-        p.detail = clear.excursionByImplement ? "implement" : "tractor";
-        plan.warnings.push_back(p);
-    }
     return plan;
+}
+
+// Issue 9, part 3: a hard boundary holds. Where the machine's outline leaves the field (or
+// its margin) on the loops or the moves between them, the loops run further in (by what it
+// lacked, at least kInsetStep) and the plan is made again; where it still does, or at a
+// pass end (a wider headland is the remedy there), the plan is refused, saying how far and
+// where it would leave the field. An automatic headland then tries the next width.
+Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                const Prepared &prepared, double direction, double headland, const PlanOptions &options)
+{
+    constexpr int kInsetAttempts = 4;
+    constexpr double kInsetStep = 0.1; // [m]
+    double extraInset = 0.0;
+    for (int attempt = 0;; ++attempt) {
+        auto planned = planOnce(field, machine, settings, prepared, direction, headland, options, extraInset);
+        if (!planned.ok() || settings.boundary != BoundaryKind::Hard)
+            return planned;
+        const Plan &plan = planned.value();
+        const PlanStatistics &clear = plan.statistics;
+        if (clear.excursionPiece < 0 || clear.boundaryClearance >= settings.boundaryMargin - kBoundaryTolerance)
+            return planned;
+        const double lacking = settings.boundaryMargin - clear.boundaryClearance;
+        const bool atPassEnd = clear.excursionTurn >= 0 && plan.turns[std::size_t(clear.excursionTurn)].pass >= 0;
+        if (!atPassEnd && attempt + 1 < kInsetAttempts) {
+            extraInset += std::max(lacking, kInsetStep);
+            continue;
+        }
+        Problem p {ProblemCode::PlanMachineLeavesField, Severity::Error};
+        p.index = clear.excursionTurn;
+        p.values = {lacking, clear.excursionAt.x(), clear.excursionAt.y(), settings.boundaryMargin};
+        p.detail = clear.excursionByImplement ? "implement" : "tractor";
+        return Problems {p};
+    }
 }
 
 // What the bounds of one direction search learn at one headland and use at the next wider
@@ -1318,6 +1339,9 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     }
     // A headland the user fixed and that is refused: which one would do.
     addLeastHeadland(lastProblems, field, machine, settings);
+    // And one that keeps the machine inside a hard boundary (not again for the widths that search tries).
+    if (!options.anyDirection)
+        addLeastWidthInside(lastProblems, field, machine, settings);
     return lastProblems;
 }
 

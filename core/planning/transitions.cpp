@@ -34,15 +34,33 @@ double roomAlong(const ConvexPolygon &field, const Vec2 &from, const Vec2 &direc
 }
 
 std::optional<std::vector<PathPiece>> transitionInside(const ConvexPolygon &field, const Vec2 &from, double fromHeading,
-                                                       const Vec2 &to, double toHeading, double radius)
+                                                       const Vec2 &to, double toHeading, double radius,
+                                                       const MoveTest &accept)
 {
+    const MoveTest pathInside = [&](const std::vector<PathPiece> &pieces) { return inside(field, pieces); };
+    const MoveTest &fits = accept ? accept : pathInside;
     if (auto direct = shortestDubins(from, fromHeading, to, toHeading, radius, PieceKind::Transit, SpeedClass::Curve,
-                                     SpeedClass::Straight, [&](const auto &pieces) { return inside(field, pieces); }))
+                                     SpeedClass::Straight, fits))
         return direct;
     const Vec2 ahead = unitVector(fromHeading);
     const Vec2 arrival = unitVector(toHeading);
     const double roomAhead = roomAlong(field, from, ahead);
     const double roomBehind = roomAlong(field, to, -arrival);
+    // The lead-in and lead-out straights, tested with the middle where the test is the
+    // machine's outline (the path's alone stays inside on them by construction).
+    auto withLeads = [&](const std::vector<PathPiece> &middle, double mu, double lambda, const Vec2 &start) {
+        PathBuilder builder(from, fromHeading);
+        builder.straight(mu, Gear::Forward, PieceKind::Transit, SpeedClass::Straight);
+        std::vector<PathPiece> pieces = builder.take();
+        pieces.insert(pieces.end(), middle.begin(), middle.end());
+        if (lambda > 0.0) {
+            PathBuilder tail(middle.empty() ? start : middle.back().end(), toHeading);
+            tail.straight(lambda, Gear::Forward, PieceKind::Transit, SpeedClass::Straight);
+            for (const PathPiece &piece : tail.pieces())
+                pieces.push_back(piece);
+        }
+        return pieces;
+    };
     // Lead-in and lead-out lengths to try, in turning radii.
     static constexpr double kSteps[] = {0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 8.0};
     std::optional<std::vector<PathPiece>> best;
@@ -56,23 +74,15 @@ std::optional<std::vector<PathPiece>> transitionInside(const ConvexPolygon &fiel
             const Vec2 start = from + mu * ahead;
             const Vec2 goal = to - lambda * arrival;
             auto middle = shortestDubins(start, fromHeading, goal, toHeading, radius, PieceKind::Transit, SpeedClass::Curve,
-                                         SpeedClass::Straight, [&](const auto &pieces) { return inside(field, pieces); });
+                                         SpeedClass::Straight, accept ? MoveTest([&](const std::vector<PathPiece> &pieces) {
+                                             return accept(withLeads(pieces, mu, lambda, start));
+                                         }) : pathInside);
             if (!middle)
                 continue;
             const double length = mu + lambda + totalLength(*middle);
             if (length >= bestLength)
                 continue;
-            PathBuilder builder(from, fromHeading);
-            builder.straight(mu, Gear::Forward, PieceKind::Transit, SpeedClass::Straight);
-            std::vector<PathPiece> pieces = builder.take();
-            pieces.insert(pieces.end(), middle->begin(), middle->end());
-            if (lambda > 0.0) {
-                PathBuilder tail(middle->empty() ? start : middle->back().end(), toHeading);
-                tail.straight(lambda, Gear::Forward, PieceKind::Transit, SpeedClass::Straight);
-                for (const PathPiece &piece : tail.pieces())
-                    pieces.push_back(piece);
-            }
-            best = std::move(pieces);
+            best = withLeads(*middle, mu, lambda, start);
             bestLength = length;
         }
         if (best)

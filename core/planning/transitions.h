@@ -4,6 +4,7 @@
 #include "geometry/convex_polygon.h"
 #include "geometry/path_piece.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -14,8 +15,12 @@ namespace furrow {
 /// The shortest Dubins path if one stays inside; otherwise one that first drives straight
 /// on along the start heading and/or arrives along the goal heading from further back, so
 /// that its turns happen where there is room. Nothing when no such move is found.
+/// `accept`, where given, replaces the test of the whole move (the path inside the field):
+/// on a hard boundary, the machine's outline inside (planning::fitsInside).
+using MoveTest = std::function<bool(const std::vector<PathPiece> &)>;
 std::optional<std::vector<PathPiece>> transitionInside(const ConvexPolygon &field, const Vec2 &from, double fromHeading,
-                                                       const Vec2 &to, double toHeading, double radius);
+                                                       const Vec2 &to, double toHeading, double radius,
+                                                       const MoveTest &accept = {});
 
 /// How far one can go from `from` along `direction` (a unit vector) and stay inside. [m]
 double roomAlong(const ConvexPolygon &field, const Vec2 &from, const Vec2 &direction);

@@ -183,6 +183,30 @@ TrackClearance trackClearance(const ConvexPolygon &boundary, const PathPiece &tr
     return best;
 }
 
+double leastAlong(const std::vector<PathPiece> &tracks, const Vec2 &direction)
+{
+    double least = std::numeric_limits<double>::infinity();
+    const Vec2 unit = direction.normalized();
+    const double farAngle = std::atan2(-unit.y(), -unit.x());
+    for (const PathPiece &track : tracks) {
+        least = std::min({least, direction.dot(track.start), direction.dot(track.end())});
+        if (!track.isArc() || track.length <= 0.0)
+            continue;
+        // On an arc the least is where its radius points against the direction, if it gets there.
+        const Vec2 centre = track.start + leftNormal(unitVector(track.motionHeading())) / track.curvature;
+        const double radius = 1.0 / std::abs(track.curvature);
+        const Vec2 r0 = track.start - centre;
+        const double startAngle = std::atan2(r0.y(), r0.x());
+        double along = track.curvature > 0.0 ? farAngle - startAngle : startAngle - farAngle;
+        along = std::fmod(along, kTwoPi);
+        if (along < 0.0)
+            along += kTwoPi;
+        if (along * radius <= track.length)
+            least = std::min(least, direction.dot(centre - radius * unit));
+    }
+    return least;
+}
+
 std::vector<ImplementPose> trailedImplementTrack(const Machine &machine, const std::vector<PathPiece> &pieces)
 {
     if (machine.hitch != Hitch::Trailed || machine.kinematicLength <= 0.0)

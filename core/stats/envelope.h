@@ -88,6 +88,11 @@ struct TrackClearance {
 };
 TrackClearance trackClearance(const ConvexPolygon &boundary, const PathPiece &track);
 
+/// The least of `direction`·p over the points of the tracks (exact for straights and arcs):
+/// with an edge's inward normal, how near the tracks come to that edge's line, less the
+/// line's own offset. [m]
+double leastAlong(const std::vector<PathPiece> &tracks, const Vec2 &direction);
+
 /// A trailed implement's track along the path (implementTrack with its own sampling: at
 /// most a tenth of the kinematic length apart where it swings). Empty for a mounted one.
 std::vector<ImplementPose> trailedImplementTrack(const Machine &machine, const std::vector<PathPiece> &pieces);

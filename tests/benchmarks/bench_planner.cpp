@@ -50,6 +50,16 @@ void BM_PentagonPlanWithCoverage(benchmark::State &state)
 }
 BENCHMARK(BM_PentagonPlanWithCoverage)->Unit(benchmark::kMillisecond);
 
+// The same plan with a hard boundary: the whole machine's outline checked at every turn,
+// loop corner and move, and held inside (issue 9, part 3).
+void BM_PentagonPlanHardBoundary(benchmark::State &state)
+{
+    PlanSettings s = bench::pentagonSettings(DrivingDirection::Mode::GuidingEdge);
+    s.boundary = BoundaryKind::Hard;
+    run(state, pentagon(), s, false);
+}
+BENCHMARK(BM_PentagonPlanHardBoundary)->Unit(benchmark::kMillisecond);
+
 // The same field with a trailed implement (l_a 3 m, the least headland that fits), without
 // and with coverage: the implement's track through every turn and its swept footprint.
 void runTrailed(benchmark::State &state, bool coverage)

@@ -366,15 +366,24 @@ QString ProblemText::message(const Problem &p)
     case ProblemCode::PlanMachineLeavesField: {
         const QString part = p.detail == "implement" ? tr("the implement") : tr("the tractor");
         const QString where = p.index >= 0 ? tr("in turn %1").arg(p.index + 1) : tr("on the path");
-        if (valueAt(p, 3) > 0.0)
-            return tr("With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); "
-                      "widen the headland or the band, or make the boundary soft.")
-                .arg(valueWithUnit("_m", valueAt(p, 3)), part, valueWithUnit("_m", valueAt(p, 0)), where,
-                     valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 2)));
-        return tr("With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); "
-                  "widen the headland or the band, or make the boundary soft.")
-            .arg(part, valueWithUnit("_m", valueAt(p, 0)), where, valueWithUnit("_m", valueAt(p, 1)),
-                 valueWithUnit("_m", valueAt(p, 2)));
+        // What stops it (the margin, if any), then the remedy: the planner's least width
+        // where the user fixed one, else the general advice.
+        const QString reason = valueAt(p, 3) > 0.0
+            ? tr("With a hard boundary and a margin of %1, no manoeuvre keeps %2 inside: it would come %3 too "
+                 "close to the boundary %4 at (%5, %6).")
+                  .arg(valueWithUnit("_m", valueAt(p, 3)), part, valueWithUnit("_m", valueAt(p, 0)), where,
+                       valueWithUnit("_m", valueAt(p, 1)), valueWithUnit("_m", valueAt(p, 2)))
+            : tr("With a hard boundary, no manoeuvre keeps %1 inside: it would get %2 past the boundary %3 at "
+                 "(%4, %5).")
+                  .arg(part, valueWithUnit("_m", valueAt(p, 0)), where, valueWithUnit("_m", valueAt(p, 1)),
+                       valueWithUnit("_m", valueAt(p, 2)));
+        if (p.values.size() > kLeastWidthInsideValue) {
+            const QString least = valueWithUnit("_m", valueAt(p, kLeastWidthInsideValue));
+            return p.subject == "band_width_m"
+                ? tr("%1 The least band that keeps the machine inside is %2.").arg(reason, least)
+                : tr("%1 The least headland that keeps the machine inside is %2.").arg(reason, least);
+        }
+        return tr("%1 Widen the headland or the band, or make the boundary soft.").arg(reason);
     }
     }
     return tr("Unknown problem.");

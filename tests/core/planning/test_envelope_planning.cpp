@@ -131,36 +131,28 @@ void EnvelopePlanningTest::hardBoundaryKeepsTheMachineInside()
         ++planned;
         const BoundaryClearance c = boundaryClearance(counterClockwise(field), m, plan.value().pieces);
         const auto &warnings = plan.value().warnings;
-        const auto warning = std::find_if(warnings.begin(), warnings.end(), [](const Problem &p) {
-            return p.code == ProblemCode::PlanMachineLeavesField;
-        });
-        if (c.clearance >= margin - kExcursionTolerance) {
-            ++inside;
-            QVERIFY2(warning == warnings.end(), "no warning where the machine stays inside");
-            continue;
-        }
-        // Where no manoeuvre keeps it inside, the plan says so, by how much and where.
+        QVERIFY2(std::none_of(warnings.begin(), warnings.end(),
+                              [](const Problem &p) { return p.code == ProblemCode::PlanMachineLeavesField; }),
+                 "a plan the machine leaves the field in is refused, not warned about");
         worst = std::max(worst, margin - c.clearance);
-        QVERIFY2(warning != warnings.end(),
-                 qPrintable(QStringLiteral("field %1: the %2 comes %3 m inside at (%4, %5), piece %6, without a warning")
+        // A hard boundary holds: the machine inside by the margin, within 1 mm.
+        QVERIFY2(c.clearance >= margin - kExcursionTolerance,
+                 qPrintable(QStringLiteral("field %1: the %2 comes %3 m inside at (%4, %5), piece %6")
                                 .arg(i)
                                 .arg(c.part == BoundaryClearance::Part::Tractor ? "tractor" : "implement")
                                 .arg(c.clearance)
                                 .arg(c.point.x())
                                 .arg(c.point.y())
                                 .arg(c.piece)));
-        QCOMPARE(warning->severity, Severity::Warning);
-        QVERIFY(std::abs(warning->values.at(0) - (margin - c.clearance)) < 1e-9);
-        QVERIFY((Vec2(warning->values.at(1), warning->values.at(2)) - c.point).norm() < 1e-9);
-        QCOMPARE(warning->detail, std::string(c.part == BoundaryClearance::Part::Tractor ? "tractor" : "implement"));
+        ++inside;
     }
-    qInfo("hard boundary: %d planned (%d with the machine inside), %d refused; where not inside, at most %.2f m "
+    qInfo("hard boundary: %d planned (%d with the machine inside), %d refused; the machine at most %.4f m "
           "past the margin",
           planned, inside, refused, worst);
     for (const auto &[code, count] : refusals)
         qInfo("  refused with problem code %d: %d", code, count);
     QVERIFY(planned > 100);
-    QVERIFY(inside > 0);
+    QCOMPARE(inside, planned);
 }
 
 void EnvelopePlanningTest::statisticsNameTheExcursion()
