@@ -537,7 +537,7 @@ Expected<Plan, Problems> planOnce(const Field &field, const Machine &machine, co
 Expected<Plan, Problems> planAt(const Field &field, const Machine &machine, const PlanSettings &settings,
                                 const Prepared &prepared, double direction, double headland, const PlanOptions &options)
 {
-    constexpr int kInsetAttempts = 4;
+    constexpr int kInsetAttempts = 6;
     constexpr double kInsetStep = 0.1; // [m]
     double extraInset = 0.0;
     for (int attempt = 0;; ++attempt) {

@@ -9,6 +9,7 @@
 #include "planning/planner.h"
 #include "random_fields.h"
 #include "stats/envelope.h"
+#include "text/problem_text.h"
 
 #include <QtTest>
 
@@ -96,9 +97,16 @@ class HardBoundaryTest : public QObject {
     Q_OBJECT
 
 private slots:
+    void initTestCase();
     void everyPlanStaysInside_data();
     void everyPlanStaysInside();
 };
+
+void HardBoundaryTest::initTestCase()
+{
+    // Numbers in the messages as an English reader sees them, whatever the machine's locale.
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+}
 
 void HardBoundaryTest::everyPlanStaysInside_data()
 {
@@ -162,6 +170,24 @@ void HardBoundaryTest::everyPlanStaysInside()
                     QVERIFY(widened.ok());
                     QVERIFY(boundaryClearance(counterClockwise(field), m, widened.value().pieces).clearance
                             >= margin - kExcursionTolerance);
+                    // The least: every width k·B between the one fixed and it is refused.
+                    const double fixedWidth = settings.headlandWidth ? *settings.headlandWidth : *settings.bandWidth;
+                    for (double narrower = least - m.implementWidth; narrower > fixedWidth + 1e-9;
+                         narrower -= m.implementWidth) {
+                        PlanSettings less = settings;
+                        if (reason.subject == "headland_width_m")
+                            less.headlandWidth = narrower;
+                        else
+                            less.bandWidth = narrower;
+                        QVERIFY(!planField(field, m, less, PlanOptions {false, false}).ok());
+                    }
+                    // And the message says it, as a reader sees the number.
+                    const QString text = ProblemText::message(reason);
+                    const QString what = reason.subject == "headland_width_m" ? QStringLiteral("headland")
+                                                                               : QStringLiteral("band");
+                    QVERIFY2(text.contains(QStringLiteral("The least %1 that keeps the machine inside is %2 m")
+                                               .arg(what, QLocale().toString(least, 'g', 6))),
+                             qPrintable(text));
                 }
             }
             continue;
