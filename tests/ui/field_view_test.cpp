@@ -379,11 +379,15 @@ void FieldViewTest::drawsTheMachineEnvelopeOnDemand()
     QVERIFY(!view_->isEnvelopeVisible());
     QVERIFY(!view_->picture().envelopeDrawn);
     QVERIFY(view_->envelopeDrawing().isEmpty());
+    const QString envelopeLegend = FieldPainter::legendText(FieldPainter::LegendEntry::Envelope);
+    QVERIFY(!view_->picture().legend.contains(envelopeLegend));
     const QImage without = view_->grab().toImage();
 
     view_->setEnvelopeVisible(true);
     view_->repaint();
     QVERIFY(view_->picture().envelopeDrawn);
+    // The legend names it, last, after what the path's strokes mean.
+    QCOMPARE(view_->picture().legend.last(), envelopeLegend);
     const QPainterPath &envelope = view_->envelopeDrawing();
     QVERIFY(!envelope.isEmpty());
     QCOMPARE(envelope.fillRule(), Qt::WindingFill);
@@ -408,6 +412,7 @@ void FieldViewTest::drawsTheMachineEnvelopeOnDemand()
     view_->repaint();
     QVERIFY(!view_->picture().envelopeDrawn);
     QVERIFY(view_->envelopeDrawing().isEmpty());
+    QVERIFY(!view_->picture().legend.contains(envelopeLegend));
 }
 
 QTEST_MAIN(FieldViewTest)

@@ -114,11 +114,14 @@ FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const Vi
 }
 
 FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const PlanDrawing *plan, bool outOfDate,
-                                 const ViewTransform &view, const QRectF &viewport) const
+                                 const ViewTransform &view, const QRectF &viewport,
+                                 const QPainterPath *envelope) const
 {
     FieldPicture picture;
     paintBackground(painter, view, viewport, picture);
     paintField(painter, field, view, viewport, picture);
+    if (envelope)
+        paintEnvelope(painter, *envelope, outOfDate, view, viewport, picture);
     if (plan)
         paintPlan(painter, *plan, outOfDate, view, viewport, picture);
     paintNodes(painter, field, view, viewport, picture);
@@ -469,28 +472,31 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
 
     // Legend, bottom right, one entry a line: the orange edge, then what the path's
     // strokes mean (only those drawn).
-    struct Entry { QString text; QPen pen; bool hatch; };
+    enum class Sample { Line, Hatch, Tint };
+    struct Entry { QString text; QPen pen; Sample sample; };
     QList<Entry> entries;
     if (picture.guidingEdgeDrawn) {
         QPen edge(style_.guidingEdge, style_.guidingEdgeWidth);
         edge.setCapStyle(Qt::RoundCap);
-        entries.push_back({legendText(LegendEntry::GuidingEdge), edge, false});
+        entries.push_back({legendText(LegendEntry::GuidingEdge), edge, Sample::Line});
     }
     using Stroke = PlanDrawing::Stroke;
     const auto drawn = [&picture](Stroke stroke) { return picture.strokes.contains(stroke); };
     if (drawn(Stroke::WorkForward) || drawn(Stroke::WorkReverse))
-        entries.push_back({legendText(LegendEntry::Work), strokePen(Stroke::WorkForward), false});
+        entries.push_back({legendText(LegendEntry::Work), strokePen(Stroke::WorkForward), Sample::Line});
     if (drawn(Stroke::TurnForward) || drawn(Stroke::TurnReverse))
-        entries.push_back({legendText(LegendEntry::Turn), strokePen(Stroke::TurnForward), false});
+        entries.push_back({legendText(LegendEntry::Turn), strokePen(Stroke::TurnForward), Sample::Line});
     if (drawn(Stroke::WorkReverse) || drawn(Stroke::TurnReverse)) {
         QPen reverse = strokePen(Stroke::TurnReverse);
         reverse.setColor(style_.text);
-        entries.push_back({legendText(LegendEntry::Reversing), reverse, false});
+        entries.push_back({legendText(LegendEntry::Reversing), reverse, Sample::Line});
     }
     if (drawn(Stroke::Transit))
-        entries.push_back({legendText(LegendEntry::Transit), strokePen(Stroke::Transit), false});
+        entries.push_back({legendText(LegendEntry::Transit), strokePen(Stroke::Transit), Sample::Line});
     if (picture.unworkedDrawn)
-        entries.push_back({legendText(LegendEntry::Unworked), QPen(style_.unworked, 1.0), true});
+        entries.push_back({legendText(LegendEntry::Unworked), QPen(style_.unworked, 1.0), Sample::Hatch});
+    if (picture.envelopeDrawn)
+        entries.push_back({legendText(LegendEntry::Envelope), QPen(Qt::NoPen), Sample::Tint});
     if (!entries.isEmpty()) {
         const double sample = kLegendSample;
         const double gap = kLegendGap;
@@ -510,9 +516,13 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
             const Entry &entry = entries[i];
             const QRectF line(box.left(), box.top() + lineHeight * double(i), box.width(), lineHeight);
             const double y = line.center().y();
-            if (entry.hatch) {
-                const QRectF swatch(x0 - style_.guidingEdgeWidth / 2.0, y - lineHeight * 0.3,
-                                    sample - style_.guidingEdgeWidth / 2.0, lineHeight * 0.6);
+            const QRectF swatch(x0 - style_.guidingEdgeWidth / 2.0, y - lineHeight * 0.3,
+                                sample - style_.guidingEdgeWidth / 2.0, lineHeight * 0.6);
+            if (entry.sample == Sample::Tint) {
+                painter.setPen(Qt::NoPen);
+                painter.setBrush(style_.envelope);
+                painter.drawRect(swatch);
+            } else if (entry.sample == Sample::Hatch) {
                 QColor fill = style_.unworked;
                 fill.setAlpha(50);
                 painter.setPen(entry.pen);
@@ -550,6 +560,8 @@ QString FieldPainter::legendText(LegendEntry entry)
         return tr("transit between parts");
     case LegendEntry::Unworked:
         return tr("unworked");
+    case LegendEntry::Envelope:
+        return tr("machine's swept envelope");
     }
     return {};
 }

@@ -86,9 +86,11 @@ public:
     /// Every layer in order; `viewport` is the whole picture in pixels.
     FieldPicture paint(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport) const;
     /// The same with the plan's path between the field and the nodes; `plan` may be null.
-    /// `outOfDate`: the plan is of older inputs, drawn faded.
+    /// `outOfDate`: the plan is of older inputs, drawn faded. `envelope` (may be null): the
+    /// machine's swept envelope in metres, tinted under the path and named in the legend.
     FieldPicture paint(QPainter &painter, const Field &field, const PlanDrawing *plan, bool outOfDate,
-                       const ViewTransform &view, const QRectF &viewport) const;
+                       const ViewTransform &view, const QRectF &viewport,
+                       const QPainterPath *envelope = nullptr) const;
 
     void paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const;
     void paintField(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
@@ -115,8 +117,8 @@ public:
     QRectF paintMessage(QPainter &painter, const QString &text, const QColor &accent, const QRectF &viewport) const;
 
     /// The legend's entries, top to bottom (only those drawn are shown).
-    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked };
-    static constexpr int kLegendEntryCount = 6;
+    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked, Envelope };
+    static constexpr int kLegendEntryCount = 7;
     static QString legendText(LegendEntry entry);
     /// How wide the legend is with every entry. [px]
     double legendWidth(const QFont &font) const;

@@ -328,10 +328,8 @@ FieldPicture FieldView::paintPicture(QPainter &painter, const QRectF &viewport, 
 {
     const bool showPlan = pathVisible_ && drawnPlan_;
     const bool outOfDate = !document_->isPlanCurrent();
-    FieldPicture picture =
-        painter_.paint(painter, document_->field(), showPlan ? &drawing_ : nullptr, outOfDate, view_, viewport);
-    if (showPlan && envelopeVisible_)
-        painter_.paintEnvelope(painter, envelope_, outOfDate, view_, viewport, picture);
+    FieldPicture picture = painter_.paint(painter, document_->field(), showPlan ? &drawing_ : nullptr, outOfDate,
+                                          view_, viewport, showPlan && envelopeVisible_ ? &envelope_ : nullptr);
     PathPicture marks;
     if (showPlan)
         marks = overlay_.paint(painter, painter_.style(), outOfDate, view_, viewport);
