@@ -63,6 +63,7 @@ private slots:
     void highlightsTheSelectedTurnOrPass();
     void figuresListSelectsTheHighlight();
     void tractorFollowsTheTimeline();
+    void trailedImplementRunsOnItsTrack();
     void exportsPngAndSvg();
 
 private:
@@ -385,6 +386,48 @@ void PathViewTest::tractorFollowsTheTimeline()
     QVERIFY(!view_->pathPicture().machineDrawn);
 }
 
+// A trailed implement is drawn where core's implement track puts it (stats/envelope.h, the
+// coverage's and the envelope's placement): its middle the kinematic length behind the hitch
+// along its own heading, swinging out of line with the tractor in the turns.
+void PathViewTest::trailedImplementRunsOnItsTrack()
+{
+    Project project = rectangleProject(ReturnTurns::Any);
+    project.machine.hitch = Hitch::Trailed;
+    project.machine.kinematicLength = 3.0;
+    document_->setProject(project, QString());
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    QVERIFY(plan);
+    QCOMPARE(plan->machine.hitch, Hitch::Trailed);
+    const double trail = plan->machine.kinematicLength;
+    const double scale = view_->viewTransform().scale();
+    const double total = view_->pathOverlay().timeline().totalTime();
+    const auto angle = [](QPointF a, QPointF b) {
+        return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y()));
+    };
+    constexpr int kMoments = 400;
+    constexpr double kInterpolation = 0.02; // [m] between the track's samples
+    constexpr double kAligned = 5e-3;       // [rad] the same interpolation seen from 3 m
+    constexpr double kSwing = 0.3;          // [rad] at least, somewhere in the turns
+    double largestSwing = 0.0;
+    for (int moment = 0; moment <= kMoments; ++moment) {
+        const double t = total * moment / kMoments;
+        view_->setPlaybackTime(t);
+        view_->repaint();
+        const PathPicture &picture = view_->pathPicture();
+        QVERIFY(picture.machineDrawn);
+        QCOMPARE(picture.implement.size(), 4);
+        const QPointF centre = (picture.implement[0] + picture.implement[1] + picture.implement[2] + picture.implement[3]) / 4.0;
+        const QByteArray where = QByteArray::number(t, 'f', 1) + " s";
+        QVERIFY2(std::abs(distance(picture.machineAt, centre) - trail * scale) <= kInterpolation * scale,
+                 where.constData());
+        const QPointF implementForward = picture.implement[1] - picture.implement[0];
+        QVERIFY2(angle(implementForward, picture.machineAt - centre) <= kAligned, where.constData());
+        largestSwing = std::max(largestSwing, angle(implementForward, picture.tractor[1] - picture.tractor[0]));
+    }
+    QVERIFY2(largestSwing >= kSwing, QByteArray::number(largestSwing).constData());
+}
+
 void PathViewTest::exportsPngAndSvg()
 {
     view_->setPassNumbersVisible(true);
@@ -421,7 +464,7 @@ void PathViewTest::exportsPngAndSvg()
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
     QCOMPARE(root, QStringLiteral("svg"));
-    QVERIFY(paths >= plan_->passes.size());
+    QVERIFY(std::size_t(paths) >= plan_->passes.size());
 
     // Where it cannot be written: false, and nothing is left behind.
     const QString nowhere = dir.filePath(QStringLiteral("missing/view.png"));

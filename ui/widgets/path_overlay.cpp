@@ -2,6 +2,7 @@
 #include "widgets/path_overlay.h"
 
 #include "geometry/piece_distance.h"
+#include "stats/envelope.h"
 #include "widgets/plan_drawing.h"
 #include "widgets/statistics_panel.h"
 
@@ -50,19 +51,24 @@ QPolygonF onScreen(const std::vector<Vec2> &points, const ViewTransform &view)
     return polygon;
 }
 
-std::vector<Vec2> rectangle(const Vec2 &rearCentre, const Vec2 &forward, double length, double width)
-{
-    const Vec2 side = leftNormal(forward) * (width / 2.0);
-    const Vec2 front = rearCentre + forward * length;
-    return {rearCentre - side, front - side, front + side, rearCentre + side};
-}
-
 } // namespace
 
 void PathOverlay::setPlan(std::shared_ptr<const Plan> plan)
 {
     plan_ = std::move(plan);
     timeline_ = plan_ ? Timeline(plan_->pieces, plan_->machine) : Timeline();
+    implementTrack_.clear();
+    pieceStart_.clear();
+    if (plan_ && plan_->machine.hitch == Hitch::Trailed) {
+        // Samples as coverage takes them: dense where the implement swings, sparse once it
+        // runs straight behind, where the interpolation is exact.
+        implementTrack_ = implementTrack(plan_->pieces, plan_->machine, 0.0);
+        double s = 0.0;
+        for (const PathPiece &piece : plan_->pieces) {
+            pieceStart_.push_back(s);
+            s += piece.length;
+        }
+    }
     passOfPiece_.assign(plan_ ? plan_->pieces.size() : 0, -1);
     if (plan_) {
         // The planner numbers a working piece's group by its pass (or its loop): a piece is
@@ -208,7 +214,8 @@ PathPicture PathOverlay::paint(QPainter &painter, const FieldStyle &style, bool 
 
     if (playbackTime_ && !timeline_.entries().empty()) {
         const Timeline::Pose pose = timeline_.poseAt(*playbackTime_);
-        const MachineOutline outline = machineOutline(plan_->machine, pose);
+        const auto [implementCentre, implementHeading] = implementAt(pose);
+        const MachineOutline outline = machineOutline(plan_->machine, pose, implementCentre, implementHeading);
         picture.implement = onScreen(outline.implement, view);
         picture.tractor = onScreen(outline.tractor, view);
         picture.machineAt = view.toScreen(toQPointF(pose.position));
@@ -229,20 +236,44 @@ PathPicture PathOverlay::paint(QPainter &painter, const FieldStyle &style, bool 
 
 PathOverlay::MachineOutline PathOverlay::machineOutline(const Machine &machine, const Timeline::Pose &pose)
 {
-    const Vec2 forward = unitVector(pose.heading);
-    const bool trailed = machine.hitch == Hitch::Trailed;
-    // Coverage puts the implement's middle `trail` behind the reference point; a mounted
-    // implement is at the reference point, the tractor its offset ahead; a trailed one is
-    // drawn at the hitch, the tractor's rear.
-    const double trail = trailed ? machine.kinematicLength : 0.0;
-    const double tractorRear = trailed ? 0.0 : machine.implementOffset;
-    MachineOutline outline;
-    const Vec2 implementCentre = pose.position - forward * trail;
-    outline.implement = rectangle(implementCentre - forward * (kImplementDepth / 2.0), forward, kImplementDepth,
-                                  machine.implementWidth);
-    outline.tractor = rectangle(pose.position + forward * tractorRear, forward, machine.tractorLength,
-                                machine.tractorWidth);
-    return outline;
+    const double trail = machine.hitch == Hitch::Trailed ? machine.kinematicLength : 0.0;
+    return machineOutline(machine, pose, pose.position - unitVector(pose.heading) * trail, pose.heading);
+}
+
+PathOverlay::MachineOutline PathOverlay::machineOutline(const Machine &machine, const Timeline::Pose &pose,
+                                                        const Vec2 &implementCentre, double implementHeading)
+{
+    // Core's outline has no implement depth (the working width is a segment); the view draws
+    // it kImplementDepth deep about its middle so that it shows.
+    MachineShape shape = machineShape(machine);
+    shape.implement.rear = -kImplementDepth / 2.0;
+    shape.implement.front = kImplementDepth / 2.0;
+    const furrow::MachineOutline outline = furrow::machineOutline(shape, pose.position, pose.heading, implementCentre,
+                                                                  implementHeading);
+    return {std::vector<Vec2>(outline.tractor.begin(), outline.tractor.end()),
+            std::vector<Vec2>(outline.implement.begin(), outline.implement.end())};
+}
+
+std::pair<Vec2, double> PathOverlay::implementAt(const Timeline::Pose &pose) const
+{
+    if (!plan_ || implementTrack_.empty() || pose.piece < 0 || std::size_t(pose.piece) >= pieceStart_.size())
+        return {pose.position, pose.heading};
+    // The samples of this piece, in the order of their arc length.
+    const double s = pieceStart_[std::size_t(pose.piece)] + pose.along;
+    const auto before = [](const ImplementPose &sample, std::pair<int, double> key) {
+        return sample.piece < key.first || (sample.piece == key.first && sample.s < key.second);
+    };
+    auto next = std::lower_bound(implementTrack_.begin(), implementTrack_.end(), std::pair {pose.piece, s}, before);
+    if (next == implementTrack_.end())
+        next = std::prev(implementTrack_.end());
+    if (next == implementTrack_.begin() || next->piece != pose.piece || next->s <= s)
+        return {next->centre, next->heading};
+    const ImplementPose &a = *std::prev(next);
+    const ImplementPose &b = *next;
+    if (a.piece != pose.piece || b.s - a.s <= 0.0)
+        return {b.centre, b.heading};
+    const double t = std::clamp((s - a.s) / (b.s - a.s), 0.0, 1.0);
+    return {a.centre + (b.centre - a.centre) * t, a.heading + wrapAngle(b.heading - a.heading) * t};
 }
 
 int PathOverlay::pieceAt(const Vec2 &metres, double tolerance) const

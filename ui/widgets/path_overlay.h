@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "geometry/implement_track.h"
 #include "planning/plan.h"
 #include "stats/timeline.h"
 #include "widgets/field_painter.h"
@@ -95,18 +96,27 @@ public:
     QString activityText(double seconds) const;
 
     /// The tractor (tractorLength × tractorWidth) and the implement's footprint (its working
-    /// width, centred where the coverage puts it: behind the reference point by the
-    /// kinematic length when trailed) at a pose, in metres.
+    /// width, kImplementDepth deep) at a pose, in metres, placed as core's envelope places
+    /// them (stats/envelope.h): a mounted implement at the reference point, a trailed one
+    /// where its middle runs on its own track, `implementCentre` with `implementHeading`.
     struct MachineOutline {
         std::vector<Vec2> tractor;
         std::vector<Vec2> implement;
     };
     static MachineOutline machineOutline(const Machine &machine, const Timeline::Pose &pose);
+    static MachineOutline machineOutline(const Machine &machine, const Timeline::Pose &pose,
+                                         const Vec2 &implementCentre, double implementHeading);
+    /// Where the implement's middle is, and its heading, at a pose of the timeline: on the
+    /// trailed implement's track (core's implementTrack), interpolated between its samples;
+    /// for a mounted one the pose itself. [m], [rad]
+    std::pair<Vec2, double> implementAt(const Timeline::Pose &pose) const;
 
 private:
     std::shared_ptr<const Plan> plan_;
     Timeline timeline_;
     std::vector<int> passOfPiece_;
+    std::vector<ImplementPose> implementTrack_; ///< a trailed plan's implement, else empty
+    std::vector<double> pieceStart_;            // [m] arc length at each piece's start
     bool passNumbers_ {false};
     bool arrows_ {false};
     PlanHighlight highlight_;
