@@ -592,6 +592,10 @@ public:
                              machine.turningSpeed, machine.reverseSpeed});
     }
 
+    // Whether at() times the moves the plan would make (tighter, at the cost of a transition
+    // each) rather than the straight line: worth it only where the bound prunes by time.
+    void setExactMoves(bool on) { exactMoves_ = on; }
+
     // [s] +infinity when the plan surely fails.
     double at(double direction)
     {
@@ -636,8 +640,15 @@ public:
             if (!headland || !std::isfinite(passes))
                 return kInfinity;
             total = passes + headland->time;
-            if (!lines.empty())
-                total += (toFrame(headland->start) - end).norm() / fastest_;
+            if (!lines.empty()) {
+                // On a soft boundary, where the walk is the plan's, the plan's own transit
+                // (moveInside is transitionInside there); else the straight line at the top speed.
+                const Vec2 start = toFrame(headland->start);
+                std::optional<std::vector<PathPiece>> move;
+                if (exactMoves_ && walkIsPlans_ && !ctx.hardBoundary)
+                    move = transitionInside(ctx.field, end, endHeading_, start, headland->startHeading - direction, ctx.R);
+                total += move ? travelTime(*move, ctx.machine) : (start - end).norm() / fastest_;
+            }
         } else {
             const std::optional<Loops> &band = loopsFrom(-1, direction, loops);
             if (!band)
@@ -851,6 +862,7 @@ private:
     struct Loops {
         double time {0.0}; // [s] with the gear shifts inside
         Vec2 start;        ///< where the path over them starts, normalised frame
+        double startHeading {0.0}; ///< [rad] its heading there, normalised frame
         Vec2 end;          ///< where it ends, normalised frame
     };
 
@@ -878,9 +890,15 @@ private:
             const PassLine &a = lines[std::size_t(order[k])];
             if (k == 0 || zoneOfOrder[k] != zoneOfOrder[k - 1]) {
                 x = (dir > 0 ? a.workLo : a.workHi) + dir * ctx.trail;
-                // The move from the last zone's end: no shorter than the straight line.
-                if (k > 0)
-                    moves += (Vec2(x, a.y) - end).norm() / fastest_;
+                // The move from the last zone's end: on a soft boundary, where the walk so far
+                // is the plan's, the plan's own move (moveInside is transitionInside there);
+                // else no shorter than the straight line.
+                if (k > 0) {
+                    std::optional<std::vector<PathPiece>> move;
+                    if (exactMoves_ && !trailedBefore && !ctx.hardBoundary)
+                        move = transitionInside(ctx.field, end, dir > 0 ? kPi : 0.0, {x, a.y}, dir > 0 ? 0.0 : kPi, ctx.R);
+                    moves += move ? travelTime(*move, ctx.machine) : (Vec2(x, a.y) - end).norm() / fastest_;
+                }
             }
             const bool turnNext = k + 1 < order.size() && zoneOfOrder[k + 1] == zoneOfOrder[k];
             if (!turnNext) {
@@ -898,13 +916,21 @@ private:
                 // the field the plan fails here, if the walk so far is the plan's (no trailed
                 // turn, which places the path by its own geometry, came before).
                 const double headingA = dir > 0 ? 0.0 : kPi;
-                const bool moves = (endA - x) * dir >= 0.0
-                    && (trailedBefore
-                        || transitionInside(ctx.field, {endA, a.y}, headingA, {startB, b.y}, headingA + kPi, ctx.R));
+                std::optional<std::vector<PathPiece>> move;
+                bool moves = (endA - x) * dir >= 0.0;
+                if (moves && !trailedBefore) {
+                    move = transitionInside(ctx.field, {endA, a.y}, headingA, {startB, b.y}, headingA + kPi, ctx.R);
+                    moves = move.has_value();
+                }
                 if (moves) {
                     workTo(endA);
-                    // The move is no shorter than the straight line (casting's passes lie far apart).
-                    turns += std::max(connector, (Vec2(startB, b.y) - Vec2(endA, a.y)).norm() / fastest_);
+                    // On a soft boundary the plan's move is this very one (moveInside is
+                    // transitionInside there): its time, whose straights may be slow. Else no
+                    // shorter than the straight line (casting's passes lie far apart).
+                    if (move && !ctx.hardBoundary)
+                        turns += travelTime(*move, ctx.machine);
+                    else
+                        turns += std::max(connector, (Vec2(startB, b.y) - Vec2(endA, a.y)).norm() / fastest_);
                     x = startB;
                     dir = -dir;
                     continue;
@@ -920,6 +946,8 @@ private:
             x = choice.option->startB;
             dir = -dir;
         }
+        walkIsPlans_ = !trailedBefore;
+        endHeading_ = dir > 0 ? kPi : 0.0; // the last pass's, before dir turned after it
         return work / ctx.machine.forwardSpeed + turns + moves;
     }
 
@@ -981,6 +1009,7 @@ private:
             Loops found;
             found.time = travelTime(driven.pieces, ctx.machine);
             found.start = turned(driven.pieces.front().start, direction);
+            found.startHeading = driven.pieces.front().heading + direction;
             found.end = turned(driven.position, direction);
             out = found;
         }
@@ -1081,6 +1110,9 @@ private:
     DirectionMemo *memo_ {nullptr};
     std::vector<LoopPolygon> scratchLoops_; ///< the loops of the last direction, without a memo
     double fastest_ {1.0}; // [m/s]
+    bool exactMoves_ {true};   ///< the plan's own moves where they are known (else the straight line)
+    bool walkIsPlans_ {false}; ///< the last passTime walked where the plan drives (no trailed turn)
+    double endHeading_ {0.0};  ///< [rad] where the last passTime ended, pass frame
     std::map<int, std::optional<Loops>> loops_;
     // The quick bound's: the direction's only effect on the loops is their rotation.
     bool quickSetUp_ {false};
@@ -1216,6 +1248,8 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             // same in every direction.
             const bool noPasses = !returnMethod && headland <= 0.0;
             TimeBound bound(machine, settings, prepared, headland, &memo);
+            // The first direction that plans is all the least headland asks for: no time to prune by.
+            bound.setExactMoves(!options.anyDirection || options.exhaustiveDirectionSearch);
             DirectionCosts costs;
             costs.bound = [&](double direction) { return bound.at(direction); };
             if (bound.quickHolds())

@@ -195,6 +195,11 @@ void TestDirectionSearch::boundsBelowPlans()
     constexpr int kDirections = 36; // every 5 degrees
     std::mt19937 random(kSeed);
     int checked = 0, quickChecked = 0, zonedChecked = 0;
+    // Return plans on a soft boundary whose bound is their time: the moves from zone to zone and
+    // from the passes to the headland timed as the plan drives them (the straight line at the
+    // top speed is always short of that).
+    int exactReturn = 0;
+    constexpr double kExact = 1e-8; // relative
     auto check = [&](const Field &field, const Machine &machine, PlanSettings settings, const QByteArray &where) {
         settings.direction.mode = DrivingDirection::Mode::Angle;
         for (int d = 0; d < kDirections; ++d) {
@@ -208,6 +213,9 @@ void TestDirectionSearch::boundsBelowPlans()
                                      + QByteArray::number(bound, 'f', 6) + " plan " + QByteArray::number(time, 'f', 6))
                                         .constData());
             ++checked;
+            if (settings.method == Method::Return && settings.boundary == BoundaryKind::Soft
+                && plan.value().statistics.passes > 0 && bound >= time * (1.0 - kExact))
+                ++exactReturn;
             const double quick = planTimeQuickBound(field, machine, settings, settings.direction.angle);
             if (!std::isnan(quick)) {
                 QVERIFY2(quick <= time, (where + " direction " + QByteArray::number(d) + " quick "
@@ -248,6 +256,8 @@ void TestDirectionSearch::boundsBelowPlans()
     QVERIFY(checked >= 200);
     QVERIFY(quickChecked >= 100);
     QVERIFY(zonedChecked >= 100);
+    qInfo("%d plans, %d return plans on a soft boundary bounded exactly", checked, exactReturn);
+    QVERIFY(exactReturn >= 20);
 }
 
 // A headland the user fixed too narrow for the turns: pass ends joined by plain moves, where
