@@ -1204,6 +1204,7 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     std::optional<Weighed> winner;
     double leastObjective = std::numeric_limits<double>::infinity();
     double lastCleanup = 0.0; // [s] of the last candidate weighed
+    double lastCornerCleanup = std::numeric_limits<double>::infinity(); // [s] the last corners' bound (none yet)
     int further = 0;
     for (double headland : headlands) {
         if ((chosen || winner) && further++ >= kFurtherHeadlands)
@@ -1289,11 +1290,14 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
                     if (plan.statistics.totalTime >= least)
                         break;
                     // The corners' bound costs a third of a coverage: tried only where the clean-up
-                    // of the last candidate weighed (a plan much like this one) would reach the best.
+                    // of the last candidate weighed (a plan much like this one) would reach the
+                    // best, and the last corners' bound too (near-equal candidates, whose
+                    // objectives differ by less than what the corners miss, it never prunes).
                     if (!std::isfinite(least) || !options.pruneWeighing
-                        || plan.statistics.totalTime + lastCleanup < least)
+                        || plan.statistics.totalTime + lastCleanup < least
+                        || plan.statistics.totalTime + lastCornerCleanup < least)
                         weighUnworkedLand(plan);
-                    else if (!weighUnworkedLandBelow(plan, least))
+                    else if (!weighUnworkedLandBelow(plan, least, &lastCornerCleanup))
                         continue;
                     lastCleanup = plan.statistics.cleanupTime;
                     if (options.directionStats)

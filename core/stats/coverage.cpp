@@ -421,6 +421,13 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
     return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true);
 }
 
+Coverage computeWorkedCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,
+                               const Machine &machine)
+{
+    const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
+    return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, false);
+}
+
 UnworkedAtCorners unworkedAtCorners(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,
                                     const Machine &machine)
 {

@@ -52,6 +52,11 @@ struct Coverage {
 /// driven at the working speed (Boost.Geometry).
 Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces, const Machine &machine);
 
+/// computeCoverage without Coverage::offTrack (the same figures and gaps, not what explains
+/// them): what the objective weighs.
+Coverage computeWorkedCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces,
+                               const Machine &machine);
+
 /// What computeCoverage surely finds unworked, from the field's corners alone: no more area
 /// than its unworkedArea and no more places than its gaps.
 struct UnworkedAtCorners {

@@ -15,18 +15,27 @@ double cleanupTime(double unworkedArea, int unworkedPlaces, const Machine &machi
     return working + std::max(0, unworkedPlaces) * machine.unworkedSetUpTime;
 }
 
+namespace {
+
+// The figures computeStatistics derives from a coverage, as it derives them.
+void setWeighed(PlanStatistics &stats, const Coverage &c, const Machine &m)
+{
+    stats.workedArea = c.workedArea;
+    stats.doubleWorkedArea = c.doubleWorkedArea;
+    stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
+    stats.unworkedArea = c.unworkedArea;
+    stats.unworkedPlaces = int(c.gaps.size());
+    stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
+    stats.objective = stats.totalTime + stats.cleanupTime;
+}
+
+} // namespace
+
 void weighUnworkedLand(Plan &plan)
 {
-    // computeStatistics holds the one computation of coverage and of these figures.
-    const PlanStatistics covered = computeStatistics(plan, true);
-    PlanStatistics &stats = plan.statistics;
-    stats.workedArea = covered.workedArea;
-    stats.doubleWorkedArea = covered.doubleWorkedArea;
-    stats.coverageRatio = covered.coverageRatio;
-    stats.unworkedArea = covered.unworkedArea;
-    stats.unworkedPlaces = covered.unworkedPlaces;
-    stats.cleanupTime = covered.cleanupTime;
-    stats.objective = stats.totalTime + stats.cleanupTime;
+    // The coverage alone: neither the rest of computeStatistics nor the off-track outlines
+    // that only explain the gaps.
+    setWeighed(plan.statistics, computeWorkedCoverage(plan.field.boundary, plan.pieces, plan.machine), plan.machine);
 }
 
 double cleanupLowerBound(const Plan &plan)
@@ -36,24 +45,19 @@ double cleanupLowerBound(const Plan &plan)
     return cleanupTime(corners.area, corners.places, plan.machine);
 }
 
-bool weighUnworkedLandBelow(Plan &plan, double least)
+bool weighUnworkedLandBelow(Plan &plan, double least, double *cornerCleanup)
 {
     PlanStatistics &stats = plan.statistics;
     const Machine &m = plan.machine;
     const auto covered = computeCoverageUnless(plan.field.boundary, plan.pieces, m, [&](const UnworkedAtCorners &corners) {
-        return stats.totalTime + cleanupTime(corners.area, corners.places, m) >= least;
+        const double bound = cleanupTime(corners.area, corners.places, m);
+        if (cornerCleanup)
+            *cornerCleanup = bound;
+        return stats.totalTime + bound >= least;
     });
     if (!covered)
         return false;
-    // As computeStatistics has them.
-    const Coverage &c = *covered;
-    stats.workedArea = c.workedArea;
-    stats.doubleWorkedArea = c.doubleWorkedArea;
-    stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
-    stats.unworkedArea = c.unworkedArea;
-    stats.unworkedPlaces = int(c.gaps.size());
-    stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
-    stats.objective = stats.totalTime + stats.cleanupTime;
+    setWeighed(stats, *covered, m);
     return true;
 }
 

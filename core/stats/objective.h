@@ -29,7 +29,8 @@ double cleanupLowerBound(const Plan &plan);
 
 /// weighUnworkedLand where the plan's objective may be below `least`: false, and the plan
 /// unchanged, where its time and cleanupLowerBound already reach it (then its objective
-/// does too); the footprints are computed once for both.
-bool weighUnworkedLandBelow(Plan &plan, double least);
+/// does too); the footprints are computed once for both. `cornerCleanup`, if given, gets the
+/// bound's clean-up time [s].
+bool weighUnworkedLandBelow(Plan &plan, double least, double *cornerCleanup = nullptr);
 
 } // namespace furrow
