@@ -1002,7 +1002,9 @@ private:
                 loop.polygon = rotatedToSource(loop.polygon, source, int(prepared_.frame.normalised.size()));
         Built scratch;
         const Problems warnings = ctx.warnings;
+        ctx.reversedInTime = returnMethod; // the return headland is driven reversed in time, as buildInFrame does
         auto path = driveLoopsOutsideIn(ctx, loops, scratch, !returnMethod && ctx.headland <= 0.0);
+        ctx.reversedInTime = false;
         ctx.warnings = warnings;
         if (path.ok() && !path.value().pieces.empty()) {
             const Assembler driven = returnMethod ? reversedInTime(path.value()) : path.value();
