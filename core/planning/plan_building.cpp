@@ -216,7 +216,7 @@ void addLeastWidthInside(Problems &problems, const Field &field, const Machine &
     const double fixed = headland ? *settings.headlandWidth : *settings.bandWidth;
     const double step = machine.implementWidth;
     const double limit = 0.5 * field.extent();
-    constexpr int kMostWidths = 40; // a bound on the plans this costs
+    constexpr int kMostWidths = 6; // a bound on the plans this costs (each a direction search with --direction auto)
     PlanOptions quick;
     quick.coverage = false;
     quick.explain = false;

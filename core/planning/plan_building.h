@@ -197,8 +197,8 @@ void addLeastHeadland(Problems &problems, const Field &field, const Machine &mac
 /// Where a plan with a hard boundary and a headland (return) or band (continuous) fixed by
 /// the user is refused for the machine's outline (PlanMachineLeavesField), the least wider
 /// k·B with which the planner keeps the machine inside, as values[kLeastWidthInsideValue]
-/// and subject "headland_width_m" or "band_width_m"; nothing is added if none up to half
-/// the field's extent does.
+/// and subject "headland_width_m" or "band_width_m"; nothing is added if none of the next
+/// six (below half the field's extent) does.
 void addLeastWidthInside(Problems &problems, const Field &field, const Machine &machine, const PlanSettings &settings);
 
 } // namespace furrow::planning
