@@ -75,6 +75,10 @@
         <source>unworked</source>
         <translation>необработено</translation>
     </message>
+    <message>
+        <source>machine&apos;s swept envelope</source>
+        <translation>габарит на агрегата по пътя</translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -1388,12 +1392,24 @@ cannot be written, or no plan possible.
         <translation>по пътя</translation>
     </message>
     <message>
-        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
-        <translation>При твърда граница и отстъп %1 %2 се доближава до границата с %3 повече от допустимото %4 при (%5, %6); разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
+        <source>With a hard boundary and a margin of %1, no manoeuvre keeps %2 inside: it would come %3 too close to the boundary %4 at (%5, %6).</source>
+        <translation>При твърда граница и отстъп от %1 никоя маневра не запазва %2 вътре: отстъпът би бил нарушен с %3 %4 при (%5, %6).</translation>
     </message>
     <message>
-        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
-        <translation>При твърда граница %1 излиза с %2 извън границата %3 при (%4, %5); разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
+        <source>With a hard boundary, no manoeuvre keeps %1 inside: it would get %2 past the boundary %3 at (%4, %5).</source>
+        <translation>При твърда граница никоя маневра не запазва %1 вътре: границата би била премината с %2 %3 при (%4, %5).</translation>
+    </message>
+    <message>
+        <source>%1 The least band that keeps the machine inside is %2.</source>
+        <translation>%1 Най-тясната лента от обиколки, при която агрегатът остава вътре, е %2.</translation>
+    </message>
+    <message>
+        <source>%1 The least headland that keeps the machine inside is %2.</source>
+        <translation>%1 Най-тясната ивица за завиване, при която агрегатът остава вътре, е %2.</translation>
+    </message>
+    <message>
+        <source>%1 Widen the headland or the band, or make the boundary soft.</source>
+        <translation>%1 Разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
     </message>
 </context>
 <context>
@@ -3015,6 +3031,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
         <translation>Показване на площта, която целият агрегат (трактор и машина) обхваща по пътя</translation>
+    </message>
+    <message>
+        <source>Use the least band that holds the machine</source>
+        <translation>Най-тясната лента от обиколки, която побира агрегата</translation>
+    </message>
+    <message>
+        <source>Use a %1 m band</source>
+        <translation>Лента от обиколки от %1 м</translation>
+    </message>
+    <message>
+        <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
+        <translation>Най-малката ширина, при която целият агрегат остава в границата, както я намери планирането</translation>
     </message>
 </context>
 <context>

@@ -75,6 +75,10 @@
         <source>unworked</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>machine&apos;s swept envelope</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -1176,11 +1180,23 @@ cannot be written, or no plan possible.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
+        <source>With a hard boundary and a margin of %1, no manoeuvre keeps %2 inside: it would come %3 too close to the boundary %4 at (%5, %6).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
+        <source>With a hard boundary, no manoeuvre keeps %1 inside: it would get %2 past the boundary %3 at (%4, %5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 The least band that keeps the machine inside is %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 The least headland that keeps the machine inside is %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Widen the headland or the band, or make the boundary soft.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2801,6 +2817,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the least band that holds the machine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use a %1 m band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -72,6 +72,10 @@
         <source>unworked</source>
         <translation>未作業</translation>
     </message>
+    <message>
+        <source>machine&apos;s swept envelope</source>
+        <translation>機具掃掠範圍</translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -1328,12 +1332,24 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <translation>在路徑上</translation>
     </message>
     <message>
-        <source>With a hard boundary and a margin of %1, %2 comes %3 too close to the boundary %4 at (%5, %6); widen the headland or the band, or make the boundary soft.</source>
-        <translation>邊界為硬邊界且緩衝距離為 %1 時，%2%4於（%5, %6）處比容許範圍更靠近邊界 %3；請加寬頭地或繞圈帶，或將邊界改為軟邊界。</translation>
+        <source>With a hard boundary and a margin of %1, no manoeuvre keeps %2 inside: it would come %3 too close to the boundary %4 at (%5, %6).</source>
+        <translation>在硬邊界且緩衝距離為 %1 時，沒有任何操作能讓%2留在田區內：%4 (%5, %6) 處會侵入緩衝區 %3。</translation>
     </message>
     <message>
-        <source>With a hard boundary, %1 gets %2 past the boundary %3 at (%4, %5); widen the headland or the band, or make the boundary soft.</source>
-        <translation>邊界為硬邊界時，%1%3於（%4, %5）處超出邊界 %2；請加寬頭地或繞圈帶，或將邊界改為軟邊界。</translation>
+        <source>With a hard boundary, no manoeuvre keeps %1 inside: it would get %2 past the boundary %3 at (%4, %5).</source>
+        <translation>在硬邊界下，沒有任何操作能讓%1留在田區內：%3 (%4, %5) 處會越出邊界 %2。</translation>
+    </message>
+    <message>
+        <source>%1 The least band that keeps the machine inside is %2.</source>
+        <translation>%1 能讓機具留在田區內的最窄迴路帶為 %2。</translation>
+    </message>
+    <message>
+        <source>%1 The least headland that keeps the machine inside is %2.</source>
+        <translation>%1 能讓機具留在田區內的最窄頭地為 %2。</translation>
+    </message>
+    <message>
+        <source>%1 Widen the headland or the band, or make the boundary soft.</source>
+        <translation>%1 請加寬頭地或迴路帶，或將邊界設為軟邊界。</translation>
     </message>
 </context>
 <context>
@@ -2950,6 +2966,18 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Draw the ground the whole machine, tractor and implement, sweeps along the path</source>
         <translation>繪製整部機具（曳引機與作業機）沿路徑掃過的地面</translation>
+    </message>
+    <message>
+        <source>Use the least band that holds the machine</source>
+        <translation>使用能容納機具的最窄迴路帶</translation>
+    </message>
+    <message>
+        <source>Use a %1 m band</source>
+        <translation>使用 %1 公尺的迴路帶</translation>
+    </message>
+    <message>
+        <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
+        <translation>整部機具留在邊界內所需的最小寬度（由規劃程式求得）</translation>
     </message>
 </context>
 <context>

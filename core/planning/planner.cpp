@@ -1275,7 +1275,12 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
             } else if (options.anyDirection && !options.exhaustiveDirectionSearch) {
                 found = planning::searchAnyDirection(prepared.guidingDirection, costs, stats);
             } else {
-                found = planning::searchDirection(prepared.guidingDirection, costs, options.exhaustiveDirectionSearch, stats);
+                // On a hard boundary the loops move in and corners fall back to other cuts where
+                // the machine does not fit, which TimeBound does not model: it is no lower bound
+                // there (7 of 21 random fields picked a slower direction), so every direction is
+                // planned, exact at about 180 plans' cost.
+                const bool exhaustive = options.exhaustiveDirectionSearch || settings.boundary == BoundaryKind::Hard;
+                found = planning::searchDirection(prepared.guidingDirection, costs, exhaustive, stats);
             }
             // The least objective among the quickest directions planned in full, in the order of
             // their time: one whose time alone is no less than the best objective (of any headland

@@ -105,6 +105,7 @@ private slots:
     void unplannableFieldIsNamedInStatusBar();
     void pathViewTogglesAndExports();
     void offersTheLeastHeadlandThatFits();
+    void offersTheLeastWidthThatHoldsTheMachine();
     void exportsReportCsv();
     void exportsTheReportAndExchangeFormats();
     void restoresEditsAfterTheProcessIsKilled();
@@ -818,6 +819,47 @@ void MainWindowTest::offersTheLeastHeadlandThatFits()
     // One step: undo brings the narrow headland back.
     window.document()->undoStack()->undo();
     QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), 3.0);
+}
+
+// A hard boundary refused for a fixed headland: the planner's least headland that keeps the
+// whole machine inside is offered, and one click plans with it.
+void MainWindowTest::offersTheLeastWidthThatHoldsTheMachine()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto *button = window.findChild<QPushButton *>(QStringLiteral("leastHeadlandButton"));
+    QVERIFY(button);
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    Machine machine = window.document()->machine();
+    machine.tractorLength = 3.5;
+    machine.tractorWidth = 2.0;
+    PlanSettings settings = window.document()->settings();
+    settings.method = Method::Return;
+    settings.boundary = BoundaryKind::Hard;
+    // The narrowest whole number of widths that the planner refuses with a remedy.
+    double least = 0.0;
+    for (int widths = 1; widths <= 4 && least == 0.0; ++widths) {
+        settings.headlandWidth = widths * machine.implementWidth;
+        const auto plan = planField(window.document()->field(), machine, settings);
+        if (plan.ok())
+            continue;
+        for (const Problem &problem : plan.error())
+            if (problem.code == ProblemCode::PlanMachineLeavesField && problem.values.size() > kLeastWidthInsideValue)
+                least = problem.values[kLeastWidthInsideValue];
+    }
+    QVERIFY(least > *settings.headlandWidth);
+    window.document()->editMachineAndSettings(machine, settings, QStringLiteral("Hard boundary"));
+    QTRY_VERIFY(button->isVisible());
+    QVERIFY2(button->text().contains(QLocale().toString(least, 'g', 4)), qPrintable(button->text()));
+    QCOMPARE(button->accessibleName(), button->text());
+    button->click();
+    QCOMPARE(window.document()->settings().headlandWidth.value_or(0.0), least);
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(window.document()->plan());
+    QVERIFY(window.document()->plan()->statistics.boundaryExcursion <= 1e-3);
+    QVERIFY(button->isHidden());
 }
 
 void MainWindowTest::exportsTheReportAndExchangeFormats()

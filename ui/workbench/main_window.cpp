@@ -464,15 +464,21 @@ void MainWindow::createStatusBar()
     // Wide enough for "x −12 345.678 m, y −12 345.678 m" so the bar does not jump.
     cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(
         tr("x %1 m, y %2 m").arg(QStringLiteral("-00000.000"), QStringLiteral("-00000.000"))));
-    // When a fixed headland is too narrow, the planner says the least that fits: one click
-    // applies it (one undo step).
+    // When a fixed headland (or band) is too narrow for the turns, or for the whole machine on
+    // a hard boundary, the planner says the least that does: one click applies it (one undo
+    // step).
     leastHeadlandButton_ = new QPushButton(this);
     leastHeadlandButton_->setObjectName(QStringLiteral("leastHeadlandButton"));
     leastHeadlandButton_->setVisible(false);
     connect(leastHeadlandButton_, &QPushButton::clicked, this, [this] {
         PlanSettings settings = document_->settings();
-        settings.headlandWidth = leastHeadland_;
-        document_->editSettings(settings, tr("Use the least headland that fits"));
+        if (leastIsBand_) {
+            settings.bandWidth = leastHeadland_;
+            document_->editSettings(settings, tr("Use the least band that holds the machine"));
+        } else {
+            settings.headlandWidth = leastHeadland_;
+            document_->editSettings(settings, tr("Use the least headland that fits"));
+        }
     });
     statusBar()->addPermanentWidget(leastHeadlandButton_);
 
@@ -955,19 +961,36 @@ void MainWindow::showPlanStatus()
 void MainWindow::offerLeastHeadland()
 {
     leastHeadland_ = 0.0;
-    if (!document_->isPlanning() && document_->settings().headlandWidth)
-        for (const Problem &problem : document_->planProblems())
+    leastIsBand_ = false;
+    bool keepsMachineInside = false;
+    const PlanSettings &settings = document_->settings();
+    if (!document_->isPlanning())
+        for (const Problem &problem : document_->planProblems()) {
             if ((problem.code == ProblemCode::PlanTurnDoesNotFit || problem.code == ProblemCode::PlanHeadlandTooWide)
-                && problem.values.size() > kLeastHeadlandValue) {
+                && settings.headlandWidth && problem.values.size() > kLeastHeadlandValue) {
                 leastHeadland_ = problem.values[kLeastHeadlandValue];
                 break;
             }
+            // A hard boundary: the least headland or band with which the machine stays inside.
+            if (problem.code == ProblemCode::PlanMachineLeavesField && problem.values.size() > kLeastWidthInsideValue) {
+                const bool band = problem.subject == "band_width_m";
+                if (band ? !settings.bandWidth : !settings.headlandWidth)
+                    continue;
+                leastHeadland_ = problem.values[kLeastWidthInsideValue];
+                leastIsBand_ = band;
+                keepsMachineInside = true;
+                break;
+            }
+        }
     leastHeadlandButton_->setVisible(leastHeadland_ > 0.0);
     if (leastHeadland_ > 0.0) {
-        const QString text = tr("Use a %1 m headland").arg(QLocale().toString(leastHeadland_, 'g', 4));
+        const QString width = QLocale().toString(leastHeadland_, 'g', 4);
+        const QString text = leastIsBand_ ? tr("Use a %1 m band").arg(width) : tr("Use a %1 m headland").arg(width);
         leastHeadlandButton_->setText(text);
         leastHeadlandButton_->setAccessibleName(text);
-        leastHeadlandButton_->setStatusTip(tr("The least headland in which every turn fits, as the planner found it"));
+        leastHeadlandButton_->setStatusTip(
+            keepsMachineInside ? tr("The least width with which the whole machine stays inside the boundary, as the planner found it")
+                               : tr("The least headland in which every turn fits, as the planner found it"));
     }
 }
 

@@ -152,6 +152,7 @@ private:
     QPushButton *leastHeadlandButton_ {nullptr};
     RecoveryFile *recovery_ {nullptr};
     double leastHeadland_ {0.0}; // [m] offered by leastHeadlandButton_; 0 when none
+    bool leastIsBand_ {false};   ///< the offer is a band (continuous method), not a headland
     QDockWidget *setupDock_ {nullptr};
     QDockWidget *chartsDock_ {nullptr};
     QDockWidget *statisticsDock_ {nullptr};

@@ -24,3 +24,4 @@ set_tests_properties(test_random_inputs test_random_inputs_2of2 PROPERTIES COST 
 set_tests_properties(test_direction_search PROPERTIES COST 60)
 set_tests_properties(test_planner_properties PROPERTIES COST 60)
 set_tests_properties(test_envelope_planning PROPERTIES COST 16)
+set_tests_properties(test_hard_boundary PROPERTIES COST 40)

@@ -7,6 +7,7 @@
 #include "planning/planner.h"
 #include "random_fields.h"
 #include "stats/envelope.h"
+#include "test_scale.h"
 
 #include <QtTest>
 
@@ -61,7 +62,8 @@ void EnvelopePlanningTest::softBoundaryLetsTheFrontSwingOut()
     std::mt19937 random(kSeed);
     int outside = 0, planned = 0;
     double worstMounted = 0.0, worstWide = 0.0, worstTrailed = 0.0;
-    for (int i = 0; i < 35; ++i) {
+    const int fields = testing::scaledCount(35, 8); // the sanitized suite tries fewer
+    for (int i = 0; i < fields; ++i) {
         const Field field = testing::randomConvexField(random, 30.0, 70.0);
         for (const auto &[hitch, width, radius, worst] :
              {std::tuple {Hitch::Mounted, 3.0, 1.4, &worstMounted}, std::tuple {Hitch::Mounted, 6.0, 1.4, &worstWide},
@@ -84,7 +86,7 @@ void EnvelopePlanningTest::softBoundaryLetsTheFrontSwingOut()
     qInfo("soft boundary: %d of %d plans leave the field; worst excursion mounted R 1.4 m, 3 m implement %.2f m, "
           "6 m implement %.2f m; trailed R 5 m, 4 m implement %.2f m",
           outside, planned, worstMounted, worstWide, worstTrailed);
-    QVERIFY(planned > 90);
+    QVERIFY(planned > fields * 3 * 6 / 7); // 90 of 105
     QVERIFY(worstMounted > 1.0); // the tractor's front at the outer corners
 }
 
@@ -106,7 +108,8 @@ void EnvelopePlanningTest::hardBoundaryKeepsTheMachineInside()
     int planned = 0, refused = 0, inside = 0;
     double worst = 0.0;
     std::map<int, int> refusals; // problem code -> plans refused with it first
-    for (int i = 0; i < 200; ++i) {
+    const int fields = testing::scaledCount(200, 30);
+    for (int i = 0; i < fields; ++i) {
         const Field field = testing::randomConvexField(random, 30.0, 90.0);
         Machine m = testing::randomMachine(random);
         if (trailed && m.hitch != Hitch::Trailed) {
@@ -151,7 +154,7 @@ void EnvelopePlanningTest::hardBoundaryKeepsTheMachineInside()
           planned, inside, refused, worst);
     for (const auto &[code, count] : refusals)
         qInfo("  refused with problem code %d: %d", code, count);
-    QVERIFY(planned > 100);
+    QVERIFY(planned > fields / 2);
     QCOMPARE(inside, planned);
 }
 

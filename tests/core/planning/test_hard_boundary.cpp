@@ -9,6 +9,7 @@
 #include "planning/planner.h"
 #include "random_fields.h"
 #include "stats/envelope.h"
+#include "test_scale.h"
 #include "text/problem_text.h"
 
 #include <QtTest>
@@ -23,7 +24,7 @@ namespace {
 constexpr double kExcursionTolerance = 1e-3; // [m] the issue's "a millimetre"
 constexpr double kSmallestCorner = 60.0 * kPi / 180.0; // [rad] the issue's interior angle
 constexpr unsigned kSeed = 20261216;
-constexpr int kFields = 120; // per hitch
+constexpr int kFields = 120; // per hitch (the sanitized suite: FURROW_TEST_SCALE of them)
 
 ConvexPolygon counterClockwise(const Field &field)
 {
@@ -100,6 +101,7 @@ private slots:
     void initTestCase();
     void everyPlanStaysInside_data();
     void everyPlanStaysInside();
+    void automaticDirectionIsTheBest();
 };
 
 void HardBoundaryTest::initTestCase()
@@ -125,9 +127,10 @@ void HardBoundaryTest::everyPlanStaysInside()
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, outside = 0, leastWidths = 0;
     double worst = 0.0;
+    const int fields = testing::scaledCount(kFields, 24);
     std::map<std::string, int> sources;   // "part, kind" -> plans leaving the field there
     std::map<std::string, int> refusals;   // problem code, width, soft -> plans refused with it first
-    for (int i = 0; i < kFields; ++i) {
+    for (int i = 0; i < fields; ++i) {
         const Field field = fieldWithBluntCorners(random);
         const Machine m = issueMachine(random, trailed ? Hitch::Trailed : Hitch::Mounted);
         PlanSettings settings;
@@ -205,13 +208,45 @@ void HardBoundaryTest::everyPlanStaysInside()
     }
     qInfo("hard boundary, corners >= 60 deg: %d fields, %d planned, %d refused (%d naming the least width that "
           "holds), %d plans past the margin (worst %.3f m)",
-          kFields, planned, refused, leastWidths, outside, worst);
+          fields, planned, refused, leastWidths, outside, worst);
     for (const auto &[source, count] : sources)
         qInfo("  past the margin: %s: %d", source.c_str(), count);
     for (const auto &[code, count] : refusals)
         qInfo("  refused with problem code %s: %d", code.c_str(), count);
     QCOMPARE(outside, 0);
-    QVERIFY(planned > kFields / 2); // the planner still plans most fields
+    QVERIFY(planned > fields / 2); // the planner still plans most fields
+}
+
+// --direction auto on a hard boundary: the plan of least objective of every direction the
+// exhaustive search tries (the time search's bound does not hold where the loops move in).
+void HardBoundaryTest::automaticDirectionIsTheBest()
+{
+    const int fields = testing::scaledCount(8, 2); // field 7 picked another without every direction
+    std::mt19937 random(kSeed + 7u);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int compared = 0;
+    for (int i = 0; i < fields; ++i) {
+        const Field field = fieldWithBluntCorners(random);
+        const Machine m = issueMachine(random, i % 2 == 0 ? Hitch::Mounted : Hitch::Trailed);
+        PlanSettings settings;
+        settings.method = i % 3 == 0 ? Method::Continuous : Method::Return;
+        settings.boundary = BoundaryKind::Hard;
+        settings.direction.mode = DrivingDirection::Mode::Auto;
+        PlanOptions options {false, false};
+        const auto plan = planField(field, m, settings, options);
+        options.exhaustiveDirectionSearch = true;
+        const auto exhaustive = planField(field, m, settings, options);
+        const QByteArray where = "field " + QByteArray::number(i);
+        QVERIFY2(plan.ok() == exhaustive.ok(), where.constData());
+        if (!plan.ok())
+            continue;
+        QVERIFY2(plan.value().statistics.objective <= exhaustive.value().statistics.objective * (1.0 + 1e-9),
+                 (where + ": " + QByteArray::number(plan.value().statistics.objective) + " s against "
+                  + QByteArray::number(exhaustive.value().statistics.objective) + " s").constData());
+        QVERIFY2(plan.value().statistics.boundaryExcursion <= kExcursionTolerance, where.constData());
+        ++compared;
+    }
+    QVERIFY(compared >= fields / 2);
 }
 
 QTEST_APPLESS_MAIN(HardBoundaryTest)
