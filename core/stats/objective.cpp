@@ -15,10 +15,7 @@ double cleanupTime(double unworkedArea, int unworkedPlaces, const Machine &machi
     return working + std::max(0, unworkedPlaces) * machine.unworkedSetUpTime;
 }
 
-namespace {
-
-// The figures computeStatistics derives from a coverage, as it derives them.
-void setWeighed(PlanStatistics &stats, const Coverage &c, const Machine &m)
+void setCoverageFigures(PlanStatistics &stats, const Coverage &c, const Machine &m)
 {
     stats.workedArea = c.workedArea;
     stats.doubleWorkedArea = c.doubleWorkedArea;
@@ -29,13 +26,11 @@ void setWeighed(PlanStatistics &stats, const Coverage &c, const Machine &m)
     stats.objective = stats.totalTime + stats.cleanupTime;
 }
 
-} // namespace
-
 void weighUnworkedLand(Plan &plan)
 {
     // The coverage alone: neither the rest of computeStatistics nor the off-track outlines
     // that only explain the gaps.
-    setWeighed(plan.statistics, computeWorkedCoverage(plan.field.boundary, plan.pieces, plan.machine), plan.machine);
+    setCoverageFigures(plan.statistics, computeWorkedCoverage(plan.field.boundary, plan.pieces, plan.machine), plan.machine);
 }
 
 double cleanupLowerBound(const Plan &plan)
@@ -57,7 +52,7 @@ bool weighUnworkedLandBelow(Plan &plan, double least, double *cornerCleanup)
     });
     if (!covered)
         return false;
-    setWeighed(stats, *covered, m);
+    setCoverageFigures(stats, *covered, m);
     return true;
 }
 

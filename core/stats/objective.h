@@ -17,6 +17,12 @@ namespace furrow {
 /// implement's width and the working speed, and the machine's set-up time for each place.
 double cleanupTime(double unworkedArea, int unworkedPlaces, const Machine &machine);
 
+struct Coverage;
+/// The figures a coverage gives the plan's statistics (worked, double-worked and unworked
+/// area, coverage ratio, unworked places), and from them the clean-up time and the objective;
+/// `stats.totalTime` and `stats.fieldArea` must be set.
+void setCoverageFigures(PlanStatistics &stats, const Coverage &coverage, const Machine &machine);
+
 /// The plan's coverage (computeStatistics) and from it its unworked area and places, clean-up
 /// time and objective, without the reasons of Plan::unworked: for the plans a search only
 /// compares, built without coverage.

@@ -200,14 +200,7 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
     for (const PlanTurn &turn : plan.turns)
         ++stats.turns[name(turn.type)];
     if (coverage) {
-        const Coverage c = computeCoverage(plan.field.boundary, plan.pieces, m);
-        stats.workedArea = c.workedArea;
-        stats.doubleWorkedArea = c.doubleWorkedArea;
-        stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
-        stats.unworkedArea = c.unworkedArea;
-        stats.unworkedPlaces = int(c.gaps.size());
-        stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
-        stats.objective = stats.totalTime + stats.cleanupTime;
+        setCoverageFigures(stats, computeCoverage(plan.field.boundary, plan.pieces, m), m);
     }
     return stats;
 }

@@ -785,15 +785,27 @@ void MainWindowTest::pathViewTogglesAndExports()
     box->close();
 }
 
+namespace {
+
+// The example shown and planned in `window`: its least-width button, or null.
+QPushButton *exampleWithLeastWidthButton(MainWindow &window)
+{
+    window.openExample();
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        return nullptr;
+    auto *button = window.findChild<QPushButton *>(QStringLiteral("leastHeadlandButton"));
+    const bool planned = QTest::qWaitFor([&window] { return window.document()->isPlanCurrent(); });
+    return planned ? button : nullptr;
+}
+
+} // namespace
+
 void MainWindowTest::offersTheLeastHeadlandThatFits()
 {
     MainWindow window;
-    window.openExample();
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    auto *button = window.findChild<QPushButton *>(QStringLiteral("leastHeadlandButton"));
+    QPushButton *button = exampleWithLeastWidthButton(window);
     QVERIFY(button);
-    QTRY_VERIFY(window.document()->isPlanCurrent());
     QVERIFY(button->isHidden());
     // Return method with a 3 m headland and R 4 m: no turn fits; the planner knows the least.
     Machine machine = window.document()->machine();
@@ -826,12 +838,9 @@ void MainWindowTest::offersTheLeastHeadlandThatFits()
 void MainWindowTest::offersTheLeastWidthThatHoldsTheMachine()
 {
     MainWindow window;
-    window.openExample();
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    auto *button = window.findChild<QPushButton *>(QStringLiteral("leastHeadlandButton"));
+    QPushButton *button = exampleWithLeastWidthButton(window);
     QVERIFY(button);
-    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(button->isHidden());
     Machine machine = window.document()->machine();
     machine.tractorLength = 3.5;
     machine.tractorWidth = 2.0;
