@@ -261,10 +261,6 @@ std::vector<ImplementPose> footprintTrack(const std::vector<PathPiece> &pieces, 
     return implementTrack(working, machine, 0.0);
 }
 
-} // namespace
-
-namespace {
-
 // computeCoverage from the footprints' outlines (of `track`); the off-track outlines only
 // where asked for (they explain gaps, which a search's weighing does not need).
 Coverage coverageOf(const std::vector<Vec2> &fieldBoundary, const std::vector<ImplementPose> &track,
@@ -353,12 +349,6 @@ UnworkedAtCorners cornersOf(const std::vector<Vec2> &fieldBoundary, const std::v
     };
     const Box fieldBox = boxOf({}, fieldBoundary);
     const double grid = kGridsShort * kGrid * (fieldBox.high - fieldBox.low).norm(); // [m]
-    auto perimeter = [](const auto &ring) {
-        double length = 0.0;
-        for (std::size_t k = 0; k + 1 < ring.size(); ++k)
-            length += std::hypot(ring[k + 1].x() - ring[k].x(), ring[k + 1].y() - ring[k].y());
-        return length;
-    };
     std::vector<Box> boxes;
     boxes.reserve(outlines.size());
     for (const std::vector<Vec2> &outline : outlines)
@@ -388,10 +378,8 @@ UnworkedAtCorners cornersOf(const std::vector<Vec2> &fieldBoundary, const std::v
             bg::difference(window, unionOf(std::move(near)), left);
         const Vec2 chord = (b - a).normalized();
         for (const Polygon &part : left) {
-            double length = perimeter(part.outer());
-            for (const auto &hole : part.inners())
-                length += perimeter(hole);
-            const double area = std::abs(bg::area(part)) - grid * length;
+            // Boost.Geometry's perimeter of a polygon counts its holes' too.
+            const double area = std::abs(bg::area(part)) - grid * double(bg::perimeter(part));
             if (area <= 0.0)
                 continue;
             result.area += area;
@@ -407,9 +395,7 @@ UnworkedAtCorners cornersOf(const std::vector<Vec2> &fieldBoundary, const std::v
         }
     }
     result.places += partPlace ? 1 : 0;
-    std::vector<Vec2> closed = fieldBoundary;
-    closed.push_back(fieldBoundary.front());
-    result.area = std::max(0.0, result.area - grid * perimeter(closed));
+    result.area = std::max(0.0, result.area - grid * double(bg::perimeter(toPolygon(fieldBoundary))));
     return result;
 }
 
