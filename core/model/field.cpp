@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace furrow {
@@ -161,12 +162,24 @@ Orientation Field::orientation() const
     return Orientation::Degenerate;
 }
 
+double Field::netArea() const
+{
+    double holes = 0.0;
+    for (const Obstacle &obstacle : obstacles)
+        holes += std::abs(signedAreaOf(obstacle.ring));
+    return area() - holes;
+}
+
 double Field::extent() const
 {
     return diameterOf(boundary);
 }
 
-Problems validate(const Field &field)
+namespace {
+
+// The boundary's problems; `distinct` gets its distinct corners when it is simple and has an
+// area (convex or not), else stays empty.
+Problems validateBoundary(const Field &field, std::vector<Vec2> &distinct)
 {
     Problems problems;
     const std::vector<Vec2> &input = field.boundary;
@@ -202,7 +215,7 @@ Problems validate(const Field &field)
         return problems;
     }
 
-    const double extent = Field {std::string(), points, std::nullopt}.extent();
+    const double extent = diameterOf(points); // Field::extent() of these corners
     if (extent > kMaximumFieldExtent)
         problems.push_back(problem(ProblemCode::FieldTooLarge, -1, -1, {extent, kMaximumFieldExtent}));
 
@@ -237,12 +250,192 @@ Problems validate(const Field &field)
         return problems;
     }
 
+    distinct = points;
     const int sense = signedAreaOf(points) > 0.0 ? 1 : -1;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 e0 = points[i] - points[(i + n - 1) % n];
         const Vec2 e1 = points[(i + 1) % n] - points[i];
         if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) * sense < 0)
             problems.push_back(problem(ProblemCode::FieldNotConvex, origin[i]));
+    }
+    return problems;
+}
+
+Problem obstacleProblem(ProblemCode code, std::size_t obstacle, int otherIndex = -1, std::vector<double> values = {})
+{
+    Problem p {code};
+    p.subject = "obstacles";
+    p.index = int(obstacle);
+    p.otherIndex = otherIndex;
+    p.values = std::move(values);
+    return p;
+}
+
+using BoostRing = bg::model::ring<BoostPoint>;
+using BoostPolygon = bg::model::polygon<BoostPoint>;
+using BoostLine = bg::model::linestring<BoostPoint>;
+
+// Closed, and oriented as Boost.Geometry's default polygon wants (clockwise).
+BoostPolygon polygonOf(const std::vector<Vec2> &points)
+{
+    BoostPolygon polygon;
+    for (const Vec2 &p : points)
+        polygon.outer().emplace_back(p.x(), p.y());
+    polygon.outer().emplace_back(points.front().x(), points.front().y());
+    bg::correct(polygon);
+    return polygon;
+}
+
+BoostLine closedLineOf(const std::vector<Vec2> &points)
+{
+    BoostLine line;
+    for (const Vec2 &p : points)
+        line.emplace_back(p.x(), p.y());
+    line.emplace_back(points.front().x(), points.front().y());
+    return line;
+}
+
+// An obstacle's own shape, checked as the boundary is: its problems, and `distinct` its
+// distinct corners with `origin` where each came from, when it is simple and has an area.
+void validateObstacleShape(const Obstacle &obstacle, std::size_t index, Problems &problems, std::vector<Vec2> &distinct,
+                           std::vector<int> &origin)
+{
+    const std::vector<Vec2> &input = obstacle.ring;
+    bool finite = true;
+    for (std::size_t k = 0; k < input.size(); ++k) {
+        if (!std::isfinite(input[k].x()) || !std::isfinite(input[k].y())) {
+            problems.push_back(obstacleProblem(ProblemCode::ObstacleCoordinateNotFinite, index, int(k)));
+            finite = false;
+        }
+    }
+    if (!finite)
+        return;
+    std::vector<Vec2> points;
+    std::vector<int> from;
+    for (std::size_t k = 0; k < input.size(); ++k) {
+        if (!points.empty() && (input[k] - points.back()).norm() < kVertexTolerance) {
+            problems.push_back(obstacleProblem(ProblemCode::ObstacleRepeatedVertex, index, int(k)));
+            continue;
+        }
+        points.push_back(input[k]);
+        from.push_back(int(k));
+    }
+    if (points.size() > 1 && (points.back() - points.front()).norm() < kVertexTolerance) {
+        problems.push_back(obstacleProblem(ProblemCode::ObstacleRepeatedVertex, index, from.back()));
+        points.pop_back();
+        from.pop_back();
+    }
+    if (points.size() < 3) {
+        problems.push_back(obstacleProblem(ProblemCode::ObstacleTooFewVertices, index, -1, {double(points.size())}));
+        return;
+    }
+    const std::size_t n = points.size();
+    bool simple = true;
+    const std::vector<std::pair<std::size_t, std::size_t>> touching = touchingEdges(points);
+    auto nextPair = touching.begin();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 e0 = points[i] - points[(i + n - 1) % n];
+        const Vec2 e1 = points[(i + 1) % n] - points[i];
+        if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) == 0 && e0.dot(e1) < 0.0) {
+            problems.push_back(obstacleProblem(ProblemCode::ObstacleSelfIntersection, index, from[(i + n - 1) % n],
+                                               {double(from[i])}));
+            simple = false;
+        }
+        for (; nextPair != touching.end() && nextPair->first == i; ++nextPair) {
+            problems.push_back(obstacleProblem(ProblemCode::ObstacleSelfIntersection, index, from[i],
+                                               {double(from[nextPair->second])}));
+            simple = false;
+        }
+    }
+    if (!simple)
+        return;
+    const double area = std::abs(signedAreaOf(points));
+    const double extent = diameterOf(points);
+    if (area < kMinimumObstacleArea || area < 1e-6 * extent * extent) {
+        problems.push_back(obstacleProblem(ProblemCode::ObstacleZeroArea, index, -1, {area}));
+        return;
+    }
+    distinct = std::move(points);
+    origin = std::move(from);
+}
+
+bool marginInRange(double margin) { return std::isfinite(margin) && margin >= 0.0 && margin <= kMaximumObstacleMargin; }
+
+} // namespace
+
+Problems validate(const Field &field)
+{
+    std::vector<Vec2> outer;
+    Problems problems = validateBoundary(field, outer);
+    if (field.obstacles.empty())
+        return problems;
+    if (field.obstacles.size() > kMaximumObstacles) {
+        Problem p {ProblemCode::TooManyObstacles};
+        p.subject = "obstacles";
+        p.values = {double(field.obstacles.size()), double(kMaximumObstacles)};
+        problems.push_back(std::move(p));
+        return problems;
+    }
+
+    // Each obstacle on its own, then where it lies: inside the boundary, clear of the others.
+    std::optional<BoostPolygon> outerPolygon;
+    std::optional<BoostLine> outerLine;
+    if (!outer.empty()) {
+        outerPolygon = polygonOf(outer);
+        outerLine = closedLineOf(outer);
+    }
+    struct Shape {
+        std::size_t index;
+        BoostPolygon polygon;
+        BoostBox box;
+        double margin; // [m] 0 where the obstacle's own margin is refused
+    };
+    std::vector<Shape> shapes;
+    for (std::size_t i = 0; i < field.obstacles.size(); ++i) {
+        const Obstacle &obstacle = field.obstacles[i];
+        if (!marginInRange(obstacle.margin))
+            problems.push_back(obstacleProblem(ProblemCode::ObstacleMarginOutOfRange, i, -1,
+                                               {obstacle.margin, kMaximumObstacleMargin}));
+        std::vector<Vec2> points;
+        std::vector<int> origin;
+        validateObstacleShape(obstacle, i, problems, points, origin);
+        if (points.empty())
+            continue;
+        if (outerPolygon) {
+            const auto outside = std::find_if(points.begin(), points.end(), [&](const Vec2 &p) {
+                return !bg::within(BoostPoint(p.x(), p.y()), *outerPolygon);
+            });
+            if (outside != points.end())
+                problems.push_back(obstacleProblem(ProblemCode::ObstacleOutsideField, i,
+                                                   origin[std::size_t(outside - points.begin())]));
+            else if (bg::distance(closedLineOf(points), *outerLine) < kVertexTolerance)
+                problems.push_back(obstacleProblem(ProblemCode::ObstacleOutsideField, i, -1));
+        }
+        BoostBox box {BoostPoint {points.front().x(), points.front().y()}, BoostPoint {points.front().x(), points.front().y()}};
+        for (const Vec2 &p : points) {
+            box.min_corner().x(std::min(box.min_corner().x(), p.x()));
+            box.min_corner().y(std::min(box.min_corner().y(), p.y()));
+            box.max_corner().x(std::max(box.max_corner().x(), p.x()));
+            box.max_corner().y(std::max(box.max_corner().y(), p.y()));
+        }
+        shapes.push_back(Shape {i, polygonOf(points), box, marginInRange(obstacle.margin) ? obstacle.margin : 0.0});
+    }
+
+    // Every pair whose boxes, widened by the margins, meet: O(k^2) boxes for k <= kMaximumObstacles.
+    for (std::size_t a = 0; a < shapes.size(); ++a) {
+        for (std::size_t b = a + 1; b < shapes.size(); ++b) {
+            const double need = shapes[a].margin + shapes[b].margin; // [m]
+            const double reach = std::max(need, kVertexTolerance);
+            const BoostBox &p = shapes[a].box;
+            const BoostBox &q = shapes[b].box;
+            if (p.min_corner().x() - reach > q.max_corner().x() || q.min_corner().x() - reach > p.max_corner().x()
+                || p.min_corner().y() - reach > q.max_corner().y() || q.min_corner().y() - reach > p.max_corner().y())
+                continue;
+            const double distance = bg::distance(shapes[a].polygon, shapes[b].polygon);
+            if (distance < reach)
+                problems.push_back(obstacleProblem(ProblemCode::ObstaclesOverlap, shapes[a].index,
+                                                   int(shapes[b].index), {distance, need}));
+        }
     }
     return problems;
 }

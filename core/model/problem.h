@@ -102,6 +102,18 @@ enum class ProblemCode {
     PlanConnectorUsed,        ///< warning: no turn fits the headland at some pass ends; values[0]: headland [m]
     PlanInternalError,        ///< warning: a planner defect; detail: what, values[0]: by how much [m]
     PlanMachineLeavesField,   ///< hard boundary, the plan refused: no manoeuvre keeps the machine's outline inside; it would leave the field or its margin; values[0]: by how much [m], values[1], values[2]: where (x, y) [m], values[3]: the margin [m]; values[kLeastWidthInsideValue], if present: the least headland or band (subject "headland_width_m" or "band_width_m") with which it stays inside [m] (width fixed); index: the turn or -1; detail: "tractor" or "implement"
+
+    // Obstacles (holes) in a field (model/field.h, issue 11); subject "obstacles", index: the obstacle (0-based)
+    ObstacleTooFewVertices,   ///< values[0]: distinct corners found
+    ObstacleCoordinateNotFinite, ///< otherIndex: the corner
+    ObstacleRepeatedVertex,   ///< otherIndex: the corner that repeats the one before it
+    ObstacleSelfIntersection, ///< otherIndex and values[0]: the two edges (edge i runs from corner i to i+1)
+    ObstacleZeroArea,         ///< values[0]: area [m2]
+    ObstacleOutsideField,     ///< otherIndex: its first corner not inside the field, or -1 when its edges cross or touch the boundary
+    ObstaclesOverlap,         ///< otherIndex: the other obstacle; values[0]: their distance [m] (0 when they overlap), values[1]: the sum of their margins [m]
+    ObstacleMarginOutOfRange, ///< values[0]: the margin [m] (NaN, negative or too large), values[1]: the largest allowed [m]
+    TooManyObstacles,         ///< subject "obstacles"; values[0]: obstacles found, values[1]: the limit
+    PlanObstaclesNotPlanned,  ///< the planner does not plan around obstacles yet; values[0]: the field's obstacles
 };
 
 /// Where PlanTurnDoesNotFit and PlanHeadlandTooWide keep the least headland that fits the

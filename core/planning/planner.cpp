@@ -1156,6 +1156,14 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         problems.push_back(p);
     for (Problem &p : validate(settings, &field))
         problems.push_back(p);
+    // Planned as a convex field without its holes the path would drive through them: refused
+    // until the decomposition into cells plans around them (issue 11).
+    if (!field.obstacles.empty()) {
+        Problem p {ProblemCode::PlanObstaclesNotPlanned};
+        p.subject = "obstacles";
+        p.values = {double(field.obstacles.size())};
+        problems.push_back(std::move(p));
+    }
     if (hasErrors(problems))
         return problems;
 
@@ -1396,7 +1404,8 @@ namespace furrow {
 
 double planTimeLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
 {
-    if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
+    if (!field.obstacles.empty() || hasErrors(validate(field)) || hasErrors(validate(machine))
+        || hasErrors(validate(settings, &field)))
         return std::numeric_limits<double>::infinity();
     const std::vector<double> headlands = headlandsToTry(field, machine, settings);
     if (headlands.empty())
@@ -1408,7 +1417,8 @@ double planTimeLowerBound(const Field &field, const Machine &machine, const Plan
 
 double planTimeQuickBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
 {
-    if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
+    if (!field.obstacles.empty() || hasErrors(validate(field)) || hasErrors(validate(machine))
+        || hasErrors(validate(settings, &field)))
         return std::numeric_limits<double>::quiet_NaN();
     const std::vector<double> headlands = headlandsToTry(field, machine, settings);
     if (headlands.empty())

@@ -5,6 +5,8 @@
 
 #include <QLocale>
 
+#include <cmath>
+
 namespace furrow {
 
 namespace {
@@ -385,6 +387,49 @@ QString ProblemText::message(const Problem &p)
         }
         return tr("%1 Widen the headland or the band, or make the boundary soft.").arg(reason);
     }
+    case ProblemCode::ObstacleTooFewVertices:
+        return tr("Obstacle %1 needs at least 3 different corners; it has %n.", nullptr, int(valueAt(p, 0)))
+            .arg(vertex(p.index));
+    case ProblemCode::ObstacleCoordinateNotFinite:
+        return tr("Corner %1 of obstacle %2 has a coordinate that is not a number.")
+            .arg(vertex(p.otherIndex), vertex(p.index));
+    case ProblemCode::ObstacleRepeatedVertex:
+        return tr("Corner %1 of obstacle %2 is the same point as the corner before it; remove one of them.")
+            .arg(vertex(p.otherIndex), vertex(p.index));
+    case ProblemCode::ObstacleSelfIntersection:
+        return tr("Obstacle %1 crosses itself: the edge from its corner %2 meets the edge from its corner %3.")
+            .arg(vertex(p.index), vertex(p.otherIndex), vertex(int(valueAt(p, 0))));
+    case ProblemCode::ObstacleZeroArea:
+        return tr("Obstacle %1 has no area (%2 m²): its corners lie on one line or too close together.")
+            .arg(vertex(p.index), locale.toString(valueAt(p, 0), 'g', 3));
+    case ProblemCode::ObstacleOutsideField:
+        if (p.otherIndex >= 0)
+            return tr("Corner %1 of obstacle %2 is not inside the field; an obstacle must lie inside the boundary "
+                      "without touching it.").arg(vertex(p.otherIndex), vertex(p.index));
+        return tr("Obstacle %1 crosses or touches the field boundary; an obstacle must lie inside the boundary "
+                  "without touching it (an obstacle at the edge is a dent in the boundary).").arg(vertex(p.index));
+    case ProblemCode::ObstaclesOverlap:
+        if (valueAt(p, 1) > 0.0)
+            return tr("Obstacles %1 and %2 are %3 apart, closer than their safety margins together (%4): "
+                      "the machine cannot pass between them. Join them into one obstacle or narrow the margins.")
+                .arg(vertex(p.index), vertex(p.otherIndex), valueWithUnit("_m", valueAt(p, 0)),
+                     valueWithUnit("_m", valueAt(p, 1)));
+        return tr("Obstacles %1 and %2 overlap or touch; join them into one obstacle.")
+            .arg(vertex(p.index), vertex(p.otherIndex));
+    case ProblemCode::ObstacleMarginOutOfRange:
+        if (!std::isfinite(valueAt(p, 0)))
+            return tr("The safety margin of obstacle %1 is not a number.").arg(vertex(p.index));
+        if (valueAt(p, 0) < 0.0)
+            return tr("The safety margin of obstacle %1 cannot be negative; it is %2.")
+                .arg(vertex(p.index), valueWithUnit("_m", valueAt(p, 0)));
+        return tr("The safety margin of obstacle %1 is %2, more than the largest sensible margin, %3.")
+            .arg(vertex(p.index), valueWithUnit("_m", valueAt(p, 0)), valueWithUnit("_m", valueAt(p, 1)));
+    case ProblemCode::TooManyObstacles:
+        return tr("The field has %1 obstacles, more than the %2 a field can hold.")
+            .arg(locale.toString(valueAt(p, 0), 'f', 0), locale.toString(valueAt(p, 1), 'f', 0));
+    case ProblemCode::PlanObstaclesNotPlanned:
+        return tr("The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not "
+                  "planned rather than planned through them.", nullptr, int(valueAt(p, 0)));
     }
     return tr("Unknown problem.");
 }

@@ -1,3 +1,4 @@
 furrow_add_test(test_field_validation SOURCES test_field_validation.cpp LIBRARIES furrow_text)
 furrow_add_test(test_machine_validation SOURCES test_machine_validation.cpp LIBRARIES furrow_text)
 furrow_add_test(test_presets SOURCES test_presets.cpp)
+furrow_add_test(test_obstacle_validation SOURCES test_obstacle_validation.cpp LIBRARIES furrow_text)
