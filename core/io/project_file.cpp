@@ -23,6 +23,7 @@ namespace {
 // Words of the format that are not enumerations of the model.
 constexpr const char *kAuto = "auto";            // headland_width_m, band_width_m, direction
 constexpr const char *kGuidingEdge = "edge";     // direction
+constexpr const char *kObstacleMarginKey = "margin_m"; // of an obstacle in field/obstacles
 
 // The machine's numbers, in the order validate(Machine) checks them; one table for reading
 // and writing so that the two cannot drift apart.
@@ -122,18 +123,35 @@ json::Value widthToJson(const std::optional<double> &width)
     return width ? json::Value(*width) : json::Value(kAuto);
 }
 
+json::Value ringToJson(const std::vector<Vec2> &ring)
+{
+    json::Value corners = json::Value::array();
+    for (const Vec2 &p : ring) {
+        json::Value corner = json::Value::array();
+        corner.append(json::Value(p.x()));
+        corner.append(json::Value(p.y()));
+        corners.append(std::move(corner));
+    }
+    return corners;
+}
+
 json::Value fieldToJson(const Field &field)
 {
     json::Value out = json::Value::object();
     out.insert("name", json::Value(field.name));
-    json::Value boundary = json::Value::array();
-    for (const Vec2 &p : field.boundary) {
-        json::Value corner = json::Value::array();
-        corner.append(json::Value(p.x()));
-        corner.append(json::Value(p.y()));
-        boundary.append(std::move(corner));
+    out.insert("boundary", ringToJson(field.boundary));
+    // Only when there are any, so that a field without obstacles is written as before them.
+    if (!field.obstacles.empty()) {
+        json::Value obstacles = json::Value::array();
+        for (const Obstacle &obstacle : field.obstacles) {
+            json::Value item = json::Value::object();
+            item.insert("name", json::Value(obstacle.name));
+            item.insert(kObstacleMarginKey, json::Value(obstacle.margin));
+            item.insert("ring", ringToJson(obstacle.ring));
+            obstacles.append(std::move(item));
+        }
+        out.insert("obstacles", std::move(obstacles));
     }
-    out.insert("boundary", std::move(boundary));
     if (field.geo) {
         json::Value geo = json::Value::object();
         geo.insert("origin_longitude_deg", json::Value(field.geo->originLongitude));
@@ -236,9 +254,7 @@ public:
         // The model's own checks, each placed where its subject stands in the file.
         if (fieldOk) {
             for (Problem p : validate(project.field)) {
-                const Place &place = p.index >= 0 && std::size_t(p.index) < vertexPlaces_.size()
-                                       ? vertexPlaces_[std::size_t(p.index)]
-                                       : boundaryPlace_;
+                const Place place = fieldPlaceOf(p);
                 problems_.add(placed(std::move(p), place));
             }
         }
@@ -267,6 +283,31 @@ private:
         p.line = place.position.line;
         p.column = place.position.column;
         return p;
+    }
+
+    // Where a problem of validate(Field) stands in the file: the boundary's corner, or the
+    // obstacle's corner, margin or whole entry.
+    Place fieldPlaceOf(const Problem &p) const
+    {
+        if (p.subject != "obstacles")
+            return p.index >= 0 && std::size_t(p.index) < vertexPlaces_.size() ? vertexPlaces_[std::size_t(p.index)]
+                                                                               : boundaryPlace_;
+        if (p.index < 0 || std::size_t(p.index) >= obstaclePlaces_.size())
+            return obstaclesPlace_;
+        const ObstaclePlaces &obstacle = obstaclePlaces_[std::size_t(p.index)];
+        switch (p.code) {
+        case ProblemCode::ObstacleMarginOutOfRange:
+            return obstacle.margin;
+        case ProblemCode::ObstacleCoordinateNotFinite:
+        case ProblemCode::ObstacleRepeatedVertex:
+        case ProblemCode::ObstacleSelfIntersection:
+        case ProblemCode::ObstacleOutsideField:
+            if (p.otherIndex >= 0 && std::size_t(p.otherIndex) < obstacle.corners.size())
+                return obstacle.corners[std::size_t(p.otherIndex)];
+            return obstacle.ring;
+        default:
+            return obstacle.whole;
+        }
     }
 
     static const Place &placeOf(const std::map<std::string, Place> &places, const std::string &key, const Place &fallback)
@@ -405,7 +446,7 @@ private:
     {
         if (!expectObject(value, path, "an object with the field (name, boundary)"))
             return false;
-        unknownKeys(value, path, {"name", "boundary", "geo_reference"});
+        unknownKeys(value, path, {"name", "boundary", "obstacles", "geo_reference"});
         readString(value, path, "name", field.name, true);
         boundaryPlace_ = Place {path, value.position()};
         const json::Value *boundary = member(value, path, "boundary", true);
@@ -413,13 +454,28 @@ private:
             return false;
         const std::string boundaryPath = json::pointer(path, "boundary");
         boundaryPlace_ = Place {boundaryPath, boundary->position()};
-        if (!boundary->isArray()) {
-            wrongType(*boundary, boundaryPath, "an array of corners [[x, y], ...] in metres");
+        // A boundary that is no ring at all stops the field here, as it always has.
+        const bool isRing = boundary->isArray() && boundary->items().size() <= kMaximumFieldVertices;
+        bool ok = readRing(*boundary, boundaryPath, field.boundary, vertexPlaces_);
+        if (!isRing)
+            return false;
+        if (const json::Value *obstacles = member(value, path, "obstacles", false))
+            ok = readObstacles(*obstacles, json::pointer(path, "obstacles"), field.obstacles) && ok;
+        if (const json::Value *geo = member(value, path, "geo_reference", false))
+            ok = readGeoReference(*geo, json::pointer(path, "geo_reference"), field) && ok;
+        return ok;
+    }
+
+    // Corners [[x, y], ...] in metres into `ring`, each corner's place into `places`.
+    bool readRing(const json::Value &value, const std::string &ringPath, std::vector<Vec2> &ring, std::vector<Place> &places)
+    {
+        if (!value.isArray()) {
+            wrongType(value, ringPath, "an array of corners [[x, y], ...] in metres");
             return false;
         }
-        const auto &corners = boundary->items();
+        const auto &corners = value.items();
         if (corners.size() > kMaximumFieldVertices) {
-            Problem p = problemAt(ProblemCode::TooManyVertices, *boundary, boundaryPath);
+            Problem p = problemAt(ProblemCode::TooManyVertices, value, ringPath);
             p.values = {double(corners.size()), double(kMaximumFieldVertices)};
             problems_.add(std::move(p));
             return false;
@@ -427,8 +483,8 @@ private:
         bool ok = true;
         for (std::size_t i = 0; i < corners.size() && !problems_.full(); ++i) {
             const json::Value &corner = corners[i];
-            const std::string cornerPath = json::pointer(boundaryPath, i);
-            vertexPlaces_.push_back(Place {cornerPath, corner.position()});
+            const std::string cornerPath = json::pointer(ringPath, i);
+            places.push_back(Place {cornerPath, corner.position()});
             if (!corner.isArray() || corner.items().size() != 2) {
                 wrongType(corner, cornerPath, "a corner [x, y] in metres");
                 ok = false;
@@ -445,10 +501,54 @@ private:
                 ok = false;
                 continue;
             }
-            field.boundary.emplace_back(corner.items()[0].number(), corner.items()[1].number());
+            ring.emplace_back(corner.items()[0].number(), corner.items()[1].number());
         }
-        if (const json::Value *geo = member(value, path, "geo_reference", false))
-            ok = readGeoReference(*geo, json::pointer(path, "geo_reference"), field) && ok;
+        return ok;
+    }
+
+    // The field's obstacles: [{"name": ..., "margin_m": ..., "ring": [[x, y], ...]}, ...].
+    bool readObstacles(const json::Value &value, const std::string &path, std::vector<Obstacle> &obstacles)
+    {
+        obstaclesPlace_ = Place {path, value.position()};
+        if (!value.isArray()) {
+            wrongType(value, path, "an array of obstacles [{\"name\": ..., \"margin_m\": ..., \"ring\": [[x, y], ...]}, ...]");
+            return false;
+        }
+        const auto &items = value.items();
+        if (items.size() > kMaximumObstacles) {
+            Problem p = problemAt(ProblemCode::TooManyObstacles, value, path);
+            p.subject = "obstacles";
+            p.values = {double(items.size()), double(kMaximumObstacles)};
+            problems_.add(std::move(p));
+            return false;
+        }
+        bool ok = true;
+        for (std::size_t i = 0; i < items.size() && !problems_.full(); ++i) {
+            const json::Value &item = items[i];
+            const std::string itemPath = json::pointer(path, i);
+            ObstaclePlaces places;
+            places.whole = places.ring = places.margin = Place {itemPath, item.position()};
+            Obstacle obstacle;
+            if (!expectObject(item, itemPath, "an obstacle {\"name\": ..., \"margin_m\": ..., \"ring\": [[x, y], ...]}")) {
+                ok = false;
+                obstaclePlaces_.push_back(std::move(places));
+                obstacles.push_back(std::move(obstacle));
+                continue;
+            }
+            unknownKeys(item, itemPath, {"name", kObstacleMarginKey, "ring"});
+            const std::size_t before = problems_.errorCount();
+            readString(item, itemPath, "name", obstacle.name, false);
+            if (const json::Value *margin = item.find(kObstacleMarginKey))
+                places.margin = Place {json::pointer(itemPath, kObstacleMarginKey), margin->position()};
+            readNumber(item, itemPath, kObstacleMarginKey, obstacle.margin, false, "a margin in metres (a number)");
+            if (const json::Value *ring = member(item, itemPath, "ring", true)) {
+                places.ring = Place {json::pointer(itemPath, "ring"), ring->position()};
+                readRing(*ring, places.ring.path, obstacle.ring, places.corners);
+            }
+            ok = ok && problems_.errorCount() == before;
+            obstaclePlaces_.push_back(std::move(places));
+            obstacles.push_back(std::move(obstacle));
+        }
         return ok;
     }
 
@@ -586,9 +686,18 @@ private:
         }
     }
 
+    struct ObstaclePlaces {
+        Place whole;                // the obstacle's object
+        Place ring;
+        Place margin;               // its margin_m, else the object
+        std::vector<Place> corners;
+    };
+
     ProblemList &problems_;
     std::vector<Place> vertexPlaces_;
     Place boundaryPlace_;
+    Place obstaclesPlace_;
+    std::vector<ObstaclePlaces> obstaclePlaces_;
     Place machinePlace_;
     Place planPlace_;
     std::map<std::string, Place> machinePlaces_;

@@ -5,6 +5,7 @@ set(FURROW_EXAMPLES_DIR ${CMAKE_SOURCE_DIR}/resources/examples)
 
 furrow_add_test(test_json SOURCES test_json.cpp)
 furrow_add_test(test_project_file SOURCES test_project_file.cpp)
+furrow_add_test(test_project_obstacles SOURCES test_project_obstacles.cpp)
 furrow_add_test(test_field_import SOURCES test_field_import.cpp)
 furrow_add_test(test_projection SOURCES test_projection.cpp LIBRARIES PROJ::proj)
 furrow_add_test(test_file_problems SOURCES test_file_problems.cpp LIBRARIES furrow_text)
