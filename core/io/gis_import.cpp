@@ -524,7 +524,7 @@ std::string layerNames(GDALDataset &dataset)
 
 // The feature chosen, read into a field.
 void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature, int index,
-                   const BoundaryCleanup &cleanup, GisImport &result)
+                   const GisChoice &choice, GisImport &result)
 {
     std::unique_ptr<OGRGeometry> linear;
     const std::vector<const OGRPolygon *> polygons = polygonsOf(feature.GetGeometryRef(), linear);
@@ -546,9 +546,15 @@ void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature
         p.values = {double(polygons.size())};
         return refuse(p);
     }
-    if (described.holes > 0) {
+    if (described.holes > 0 && !choice.holesAsObstacles) {
         Problem p {ProblemCode::GisPolygonHoles};
         p.values = {double(described.holes)};
+        return refuse(p);
+    }
+    if (std::size_t(described.holes) > kMaximumObstacles) {
+        Problem p {ProblemCode::TooManyObstacles};
+        p.subject = "obstacles";
+        p.values = {double(described.holes), double(kMaximumObstacles)};
         return refuse(p);
     }
     const ToWgs84 toWgs84(layer);
@@ -563,18 +569,48 @@ void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature
         p.values = {double(ring.size()), double(kMaximumFieldVertices)};
         return refuse(p);
     }
-    const auto lonLat = toWgs84(ring);
+    // The holes go through the same projection as the boundary, after its corners, so that
+    // the local plane is the boundary's (centred on its box, which holds the holes).
+    std::vector<Vec2> rings = ring;
+    std::vector<std::size_t> holeEnds;
+    for (int h = 0; h < polygons.front()->getNumInteriorRings(); ++h) {
+        const std::vector<Vec2> hole = ringPoints(polygons.front()->getInteriorRing(h));
+        if (rings.size() + hole.size() > kMaximumFieldVertices) { // boundary and holes together
+            Problem p {ProblemCode::TooManyVertices};
+            p.values = {double(rings.size() + hole.size()), double(kMaximumFieldVertices)};
+            return refuse(p);
+        }
+        rings.insert(rings.end(), hole.begin(), hole.end());
+        holeEnds.push_back(rings.size());
+    }
+    const auto lonLat = toWgs84(rings);
     if (!lonLat) {
         Problem p {ProblemCode::ProjectionFailed};
         p.detail = lonLat.error();
         return refuse(p);
     }
-    Loaded<Projected> local = projectToLocal(lonLat.value());
+    Loaded<Projected> local = projectToLocal(std::vector<Vec2>(lonLat.value().begin(), lonLat.value().begin() + std::ptrdiff_t(ring.size())));
     for (Problem p : local.problems)
         refuse(std::move(p));
     if (!local.ok())
         return;
-    Loaded<CleanedBoundary> cleaned = cleanRecordedBoundary(local.value->points, cleanup);
+    std::vector<Obstacle> obstacles;
+    if (!holeEnds.empty()) {
+        const std::vector<Vec2> holesLonLat(lonLat.value().begin() + std::ptrdiff_t(ring.size()), lonLat.value().end());
+        Loaded<std::vector<Vec2>> holes = projectToPlane(holesLonLat, local.value->reference);
+        for (Problem p : holes.problems)
+            refuse(std::move(p));
+        if (!holes.ok())
+            return;
+        std::size_t from = 0;
+        for (const std::size_t end : holeEnds) {
+            obstacles.push_back(Obstacle {"", std::vector<Vec2>(holes.value->begin() + std::ptrdiff_t(from),
+                                                                holes.value->begin() + std::ptrdiff_t(end - ring.size())),
+                                          0.0});
+            from = end - ring.size();
+        }
+    }
+    Loaded<CleanedBoundary> cleaned = cleanRecordedBoundary(local.value->points, choice.cleanup);
     for (Problem p : cleaned.problems)
         refuse(std::move(p));
     result.cleaned = cleaned.value;
@@ -584,7 +620,17 @@ void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature
     field.name = described.name.empty() ? fileStem(path) : described.name;
     field.boundary = cleaned.value->boundary;
     field.geo = local.value->reference;
-    result.field = std::move(field);
+    field.obstacles = std::move(obstacles);
+    // The boundary was checked as it was cleaned; the obstacles are checked against it here.
+    bool obstaclesOk = true;
+    for (Problem p : validate(field)) {
+        if (p.subject != "obstacles")
+            continue;
+        obstaclesOk = obstaclesOk && !p.isError();
+        refuse(std::move(p));
+    }
+    if (obstaclesOk)
+        result.field = std::move(field);
 }
 
 } // namespace
@@ -668,7 +714,7 @@ GisImport importGisField(const std::string &path, const GisChoice &choice)
         int index = 0;
         for (const auto &feature : *chosenLayer) {
             if (index == *choice.featureIndex) {
-                importFeature(path, *chosenLayer, *feature, index, choice.cleanup, result);
+                importFeature(path, *chosenLayer, *feature, index, choice, result);
                 return result;
             }
             ++index;
@@ -718,7 +764,7 @@ GisImport importGisField(const std::string &path, const GisChoice &choice)
     int index = 0;
     for (const auto &candidate : *foundLayer) {
         if (index++ == foundIndex) {
-            importFeature(path, *foundLayer, *candidate, foundIndex, choice.cleanup, result);
+            importFeature(path, *foundLayer, *candidate, foundIndex, choice, result);
             break;
         }
     }

@@ -94,6 +94,10 @@ struct GisChoice {
     std::string layer;                ///< empty: any layer
     std::optional<int> featureIndex;  ///< 0-based in the layer; none: the only polygon there is
     BoundaryCleanup cleanup;
+    /// Interior rings become the field's obstacles (margin 0, corners as read, not simplified);
+    /// otherwise a polygon with holes is refused (GisPolygonHoles). Off until the window shows
+    /// obstacles and the planner plans around them (issue 11).
+    bool holesAsObstacles {false};
 };
 
 struct GisImport {
@@ -107,8 +111,9 @@ struct GisImport {
 /// Imports one polygon feature as a field on the local plane, keeping the GeoReference.
 /// Without a feature chosen, the file's only polygon is taken; several are refused
 /// (GisSeveralPolygons) so that people choose. A multipolygon of several parts, a polygon
-/// with holes, a layer without a CRS and a boundary not convex within the tolerance are
-/// refused with the reason. The field is named after the feature's name attribute, or the
+/// with holes (unless choice.holesAsObstacles), a layer without a CRS and a boundary not
+/// convex within the tolerance are refused with the reason; obstacles read from holes are
+/// checked by validate() (their problems name the file). The field is named after the feature's name attribute, or the
 /// file.
 GisImport importGisField(const std::string &path, const GisChoice &choice = {});
 

@@ -171,12 +171,45 @@ Loaded<Projected> projectToLocal(const std::vector<Vec2> &longitudeLatitude)
     return result;
 }
 
+namespace {
+
+// The reference's plane; files from before the projection was kept name only the origin.
+std::string planeDefinition(const GeoReference &reference)
+{
+    return reference.projection.empty() ? localPlaneDefinition(reference.originLongitude, reference.originLatitude)
+                                        : reference.projection;
+}
+
+} // namespace
+
+Loaded<std::vector<Vec2>> projectToPlane(const std::vector<Vec2> &longitudeLatitude, const GeoReference &reference)
+{
+    Loaded<std::vector<Vec2>> result;
+    for (std::size_t i = 0; i < longitudeLatitude.size(); ++i) {
+        const Vec2 &p = longitudeLatitude[i];
+        if (!onEarth(p.x(), p.y()))
+            result.problems.push_back(outOfRange(p.x(), p.y(), int(i)));
+    }
+    if (!result.problems.empty())
+        return result;
+    const std::string definition = planeDefinition(reference);
+    Session session;
+    const Transformation transformation = session.transformation(definition);
+    if (!transformation) {
+        result.problems.push_back(projectionFailed(session.reason()));
+        return result;
+    }
+    std::vector<Vec2> points;
+    result.problems = transform(session, transformation.get(), PJ_FWD, longitudeLatitude, points);
+    if (result.problems.empty())
+        result.value = std::move(points);
+    return result;
+}
+
 Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const GeoReference &reference)
 {
     Loaded<std::vector<Vec2>> result;
-    const std::string definition = reference.projection.empty()
-                                     ? localPlaneDefinition(reference.originLongitude, reference.originLatitude)
-                                     : reference.projection;
+    const std::string definition = planeDefinition(reference);
     Session session;
     const Transformation transformation = session.transformation(definition);
     if (!transformation) {

@@ -19,6 +19,11 @@ struct Projected {
 };
 Loaded<Projected> projectToLocal(const std::vector<Vec2> &longitudeLatitude);
 
+/// WGS 84 longitude/latitude (degrees) onto the local plane of `reference`, for rings that
+/// belong to a field already projected (its obstacles). Out-of-range points are refused
+/// (GeoJsonCoordinateOutOfRange with their index), as projectToLocal() refuses them.
+Loaded<std::vector<Vec2>> projectToPlane(const std::vector<Vec2> &longitudeLatitude, const GeoReference &reference);
+
 /// Back from the local plane to WGS 84 longitude/latitude (degrees), for exports.
 Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const GeoReference &reference);
 

@@ -215,6 +215,10 @@ private slots:
     void missingAndCorrupt_data();
     void missingAndCorrupt();
     void openFileMakesProject();
+    void holesBecomeObstacles_data();
+    void holesBecomeObstacles();
+    void badHolesRefused_data();
+    void badHolesRefused();
 
 private:
     QString path(const QString &name) const { return m_dir.filePath(name); }
@@ -541,6 +545,119 @@ void TestGisImport::openFileMakesProject()
     QCOMPARE(project.value->name, std::string("Pentagon"));
     QVERIFY(std::abs(project.value->field.area() - m_area) / m_area < kAreaTolerance);
     QVERIFY(project.value->field.geo.has_value());
+}
+
+// The pentagon scaled by `scale` about `centre` (longitude, latitude), clockwise: a hole.
+Ring scaledHole(const Vec2 &centre, double scale)
+{
+    Ring hole;
+    for (const Vec2 &p : pentagonLongitudeLatitude())
+        hole.insert(hole.begin(), centre + scale * (p - centre));
+    return hole;
+}
+
+void TestGisImport::holesBecomeObstacles_data()
+{
+    QTest::addColumn<QString>("driver");
+    QTest::addColumn<QString>("file");
+    QTest::newRow("GeoJSON") << "GeoJSON" << "holes.geojson";
+    QTest::newRow("GeoPackage") << "GPKG" << "holes.gpkg";
+    QTest::newRow("Shapefile") << "ESRI Shapefile" << "holes.shp";
+    QTest::newRow("KML") << "KML" << "holes.kml";
+}
+
+void TestGisImport::holesBecomeObstacles()
+{
+    // Two ponds, 0.2 and 0.1 of the pentagon's size (4 % and 1 % of its area), in file order.
+    QFETCH(QString, driver);
+    QFETCH(QString, file);
+    const Ring outer = pentagonLongitudeLatitude();
+    const Ring big = scaledHole({25.0020, 42.5025}, 0.2);
+    const Ring small = scaledHole({25.0035, 42.5010}, 0.1);
+    QVERIFY(writeWithGdal(driver.toUtf8().constData(), path(file), {{"fields", 4326, {{"Ponds", wkt({outer, big, small})}}}}));
+    const QString plainFile = QStringLiteral("plain-") + file;
+    QVERIFY(writeWithGdal(driver.toUtf8().constData(), path(plainFile), {{"fields", 4326, {{"Ponds", wkt({outer})}}}}));
+
+    // As before unless asked: refused with the reason.
+    const GisImport refused = importGisField(path(file).toStdString());
+    QVERIFY(!refused.ok());
+    QVERIFY(hasCode(refused.problems, ProblemCode::GisPolygonHoles));
+
+    GisChoice choice;
+    choice.holesAsObstacles = true;
+    const GisImport imported = importGisField(path(file).toStdString(), choice);
+    QVERIFY2(imported.ok(), qPrintable(lines(imported.problems)));
+    QVERIFY2(!hasErrors(imported.problems), qPrintable(lines(imported.problems)));
+    const Field &field = *imported.field;
+    QCOMPARE(field.obstacles.size(), std::size_t(2));
+    QCOMPARE(imported.feature->holes, 2);
+    // The boundary on the same plane as without the holes, corner for corner.
+    const GisImport plain = importGisField(path(plainFile).toStdString(), choice);
+    QVERIFY(plain.ok());
+    QVERIFY(plain.field->obstacles.empty());
+    QCOMPARE(field.boundary, plain.field->boundary);
+    QCOMPARE(field.geo, plain.field->geo);
+    // Each hole its corners as written, with their areas on that plane.
+    const double expected[] = {0.2 * 0.2, 0.1 * 0.1};
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Obstacle &obstacle = field.obstacles[i];
+        QCOMPARE(obstacle.ring.size(), std::size_t(5));
+        QCOMPARE(obstacle.margin, 0.0);
+        Field hole;
+        hole.boundary = obstacle.ring;
+        QVERIFY2(std::abs(hole.area() / m_area - expected[i]) < kAreaTolerance,
+                 qPrintable(QStringLiteral("hole %1: %2 of the field").arg(i).arg(hole.area() / m_area)));
+    }
+    // Back on the Earth, every corner one of the small pond's; a Shapefile may turn its rings round.
+    const auto back = projectToWgs84(field.obstacles[1].ring, *field.geo);
+    QVERIFY(back.ok());
+    for (const Vec2 &p : *back.value)
+        QVERIFY(std::any_of(small.begin(), small.end(), [&](const Vec2 &q) { return (p - q).norm() < 1e-7; }));
+    if (driver != QLatin1String("ESRI Shapefile"))
+        QVERIFY((back.value->front() - small.front()).norm() < 1e-7);
+    QVERIFY(std::abs(field.netArea() - field.area() * (1.0 - 0.04 - 0.01)) < kAreaTolerance * m_area);
+    QVERIFY(validate(field).empty());
+}
+
+void TestGisImport::badHolesRefused_data()
+{
+    QTest::addColumn<QString>("wkt");
+    QTest::addColumn<int>("code");
+    QTest::addColumn<int>("index");
+    const Ring outer = pentagonLongitudeLatitude();
+    Ring other = outer;
+    for (Vec2 &p : other)
+        p += Vec2(0.02, 0.0);
+    // A hole whose corners reach out past the boundary's east side.
+    const Ring outside = {{25.0030, 42.5010}, {25.0030, 42.5020}, {25.0070, 42.5020}};
+    QTest::newRow("hole past the boundary") << QString::fromStdString(wkt({outer, outside}))
+                                            << int(ProblemCode::ObstacleOutsideField) << 0;
+    // Two holes over each other.
+    QTest::newRow("holes overlap") << QString::fromStdString(
+        wkt({outer, scaledHole({25.0020, 42.5025}, 0.2), scaledHole({25.0021, 42.5025}, 0.2)}))
+                                   << int(ProblemCode::ObstaclesOverlap) << 0;
+    // Several parts are still refused: one plan per part is a later step of issue 11.
+    QTest::newRow("multipolygon") << QString::fromStdString(multiWkt({outer, other}))
+                                  << int(ProblemCode::GisMultiPolygon) << -1;
+}
+
+void TestGisImport::badHolesRefused()
+{
+    QFETCH(QString, wkt);
+    QFETCH(int, code);
+    QFETCH(int, index);
+    const QString file = path(QStringLiteral("bad-hole-%1.gpkg").arg(QTest::currentDataTag()).replace(' ', '-'));
+    QVERIFY(writeWithGdal("GPKG", file, {{"shapes", 4326, {{"odd", wkt.toStdString()}}}}));
+    GisChoice choice;
+    choice.holesAsObstacles = true;
+    const GisImport imported = importGisField(file.toStdString(), choice);
+    QVERIFY(!imported.ok());
+    const Problem *refused = find(imported.problems, ProblemCode(code));
+    QVERIFY2(refused, qPrintable(lines(imported.problems)));
+    QVERIFY(refused->isError());
+    QCOMPARE(refused->index, index);
+    QCOMPARE(refused->file, file.toStdString());
+    QVERIFY(!ProblemText::message(*refused).contains(QStringLiteral("Unknown")));
 }
 
 QTEST_GUILESS_MAIN(TestGisImport)
