@@ -24,6 +24,7 @@ namespace {
 // ISO 11783-10 codes used here (ISO11783_Common_V4-3.xsd).
 constexpr const char *kRoot = "ISO11783_TaskData";
 constexpr const char *kPolygonBoundary = "1";    // PLN A: PartfieldBoundary
+constexpr const char *kPolygonObstacle = "6";    // PLN A: Obstacle
 constexpr const char *kPolygonHeadland = "10";   // PLN A: Headland
 constexpr const char *kLineExterior = "1";       // LSG A: PolygonExterior
 constexpr const char *kLineInterior = "2";       // LSG A: PolygonInterior
@@ -247,7 +248,7 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
         return reference.error();
 
     // Every point goes back to WGS 84 in one call: the boundary, the headland's inner edge,
-    // then each pass's start and end.
+    // each pass's start and end, then the obstacles' corners.
     const ConvexPolygon innerLocal = headlandInnerEdge(plan);
     const std::vector<Vec2> &inner = innerLocal.vertices;
     std::vector<Vec2> local = plan.field.boundary;
@@ -256,6 +257,8 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
         local.push_back(pass.start);
         local.push_back(pass.end);
     }
+    for (const Obstacle &obstacle : plan.field.obstacles)
+        local.insert(local.end(), obstacle.ring.begin(), obstacle.ring.end());
     const Loaded<std::vector<Vec2>> wgs84 = projectToWgs84(local, reference.value());
     if (!wgs84.ok())
         return wgs84.problems;
@@ -290,7 +293,7 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
     pugi::xml_node partfield = root.append_child("PFD");
     set(partfield, "A", "PFD1");
     set(partfield, "C", designator(plan.field.name.empty() ? std::string("Field") : plan.field.name));
-    set(partfield, "D", whole(area));
+    set(partfield, "D", whole(plan.field.netArea())); // the land to work: the obstacles left out
     set(partfield, "E", "CTR1");
     set(partfield, "F", "FRM1");
 
@@ -309,6 +312,23 @@ Expected<std::string, Problems> isoxmlTaskData(const Plan &plan, const IsoxmlExp
         set(headland, "E", "PLN2");
         ring(headland, kLineExterior, boundary);
         ring(headland, kLineInterior, innerEdge);
+    }
+
+    // Each obstacle a PLN of type 6 with its exterior ring (the margin has no place in ISOXML).
+    auto obstacleCorners = innerEnd + std::ptrdiff_t(2 * plan.passes.size());
+    for (std::size_t i = 0; i < plan.field.obstacles.size(); ++i) {
+        const Obstacle &obstacle = plan.field.obstacles[i];
+        const std::vector<Vec2> corners(obstacleCorners, obstacleCorners + std::ptrdiff_t(obstacle.ring.size()));
+        obstacleCorners += std::ptrdiff_t(obstacle.ring.size());
+        Field shape;
+        shape.boundary = obstacle.ring;
+        pugi::xml_node pln = partfield.append_child("PLN");
+        set(pln, "A", kPolygonObstacle);
+        if (!obstacle.name.empty()) // the designator is optional: an unnamed obstacle reads back unnamed
+            set(pln, "B", designator(obstacle.name));
+        set(pln, "C", whole(shape.area()));
+        set(pln, "E", "PLN" + std::to_string(i + 3)); // PLN1 the boundary, PLN2 the headland
+        ring(pln, kLineExterior, corners);
     }
 
     // The schema wants at least one pattern in a group and one line in a pattern: a plan of
@@ -443,13 +463,32 @@ Loaded<Field> fieldFromIsoxml(std::string_view text, const std::string &fileName
         return finish(problems, std::nullopt);
     }
     std::vector<pugi::xml_node> exteriors;
+    // The obstacles' line strings and names: the boundary's holes, then the PLNs of type 6.
+    std::vector<std::pair<pugi::xml_node, std::string>> obstacleLines;
     for (pugi::xml_node outline : outlines) {
         for (pugi::xml_node lsg : outline.children("LSG")) {
             const std::string_view type = lsg.attribute("A").value();
             if (type == kLineExterior)
                 exteriors.push_back(lsg);
+            else if (type == kLineInterior && choice.obstacles)
+                obstacleLines.emplace_back(lsg, std::string()); // the PLN's designator names the boundary
             else if (type == kLineInterior)
                 problems.add(reader.at(ProblemCode::IsoxmlHoles, lsg));
+        }
+    }
+    if (choice.obstacles) {
+        for (pugi::xml_node pln : partfield.children("PLN")) {
+            if (std::string_view(pln.attribute("A").value()) != kPolygonObstacle)
+                continue;
+            pugi::xml_node exterior = pln;
+            for (pugi::xml_node lsg : pln.children("LSG")) {
+                if (std::string_view(lsg.attribute("A").value()) == kLineExterior) {
+                    exterior = lsg;
+                    break;
+                }
+            }
+            // Without an exterior line the PLN itself stands for a ring of no corners.
+            obstacleLines.emplace_back(exterior, pln.attribute("B").value());
         }
     }
     if (exteriors.size() > 1) {
@@ -465,33 +504,50 @@ Loaded<Field> fieldFromIsoxml(std::string_view text, const std::string &fileName
     if (problems.hasErrors())
         return finish(problems, std::nullopt);
 
+    if (obstacleLines.size() > kMaximumObstacles) {
+        Problem p = reader.at(ProblemCode::TooManyObstacles, partfield);
+        p.subject = "obstacles";
+        p.values = {double(obstacleLines.size()), double(kMaximumObstacles)};
+        problems.add(std::move(p));
+        return finish(problems, std::nullopt);
+    }
+
+    // A line string's points, longitude first, without the closing one, and their nodes.
+    auto readLine = [&](pugi::xml_node lsg, std::vector<Vec2> &longitudeLatitude, std::vector<pugi::xml_node> &nodes) {
+        std::size_t pointCount = 0;
+        for (pugi::xml_node pnt : lsg.children("PNT")) {
+            if (problems.full())
+                break;
+            if (++pointCount > kMaximumFieldVertices + 1) // +1: the closing point
+                continue;
+            const std::optional<double> latitude = reader.coordinate(pnt, "C", kMaximumLatitude);
+            const std::optional<double> longitude = reader.coordinate(pnt, "D", kMaximumLongitude);
+            if (latitude && longitude) {
+                longitudeLatitude.emplace_back(*longitude, *latitude);
+                nodes.push_back(pnt);
+            }
+        }
+        if (pointCount > kMaximumFieldVertices + 1) {
+            Problem p = reader.at(ProblemCode::TooManyVertices, lsg);
+            p.values = {double(pointCount), double(kMaximumFieldVertices)};
+            problems.add(std::move(p));
+        }
+        if (longitudeLatitude.size() >= 2 && longitudeLatitude.back() == longitudeLatitude.front()) {
+            longitudeLatitude.pop_back();
+            nodes.pop_back();
+        }
+    };
+
     const pugi::xml_node exterior = exteriors.front();
     std::vector<Vec2> longitudeLatitude;
     std::vector<pugi::xml_node> places;
-    std::size_t pointCount = 0;
-    for (pugi::xml_node pnt : exterior.children("PNT")) {
-        if (problems.full())
-            break;
-        if (++pointCount > kMaximumFieldVertices + 1) // +1: the closing point
-            continue;
-        const std::optional<double> latitude = reader.coordinate(pnt, "C", kMaximumLatitude);
-        const std::optional<double> longitude = reader.coordinate(pnt, "D", kMaximumLongitude);
-        if (latitude && longitude) {
-            longitudeLatitude.emplace_back(*longitude, *latitude);
-            places.push_back(pnt);
-        }
-    }
-    if (pointCount > kMaximumFieldVertices + 1) {
-        Problem p = reader.at(ProblemCode::TooManyVertices, exterior);
-        p.values = {double(pointCount), double(kMaximumFieldVertices)};
-        problems.add(std::move(p));
-    }
+    readLine(exterior, longitudeLatitude, places);
+    std::vector<std::vector<Vec2>> obstacleLongitudeLatitude(obstacleLines.size());
+    std::vector<std::vector<pugi::xml_node>> obstaclePlaces(obstacleLines.size());
+    for (std::size_t i = 0; i < obstacleLines.size() && !problems.full(); ++i)
+        readLine(obstacleLines[i].first, obstacleLongitudeLatitude[i], obstaclePlaces[i]);
     if (problems.hasErrors())
         return finish(problems, std::nullopt);
-    if (longitudeLatitude.size() >= 2 && longitudeLatitude.back() == longitudeLatitude.front()) {
-        longitudeLatitude.pop_back();
-        places.pop_back();
-    }
     if (longitudeLatitude.size() < 3) {
         Problem p = reader.at(ProblemCode::FieldTooFewVertices, exterior);
         p.values = {double(longitudeLatitude.size())};
@@ -500,8 +556,15 @@ Loaded<Field> fieldFromIsoxml(std::string_view text, const std::string &fileName
     }
 
     auto placeAtVertex = [&](Problem p) {
-        const pugi::xml_node node = p.index >= 0 && std::size_t(p.index) < places.size() ? places[std::size_t(p.index)]
-                                                                                          : exterior;
+        pugi::xml_node node = p.index >= 0 && std::size_t(p.index) < places.size() ? places[std::size_t(p.index)]
+                                                                                    : exterior;
+        if (p.subject == "obstacles" && p.index >= 0 && std::size_t(p.index) < obstacleLines.size()) {
+            // At the obstacle's corner where the problem names one, else at its line string.
+            const std::vector<pugi::xml_node> &corners = obstaclePlaces[std::size_t(p.index)];
+            const bool atCorner = p.code != ProblemCode::ObstaclesOverlap && p.otherIndex >= 0
+                               && std::size_t(p.otherIndex) < corners.size();
+            node = atCorner ? corners[std::size_t(p.otherIndex)] : obstacleLines[std::size_t(p.index)].first;
+        }
         Problem placed = reader.at(p.code, node);
         p.line = placed.line;
         p.column = placed.column;
@@ -517,6 +580,27 @@ Loaded<Field> fieldFromIsoxml(std::string_view text, const std::string &fileName
     field.name = name.empty() ? fileStem(fileName) : name;
     field.boundary = std::move(projected.value->points);
     field.geo = std::move(projected.value->reference);
+    for (std::size_t i = 0; i < obstacleLines.size(); ++i) {
+        Obstacle obstacle;
+        obstacle.name = obstacleLines[i].second;
+        if (!obstacleLongitudeLatitude[i].empty()) {
+            // On the boundary's plane; a point off the Earth is placed at its PNT.
+            Loaded<std::vector<Vec2>> ring = projectToPlane(obstacleLongitudeLatitude[i], *field.geo);
+            for (Problem p : ring.problems) {
+                const pugi::xml_node node = p.index >= 0 && std::size_t(p.index) < obstaclePlaces[i].size()
+                                              ? obstaclePlaces[i][std::size_t(p.index)]
+                                              : obstacleLines[i].first;
+                const Problem placed = reader.at(p.code, node);
+                p.line = placed.line;
+                p.column = placed.column;
+                problems.add(std::move(p));
+            }
+            if (!ring.ok())
+                return finish(problems, std::nullopt);
+            obstacle.ring = std::move(*ring.value);
+        }
+        field.obstacles.push_back(std::move(obstacle));
+    }
     for (Problem p : validate(field))
         problems.add(placeAtVertex(std::move(p)));
     return finish(problems, std::move(field));

@@ -62,13 +62,19 @@ Loaded<std::vector<IsoxmlPartfield>> isoxmlPartfields(std::string_view text, con
 struct IsoxmlChoice {
     std::optional<std::size_t> index;
     std::optional<std::string> name;
+    /// The boundary's holes (LSG type 2 in its PLN type 1) and the partfield's obstacles (PLN
+    /// type 6, their exterior LSG) become the field's obstacles, margin 0, named by the PLN's
+    /// designator (B); otherwise a hole is refused (IsoxmlHoles) and obstacles are not read.
+    /// Off until the window shows obstacles and the planner plans around them (issue 11).
+    bool obstacles {false};
 };
 
 /// A partfield's boundary (its PLN of type 1, exterior LSG type 1) projected to a local
 /// plane through PROJ, with its GeoReference; named by the partfield's designator. Refused
 /// with the reason: malformed XML (line and column), another root element, no partfield or
 /// none matching the choice, no PLN type 1, several of them or several exterior rings, holes
-/// (LSG type 2), fewer than 3 points, bad PNT coordinates, and whatever validate() finds.
+/// (LSG type 2) unless choice.obstacles, fewer than 3 points, bad PNT coordinates, and
+/// whatever validate() finds (an obstacle's problems placed at its PNT or LSG).
 /// Several partfields without a choice: the first, with a warning saying how many there are.
 Loaded<Field> fieldFromIsoxml(std::string_view text, const std::string &fileName, const IsoxmlChoice &choice = {});
 

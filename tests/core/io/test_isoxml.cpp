@@ -185,6 +185,9 @@ private slots:
     void refused();
     void badFiles_data();
     void badFiles();
+    void obstaclesRead();
+    void badObstaclePlaced();
+    void exportWritesObstacles();
 };
 
 void TestIsoxml::initTestCase()
@@ -550,6 +553,134 @@ void TestIsoxml::badFiles()
     QVERIFY(!message.isEmpty());
     QVERIFY(message != ProblemText::tr("Unknown problem."));
     QVERIFY(ProblemText::line(p).contains(QStringLiteral("%1:%2:").arg(QString::fromStdString(path)).arg(line)));
+}
+
+void TestIsoxml::obstaclesRead()
+{
+    const std::string path = fixture("obstacles.xml");
+    const Xmllint check = validateAgainstSchema(QString::fromStdString(path));
+    QVERIFY2(check.exitCode == 0, qPrintable(check.output));
+    QFile in(QString::fromStdString(path));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const std::string text = in.readAll().toStdString();
+
+    // Not asked for: the hole refused as before, at its line string.
+    const Loaded<Field> plain = fieldFromIsoxml(text, path);
+    QVERIFY(!plain.ok());
+    QCOMPARE(plain.problems.size(), std::size_t(1));
+    QCOMPARE(plain.problems.front().code, ProblemCode::IsoxmlHoles);
+    QCOMPARE(plain.problems.front().line, 13);
+
+    IsoxmlChoice choice;
+    choice.obstacles = true;
+    const Loaded<Field> loaded = fieldFromIsoxml(text, path, choice);
+    QVERIFY2(loaded.ok(), loaded.problems.empty() ? "" : qPrintable(ProblemText::line(loaded.problems.front())));
+    QVERIFY(loaded.problems.empty());
+    const Field &field = *loaded.value;
+    QCOMPARE(field.boundary.size(), std::size_t(4));
+    QCOMPARE(field.obstacles.size(), std::size_t(3));
+    QCOMPARE(field.obstacles[0].name, std::string());
+    QCOMPARE(field.obstacles[1].name, std::string("Pylon 12"));
+    QCOMPARE(field.obstacles[2].name, std::string("Old oak"));
+    const std::size_t corners[] = {3, 4, 3}; // closing points dropped
+    const std::vector<std::vector<Vec2>> written = {
+        {{24.7508, 42.1504}, {24.7512, 42.1504}, {24.7510, 42.1506}},
+        {{24.75020, 42.15020}, {24.75023, 42.15020}, {24.75023, 42.15023}, {24.75020, 42.15023}},
+        {{24.7515, 42.1507}, {24.7516, 42.1507}, {24.7515, 42.1508}}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Obstacle &obstacle = field.obstacles[i];
+        QCOMPARE(obstacle.ring.size(), corners[i]);
+        QCOMPARE(obstacle.margin, 0.0);
+        // On the boundary's plane: back on the Earth where the file put them, within 1 mm.
+        const Loaded<std::vector<Vec2>> back = projectToWgs84(obstacle.ring, *field.geo);
+        QVERIFY(back.ok());
+        for (std::size_t k = 0; k < corners[i]; ++k)
+            QVERIFY(metresBetween((*back.value)[k], written[i][k]) < 1e-3);
+    }
+    // The pylon is about 2.5 m x 3.3 m (0.00003 deg each way at 42.15 deg N).
+    Field pylon;
+    pylon.boundary = field.obstacles[1].ring;
+    const double expected = metresBetween(written[1][0], written[1][1]) * metresBetween(written[1][1], written[1][2]);
+    QVERIFY2(std::abs(pylon.area() - expected) < 1e-3 * expected, qPrintable(QString::number(pylon.area())));
+    QVERIFY(validate(field).empty());
+}
+
+void TestIsoxml::badObstaclePlaced()
+{
+    // An obstacle of type 6 reaching past the boundary's east side (24.752): refused at that point.
+    const std::string text =
+        "<?xml version=\"1.0\"?>\n<ISO11783_TaskData VersionMajor=\"4\" VersionMinor=\"3\" "
+        "ManagementSoftwareManufacturer=\"x\" ManagementSoftwareVersion=\"1\" DataTransferOrigin=\"1\">\n"
+        "<PFD A=\"PFD1\" C=\"f\" D=\"1\">\n<PLN A=\"1\">\n<LSG A=\"1\"><PNT A=\"2\" C=\"42.150\" D=\"24.750\"/>"
+        "<PNT A=\"2\" C=\"42.150\" D=\"24.752\"/><PNT A=\"2\" C=\"42.151\" D=\"24.752\"/></LSG>\n</PLN>\n"
+        "<PLN A=\"6\" B=\"Shed\">\n<LSG A=\"1\">\n<PNT A=\"2\" C=\"42.1502\" D=\"24.7515\"/>\n"
+        "<PNT A=\"2\" C=\"42.1502\" D=\"24.7530\"/>\n<PNT A=\"2\" C=\"42.1503\" D=\"24.7515\"/>\n</LSG>\n</PLN>\n"
+        "<PLN A=\"6\"/>\n</PFD>\n</ISO11783_TaskData>\n";
+    IsoxmlChoice choice;
+    choice.obstacles = true;
+    const Loaded<Field> loaded = fieldFromIsoxml(text, "task.xml", choice);
+    QVERIFY(!loaded.ok());
+    QCOMPARE(loaded.problems.size(), std::size_t(2));
+    const Problem &outside = loaded.problems[0];
+    QCOMPARE(outside.code, ProblemCode::ObstacleOutsideField);
+    QCOMPARE(outside.index, 0);
+    QCOMPARE(outside.otherIndex, 1);
+    QCOMPARE(outside.file, std::string("task.xml"));
+    QCOMPARE(outside.line, 10); // the PNT at 24.7530
+    // A PLN of type 6 without a line string: an obstacle of no corners, at the PLN.
+    const Problem &empty = loaded.problems[1];
+    QCOMPARE(empty.code, ProblemCode::ObstacleTooFewVertices);
+    QCOMPARE(empty.index, 1);
+    QCOMPARE(empty.line, 14);
+    for (const Problem &p : loaded.problems)
+        QVERIFY(ProblemText::message(p) != ProblemText::tr("Unknown problem."));
+}
+
+void TestIsoxml::exportWritesObstacles()
+{
+    // The planner refuses obstacles for now, so the plan of the hexagon gets them by hand.
+    Plan plan = planOf(shiehHexagonField(), shiehPreset());
+    QVERIFY(!plan.passes.empty());
+    plan.field.obstacles.push_back(Obstacle {"Pond", {{90.0, 60.0}, {110.0, 60.0}, {110.0, 80.0}, {90.0, 80.0}}, 2.0});
+    plan.field.obstacles.push_back(Obstacle {"", {{50.0, 40.0}, {50.4, 40.0}, {50.4, 40.4}}, 0.0});
+    QVERIFY(validate(plan.field).empty());
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    IsoxmlExportOptions options;
+    options.referencePoint = kYambol;
+    const Problems written = writeIsoxml(dir.path().toStdString(), plan, options);
+    QVERIFY2(written.empty(), written.empty() ? "" : qPrintable(ProblemText::line(written.front())));
+    const QString file = dir.filePath(QStringLiteral("TASKDATA.XML"));
+    const Xmllint check = validateAgainstSchema(file);
+    QVERIFY2(check.exitCode == 0, qPrintable(check.output));
+
+    QFile in(file);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const std::string text = in.readAll().toStdString();
+    QVERIFY(text.find("<PLN A=\"6\" B=\"Pond\" C=\"400\"") != std::string::npos);
+    // The partfield's area is the land to work: the hexagon less the pond and the pylon.
+    QVERIFY(text.find(QStringLiteral("D=\"%1\"").arg(std::round(plan.field.netArea())).toStdString()) != std::string::npos);
+
+    IsoxmlChoice choice;
+    choice.obstacles = true;
+    const Loaded<Field> back = fieldFromIsoxml(text, file.toStdString(), choice);
+    QVERIFY2(back.ok(), back.problems.empty() ? "" : qPrintable(ProblemText::line(back.problems.front())));
+    QCOMPARE(back.value->obstacles.size(), std::size_t(2));
+    const GeoReference original {kYambol.x(), kYambol.y(), localPlaneDefinition(kYambol.x(), kYambol.y())};
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Obstacle &was = plan.field.obstacles[i];
+        const Obstacle &is = back.value->obstacles[i];
+        QCOMPARE(is.name, was.name);
+        Field a, b;
+        a.boundary = was.ring;
+        b.boundary = is.ring;
+        QVERIFY(largestCornerDistance(onEarth(a, original), onEarth(b, *back.value->geo)) < kRoundTripTolerance);
+    }
+    // Without asking, the obstacles of type 6 are not read and the boundary comes in alone.
+    const Loaded<Field> plain = fieldFromIsoxml(text, file.toStdString());
+    QVERIFY(plain.ok());
+    QVERIFY(plain.value->obstacles.empty());
 }
 
 QTEST_GUILESS_MAIN(TestIsoxml)
