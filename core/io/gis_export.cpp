@@ -149,6 +149,7 @@ struct Feature {
     Layer layer {Layer::Path};
     std::vector<Vec2> points; ///< [m] local, then where the file puts them: a polygon's ring
                               ///< (not closed) or a line
+    std::vector<std::vector<Vec2>> holes; ///< a polygon's interior rings (not closed), as points
     std::vector<Property> properties;
     const char *style {""};   ///< KML style id
 
@@ -268,7 +269,10 @@ std::vector<Feature> planFeatures(const Plan &plan)
 
     Feature boundary(Layer::Boundary, plan.field.boundary, "style_boundary",
                      plan.field.name.empty() ? std::string("boundary") : plan.field.name);
-    boundary.set("area_m2", plan.field.area());
+    // The obstacles are the field polygon's holes; its area is theirs less (as a GIS measures it).
+    for (const Obstacle &obstacle : plan.field.obstacles)
+        boundary.holes.push_back(obstacle.ring);
+    boundary.set("area_m2", plan.field.netArea());
     features.push_back(std::move(boundary));
 
     if (const ConvexPolygon inner = headlandInnerEdge(plan); !inner.empty()) {
@@ -365,15 +369,22 @@ Problem fileProblem(ProblemCode code, const std::string &path, std::string detai
 Problems toWgs84(std::vector<Feature> &features, const GeoReference &reference)
 {
     std::vector<Vec2> all;
-    for (const Feature &feature : features)
+    for (const Feature &feature : features) {
         all.insert(all.end(), feature.points.begin(), feature.points.end());
+        for (const std::vector<Vec2> &hole : feature.holes)
+            all.insert(all.end(), hole.begin(), hole.end());
+    }
     Loaded<std::vector<Vec2>> projected = projectToWgs84(all, reference);
     if (!projected.ok())
         return projected.problems;
     auto next = projected.value->begin();
-    for (Feature &feature : features)
+    for (Feature &feature : features) {
         for (Vec2 &point : feature.points)
             point = *next++;
+        for (std::vector<Vec2> &hole : feature.holes)
+            for (Vec2 &point : hole)
+                point = *next++;
+    }
     return {};
 }
 
@@ -463,12 +474,17 @@ std::vector<LayerSpec> layerPerKind(const std::vector<Feature> &features, const 
 std::unique_ptr<OGRGeometry> geometryOf(const Feature &feature)
 {
     if (isPolygonLayer(feature.layer)) {
-        auto ring = std::make_unique<OGRLinearRing>();
-        for (const Vec2 &p : feature.points)
-            ring->addPoint(p.x(), p.y());
-        ring->closeRings();
         auto polygon = std::make_unique<OGRPolygon>();
-        polygon->addRingDirectly(ring.release());
+        auto addRing = [&](const std::vector<Vec2> &points) {
+            auto ring = std::make_unique<OGRLinearRing>();
+            for (const Vec2 &p : points)
+                ring->addPoint(p.x(), p.y());
+            ring->closeRings();
+            polygon->addRingDirectly(ring.release());
+        };
+        addRing(feature.points);
+        for (const std::vector<Vec2> &hole : feature.holes)
+            addRing(hole);
         return polygon;
     }
     auto line = std::make_unique<OGRLineString>();

@@ -75,6 +75,7 @@ struct ReadFeature {
     std::map<std::string, double> number;
     bool polygon {false};
     std::vector<Vec2> points; ///< the exterior ring without its closing point, or the line
+    std::vector<std::vector<Vec2>> holes; ///< a polygon's interior rings without their closing points
 };
 
 struct ReadBack {
@@ -125,6 +126,16 @@ ReadBack readBack(const std::vector<std::string> &paths)
                         read.points.emplace_back(line->getX(k), line->getY(k));
                 if (read.polygon && read.points.size() > 1 && read.points.front() == read.points.back())
                     read.points.pop_back();
+                if (read.polygon) {
+                    const OGRPolygon *polygon = geometry->toPolygon();
+                    for (int h = 0; h < polygon->getNumInteriorRings(); ++h) {
+                        const OGRLinearRing *ring = polygon->getInteriorRing(h);
+                        std::vector<Vec2> hole;
+                        for (int k = 0; k + 1 < ring->getNumPoints(); ++k) // the last closes the ring
+                            hole.emplace_back(ring->getX(k), ring->getY(k));
+                        read.holes.push_back(std::move(hole));
+                    }
+                }
                 result.features.push_back(std::move(read));
             }
         }
@@ -213,6 +224,8 @@ private slots:
     void unwritable_data();
     void unwritable();
     void failedWriteKeepsExistingFile();
+    void obstaclesAreHoles_data();
+    void obstaclesAreHoles();
 
 private:
     QTemporaryDir m_dir;
@@ -533,6 +546,63 @@ void TestGisExport::failedWriteKeepsExistingFile()
         // No temporary file is left beside it.
         QCOMPARE(QDir(m_dir.path()).entryList(QStringList {QStringLiteral(".kept*")}, QDir::Hidden | QDir::Files).size(), 0);
     }
+}
+
+void TestGisExport::obstaclesAreHoles_data()
+{
+    QTest::addColumn<GisFormat>("format");
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<bool>("onEarth");
+    QTest::newRow("geojson") << GisFormat::GeoJson << QStringLiteral("holes.geojson") << true;
+    QTest::newRow("geopackage") << GisFormat::GeoPackage << QStringLiteral("holes.gpkg") << true;
+    QTest::newRow("shapefile") << GisFormat::Shapefile << QStringLiteral("holes-shapes") << true;
+    QTest::newRow("kml") << GisFormat::Kml << QStringLiteral("holes.kml") << true;
+    QTest::newRow("geojson in local metres") << GisFormat::GeoJson << QStringLiteral("holes-local.geojson") << false;
+}
+
+void TestGisExport::obstaclesAreHoles()
+{
+    // The planner refuses obstacles for now (issue 11), so the plan's field gets them by hand.
+    QFETCH(GisFormat, format);
+    QFETCH(QString, file);
+    QFETCH(bool, onEarth);
+    const Field field = onEarth ? fieldOnEarth() : shiehHexagonField();
+    Plan plan = planOf(field, Method::Continuous);
+    const Vec2 centre = onEarth ? Vec2(0.0, 0.0) : Vec2(100.0, 70.0); // [m] inside either field
+    plan.field.obstacles.push_back(Obstacle {"pond", {centre + Vec2(-20, -15), centre + Vec2(20, -15), centre + Vec2(20, 15),
+                                                       centre + Vec2(-20, 15)}, 2.0});
+    plan.field.obstacles.push_back(Obstacle {"", {centre + Vec2(30, 20), centre + Vec2(31, 20), centre + Vec2(30, 21)}, 0.0});
+    QVERIFY(validate(plan.field).empty());
+    const std::string path = utf8(m_dir.filePath(file));
+    const Problems problems = writeGisExport(format, path, plan);
+    QVERIFY2(problems.empty(), problems.empty() ? "" : problems.front().detail.c_str());
+
+    const ReadBack read = readBack(writtenFiles(format, path));
+    QVERIFY(read.opened);
+    const auto boundaries = ofKind(read, "boundary");
+    QCOMPARE(boundaries.size(), std::size_t(1));
+    const ReadFeature &boundary = *boundaries.front();
+    QCOMPARE(boundary.holes.size(), std::size_t(2));
+    for (std::size_t i = 0; i < 2; ++i) {
+        // Back on the field's own plane, each hole within 1 cm of the obstacle (a format may turn it round).
+        std::vector<Vec2> hole = boundary.holes[i];
+        if (onEarth) {
+            const Loaded<std::vector<Vec2>> local = projectToPlane(hole, *field.geo);
+            QVERIFY(local.ok());
+            hole = *local.value;
+        }
+        double worst = 0.0;
+        QVERIFY2(sameRing(plan.field.obstacles[i].ring, hole, kBoundaryTolerance, &worst), QByteArray::number(worst));
+    }
+    // The polygon's area is the land inside it: the field less its holes.
+    if (format != GisFormat::Kml) { // KML's ExtendedData is text
+        QVERIFY(boundary.number.count("area_m2"));
+        QVERIFY(std::abs(boundary.number.at("area_m2") - plan.field.netArea()) < kNumberTolerance * plan.field.area());
+        QVERIFY(plan.field.netArea() < plan.field.area() - 1200.0);
+    }
+    // No other layer has holes.
+    for (const ReadFeature &feature : read.features)
+        QVERIFY(&feature == &boundary || feature.holes.empty());
 }
 
 QTEST_GUILESS_MAIN(TestGisExport)
