@@ -39,6 +39,7 @@ const char *reasonKey(TurnReason reason)
     case TurnReason::Fastest: return "fastest";
     case TurnReason::FallbackFits: return "fallback_fits";
     case TurnReason::ShallowCorner: return "shallow_corner";
+    case TurnReason::ImplementReach: return "implement_reach";
     }
     return "rule_u";
 }

@@ -2,6 +2,8 @@
 #include "planning/corner_choice.h"
 
 #include "geometry/dubins.h"
+#include "planning/transitions.h"
+#include "turns/overshoot_corner.h"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +16,14 @@ namespace furrow::planning {
 namespace {
 
 constexpr double kShallowCorner = 3.0 * kPi / 180.0; // [rad] below it a corner is filleted
+// Kinematic lengths a trailed implement runs on the next edge, lowered, before the swath's
+// corner: it swings in behind the tractor meanwhile (after 1.5 l_a a 60 degree hitch angle
+// is down to about 13 degrees, trailed-kinematics.md).
+constexpr double kSettleLengths = 1.5;
+// Shares of the wanted overshoot tried where the whole of it does not fit, largest first.
+constexpr std::array kReachShares {1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1, 0.0};
+// The path's reference point keeps this far from the boundary on an overshoot. [m]
+constexpr double kReachClearance = 0.05;
 
 std::optional<TurnType> restrictedCornerType(ContinuousTurns restriction)
 {
@@ -31,6 +41,32 @@ std::optional<TurnType> restrictedCornerType(ContinuousTurns restriction)
 namespace {
 
 CornerChoice chooseCornerWithin(Context &ctx, const Corner &corner);
+
+// A trailed unit's corner that carries the implement out to the swath's outer corner: the
+// largest overshoot past the corner and run-in before it (as shares of what the implement
+// needs, within the field) for which a forward loop fits. None when Shieh's alpha turn
+// already reaches, or nothing fits.
+std::optional<Turn> reachingCorner(Context &ctx, const Corner &corner, bool alphaFits)
+{
+    const double phi = corner.exteriorAngle;
+    const CornerReach need = cornerReach(ctx.machine, phi, kSettleLengths);
+    const double t = ctx.R * std::tan(0.5 * phi);
+    if (alphaFits && t >= need.beyond && t >= need.before)
+        return std::nullopt;
+    const Vec2 uIn = unitVector(corner.headingIn);
+    const Vec2 uOut = unitVector(corner.headingIn + phi);
+    const double beyondRoom = std::max(0.0, roomAlong(ctx.field, corner.vertex, uIn) - kReachClearance);
+    const double beforeRoom = std::max(0.0, roomAlong(ctx.field, corner.vertex, -uOut) - kReachClearance);
+    const double beyond = std::min(need.beyond, beyondRoom);
+    const double before = std::min(need.before, beforeRoom);
+    const auto fits = [&](const std::vector<PathPiece> &pieces) { return fitsInside(ctx, pieces, 0.0); };
+    for (double shareBeyond : kReachShares)
+        for (double shareBefore : kReachShares)
+            if (auto turn = overshootCornerTurn(ctx.machine, corner.vertex, corner.headingIn, phi,
+                                                shareBeyond * beyond, shareBefore * before, fits))
+                return turn;
+    return std::nullopt;
+}
 
 } // namespace
 
@@ -92,6 +128,16 @@ CornerChoice chooseCornerWithin(Context &ctx, const Corner &corner)
     std::optional<TurnType> wanted;
     TurnReason reason = TurnReason::RoomForAlpha;
     const auto restricted = restrictedCornerType(ctx.settings.continuousTurns);
+    // Shieh's overshoot R tan(phi/2) leaves a trailed implement, l_a behind, short of the
+    // swath's corner; at the outermost loop it has no forward turn but the L fillet.
+    if (ctx.trailed && !restricted && phi >= kShallowCorner) {
+        const Option *alpha = find(TurnType::Alpha);
+        if (auto turn = reachingCorner(ctx, corner, alpha && alpha->fits)) {
+            choice.cut = std::move(*turn);
+            choice.reason = TurnReason::ImplementReach;
+            return choice;
+        }
+    }
     if (restricted) {
         wanted = restricted;
         reason = TurnReason::Restricted;

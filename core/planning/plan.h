@@ -26,6 +26,8 @@ enum class TurnReason {
     Fastest,            ///< policy fastest: the least time among the turns that fit
     FallbackFits,       ///< the rule's turn does not fit in the field here; the quickest that does
     ShallowCorner,      ///< a corner under 3 degrees: a plain fillet; its sliver is reported unworked
+    ImplementReach,     ///< a trailed unit's corner whose overshoot carries the implement, l_a
+                        ///< behind, to the swath's corner (turns/overshoot_corner.h; issue 9)
 };
 
 /// One candidate weighed at a turn, kept so the plan can say why.

@@ -55,9 +55,11 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
         if (turn.loop < 0)
             continue;
         // The tip of a sharp field corner lies (w/2) / cos(phi/2) beyond the loop's corner;
-        // an L turn or a corner cut leaves the edges as far back as the turn is long.
+        // an L turn or a corner cut leaves the edges as far back as the turn is long, and a
+        // keyhole (a trailed unit's outermost corner) runs as far on and back.
+        const bool reachesFar = turn.type == TurnType::L || turn.type == TurnType::Keyhole;
         const double reach = r + w + 0.5 * w / std::max(std::cos(0.5 * turn.angle), 1e-3)
-            + (turn.type == TurnType::L ? turn.length : 0.0);
+            + (reachesFar ? turn.length : 0.0);
         const double distance = (turn.at - centre).norm();
         if (distance < reach && distance < best) {
             best = distance;
@@ -68,7 +70,8 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
         return UnworkedArea::Reason::Unexplained;
     switch (nearest->type) {
     case TurnType::L: return UnworkedArea::Reason::LTurnCorner;
-    case TurnType::OuterCorner: return UnworkedArea::Reason::CornerTip;
+    case TurnType::OuterCorner:
+    case TurnType::Keyhole: return UnworkedArea::Reason::CornerTip;
     default: return UnworkedArea::Reason::CornerSliver;
     }
 }

@@ -15,7 +15,7 @@ namespace furrow {
 
 namespace {
 
-constexpr std::array<std::pair<TurnType, const char *>, 11> kTurnTypes {{
+constexpr std::array<std::pair<TurnType, const char *>, 12> kTurnTypes {{
     {TurnType::U, "u"},
     {TurnType::Reverse, "reverse"},
     {TurnType::Figure8, "figure8"},
@@ -27,6 +27,7 @@ constexpr std::array<std::pair<TurnType, const char *>, 11> kTurnTypes {{
     {TurnType::OblongPear, "oblong_pear"},
     {TurnType::ShortenedPear, "shortened_pear"},
     {TurnType::Eight, "eight"},
+    {TurnType::Keyhole, "keyhole"},
 }};
 
 constexpr std::array<std::pair<TurnSide, const char *>, 3> kTurnSides {{

@@ -29,6 +29,9 @@ enum class TurnType {
     OblongPear,   ///< "oblong_pear"
     ShortenedPear,///< "shortened_pear"
     Eight,        ///< "eight"
+    // Built by the planner for a trailed unit's loop corner, not from the catalogue (issue 9)
+    Keyhole,      ///< "keyhole": forward past the corner, a loop inwards with the implement
+                  ///< lifted, back onto the next edge before the corner (turns/overshoot_corner.h)
 };
 
 /// Which way a turn goes: where the next pass (or the next edge) lies.

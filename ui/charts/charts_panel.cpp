@@ -91,6 +91,7 @@ QColor turnColour(ChartTurn turn)
     case TurnType::Delta: return QColor(0xad, 0x14, 0x57);
     case TurnType::Alpha: return QColor(0x28, 0x35, 0x93);
     case TurnType::OuterCorner: return QColor(0x61, 0x61, 0x61);
+    case TurnType::Keyhole: return QColor(0x00, 0x69, 0x5c);
     }
     return Qt::darkGray;
 }

@@ -53,6 +53,7 @@ QString turnLabel(const std::string &key)
         {"oblong_pear", QT_TRANSLATE_NOOP("ProblemText", "oblong pear-shaped turn")},
         {"shortened_pear", QT_TRANSLATE_NOOP("ProblemText", "shortened pear-shaped turn")},
         {"eight", QT_TRANSLATE_NOOP("ProblemText", "eight-shaped turn")},
+        {"keyhole", QT_TRANSLATE_NOOP("ProblemText", "keyhole turn")},
     };
     for (const Label &label : labels)
         if (key == label.key)

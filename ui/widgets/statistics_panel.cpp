@@ -249,6 +249,10 @@ QString StatisticsPanel::turnReasonText(TurnReason reason)
         return tr("The rule's turn leaves the field here; this is the quickest turn that stays inside.");
     case TurnReason::ShallowCorner:
         return tr("A corner under 3°: a plain curve; the sliver it leaves is reported as unworked.");
+    case TurnReason::ImplementReach:
+        return tr("A trailed implement runs its kinematic length behind the tractor: the turn drives on past "
+                  "the corner and back onto the next edge before it, far enough for the implement to work the "
+                  "corner, as far as the field allows.");
     }
     return QString();
 }

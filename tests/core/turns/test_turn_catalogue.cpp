@@ -112,7 +112,7 @@ void TestTurnCatalogue::names()
         {TurnType::Omega, "omega"}, {TurnType::L, "l"}, {TurnType::Delta, "delta"},
         {TurnType::Alpha, "alpha"}, {TurnType::OuterCorner, "outer_corner"},
         {TurnType::OblongPear, "oblong_pear"}, {TurnType::ShortenedPear, "shortened_pear"},
-        {TurnType::Eight, "eight"}};
+        {TurnType::Eight, "eight"}, {TurnType::Keyhole, "keyhole"}};
     std::string allowed;
     for (const auto &[type, text] : expected) {
         QCOMPARE(std::string(name(type)), text);
