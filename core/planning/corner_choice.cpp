@@ -22,6 +22,8 @@ constexpr double kShallowCorner = 3.0 * kPi / 180.0; // [rad] below it a corner 
 constexpr double kSettleLengths = 1.5;
 // Shares of the wanted overshoot tried where the whole of it does not fit, largest first.
 constexpr std::array kReachShares {1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1, 0.0};
+// Cuts tried, in turning radii, where the machine cannot stand at the corner.
+constexpr std::array kCutShares {0.25, 0.5, 1.0, 1.5, 2.0, 3.0};
 // The path's reference point keeps this far from the boundary on an overshoot. [m]
 constexpr double kReachClearance = 0.05;
 
@@ -65,6 +67,15 @@ std::optional<Turn> reachingCorner(Context &ctx, const Corner &corner, bool alph
             if (auto turn = overshootCornerTurn(ctx.machine, corner.vertex, corner.headingIn, phi,
                                                 shareBeyond * beyond, shareBefore * before, fits))
                 return turn;
+    // Where the machine cannot stand at the corner (the tractor's front past a hard boundary):
+    // the loop leaves the edge before it and joins the next after it, cuts within the edges'
+    // room, the shortest first.
+    for (double share : kCutShares) {
+        const double in = std::min(share * ctx.R, std::max(0.0, corner.roomIn));
+        const double out = std::min(share * ctx.R, std::max(0.0, corner.roomOut));
+        if (auto turn = overshootCornerTurn(ctx.machine, corner.vertex, corner.headingIn, phi, -in, -out, fits))
+            return turn;
+    }
     return std::nullopt;
 }
 

@@ -13,6 +13,8 @@ namespace {
 constexpr PieceKind kKind = PieceKind::Turn;
 // Shorter working straights than this are left out (the builders' length tolerance). [m]
 constexpr double kShortest = 1e-6;
+// Longer cuts than this are typing errors of the caller. [m]
+constexpr double kLargeCut = 1e4;
 
 } // namespace
 
@@ -42,13 +44,16 @@ std::optional<Turn> overshootCornerTurn(const Machine &machine, const Vec2 &vert
         out = PathBuilder(vertex - before * uOut, headingOut)
                   .straight(before, Gear::Forward, kKind, SpeedClass::Working)
                   .take();
+    // Negative: the loop leaves the edge that far before the corner and joins the next one
+    // that far after it, as an L turn's cuts (the corner's tip is then left).
+    const double from = std::max(beyond, -kLargeCut), to = std::max(before, -kLargeCut);
     auto whole = [&](const std::vector<PathPiece> &loop) {
         std::vector<PathPiece> pieces = in;
         pieces.insert(pieces.end(), loop.begin(), loop.end());
         pieces.insert(pieces.end(), out.begin(), out.end());
         return pieces;
     };
-    const auto loop = shortestDubins(vertex + beyond * uIn, headingIn, vertex - before * uOut, headingOut,
+    const auto loop = shortestDubins(vertex + from * uIn, headingIn, vertex - to * uOut, headingOut,
                                      machine.turningRadius, kKind, SpeedClass::Curve, SpeedClass::Straight,
                                      [&](const std::vector<PathPiece> &pieces) { return !accept || accept(whole(pieces)); });
     if (!loop)
@@ -59,8 +64,8 @@ std::optional<Turn> overshootCornerTurn(const Machine &machine, const Vec2 &vert
         sweep += piece.sweep();
     const TurnType type = sweep < 0.0 ? TurnType::Alpha : TurnType::Keyhole;
     Turn turn = turnFromPieces(type, TurnSide::Left, whole(*loop), 0.0, machine);
-    turn.entryCut = 0.0;
-    turn.exitCut = 0.0;
+    turn.entryCut = std::max(0.0, -from);
+    turn.exitCut = std::max(0.0, -to);
     return turn;
 }
 

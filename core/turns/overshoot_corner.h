@@ -25,7 +25,9 @@ CornerReach cornerReach(const Machine &machine, double exteriorAngle, double set
 /// corner with the implement lowered, the shortest forward Dubins path with it lifted to the
 /// point `before` metres back along the next edge, and that distance, lowered, up to the
 /// corner. Outwards the Dubins path is an alpha turn with a longer overshoot (TurnType::Alpha);
-/// inwards, over land still to be worked, a keyhole loop (TurnType::Keyhole). `accept` sees the
+/// inwards, over land still to be worked, a keyhole loop (TurnType::Keyhole). A negative
+/// `beyond` or `before` leaves the edge before the corner or joins the next one after it
+/// (entryCut, exitCut), where the machine cannot stand at the corner. `accept` sees the
 /// whole turn; none when no Dubins word passes it.
 std::optional<Turn> overshootCornerTurn(const Machine &machine, const Vec2 &vertex, double headingIn,
                                         double exteriorAngle, double beyond, double before,

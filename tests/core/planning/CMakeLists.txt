@@ -19,6 +19,7 @@ furrow_add_test(test_objective SOURCES test_objective.cpp random_fields.h)
 furrow_add_test(test_envelope_planning SOURCES test_envelope_planning.cpp random_fields.h)
 furrow_add_test(test_hard_boundary SOURCES test_hard_boundary.cpp random_fields.h LIBRARIES furrow_text)
 furrow_add_test(test_planner_obstacles SOURCES test_planner_obstacles.cpp LIBRARIES furrow_text)
+furrow_add_test(test_coverage_goal SOURCES test_coverage_goal.cpp random_fields.h)
 # The slowest tests first (COST: about their seconds in the plain suite), so that the short ones fill
 # the other core while they run rather than leaving one long test alone at the end.
 set_tests_properties(test_random_inputs test_random_inputs_2of2 PROPERTIES COST 110)
