@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -177,9 +178,9 @@ double Field::extent() const
 
 namespace {
 
-// The boundary's problems; `distinct` gets its distinct corners when it is simple and has an
-// area (convex or not), else stays empty.
-Problems validateBoundary(const Field &field, std::vector<Vec2> &distinct)
+// The boundary's problems; `distinct`, if given, gets its distinct corners when it is simple
+// and has an area (convex or not), else stays empty.
+Problems validateBoundary(const Field &field, std::vector<Vec2> *distinct)
 {
     Problems problems;
     const std::vector<Vec2> &input = field.boundary;
@@ -250,7 +251,8 @@ Problems validateBoundary(const Field &field, std::vector<Vec2> &distinct)
         return problems;
     }
 
-    distinct = points;
+    if (distinct)
+        *distinct = points;
     const int sense = signedAreaOf(points) > 0.0 ? 1 : -1;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 e0 = points[i] - points[(i + n - 1) % n];
@@ -271,9 +273,8 @@ Problem obstacleProblem(ProblemCode code, std::size_t obstacle, int otherIndex =
     return p;
 }
 
-using BoostRing = bg::model::ring<BoostPoint>;
 using BoostPolygon = bg::model::polygon<BoostPoint>;
-using BoostLine = bg::model::linestring<BoostPoint>;
+using EdgeTree = bg::index::rtree<IndexedBox, bg::index::rstar<16>>;
 
 // Closed, and oriented as Boost.Geometry's default polygon wants (clockwise).
 BoostPolygon polygonOf(const std::vector<Vec2> &points)
@@ -286,14 +287,83 @@ BoostPolygon polygonOf(const std::vector<Vec2> &points)
     return polygon;
 }
 
-BoostLine closedLineOf(const std::vector<Vec2> &points)
+double distanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
 {
-    BoostLine line;
-    for (const Vec2 &p : points)
-        line.emplace_back(p.x(), p.y());
-    line.emplace_back(points.front().x(), points.front().y());
-    return line;
+    const Vec2 ab = b - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
 }
+
+BoostBox boxOf(const Vec2 &a, const Vec2 &b, double widen)
+{
+    return BoostBox {BoostPoint {std::min(a.x(), b.x()) - widen, std::min(a.y(), b.y()) - widen},
+                     BoostPoint {std::max(a.x(), b.x()) + widen, std::max(a.y(), b.y()) + widen}};
+}
+
+// The boundary's edges in an R-tree, built once for all obstacles: whether a ring comes
+// within the vertex tolerance of it, and whether a point lies inside it, each in about
+// O(log n) for a boundary of n edges (a GPS trace has hundreds of thousands).
+class BoundaryIndex {
+public:
+    explicit BoundaryIndex(const std::vector<Vec2> &points) : points_(points)
+    {
+        std::vector<IndexedBox> boxes;
+        boxes.reserve(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const BoostBox box = boxOf(points[i], points[(i + 1) % points.size()], 0.0);
+            boxes.emplace_back(box, i);
+            maximumX_ = std::max(maximumX_, box.max_corner().x());
+        }
+        tree_ = EdgeTree(boxes.begin(), boxes.end());
+    }
+
+    bool touches(const std::vector<Vec2> &ring) const
+    {
+        std::vector<IndexedBox> near;
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+            const Vec2 &c = ring[k];
+            const Vec2 &d = ring[(k + 1) % ring.size()];
+            near.clear();
+            tree_.query(bg::index::intersects(boxOf(c, d, 2.0 * kVertexTolerance)), std::back_inserter(near));
+            for (const IndexedBox &candidate : near) {
+                const Vec2 &a = points_[candidate.second];
+                const Vec2 &b = points_[(candidate.second + 1) % points_.size()];
+                if (segmentsTouch(a, b, c, d)
+                    || std::min({distanceToSegment(c, a, b), distanceToSegment(d, a, b), distanceToSegment(a, c, d),
+                                 distanceToSegment(b, c, d)})
+                           < kVertexTolerance)
+                    return true;
+            }
+        }
+        return false;
+    }
+
+    // Even-odd rule along a ray towards +x; for points off the boundary (touches() said so,
+    // or the point is outside its box).
+    bool contains(const Vec2 &p) const
+    {
+        if (p.x() > maximumX_)
+            return false;
+        std::vector<IndexedBox> crossed;
+        tree_.query(bg::index::intersects(BoostBox {BoostPoint {p.x(), p.y()}, BoostPoint {maximumX_, p.y()}}),
+                    std::back_inserter(crossed));
+        bool inside = false;
+        for (const IndexedBox &candidate : crossed) {
+            const Vec2 &a = points_[candidate.second];
+            const Vec2 &b = points_[(candidate.second + 1) % points_.size()];
+            if ((a.y() > p.y()) != (b.y() > p.y())
+                && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+                inside = !inside;
+        }
+        return inside;
+    }
+
+private:
+    const std::vector<Vec2> &points_;
+    EdgeTree tree_;
+    double maximumX_ {-std::numeric_limits<double>::infinity()};
+};
 
 // An obstacle's own shape, checked as the boundary is: its problems, and `distinct` its
 // distinct corners with `origin` where each came from, when it is simple and has an area.
@@ -365,10 +435,10 @@ bool marginInRange(double margin) { return std::isfinite(margin) && margin >= 0.
 
 Problems validate(const Field &field)
 {
-    std::vector<Vec2> outer;
-    Problems problems = validateBoundary(field, outer);
     if (field.obstacles.empty())
-        return problems;
+        return validateBoundary(field, nullptr);
+    std::vector<Vec2> outer;
+    Problems problems = validateBoundary(field, &outer);
     if (field.obstacles.size() > kMaximumObstacles) {
         Problem p {ProblemCode::TooManyObstacles};
         p.subject = "obstacles";
@@ -378,12 +448,9 @@ Problems validate(const Field &field)
     }
 
     // Each obstacle on its own, then where it lies: inside the boundary, clear of the others.
-    std::optional<BoostPolygon> outerPolygon;
-    std::optional<BoostLine> outerLine;
-    if (!outer.empty()) {
-        outerPolygon = polygonOf(outer);
-        outerLine = closedLineOf(outer);
-    }
+    std::optional<BoundaryIndex> boundary;
+    if (!outer.empty())
+        boundary.emplace(outer);
     struct Shape {
         std::size_t index;
         BoostPolygon polygon;
@@ -401,15 +468,18 @@ Problems validate(const Field &field)
         validateObstacleShape(obstacle, i, problems, points, origin);
         if (points.empty())
             continue;
-        if (outerPolygon) {
-            const auto outside = std::find_if(points.begin(), points.end(), [&](const Vec2 &p) {
-                return !bg::within(BoostPoint(p.x(), p.y()), *outerPolygon);
-            });
-            if (outside != points.end())
+        if (boundary) {
+            // A ring clear of the boundary lies wholly inside or wholly outside it: one corner
+            // tells which. Only a ring that is out looks for its first corner out (a corner
+            // within the tolerance of the boundary counts as out).
+            const auto inside = [&](const Vec2 &p) {
+                return !boundary->touches({p}) && boundary->contains(p);
+            };
+            if (boundary->touches(points) || !inside(points.front())) {
+                const auto outside = std::find_if_not(points.begin(), points.end(), inside);
                 problems.push_back(obstacleProblem(ProblemCode::ObstacleOutsideField, i,
-                                                   origin[std::size_t(outside - points.begin())]));
-            else if (bg::distance(closedLineOf(points), *outerLine) < kVertexTolerance)
-                problems.push_back(obstacleProblem(ProblemCode::ObstacleOutsideField, i, -1));
+                                                   outside == points.end() ? -1 : origin[std::size_t(outside - points.begin())]));
+            }
         }
         BoostBox box {BoostPoint {points.front().x(), points.front().y()}, BoostPoint {points.front().x(), points.front().y()}};
         for (const Vec2 &p : points) {

@@ -4,9 +4,11 @@
 #include "model/field.h"
 #include "text/problem_text.h"
 
+#include <QElapsedTimer>
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -75,6 +77,7 @@ private slots:
     void netAreaLeavesTheHolesOut();
     void equalityCountsTheObstacles();
     void messagesNameTheObstacle();
+    void bigBoundaryWithManyObstacles();
 };
 
 void TestObstacleValidation::badObstacles_data()
@@ -318,6 +321,45 @@ void TestObstacleValidation::messagesNameTheObstacle()
         p.values = {2.0, 3.0};
         QVERIFY(ProblemText::message(p) != ProblemText::tr("Unknown problem."));
     }
+}
+
+void TestObstacleValidation::bigBoundaryWithManyObstacles()
+{
+    // A GPS trace of 200 000 corners round a circle of 5 km (as test_field_validation's) with
+    // 400 pylons' feet on a grid: every one checked against the boundary and its neighbours.
+    constexpr int kCorners = 200'000;
+    constexpr double kRadius = 5'000.0; // [m]
+    constexpr int kGrid = 20;           // pylons a side
+    constexpr double kPitch = 200.0;    // [m] between pylons
+    Field field;
+    for (int i = 0; i < kCorners; ++i) {
+        const double angle = 2.0 * M_PI * i / kCorners; // [rad]
+        field.boundary.emplace_back(kRadius * std::cos(angle), kRadius * std::sin(angle));
+    }
+    for (int i = 0; i < kGrid * kGrid; ++i)
+        field.obstacles.push_back(square(-2000.0 + kPitch * (i % kGrid), -2000.0 + kPitch * (i / kGrid), 1.0, 5.0));
+    QElapsedTimer timer;
+    timer.start();
+    const Problems problems = validate(field);
+    const qint64 elapsed = timer.elapsed(); // [ms]
+    qInfo("validate: %lld ms for %d corners and %d obstacles", elapsed, kCorners, kGrid * kGrid);
+    // A quarter of a second here; checking each obstacle against every boundary edge took a minute.
+    constexpr qint64 kMostMilliseconds = 10'000;
+    QVERIFY2(elapsed < kMostMilliseconds, qPrintable(QString::number(elapsed)));
+    QVERIFY2(problems.empty(), problems.empty() ? "" : qPrintable(ProblemText::message(problems.front())));
+
+    // One pylon moved out past the boundary, one onto its neighbour's margin.
+    field.obstacles[7] = square(kRadius - 0.5, 0.0, 1.0);
+    field.obstacles[12].ring = square(-2000.0 + kPitch * 11 + 4.0, -2000.0, 1.0).ring;
+    const Problems found = validate(field);
+    QCOMPARE(found.size(), std::size_t(2));
+    QCOMPARE(found[0].code, ProblemCode::ObstacleOutsideField);
+    QCOMPARE(found[0].index, 7);
+    QCOMPARE(found[0].otherIndex, 1); // (5000.5, 0) is the first corner out
+    QCOMPARE(found[1].code, ProblemCode::ObstaclesOverlap);
+    QCOMPARE(found[1].index, 11);
+    QCOMPARE(found[1].otherIndex, 12);
+    QCOMPARE(found[1].values.at(1), 10.0);
 }
 
 QTEST_GUILESS_MAIN(TestObstacleValidation)
