@@ -157,6 +157,25 @@ std::optional<Problem> driveLoops(Context &ctx, Assembler &path, const std::vect
             corner.roomIn = (v - path.position).dot(in);
             corner.roomOut = (i + 1 == m && crossing && !enteredByTransition ? lambda : edgeLength(i)) * 0.5;
             corner.loop = loopIndex;
+            // A trailed unit's corner followed within a turning radius by the next (a field
+            // corner cut off by a short edge): one corner turn for both, at the meeting of the
+            // longer edges, as its forward loop cannot be driven on the short edge between.
+            double mergedIn = 0.0, mergedOut = 0.0;
+            if (ctx.trailed && i + 1 < m && edgeLength(i) < ctx.R
+                && poly.exteriorAngle(i) + poly.exteriorAngle(i + 1) < kPi - 1e-3) {
+                const Vec2 next = poly.vertex(i + 1);
+                const Vec2 out = (poly.vertex((i + 2) % m) - next).normalized();
+                if (intersectLines(v, in, next, out, mergedIn, mergedOut) && mergedIn >= 0.0 && mergedOut <= 0.0) {
+                    corner.vertex = v + mergedIn * in;
+                    corner.exteriorAngle = poly.exteriorAngle(i) + poly.exteriorAngle(i + 1);
+                    corner.roomIn = (corner.vertex - path.position).dot(in);
+                    corner.roomOut = (i + 2 == m && crossing && !enteredByTransition ? lambda : edgeLength(i + 1)) * 0.5;
+                    if (auto problem = driveCorner(ctx, path, corner))
+                        return problem;
+                    ++i;
+                    continue;
+                }
+            }
             if (auto problem = driveCorner(ctx, path, corner))
                 return problem;
         }

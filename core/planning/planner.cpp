@@ -1377,6 +1377,23 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
     }
     if (chosen)
         return std::move(*chosen);
+    // No headland tried lets a turn of the papers join every pair of passes (a trailed unit's
+    // pear and eight turns at a pass beside a slanted boundary): the least that plans, joining
+    // the passes where no turn fits by a forward move inside the field (PlanConnectorUsed), as
+    // a headland the user fixed does, rather than no plan (issue 9). In the fixed or guiding
+    // direction: the search found no plan to compare with.
+    const auto turnDoesNotFit = [](const Problem &p) { return p.code == ProblemCode::PlanTurnDoesNotFit; };
+    if (autoHeadland && std::any_of(lastProblems.begin(), lastProblems.end(), turnDoesNotFit)) {
+        PlanSettings fixed = settings;
+        for (double headland : headlands) {
+            fixed.headlandWidth = headland; // joins by connectors where no turn fits (configure)
+            auto plan = planAt(field, machine, fixed, prepared, fixedDirection, headland, chosenOptions);
+            if (plan.ok()) {
+                plan.value().settings = settings;
+                return plan;
+            }
+        }
+    }
     if (autoHeadland && headlands.empty()) {
         // Even one implement width of headland is half the field or more: say so, rather
         // than fail without a reason (found by fuzz_planner).

@@ -118,8 +118,12 @@ void TestCoverageGoal::randomFields()
             const auto plan = planField(field, m, settings);
             if (!plan.ok()) {
                 const Problem &why = plan.error().back();
-                qInfo("field %d %.2f ha R %.1f B %.1f l_a %.1f %s refused: code %d", i, field.area() / 1e4,
-                      m.turningRadius, m.implementWidth, m.kinematicLength, key.c_str(), int(why.code));
+                QString codes; // every problem of the refusal, the last one the summary
+                for (const Problem &problem : plan.error())
+                    codes += QStringLiteral(" %1/%2").arg(int(problem.code)).arg(problem.index);
+                qInfo("field %d %.2f ha R %.1f B %.1f l_a %.1f %s refused, problem codes/indices:%s", i,
+                      field.area() / 1e4, m.turningRadius, m.implementWidth, m.kinematicLength, key.c_str(),
+                      qPrintable(codes));
                 // Refused for the machine against this field, never for the (valid) input.
                 QVERIFY2(why.code == ProblemCode::PlanNoAutoHeadland || why.code == ProblemCode::PlanCornerDoesNotFit,
                          where.constData());
@@ -175,11 +179,13 @@ void TestCoverageGoal::randomFields()
             QVERIFY2(tally.least >= 0.96, what.constData());
         } else {
             // Trailed: the tips of the outermost loop's corners beyond the implement's reach
-            // (CornerTip) and the refusals remain; before the corner turns reached their land
-            // 9 of 18 fell below 0.98 in every combination, the least at 0.86.
-            const bool continuous = key.find("continuous") != std::string::npos;
-            QVERIFY2(tally.below <= (continuous ? 4 : 5), what.constData());
-            QVERIFY2(tally.refused <= (continuous ? 1 : 3), what.constData());
+            // (CornerTip: the tractor's outline stays inside the hard boundary, the implement
+            // l_a behind it) remain, in three fields. Before the corner turns reached their land
+            // 9 of 18 fell below 0.98 in every combination, the least at 0.86, and field 1 (a
+            // corner cut off by an 8.5 m edge) and, with the return method, fields 21 and 31
+            // (no trailed turn fits the first pass's end at any automatic headland) were refused.
+            QVERIFY2(tally.below <= 3, what.constData());
+            QVERIFY2(tally.refused == 0, what.constData());
             QVERIFY2(tally.least >= 0.94, what.constData());
         }
     }
