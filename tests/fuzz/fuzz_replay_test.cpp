@@ -4,7 +4,7 @@
 #include "fuzz_inputs.h"
 
 #include <QElapsedTimer>
-#include <QtTest>
+#include <QTest>
 
 #include <filesystem>
 #include <fstream>

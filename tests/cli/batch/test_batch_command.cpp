@@ -9,7 +9,7 @@
 #include "io/plan_export.h"
 #include "planning/planner.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QDir>
 #include <QProcess>

@@ -12,7 +12,7 @@
 
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 #include <ogrsf_frmts.h>
 

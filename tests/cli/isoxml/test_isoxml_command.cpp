@@ -8,7 +8,7 @@
 #include "io/project_file.h"
 #include "planning/planner.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QFile>
 #include <QProcess>

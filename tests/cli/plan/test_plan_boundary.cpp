@@ -6,7 +6,7 @@
 #include "io/project_file.h"
 #include "planning/planner.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -6,7 +6,7 @@
 #include "turns/turn_catalogue.h"
 
 #include <QProcess>
-#include <QtTest>
+#include <QTest>
 
 #include <charconv>
 #include <cmath>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow-cli validate, run as a user runs it: exit codes and what it prints.
-#include <QtTest>
+#include <QProcess>
+#include <QTest>
 
 #include <filesystem>
 #include <fstream>

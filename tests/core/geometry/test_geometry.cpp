@@ -3,7 +3,7 @@
 #include "geometry/dubins.h"
 #include "geometry/path_piece.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <random>
 

@@ -3,7 +3,7 @@
 // ../shared/docs/trailed-kinematics.md and an independent pursuit integration.
 #include "geometry/implement_track.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 #include "io/projection.h"
 #include "io/reading.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <charconv>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "model/presets.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <fstream>
 #include <random>

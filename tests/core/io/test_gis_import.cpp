@@ -12,7 +12,7 @@
 #include "io/projection.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -13,7 +13,7 @@
 #include "planning/planner.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QFile>
 #include <QProcess>

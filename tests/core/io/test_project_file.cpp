@@ -4,7 +4,7 @@
 #include "io/projection.h"
 #include "model/presets.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <bit>
 #include <cstdint>

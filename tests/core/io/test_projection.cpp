@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/projection.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <geodesic.h>
 

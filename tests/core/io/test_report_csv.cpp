@@ -10,7 +10,7 @@
 #include "turns/turn_catalogue.h"
 
 #include <QLocale>
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <locale>

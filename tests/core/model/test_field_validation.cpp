@@ -2,7 +2,7 @@
 #include "model/field.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 #include <limits>

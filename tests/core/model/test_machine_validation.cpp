@@ -5,7 +5,7 @@
 #include "model/presets.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <functional>
 #include <limits>

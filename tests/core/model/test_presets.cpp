@@ -2,7 +2,7 @@
 #include "model/names.h"
 #include "model/presets.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

@@ -9,7 +9,7 @@
 #include "io/report_csv.h"
 #include "planning/batch.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QDir>
 #include <QTemporaryDir>

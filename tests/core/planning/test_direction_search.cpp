@@ -11,7 +11,7 @@
 #include "random_fields.h"
 #include "test_scale.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 

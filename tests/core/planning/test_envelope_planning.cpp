@@ -9,7 +9,7 @@
 #include "stats/envelope.h"
 #include "test_scale.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <map>
 

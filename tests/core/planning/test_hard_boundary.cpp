@@ -12,7 +12,7 @@
 #include "test_scale.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <map>
 #include <string>

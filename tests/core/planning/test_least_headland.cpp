@@ -7,7 +7,7 @@
 #include "planning/shieh_tables.h"
 #include "text/problem_text.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 

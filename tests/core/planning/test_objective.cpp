@@ -15,7 +15,7 @@
 #include "stats/objective.h"
 #include "test_scale.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include "random_fields.h"
 #include "test_scale.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

@@ -8,7 +8,7 @@
 #include "planning/planner.h"
 #include "planning/shieh_tables.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 

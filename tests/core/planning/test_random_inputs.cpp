@@ -8,12 +8,13 @@
 // CI plans 1 000 inputs; the long run is FURROW_RANDOM_INPUTS=10000 (and FURROW_RANDOM_SEED
 // for another sample): see README.md, "Hardening". FURROW_RANDOM_PART=k/n plans only the k-th
 // of every n inputs (the sample drawn is the same), so that n processes share one sample:
-// CTest runs the two halves of CI's side by side.
+// CTest runs the two halves of CI's side by side. FURROW_RANDOM_INPUT=k plans input k alone (to
+// reproduce or profile one that a run names).
 #include "geometry/convex_polygon.h"
 #include "planning/planner.h"
 #include "random_fields.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 
@@ -114,6 +115,8 @@ void TestRandomInputs::planOrRefuseWithAReason()
     const int inputs = environmentNumber("FURROW_RANDOM_INPUTS", kDefaultInputs);
     const auto seed = unsigned(environmentNumber("FURROW_RANDOM_SEED", int(kDefaultSeed)));
     const Part part = environmentPart();
+    bool single = false;
+    const int only = qEnvironmentVariableIntValue("FURROW_RANDOM_INPUT", &single);
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, invalidSettings = 0;
@@ -128,7 +131,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
         const Field field = testing::randomConvexField(random, semiAxis, semiAxis);
         const Machine machine = testing::randomMachine(random);
         const PlanSettings settings = randomSettings(random, field);
-        if (i % part.count != part.index)
+        if (i % part.count != part.index || (single && i != only))
             continue; // another process's input
         smallest = std::min(smallest, field.area());
         largest = std::max(largest, field.area());

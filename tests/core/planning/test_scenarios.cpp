@@ -6,7 +6,7 @@
 #include "planning/scenarios.h"
 #include "planning/shieh_tables.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

@@ -4,7 +4,7 @@
 #include "model/presets.h"
 #include "planning/planner.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

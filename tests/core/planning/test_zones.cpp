@@ -2,7 +2,7 @@
 #include "planning/headland_loops.h"
 #include "planning/zones.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

@@ -5,7 +5,7 @@
 #include "planning/planner.h"
 #include "stats/coverage.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

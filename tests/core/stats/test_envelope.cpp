@@ -8,7 +8,7 @@
 #include "stats/envelope.h"
 #include "turns/pass_end_turns.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

@@ -8,7 +8,7 @@
 #include "planning/planner.h"
 #include "stats/timeline.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace furrow;
 

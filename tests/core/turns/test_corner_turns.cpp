@@ -6,7 +6,7 @@
 #include "model/presets.h"
 #include "turns/corner_turns.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 #include <limits>

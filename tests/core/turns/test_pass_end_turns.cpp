@@ -8,7 +8,7 @@
 #include "model/timing.h"
 #include "turns/pass_end_turns.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 

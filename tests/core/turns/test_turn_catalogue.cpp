@@ -10,7 +10,7 @@
 #include "turns/trailed_turns.h"
 #include "turns/turn_catalogue.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 #include <functional>

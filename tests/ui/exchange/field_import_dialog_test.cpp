@@ -10,7 +10,8 @@
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
 
-#include <QtTest>
+#include <QSignalSpy>
+#include <QTest>
 
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>

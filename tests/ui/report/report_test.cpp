@@ -17,7 +17,7 @@
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <QApplication>
 #include <QImage>
@@ -28,6 +28,7 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStandardItemModel>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 #include <csignal>
