@@ -147,6 +147,15 @@ void TestReportCsv::summaryColumnsAreThePlansFigures()
         if (std::any_of(plans.begin(), plans.end(),
                         [&](const Plan *plan) { return plan->statistics.turns.count(name(entry.type)) > 0; }))
             turnColumns << text("turns_") + text(name(entry.type));
+    // Then the turns the planner builds outside the catalogue (a trailed unit's keyhole), by name.
+    std::set<std::string> others;
+    for (const Plan *plan : plans)
+        for (const auto &[turnName, count] : plan->statistics.turns)
+            if (std::none_of(turnCatalogue().begin(), turnCatalogue().end(),
+                             [&](const TurnCatalogueEntry &entry) { return turnName == name(entry.type); }))
+                others.insert(turnName);
+    for (const std::string &turnName : others)
+        turnColumns << text("turns_") + QString::fromStdString(turnName);
     QVERIFY(turnColumns.size() >= 3);
     const auto figures = expectedFigures(continuous_);
     QStringList expectedHeader {text("name")};
