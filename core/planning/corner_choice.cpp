@@ -62,11 +62,19 @@ std::optional<Turn> reachingCorner(Context &ctx, const Corner &corner, bool alph
     const double beyond = std::min(need.beyond, beyondRoom);
     const double before = std::min(need.before, beforeRoom);
     const auto fits = [&](const std::vector<PathPiece> &pieces) { return fitsInside(ctx, pieces, 0.0); };
-    for (double shareBeyond : kReachShares)
+    for (double shareBeyond : kReachShares) {
+        // The machine standing where the overshoot ends, the implement aligned behind it as
+        // it is after the edge's straight: where it does not fit, no loop from there does.
+        PathPiece pose;
+        pose.start = corner.vertex + shareBeyond * beyond * uIn;
+        pose.heading = corner.headingIn;
+        if (!fits({pose}))
+            continue;
         for (double shareBefore : kReachShares)
             if (auto turn = overshootCornerTurn(ctx.machine, corner.vertex, corner.headingIn, phi,
                                                 shareBeyond * beyond, shareBefore * before, fits))
                 return turn;
+    }
     // Where the machine cannot stand at the corner (the tractor's front past a hard boundary):
     // the loop leaves the edge before it and joins the next after it, cuts within the edges'
     // room, the shortest first.
