@@ -1411,6 +1411,72 @@ cannot be written, or no plan possible.
         <source>%1 Widen the headland or the band, or make the boundary soft.</source>
         <translation>%1 Разширете ивицата за завиване или лентата от обиколки или направете границата мека.</translation>
     </message>
+    <message>
+        <source>keyhole turn</source>
+        <translation>завой тип „ключалка“</translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle %1 needs at least 3 different corners; it has %n.</source>
+        <translation>
+            <numerusform>Препятствие %1 трябва да има поне 3 различни ъгъла; има %n.</numerusform>
+            <numerusform>Препятствие %1 трябва да има поне 3 различни ъгъла; има %n.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 has a coordinate that is not a number.</source>
+        <translation>Ъгъл %1 на препятствие %2 има координата, която не е число.</translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is the same point as the corner before it; remove one of them.</source>
+        <translation>Ъгъл %1 на препятствие %2 е същата точка като предишния ъгъл; премахнете единия от тях.</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses itself: the edge from its corner %2 meets the edge from its corner %3.</source>
+        <translation>Препятствие %1 се пресича: страната от неговия ъгъл %2 среща страната от неговия ъгъл %3.</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 has no area (%2 m²): its corners lie on one line or too close together.</source>
+        <translation>Препятствие %1 няма площ (%2 м²): ъглите му лежат на една права или са твърде близо един до друг.</translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is not inside the field; an obstacle must lie inside the boundary without touching it.</source>
+        <translation>Ъгъл %1 на препятствие %2 не е в нивата; препятствието трябва да лежи вътре в границата, без да я докосва.</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses or touches the field boundary; an obstacle must lie inside the boundary without touching it (an obstacle at the edge is a dent in the boundary).</source>
+        <translation>Препятствие %1 пресича или докосва границата на нивата; препятствието трябва да лежи вътре в границата, без да я докосва (препятствие на края е вдлъбнатина в границата).</translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 are %3 apart, closer than their safety margins together (%4): the machine cannot pass between them. Join them into one obstacle or narrow the margins.</source>
+        <translation>Препятствия %1 и %2 са на %3 едно от друго, по-близо от сбора на предпазните им отстъпи (%4): машината не може да мине между тях. Обединете ги в едно препятствие или намалете отстъпите.</translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 overlap or touch; join them into one obstacle.</source>
+        <translation>Препятствия %1 и %2 се застъпват или докосват; обединете ги в едно препятствие.</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is not a number.</source>
+        <translation>Предпазният отстъп на препятствие %1 не е число.</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 cannot be negative; it is %2.</source>
+        <translation>Предпазният отстъп на препятствие %1 не може да е отрицателен; той е %2.</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is %2, more than the largest sensible margin, %3.</source>
+        <translation>Предпазният отстъп на препятствие %1 е %2, повече от най-големия разумен отстъп, %3.</translation>
+    </message>
+    <message>
+        <source>The field has %1 obstacles, more than the %2 a field can hold.</source>
+        <translation>Нивата има %1 препятствия, повече от %2, които една нива може да съдържа.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</source>
+        <translation>
+            <numerusform>Нивата има %n препятствие, а Furrow още не може да планира около препятствия: нивата не се планира, вместо да се планира през тях.</numerusform>
+            <numerusform>Нивата има %n препятствия, а Furrow още не може да планира около препятствия: нивата не се планира, вместо да се планира през тях.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -4213,6 +4279,10 @@ Warnings: %2</source>
     <message>
         <source>Nearest to the boundary: %1 in %2, %3 inside</source>
         <translation>Най-близо до границата: %1 (%2), на %3 навътре</translation>
+    </message>
+    <message>
+        <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
+        <translation>Прикачната машина се движи на кинематичната си дължина зад трактора: завоят продължава след ъгъла и се връща на следващата страна преди него толкова далеч, че машината да обработи ъгъла, доколкото нивата позволява.</translation>
     </message>
 </context>
 <context>

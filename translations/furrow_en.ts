@@ -1199,6 +1199,72 @@ cannot be written, or no plan possible.
         <source>%1 Widen the headland or the band, or make the boundary soft.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>keyhole turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle %1 needs at least 3 different corners; it has %n.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 has a coordinate that is not a number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is the same point as the corner before it; remove one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses itself: the edge from its corner %2 meets the edge from its corner %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle %1 has no area (%2 m²): its corners lie on one line or too close together.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is not inside the field; an obstacle must lie inside the boundary without touching it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses or touches the field boundary; an obstacle must lie inside the boundary without touching it (an obstacle at the edge is a dent in the boundary).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 are %3 apart, closer than their safety margins together (%4): the machine cannot pass between them. Join them into one obstacle or narrow the margins.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 overlap or touch; join them into one obstacle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is not a number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 cannot be negative; it is %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is %2, more than the largest sensible margin, %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field has %1 obstacles, more than the %2 a field can hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -3997,6 +4063,10 @@ Warnings: %2</source>
     </message>
     <message>
         <source>Nearest to the boundary: %1 in %2, %3 inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1351,6 +1351,70 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <source>%1 Widen the headland or the band, or make the boundary soft.</source>
         <translation>%1 請加寬頭地或迴路帶，或將邊界設為軟邊界。</translation>
     </message>
+    <message>
+        <source>keyhole turn</source>
+        <translation>鑰匙孔形轉彎</translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle %1 needs at least 3 different corners; it has %n.</source>
+        <translation>
+            <numerusform>障礙物 %1 至少需要 3 個不同的節點；目前有 %n 個。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 has a coordinate that is not a number.</source>
+        <translation>障礙物 %2 的節點 %1 的座標不是數字。</translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is the same point as the corner before it; remove one of them.</source>
+        <translation>障礙物 %2 的節點 %1 與前一個節點是同一點；請刪除其中一個。</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses itself: the edge from its corner %2 meets the edge from its corner %3.</source>
+        <translation>障礙物 %1 自我相交：從其節點 %2 出發的邊與從其節點 %3 出發的邊相交。</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 has no area (%2 m²): its corners lie on one line or too close together.</source>
+        <translation>障礙物 %1 沒有面積（%2 平方公尺）：節點位於同一直線上或彼此太近。</translation>
+    </message>
+    <message>
+        <source>Corner %1 of obstacle %2 is not inside the field; an obstacle must lie inside the boundary without touching it.</source>
+        <translation>障礙物 %2 的節點 %1 不在田區內；障礙物必須位於邊界內且不得接觸邊界。</translation>
+    </message>
+    <message>
+        <source>Obstacle %1 crosses or touches the field boundary; an obstacle must lie inside the boundary without touching it (an obstacle at the edge is a dent in the boundary).</source>
+        <translation>障礙物 %1 穿過或接觸田區邊界；障礙物必須位於邊界內且不得接觸邊界（位於邊緣的障礙物應視為邊界的凹口）。</translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 are %3 apart, closer than their safety margins together (%4): the machine cannot pass between them. Join them into one obstacle or narrow the margins.</source>
+        <translation>障礙物 %1 與 %2 相距 %3，小於兩者安全距離之和（%4）：機具無法從中間通過。請將它們合併為一個障礙物，或縮小安全距離。</translation>
+    </message>
+    <message>
+        <source>Obstacles %1 and %2 overlap or touch; join them into one obstacle.</source>
+        <translation>障礙物 %1 與 %2 重疊或相接；請將它們合併為一個障礙物。</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is not a number.</source>
+        <translation>障礙物 %1 的安全距離不是數字。</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 cannot be negative; it is %2.</source>
+        <translation>障礙物 %1 的安全距離不能為負；目前為 %2。</translation>
+    </message>
+    <message>
+        <source>The safety margin of obstacle %1 is %2, more than the largest sensible margin, %3.</source>
+        <translation>障礙物 %1 的安全距離為 %2，超過合理的最大值 %3。</translation>
+    </message>
+    <message>
+        <source>The field has %1 obstacles, more than the %2 a field can hold.</source>
+        <translation>田區有 %1 個障礙物，超過一塊田區可容納的 %2 個。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</source>
+        <translation>
+            <numerusform>田區有 %n 個障礙物，而 Furrow 目前尚無法繞過障礙物規劃：因此不規劃此田區，而不是穿過障礙物規劃。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -4146,6 +4210,10 @@ Warnings: %2</source>
     <message>
         <source>Nearest to the boundary: %1 in %2, %3 inside</source>
         <translation>最接近邊界處：%1，於「%2」，在邊界內 %3</translation>
+    </message>
+    <message>
+        <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
+        <translation>拖曳式作業機位於曳引機後方一個運動學長度處：轉彎時先駛過角落，再於角落之前回到下一條邊上，距離足以讓作業機作業到角落，在田區允許的範圍內。</translation>
     </message>
 </context>
 <context>
