@@ -1205,9 +1205,9 @@ cannot be written, or no plan possible.
     </message>
     <message numerus="yes">
         <source>Obstacle %1 needs at least 3 different corners; it has %n.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Obstacle %1 needs at least 3 different corners; it has %n.</numerusform>
+            <numerusform>Obstacle %1 needs at least 3 different corners; it has %n.</numerusform>
         </translation>
     </message>
     <message>
@@ -1260,9 +1260,9 @@ cannot be written, or no plan possible.
     </message>
     <message numerus="yes">
         <source>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>The field has %n obstacle, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through it.</numerusform>
+            <numerusform>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</numerusform>
         </translation>
     </message>
 </context>

@@ -67,24 +67,42 @@ Assembler reversedInTime(const Assembler &path)
     return out;
 }
 
-std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &path)
+namespace {
+
+// The path as the machine drives it: reversed in time, the same places are driven the other
+// way round.
+std::vector<PathPiece> drivenPath(const Context &ctx, const std::vector<PathPiece> &path)
 {
-    // Reversed in time, the same places are driven the other way round.
+    if (!ctx.reversedInTime)
+        return path;
     Assembler backwards;
-    if (ctx.reversedInTime) {
-        backwards.pieces = path;
-        backwards = reversedInTime(backwards);
-    }
-    const std::vector<PathPiece> &pieces = ctx.reversedInTime ? backwards.pieces : path;
-    std::vector<PathPiece> tracks = rigidOutlineTracks(ctx.shape, pieces);
-    for (const ImplementPose &pose : trailedImplementTrack(ctx.machine, pieces)) {
+    backwards.pieces = path;
+    return reversedInTime(backwards).pieces;
+}
+
+// The corners of a trailed implement's outline along its track, as points (none mounted).
+std::vector<PathPiece> trailedOutlinePoints(const Context &ctx, const std::vector<PathPiece> &driven)
+{
+    std::vector<PathPiece> points;
+    for (const ImplementPose &pose : trailedImplementTrack(ctx.machine, driven)) {
         for (const Vec2 &corner :
              machineOutline(ctx.shape, pose.hitch, pose.tractorHeading, pose.centre, pose.heading).implement) {
             PathPiece point;
             point.start = corner;
-            tracks.push_back(point);
+            points.push_back(point);
         }
     }
+    return points;
+}
+
+} // namespace
+
+std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &path)
+{
+    const std::vector<PathPiece> driven = drivenPath(ctx, path);
+    std::vector<PathPiece> tracks = rigidOutlineTracks(ctx.shape, driven);
+    const std::vector<PathPiece> points = trailedOutlinePoints(ctx, driven);
+    tracks.insert(tracks.end(), points.begin(), points.end());
     return tracks;
 }
 
@@ -100,7 +118,12 @@ bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double
             return false;
         if (path >= ctx.shape.reach() + ctx.boundaryMargin)
             return true;
-        return insideMargin(ctx.field, outlineTracks(ctx, pieces)) >= ctx.boundaryMargin - kFitTolerance;
+        // The rigid parts first: where they leave the field, the trailed implement's track (its
+        // integration, most of the cost of a trailed unit's corner search) is not needed.
+        const std::vector<PathPiece> driven = drivenPath(ctx, pieces);
+        const double least = ctx.boundaryMargin - kFitTolerance;
+        return insideMargin(ctx.field, rigidOutlineTracks(ctx.shape, driven)) >= least
+            && (!ctx.trailed || insideMargin(ctx.field, trailedOutlinePoints(ctx, driven)) >= least);
     }
     return insideMargin(ctx.field, pieces) >= margin + ctx.boundaryMargin - kFitTolerance;
 }

@@ -4,7 +4,6 @@
 #include "model/field.h"
 #include "text/problem_text.h"
 
-#include <QElapsedTimer>
 #include <QTest>
 
 #include <algorithm>
@@ -338,14 +337,8 @@ void TestObstacleValidation::bigBoundaryWithManyObstacles()
     }
     for (int i = 0; i < kGrid * kGrid; ++i)
         field.obstacles.push_back(square(-2000.0 + kPitch * (i % kGrid), -2000.0 + kPitch * (i / kGrid), 1.0, 5.0));
-    QElapsedTimer timer;
-    timer.start();
+    // Its speed is bench_validation's BM_ValidateCircleWithObstacles (README: Speed).
     const Problems problems = validate(field);
-    const qint64 elapsed = timer.elapsed(); // [ms]
-    qInfo("validate: %lld ms for %d corners and %d obstacles", elapsed, kCorners, kGrid * kGrid);
-    // A quarter of a second here; checking each obstacle against every boundary edge took a minute.
-    constexpr qint64 kMostMilliseconds = 10'000;
-    QVERIFY2(elapsed < kMostMilliseconds, qPrintable(QString::number(elapsed)));
     QVERIFY2(problems.empty(), problems.empty() ? "" : qPrintable(ProblemText::message(problems.front())));
 
     // One pylon moved out past the boundary, one onto its neighbour's margin.
