@@ -2,10 +2,12 @@
 #include "fuzz_inputs.h"
 #include "fuzz_loaded.h"
 
+#include "geometry/convex_polygon.h"
 #include "io/field_import.h"
 #include "io/project_file.h"
 #include "model/problem.h"
 #include "planning/planner.h"
+#include "stats/envelope.h"
 
 #include <algorithm>
 #include <cmath>
@@ -173,10 +175,19 @@ std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
     ByteReader reader(data, size);
     const Field field = decodeField(reader);
     const Machine machine = decodeMachine(reader, field.extent());
-    const PlanSettings settings = decodeSettings(reader, field);
+    PlanSettings settings = decodeSettings(reader, field);
     PlanOptions options;
     options.coverage = reader.flag();
     options.explain = reader.flag();
+    // The boundary last, so that the inputs found before it decode as they did (past the end
+    // of an input every read is 0: a soft boundary without a margin).
+    // A hard boundary with --direction auto is not tried: the search then plans every
+    // direction (TimeBound is no lower bound where the loops move in), 180 plans and more,
+    // up to a minute on a small trailed field (README.md: Hardening, what is open).
+    const bool hard = reader.flag();
+    if (hard && settings.direction.mode != DrivingDirection::Mode::Auto)
+        settings.boundary = BoundaryKind::Hard;
+    settings.boundaryMargin = reader.sometimesBad(reader.inRange(0.0, 3.0));
     // As the application does: plan only what validates.
     if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
         return {};
@@ -194,6 +205,18 @@ std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
         return "a plan without a path";
     if (!std::isfinite(plan->statistics.totalTime) || plan->statistics.totalTime < 0.0)
         return "a plan whose total time is not a finite non-negative number";
+    // A hard boundary holds, or the plan is refused (issue 9, part 3): the machine's outline,
+    // measured afresh from the path, stays inside the field shrunk by the margin.
+    if (settings.boundary == BoundaryKind::Hard) {
+        constexpr double kExcursionTolerance = 1e-3; // [m]
+        std::vector<Vec2> boundary = field.boundary;
+        if (field.orientation() == Orientation::Clockwise)
+            std::reverse(boundary.begin(), boundary.end());
+        const BoundaryClearance nearest = boundaryClearance(makeConvexPolygon(boundary), machine, plan->pieces);
+        if (!(nearest.clearance >= settings.boundaryMargin - kExcursionTolerance))
+            return "a plan on a hard boundary whose machine comes within " + std::to_string(nearest.clearance)
+                + " m of the field's boundary, inside a margin of " + std::to_string(settings.boundaryMargin) + " m";
+    }
     return {};
 }
 
