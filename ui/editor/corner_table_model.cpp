@@ -55,8 +55,10 @@ QString CornerTableModel::problemsAt(int row) const
 {
     QStringList lines;
     for (const Problem &problem : problems_) {
-        const bool here = problem.index == row
-            || (problem.otherIndex == row && problem.code == ProblemCode::FieldSelfIntersection);
+        // An obstacle's problem numbers the obstacle and its own corners, not the boundary's.
+        const bool obstacle = problem.subject == "obstacles";
+        const bool here = !obstacle
+            && (problem.index == row || (problem.otherIndex == row && problem.code == ProblemCode::FieldSelfIntersection));
         if (problem.isError() && here)
             lines << ProblemText::message(problem);
     }

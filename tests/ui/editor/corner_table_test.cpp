@@ -26,6 +26,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -60,6 +61,7 @@ private slots:
     void refusesABadPasteAndKeepsTheField();
     void ctrlVPastesTheClipboard();
     void tableAndDrawingAgreeAfterEditsOnEitherSide();
+    void obstacleProblemsStayOffTheBoundaryRows();
 
 private:
     // Types `typed` into cell (row, column) as a user does: open the editor, type, Enter.
@@ -148,6 +150,27 @@ void CornerTableTest::verifyAgreement()
         QVERIFY2(distance(drawn, view_->viewTransform().toScreen({corner.x(), corner.y()})) < 1e-6,
                  qPrintable(QStringLiteral("corner %1 %2").arg(row + 1).arg(text(corner))));
     }
+}
+
+// A field whose obstacle is bad (read from a file): its problem numbers the obstacle, not a
+// corner of the boundary, so no boundary row shows it, while a boundary corner's own problem
+// still shows on its row.
+void CornerTableTest::obstacleProblemsStayOffTheBoundaryRows()
+{
+    Field bad = field();
+    bad.obstacles.push_back({"pond", {{10.0, 10.0}, {20.0, 10.0}, {15.0, 10.0}}, 0.0}); // no area
+    document_->editField(bad, QStringLiteral("pond"));
+    const Problems problems = validate(document_->field());
+    QVERIFY(std::any_of(problems.begin(), problems.end(), [](const Problem &p) { return p.subject == "obstacles"; }));
+    const CornerTableModel *model = table_->model();
+    for (int row = 0; row < model->rowCount(); ++row)
+        QVERIFY2(model->data(cell(row, 0), Qt::ToolTipRole).toString().isEmpty(), qPrintable(QString::number(row)));
+    bad.boundary[1] = bad.boundary[0]; // a repeated corner: the boundary's own problem
+    document_->editField(bad, QStringLiteral("repeat"));
+    bool shown = false;
+    for (int row = 0; row < model->rowCount(); ++row)
+        shown = shown || !model->data(cell(row, 0), Qt::ToolTipRole).toString().isEmpty();
+    QVERIFY(shown);
 }
 
 void CornerTableTest::showsTheCornersInOrder()
