@@ -150,10 +150,13 @@ void TestReportCsv::summaryColumnsAreThePlansFigures()
     // Then the turns the planner builds outside the catalogue (a trailed unit's keyhole), by name.
     std::set<std::string> others;
     for (const Plan *plan : plans)
-        for (const auto &[turnName, count] : plan->statistics.turns)
+        for (const auto &turn : plan->statistics.turns) {
+            // The pair, not a structured binding: clang 14 does not capture those in lambdas.
+            const std::string &turnName = turn.first;
             if (std::none_of(turnCatalogue().begin(), turnCatalogue().end(),
                              [&](const TurnCatalogueEntry &entry) { return turnName == name(entry.type); }))
                 others.insert(turnName);
+        }
     for (const std::string &turnName : others)
         turnColumns << text("turns_") + QString::fromStdString(turnName);
     QVERIFY(turnColumns.size() >= 3);
