@@ -180,6 +180,25 @@ std::string planeDefinition(const GeoReference &reference)
                                         : reference.projection;
 }
 
+// The points through the reference's local plane: PJ_FWD from longitude/latitude onto it,
+// PJ_INV back.
+Loaded<std::vector<Vec2>> throughPlane(const std::vector<Vec2> &points, const GeoReference &reference,
+                                       PJ_DIRECTION direction)
+{
+    Loaded<std::vector<Vec2>> result;
+    Session session;
+    const Transformation transformation = session.transformation(planeDefinition(reference));
+    if (!transformation) {
+        result.problems.push_back(projectionFailed(session.reason()));
+        return result;
+    }
+    std::vector<Vec2> out;
+    result.problems = transform(session, transformation.get(), direction, points, out);
+    if (result.problems.empty())
+        result.value = std::move(out);
+    return result;
+}
+
 } // namespace
 
 Loaded<std::vector<Vec2>> projectToPlane(const std::vector<Vec2> &longitudeLatitude, const GeoReference &reference)
@@ -192,35 +211,12 @@ Loaded<std::vector<Vec2>> projectToPlane(const std::vector<Vec2> &longitudeLatit
     }
     if (!result.problems.empty())
         return result;
-    const std::string definition = planeDefinition(reference);
-    Session session;
-    const Transformation transformation = session.transformation(definition);
-    if (!transformation) {
-        result.problems.push_back(projectionFailed(session.reason()));
-        return result;
-    }
-    std::vector<Vec2> points;
-    result.problems = transform(session, transformation.get(), PJ_FWD, longitudeLatitude, points);
-    if (result.problems.empty())
-        result.value = std::move(points);
-    return result;
+    return throughPlane(longitudeLatitude, reference, PJ_FWD);
 }
 
 Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const GeoReference &reference)
 {
-    Loaded<std::vector<Vec2>> result;
-    const std::string definition = planeDefinition(reference);
-    Session session;
-    const Transformation transformation = session.transformation(definition);
-    if (!transformation) {
-        result.problems.push_back(projectionFailed(session.reason()));
-        return result;
-    }
-    std::vector<Vec2> points;
-    result.problems = transform(session, transformation.get(), PJ_INV, local, points);
-    if (result.problems.empty())
-        result.value = std::move(points);
-    return result;
+    return throughPlane(local, reference, PJ_INV);
 }
 
 Problems checkGeoReference(const GeoReference &reference)
