@@ -119,6 +119,37 @@ Problems transform(Session &session, PJ *transformation, PJ_DIRECTION direction,
     return {};
 }
 
+// Every point off the Earth's longitude/latitude ranges, by its index.
+Problems offEarth(const std::vector<Vec2> &longitudeLatitude)
+{
+    Problems problems;
+    for (std::size_t i = 0; i < longitudeLatitude.size(); ++i) {
+        const Vec2 &p = longitudeLatitude[i];
+        if (!onEarth(p.x(), p.y()))
+            problems.push_back(outOfRange(p.x(), p.y(), int(i)));
+    }
+    return problems;
+}
+
+// The points through a local plane (a PROJ definition): PJ_FWD from longitude/latitude onto
+// it, PJ_INV back.
+Loaded<std::vector<Vec2>> throughPlane(const std::vector<Vec2> &points, const std::string &definition,
+                                       PJ_DIRECTION direction)
+{
+    Loaded<std::vector<Vec2>> result;
+    Session session;
+    const Transformation transformation = session.transformation(definition);
+    if (!transformation) {
+        result.problems.push_back(projectionFailed(session.reason()));
+        return result;
+    }
+    std::vector<Vec2> out;
+    result.problems = transform(session, transformation.get(), direction, points, out);
+    if (result.problems.empty())
+        result.value = std::move(out);
+    return result;
+}
+
 } // namespace
 
 std::string localPlaneDefinition(double originLongitude, double originLatitude)
@@ -130,11 +161,7 @@ std::string localPlaneDefinition(double originLongitude, double originLatitude)
 Loaded<Projected> projectToLocal(const std::vector<Vec2> &longitudeLatitude)
 {
     Loaded<Projected> result;
-    for (std::size_t i = 0; i < longitudeLatitude.size(); ++i) {
-        const Vec2 &p = longitudeLatitude[i];
-        if (!onEarth(p.x(), p.y()))
-            result.problems.push_back(outOfRange(p.x(), p.y(), int(i)));
-    }
+    result.problems = offEarth(longitudeLatitude);
     if (!result.problems.empty())
         return result;
 
@@ -157,17 +184,10 @@ Loaded<Projected> projectToLocal(const std::vector<Vec2> &longitudeLatitude)
     reference.originLatitude = 0.5 * (south + north);
     reference.projection = localPlaneDefinition(reference.originLongitude, reference.originLatitude);
 
-    Session session;
-    const Transformation transformation = session.transformation(reference.projection);
-    if (!transformation) {
-        result.problems.push_back(projectionFailed(session.reason()));
-        return result;
-    }
-    Projected projected;
-    projected.reference = reference;
-    result.problems = transform(session, transformation.get(), PJ_FWD, longitudeLatitude, projected.points);
-    if (result.problems.empty())
-        result.value = std::move(projected);
+    Loaded<std::vector<Vec2>> points = throughPlane(longitudeLatitude, reference.projection, PJ_FWD);
+    result.problems = std::move(points.problems);
+    if (points.value)
+        result.value = Projected {std::move(*points.value), reference};
     return result;
 }
 
@@ -180,43 +200,20 @@ std::string planeDefinition(const GeoReference &reference)
                                         : reference.projection;
 }
 
-// The points through the reference's local plane: PJ_FWD from longitude/latitude onto it,
-// PJ_INV back.
-Loaded<std::vector<Vec2>> throughPlane(const std::vector<Vec2> &points, const GeoReference &reference,
-                                       PJ_DIRECTION direction)
-{
-    Loaded<std::vector<Vec2>> result;
-    Session session;
-    const Transformation transformation = session.transformation(planeDefinition(reference));
-    if (!transformation) {
-        result.problems.push_back(projectionFailed(session.reason()));
-        return result;
-    }
-    std::vector<Vec2> out;
-    result.problems = transform(session, transformation.get(), direction, points, out);
-    if (result.problems.empty())
-        result.value = std::move(out);
-    return result;
-}
-
 } // namespace
 
 Loaded<std::vector<Vec2>> projectToPlane(const std::vector<Vec2> &longitudeLatitude, const GeoReference &reference)
 {
     Loaded<std::vector<Vec2>> result;
-    for (std::size_t i = 0; i < longitudeLatitude.size(); ++i) {
-        const Vec2 &p = longitudeLatitude[i];
-        if (!onEarth(p.x(), p.y()))
-            result.problems.push_back(outOfRange(p.x(), p.y(), int(i)));
-    }
+    result.problems = offEarth(longitudeLatitude);
     if (!result.problems.empty())
         return result;
-    return throughPlane(longitudeLatitude, reference, PJ_FWD);
+    return throughPlane(longitudeLatitude, planeDefinition(reference), PJ_FWD);
 }
 
 Loaded<std::vector<Vec2>> projectToWgs84(const std::vector<Vec2> &local, const GeoReference &reference)
 {
-    return throughPlane(local, reference, PJ_INV);
+    return throughPlane(local, planeDefinition(reference), PJ_INV);
 }
 
 Problems checkGeoReference(const GeoReference &reference)
