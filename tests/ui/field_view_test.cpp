@@ -2,12 +2,17 @@
 // FieldView: the field to scale and whole in the window, its corners numbered in input
 // order, the guiding edge marked; wheel zoom around the cursor, drag to pan, double click
 // to fit; bad fields drawn without crashing; the plan's path drawn where core put it,
-// faded while out of date, hidden on request; the machine's swept envelope on request.
+// faded while out of date, hidden on request; the machine's swept envelope on request; the
+// obstacles drawn as holes (hatched, their margin grown around them, named), their problems
+// marked at their corners and edges, and the net area in the title.
 #include "model/field.h"
 #include "model/presets.h"
 #include "stats/envelope.h"
+#include "widgets/display_units.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
+
+#include <QImage>
 
 #include <QSignalSpy>
 #include <QTest>
@@ -18,6 +23,9 @@
 #include <limits>
 
 Q_DECLARE_METATYPE(std::vector<furrow::Vec2>)
+
+using Marks = QList<std::pair<int, int>>; // (obstacle, corner or edge)
+Q_DECLARE_METATYPE(Marks)
 
 using namespace furrow;
 
@@ -40,6 +48,17 @@ void sendWheel(QWidget *widget, QPointF at, int angleDelta)
     QWheelEvent event(at, widget->mapToGlobal(at), QPoint(), QPoint(0, angleDelta), Qt::NoButton, Qt::NoModifier,
                       Qt::NoScrollPhase, false);
     QApplication::sendEvent(widget, &event);
+}
+
+// 200 m x 100 m with a square pond (margin 5 m) and an unnamed triangle.
+Field fieldWithObstacles()
+{
+    Field f;
+    f.name = "holed";
+    f.boundary = {{0.0, 0.0}, {200.0, 0.0}, {200.0, 100.0}, {0.0, 100.0}};
+    f.obstacles.push_back({"pond", {{40.0, 30.0}, {80.0, 30.0}, {80.0, 70.0}, {40.0, 70.0}}, 5.0});
+    f.obstacles.push_back({"", {{130.0, 20.0}, {170.0, 20.0}, {150.0, 60.0}}, 0.0});
+    return f;
 }
 
 Field field(std::vector<Vec2> boundary)
@@ -71,6 +90,9 @@ private slots:
     void drawsBadFieldsWithoutCrashing();
     void drawsThePlansPath();
     void drawsTheMachineEnvelopeOnDemand();
+    void drawsObstaclesAsHoles();
+    void marksTheObstaclesProblems_data();
+    void marksTheObstaclesProblems();
 
 private:
     std::unique_ptr<ProjectDocument> document_;
@@ -413,6 +435,119 @@ void FieldViewTest::drawsTheMachineEnvelopeOnDemand()
     QVERIFY(!view_->picture().envelopeDrawn);
     QVERIFY(view_->envelopeDrawing().isEmpty());
     QVERIFY(!view_->picture().legend.contains(envelopeLegend));
+}
+
+void FieldViewTest::drawsObstaclesAsHoles()
+{
+    Project project;
+    project.field = fieldWithObstacles();
+    document_->setProject(project, QString());
+    QVERIFY(validate(project.field).empty());
+    view_->repaint();
+    const FieldPicture &picture = view_->picture();
+    QCOMPARE(picture.obstacles.size(), qsizetype(2));
+    QCOMPARE(picture.obstacleLabels, QStringList({QStringLiteral("pond"), QStringLiteral("Obstacle 2")}));
+    QCOMPARE(picture.obstacles[0].size(), qsizetype(4));
+    const ViewTransform &view = view_->viewTransform();
+    QVERIFY(distance(picture.obstacles[0][2], view.toScreen({80.0, 70.0})) < kAnchorTolerance);
+
+    // The margin is the ring grown by 5 m: round corners, so its box is the ring's box grown
+    // by the margin on every side; the triangle without a margin has none.
+    const QRectF grown = FieldPainter::marginOutline(project.field.obstacles[0]).boundingRect();
+    constexpr double kOutlineTolerance = 0.05; // [m] Qt's stroker flattens the round joins
+    QVERIFY2(std::abs(grown.left() - 35.0) < kOutlineTolerance && std::abs(grown.right() - 85.0) < kOutlineTolerance
+                 && std::abs(grown.top() - 25.0) < kOutlineTolerance
+                 && std::abs(grown.bottom() - 75.0) < kOutlineTolerance,
+             qPrintable(QStringLiteral("%1 %2 %3 %4").arg(grown.left()).arg(grown.top()).arg(grown.right()).arg(grown.bottom())));
+    QVERIFY(FieldPainter::marginOutline(project.field.obstacles[1]).isEmpty());
+    QVERIFY(!picture.obstacleMargins[0].isEmpty());
+    QVERIFY(picture.obstacleMargins[1].isEmpty());
+    QVERIFY(picture.legend.contains(FieldPainter::legendText(FieldPainter::LegendEntry::Obstacle)));
+    QVERIFY(picture.legend.contains(FieldPainter::legendText(FieldPainter::LegendEntry::ObstacleMargin)));
+    // A corner of the grown outline is the margin away from the ring's corner, not 5√2.
+    QVERIFY(!FieldPainter::marginOutline(project.field.obstacles[0]).contains(QPointF(36.0, 26.0)));
+    QVERIFY(FieldPainter::marginOutline(project.field.obstacles[0]).contains(QPointF(37.0, 27.0)));
+
+    // Inside the pond the picture is not the field's green; out in the field it is.
+    const QImage image = view_->grab().toImage();
+    const QColor fill = FieldStyle().fill;
+    const QPoint field = view.toScreen({20.0, 20.0}).toPoint();
+    QCOMPARE(image.pixelColor(field), fill);
+    int hatched = 0;
+    const QPoint from = view.toScreen({45.0, 35.0}).toPoint();
+    const QPoint to = view.toScreen({55.0, 45.0}).toPoint();
+    for (int x = std::min(from.x(), to.x()); x <= std::max(from.x(), to.x()); ++x)
+        for (int y = std::min(from.y(), to.y()); y <= std::max(from.y(), to.y()); ++y) {
+            const QColor pixel = image.pixelColor(x, y);
+            QVERIFY2(pixel != fill, qPrintable(QStringLiteral("(%1, %2)").arg(x).arg(y)));
+            hatched += pixel != FieldStyle().obstacleFill ? 1 : 0;
+        }
+    QVERIFY(hatched > 0); // the hatching shows
+    // Between the ring and the margin's outline it is still field.
+    QCOMPARE(image.pixelColor(view.toScreen({38.0, 50.0}).toPoint()), fill);
+
+    // The title gives the net area (core's) and the obstacles.
+    const QString summary = FieldPainter::areaSummary(project.field, QLocale());
+    QVERIFY2(summary.contains(areaText(project.field.netArea(), QLocale())), qPrintable(summary));
+    QVERIFY(summary.contains(QStringLiteral("2 obstacle"))); // "obstacle(s)" without a translation loaded
+    QVERIFY(areaText(project.field.netArea(), QLocale()) != areaText(project.field.area(), QLocale()));
+    QCOMPARE(FieldPainter::areaSummary(shiehHexagonField(), QLocale()), areaText(shiehHexagonField().area(), QLocale()));
+    if (qEnvironmentVariableIsSet("FURROW_TEST_PICTURES"))
+        image.save(QStringLiteral("/tmp/holes-view.png"));
+}
+
+void FieldViewTest::marksTheObstaclesProblems_data()
+{
+    QTest::addColumn<std::vector<Vec2>>("ring");
+    QTest::addColumn<Marks>("corners");
+    QTest::addColumn<Marks>("edges");
+    QTest::addColumn<QList<int>>("whole");
+    QTest::newRow("repeated corner") << std::vector<Vec2> {{40.0, 30.0}, {80.0, 30.0}, {80.0, 30.0}, {40.0, 70.0}}
+                                     << Marks {{0, 2}} << Marks {} << QList<int> {};
+    QTest::newRow("crossing itself") << std::vector<Vec2> {{40.0, 30.0}, {80.0, 70.0}, {80.0, 30.0}, {40.0, 70.0}}
+                                     << Marks {} << Marks {{0, 0}, {0, 2}} << QList<int> {};
+    QTest::newRow("corner outside") << std::vector<Vec2> {{40.0, 30.0}, {80.0, 30.0}, {80.0, 130.0}, {40.0, 70.0}}
+                                    << Marks {{0, 2}} << Marks {} << QList<int> {};
+    // Smaller than kMinimumObstacleArea: no one corner is at fault.
+    QTest::newRow("no area") << std::vector<Vec2> {{40.0, 30.0}, {40.1, 30.0}, {40.0, 30.1}} << Marks {} << Marks {}
+                             << QList<int> {0};
+}
+
+void FieldViewTest::marksTheObstaclesProblems()
+{
+    QFETCH(std::vector<Vec2>, ring);
+    QFETCH(Marks, corners);
+    QFETCH(Marks, edges);
+    QFETCH(QList<int>, whole);
+    Project project;
+    project.field = fieldWithObstacles();
+    project.field.obstacles.resize(1);
+    project.field.obstacles[0].ring = ring;
+    project.field.obstacles[0].margin = 0.0;
+    document_->setProject(project, QString());
+    view_->repaint();
+    const FieldPicture &picture = view_->picture();
+    QVERIFY(picture.fieldInvalid);
+    QCOMPARE(picture.problemObstacleCorners, corners);
+    QCOMPARE(picture.problemObstacleEdges, edges);
+    QCOMPARE(picture.problemObstacles, whole);
+    // The boundary's own corners are not blamed; the banner gives core's reason.
+    QVERIFY(picture.problemCorners.isEmpty());
+    QCOMPARE(picture.problemText, FieldPainter::problemText(validate(project.field)));
+    QVERIFY(!picture.problemText.isEmpty());
+    // A ring drawn where the marks are.
+    const QImage image = view_->grab().toImage();
+    const QColor invalid = FieldStyle().invalid;
+    int red = 0;
+    for (const QPolygonF &obstacle : picture.obstacles)
+        for (const QPointF &corner : obstacle)
+            for (int dx = -10; dx <= 10; ++dx)
+                for (int dy = -10; dy <= 10; ++dy) {
+                    const QPoint at = corner.toPoint() + QPoint(dx, dy);
+                    if (image.rect().contains(at) && image.pixelColor(at) == invalid)
+                        ++red;
+                }
+    QVERIFY(red > 0);
 }
 
 QTEST_MAIN(FieldViewTest)

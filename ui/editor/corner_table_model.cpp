@@ -17,7 +17,7 @@ namespace furrow {
 CornerTableModel::CornerTableModel(ProjectDocument *document, QObject *parent)
     : QAbstractTableModel(parent), document_(document)
 {
-    rows_ = int(document_->field().boundary.size());
+    rows_ = int(corners().size());
     problems_ = validate(document_->field());
     connect(document_, &ProjectDocument::fieldChanged, this, &CornerTableModel::onFieldChanged);
     connect(document_, &ProjectDocument::settingsChanged, this, [this] {
@@ -28,15 +28,46 @@ CornerTableModel::CornerTableModel(ProjectDocument *document, QObject *parent)
 
 int CornerTableModel::rowCount(const QModelIndex &parent) const
 {
-    return parent.isValid() ? 0 : int(document_->field().boundary.size());
+    return parent.isValid() ? 0 : int(corners().size());
+}
+
+const std::vector<Vec2> &CornerTableModel::corners() const
+{
+    const Field &field = document_->field();
+    if (ring_ >= 0 && std::size_t(ring_) < field.obstacles.size())
+        return field.obstacles[std::size_t(ring_)].ring;
+    return field.boundary;
+}
+
+void CornerTableModel::setRing(int obstacle)
+{
+    if (obstacle < 0 || std::size_t(obstacle) >= document_->field().obstacles.size())
+        obstacle = kBoundaryRing;
+    if (obstacle == ring_)
+        return;
+    beginResetModel();
+    ring_ = obstacle;
+    rows_ = int(corners().size());
+    endResetModel();
+    emit ringChanged(ring_);
 }
 
 int CornerTableModel::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
 void CornerTableModel::onFieldChanged()
 {
-    const int rows = int(document_->field().boundary.size());
-    problems_ = rows == 0 ? Problems() : validate(document_->field());
+    const Field &field = document_->field();
+    problems_ = field.boundary.empty() ? Problems() : validate(field);
+    if (ring_ != kBoundaryRing && std::size_t(ring_) >= field.obstacles.size()) {
+        // Its obstacle went: the boundary is shown again.
+        beginResetModel();
+        ring_ = kBoundaryRing;
+        rows_ = int(corners().size());
+        endResetModel();
+        emit ringChanged(ring_);
+        return;
+    }
+    const int rows = int(corners().size());
     if (rows != rows_) {
         // Corners came or went: the rows are numbered anew.
         beginResetModel();
@@ -55,11 +86,34 @@ QString CornerTableModel::problemsAt(int row) const
 {
     QStringList lines;
     for (const Problem &problem : problems_) {
+        if (!problem.isError())
+            continue;
         // An obstacle's problem numbers the obstacle and its own corners, not the boundary's.
         const bool obstacle = problem.subject == "obstacles";
-        const bool here = !obstacle
-            && (problem.index == row || (problem.otherIndex == row && problem.code == ProblemCode::FieldSelfIntersection));
-        if (problem.isError() && here)
+        bool here = false;
+        if (ring_ == kBoundaryRing) {
+            here = !obstacle
+                && (problem.index == row
+                    || (problem.otherIndex == row && problem.code == ProblemCode::FieldSelfIntersection));
+        } else if (obstacle && (problem.index == ring_ || (problem.code == ProblemCode::ObstaclesOverlap
+                                                           && problem.otherIndex == ring_))) {
+            switch (problem.code) {
+            case ProblemCode::ObstacleCoordinateNotFinite:
+            case ProblemCode::ObstacleRepeatedVertex:
+                here = problem.otherIndex == row;
+                break;
+            case ProblemCode::ObstacleOutsideField: // at a corner, or the whole ring when it crosses
+                here = problem.otherIndex < 0 || problem.otherIndex == row;
+                break;
+            case ProblemCode::ObstacleSelfIntersection: // edges otherIndex and values[0] start at their corners
+                here = problem.otherIndex == row || (!problem.values.empty() && int(problem.values[0]) == row);
+                break;
+            default: // of the whole obstacle: every row of it
+                here = true;
+                break;
+            }
+        }
+        if (here)
             lines << ProblemText::message(problem);
     }
     return lines.join(QLatin1Char('\n'));
@@ -67,10 +121,10 @@ QString CornerTableModel::problemsAt(int row) const
 
 QVariant CornerTableModel::data(const QModelIndex &index, int role) const
 {
-    const std::vector<Vec2> &corners = document_->field().boundary;
-    if (!index.isValid() || index.row() >= int(corners.size()) || index.column() >= ColumnCount)
+    const std::vector<Vec2> &ring = corners();
+    if (!index.isValid() || index.row() >= int(ring.size()) || index.column() >= ColumnCount)
         return {};
-    const Vec2 &corner = corners[std::size_t(index.row())];
+    const Vec2 &corner = ring[std::size_t(index.row())];
     const double value = index.column() == XColumn ? corner.x() : corner.y();
     switch (role) {
     case Qt::DisplayRole:
@@ -88,6 +142,12 @@ QVariant CornerTableModel::data(const QModelIndex &index, int role) const
         return problems.isEmpty() ? QVariant() : QVariant(problems);
     }
     case Qt::AccessibleTextRole:
+        if (ring_ != kBoundaryRing) {
+            const QString name = ObstacleEdits::displayName(document_->field(), ring_);
+            const QString shown = QLocale().toString(value, 'f', kShownDecimals);
+            return index.column() == XColumn ? tr("%1, corner %2, x %3 m").arg(name).arg(index.row() + 1).arg(shown)
+                                             : tr("%1, corner %2, y %3 m").arg(name).arg(index.row() + 1).arg(shown);
+        }
         return index.column() == XColumn
             ? tr("Corner %1, x %2 m").arg(index.row() + 1).arg(QLocale().toString(value, 'f', kShownDecimals))
             : tr("Corner %1, y %2 m").arg(index.row() + 1).arg(QLocale().toString(value, 'f', kShownDecimals));
@@ -126,12 +186,18 @@ bool CornerTableModel::setData(const QModelIndex &index, const QVariant &value, 
                              .arg(text.trimmed(), QLocale().toString(12.5)));
         return false;
     }
-    Vec2 corner = document_->field().boundary[std::size_t(index.row())];
+    Vec2 corner = corners()[std::size_t(index.row())];
     if (index.column() == XColumn)
         corner.x() = *number;
     else
         corner.y() = *number;
-    CornerEdits::moveCorner(*document_, index.row(), corner, tr("Edit corner %1").arg(index.row() + 1));
+    if (ring_ == kBoundaryRing) {
+        CornerEdits::moveCorner(*document_, index.row(), corner, tr("Edit corner %1").arg(index.row() + 1));
+    } else {
+        const QString name = ObstacleEdits::displayName(document_->field(), ring_);
+        ObstacleEdits::moveCorner(*document_, {ring_, index.row()}, corner,
+                                  tr("Edit corner %1 of %2").arg(index.row() + 1).arg(name));
+    }
     return true;
 }
 
@@ -142,7 +208,7 @@ QVariant CornerTableModel::headerData(int section, Qt::Orientation orientation, 
             return {};
         return section == XColumn ? tr("x [m]") : section == YColumn ? tr("y [m]") : QVariant();
     }
-    const bool start = section + 1 == document_->settings().startNode;
+    const bool start = ring_ == kBoundaryRing && section + 1 == document_->settings().startNode;
     switch (role) {
     case Qt::DisplayRole:
         return QLocale().toString(section + 1);

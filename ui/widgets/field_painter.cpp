@@ -294,6 +294,7 @@ void FieldPainter::paintField(QPainter &painter, const Field &field, const ViewT
         painter.drawPolygon(clippedToView(screen, viewport));
     else if (screen.size() == 2)
         painter.drawLine(screen[0], screen[1]);
+    paintObstacles(painter, field, view, viewport, picture);
 
     // The guiding edge, node 1 -> node 2: the return passes run parallel to it and the
     // loops start along it (Shieh 1993, rule 8).
@@ -322,9 +323,115 @@ void FieldPainter::paintField(QPainter &painter, const Field &field, const ViewT
     painter.restore();
 }
 
+QString FieldPainter::obstacleLabel(const Field &field, int index)
+{
+    if (index >= 0 && std::size_t(index) < field.obstacles.size() && !field.obstacles[std::size_t(index)].name.empty())
+        return QString::fromStdString(field.obstacles[std::size_t(index)].name);
+    return tr("Obstacle %1").arg(QLocale().toString(index + 1));
+}
+
+QPainterPath FieldPainter::marginOutline(const Obstacle &obstacle)
+{
+    if (!(obstacle.margin > 0.0) || !std::isfinite(obstacle.margin))
+        return {};
+    QPolygonF ring;
+    for (const Vec2 &p : obstacle.ring)
+        if (isFinite(p))
+            ring << toQPointF(p);
+    if (ring.size() < 2)
+        return {};
+    QPainterPath path;
+    path.addPolygon(ring);
+    path.closeSubpath();
+    // A stroke of twice the margin reaches the margin out on either side; with the ring
+    // itself it is the ring grown by the margin.
+    QPainterPathStroker stroker;
+    stroker.setWidth(2.0 * obstacle.margin);
+    stroker.setJoinStyle(Qt::RoundJoin);
+    stroker.setCapStyle(Qt::RoundCap);
+    return stroker.createStroke(path).united(path).simplified();
+}
+
+void FieldPainter::paintObstacles(QPainter &painter, const Field &field, const ViewTransform &view,
+                                  const QRectF &viewport, FieldPicture &picture) const
+{
+    if (field.obstacles.empty())
+        return;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const QRectF visible = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+    const QTransform toScreen = view.toQTransform();
+    QPen marginPen(style_.obstacleMargin, 1.2, Qt::DashLine);
+    marginPen.setCosmetic(true);
+    QPen ringPen(style_.obstacleHatch, 1.5);
+    ringPen.setJoinStyle(Qt::RoundJoin);
+    for (std::size_t k = 0; k < field.obstacles.size(); ++k) {
+        const Obstacle &obstacle = field.obstacles[k];
+        QPolygonF screen;
+        for (const Vec2 &p : obstacle.ring)
+            if (isFinite(p))
+                screen << view.toScreen(toQPointF(p));
+        picture.obstacles << screen;
+        // The margin first, so that the ring is drawn whole over it.
+        QPainterPath margin = marginOutline(obstacle);
+        if (!margin.isEmpty()) {
+            margin = toScreen.map(margin);
+            if (margin.boundingRect().intersects(visible)) {
+                painter.setPen(marginPen);
+                painter.setBrush(Qt::NoBrush);
+                painter.drawPath(margin);
+            }
+        }
+        picture.obstacleMargins << margin;
+        if (screen.size() < 2)
+            continue;
+        const QPolygonF clipped = clippedToView(screen, viewport);
+        painter.setPen(ringPen);
+        painter.setBrush(style_.obstacleFill);
+        painter.drawPolygon(clipped);
+        painter.setBrush(QBrush(style_.obstacleHatch, Qt::BDiagPattern));
+        painter.drawPolygon(clipped);
+    }
+    // Labels after every ring, so that no ring covers a neighbour's label.
+    const QFontMetricsF metrics(painter.font());
+    QColor back = style_.background;
+    back.setAlpha(220);
+    for (qsizetype k = 0; k < picture.obstacles.size(); ++k) {
+        const QString label = obstacleLabel(field, int(k));
+        picture.obstacleLabels << label;
+        const QRectF box = picture.obstacles[k].boundingRect();
+        if (picture.obstacles[k].size() < 3 || !visible.contains(box.center()))
+            continue;
+        QRectF text(QPointF(), QSizeF(metrics.horizontalAdvance(label) + 2 * kLabelPadding, metrics.height()));
+        text.moveCenter(box.center());
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(back);
+        painter.drawRoundedRect(text, 3.0, 3.0);
+        painter.setPen(style_.text);
+        painter.drawText(text, Qt::AlignCenter, label);
+    }
+    painter.restore();
+}
+
 void FieldPainter::paintNodes(QPainter &painter, const Field &field, const ViewTransform &view,
                               const QRectF &viewport, FieldPicture &picture) const
 {
+    // An obstacle's corners: small squares, below the boundary's numbered nodes.
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setPen(QPen(style_.node, 1.2));
+    painter.setBrush(Qt::white);
+    const QRectF reach = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
+    const double side = 2.0 * style_.obstacleNodeRadius;
+    for (const Obstacle &obstacle : field.obstacles)
+        for (const Vec2 &p : obstacle.ring)
+            if (isFinite(p)) {
+                const QPointF at = view.toScreen(toQPointF(p));
+                if (reach.contains(at))
+                    painter.drawRect(QRectF(at.x() - side / 2.0, at.y() - side / 2.0, side, side));
+            }
+    painter.restore();
+
     struct Node { int number; QPointF at; };
     QList<Node> nodes;
     for (std::size_t i = 0; i < field.boundary.size(); ++i)
@@ -421,10 +528,10 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
     titleFont.setPointSizeF(baseFont.pointSizeF() > 0 ? baseFont.pointSizeF() * 1.2 : 12.0);
     const QFontMetricsF titleMetrics(titleFont);
     const QString name = field.name.empty() ? tr("Unnamed field") : QString::fromStdString(field.name);
-    const double area = field.area();
+    const double area = field.obstacles.empty() ? field.area() : field.netArea();
     const int corners = int(field.boundary.size());
     const QString facts = std::isfinite(area)
-        ? tr("Area %1 · %n corner(s)", nullptr, corners).arg(areaText(area, locale))
+        ? tr("Area %1 · %n corner(s)", nullptr, corners).arg(areaSummary(field, locale))
         : tr("%n corner(s)", nullptr, corners);
     const double titleWidth = std::max(titleMetrics.horizontalAdvance(name), baseMetrics.horizontalAdvance(facts));
     const QRectF titleBox(viewport.left() + m, viewport.top() + m, titleWidth + 2 * kLabelPadding * 2,
@@ -472,7 +579,7 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
 
     // Legend, bottom right, one entry a line: the orange edge, then what the path's
     // strokes mean (only those drawn).
-    enum class Sample { Line, Hatch, Tint };
+    enum class Sample { Line, Hatch, Tint, Obstacle };
     struct Entry { QString text; QPen pen; Sample sample; };
     QList<Entry> entries;
     if (picture.guidingEdgeDrawn) {
@@ -497,6 +604,13 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
         entries.push_back({legendText(LegendEntry::Unworked), QPen(style_.unworked, 1.0), Sample::Hatch});
     if (picture.envelopeDrawn)
         entries.push_back({legendText(LegendEntry::Envelope), QPen(Qt::NoPen), Sample::Tint});
+    if (!picture.obstacles.isEmpty())
+        entries.push_back({legendText(LegendEntry::Obstacle), QPen(style_.obstacleHatch, 1.0), Sample::Obstacle});
+    const bool anyMargin = std::any_of(picture.obstacleMargins.begin(), picture.obstacleMargins.end(),
+                                       [](const QPainterPath &margin) { return !margin.isEmpty(); });
+    if (anyMargin)
+        entries.push_back({legendText(LegendEntry::ObstacleMargin), QPen(style_.obstacleMargin, 1.2, Qt::DashLine),
+                           Sample::Line});
     if (!entries.isEmpty()) {
         const double sample = kLegendSample;
         const double gap = kLegendGap;
@@ -521,6 +635,12 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
             if (entry.sample == Sample::Tint) {
                 painter.setPen(Qt::NoPen);
                 painter.setBrush(style_.envelope);
+                painter.drawRect(swatch);
+            } else if (entry.sample == Sample::Obstacle) {
+                painter.setPen(entry.pen);
+                painter.setBrush(style_.obstacleFill);
+                painter.drawRect(swatch);
+                painter.setBrush(QBrush(style_.obstacleHatch, Qt::BDiagPattern));
                 painter.drawRect(swatch);
             } else if (entry.sample == Sample::Hatch) {
                 QColor fill = style_.unworked;
@@ -562,6 +682,10 @@ QString FieldPainter::legendText(LegendEntry entry)
         return tr("unworked");
     case LegendEntry::Envelope:
         return tr("machine's swept envelope");
+    case LegendEntry::Obstacle:
+        return tr("obstacle (not worked)");
+    case LegendEntry::ObstacleMargin:
+        return tr("obstacle's safety margin");
     }
     return {};
 }
@@ -645,6 +769,14 @@ QString FieldPainter::areaText(double squareMetres, const QLocale &locale)
     return furrow::areaText(squareMetres, locale); // in the unit of the preferences
 }
 
+QString FieldPainter::areaSummary(const Field &field, const QLocale &locale)
+{
+    if (field.obstacles.empty())
+        return areaText(field.area(), locale);
+    return tr("%1 net, %n obstacle(s)", nullptr, int(field.obstacles.size()))
+        .arg(areaText(field.netArea(), locale));
+}
+
 QString FieldPainter::lengthText(double metres, const QLocale &locale)
 {
     if (metres >= kMetresPerKilometre)
@@ -664,6 +796,63 @@ QString FieldPainter::problemText(const Problems &problems)
     }
     return lines.join(QLatin1Char('\n'));
 }
+
+namespace {
+
+// Where an obstacle's problem (subject "obstacles", index the obstacle) is, into `picture`:
+// a corner, one or two edges, or the whole obstacle (also the other of an overlapping pair).
+void markObstacleProblem(const Field &field, const Problem &problem, FieldPicture &picture)
+{
+    if (problem.subject != "obstacles")
+        return;
+    const auto exists = [&field](int obstacle) {
+        return obstacle >= 0 && std::size_t(obstacle) < field.obstacles.size();
+    };
+    if (!exists(problem.index))
+        return;
+    const std::vector<Vec2> &ring = field.obstacles[std::size_t(problem.index)].ring;
+    const auto drawable = [&ring](int corner) {
+        return corner >= 0 && std::size_t(corner) < ring.size() && isFinite(ring[std::size_t(corner)]);
+    };
+    const auto wholeObstacle = [&picture](int obstacle) {
+        if (!picture.problemObstacles.contains(obstacle))
+            picture.problemObstacles << obstacle;
+    };
+    switch (problem.code) {
+    case ProblemCode::ObstacleRepeatedVertex:
+    case ProblemCode::ObstacleOutsideField:
+        if (drawable(problem.otherIndex)) {
+            const std::pair<int, int> corner {problem.index, problem.otherIndex};
+            if (!picture.problemObstacleCorners.contains(corner))
+                picture.problemObstacleCorners << corner;
+        } else {
+            wholeObstacle(problem.index);
+        }
+        break;
+    case ProblemCode::ObstacleSelfIntersection: {
+        const int edges[2] = {problem.otherIndex, problem.values.empty() ? -1 : int(problem.values[0])};
+        for (const int edge : edges) {
+            const std::pair<int, int> marked {problem.index, edge};
+            if (drawable(edge) && drawable(int((std::size_t(edge) + 1) % ring.size()))
+                && !picture.problemObstacleEdges.contains(marked))
+                picture.problemObstacleEdges << marked;
+        }
+        break;
+    }
+    case ProblemCode::ObstaclesOverlap:
+        wholeObstacle(problem.index);
+        if (exists(problem.otherIndex))
+            wholeObstacle(problem.otherIndex);
+        break;
+    case ProblemCode::ObstacleCoordinateNotFinite: // nowhere to draw it; the banner says it
+        break;
+    default:
+        wholeObstacle(problem.index);
+        break;
+    }
+}
+
+} // namespace
 
 void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Problems &problems,
                                  const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const
@@ -689,6 +878,7 @@ void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Pr
                 picture.problemCorners << problem.index;
             break;
         default:
+            markObstacleProblem(field, problem, picture);
             break;
         }
     }
@@ -707,10 +897,26 @@ void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Pr
     QColor tint = style_.invalid;
     tint.setAlpha(kTintAlpha);
     painter.setBrush(tint);
-    if (screen.size() >= 3)
-        painter.drawPolygon(clippedToView(screen, viewport));
-    else if (screen.size() == 2)
+    if (screen.size() >= 3) {
+        // The obstacles stay untinted: holes in the red as they are in the green.
+        QPainterPath tinted;
+        tinted.setFillRule(Qt::OddEvenFill);
+        tinted.addPolygon(clippedToView(screen, viewport));
+        tinted.closeSubpath();
+        for (const Obstacle &obstacle : field.obstacles) {
+            QPolygonF ring;
+            for (const Vec2 &p : obstacle.ring)
+                if (isFinite(p))
+                    ring << view.toScreen(toQPointF(p));
+            if (ring.size() >= 3) {
+                tinted.addPolygon(clippedToView(ring, viewport));
+                tinted.closeSubpath();
+            }
+        }
+        painter.drawPath(tinted);
+    } else if (screen.size() == 2) {
         painter.drawLine(screen[0], screen[1]);
+    }
     // Where it goes wrong: the crossing edges thick, the bad corners ringed.
     QPen edgePen(style_.invalid, style_.guidingEdgeWidth);
     edgePen.setCapStyle(Qt::RoundCap);
@@ -727,6 +933,37 @@ void FieldPainter::paintProblems(QPainter &painter, const Field &field, const Pr
         const double radius = style_.nodeRadius + kMarkGap;
         if (limit.contains(screenAt(corner)))
             painter.drawEllipse(screenAt(corner), radius, radius);
+    }
+    // An obstacle's problems marked as the boundary's are: its crossing edges thick, its bad
+    // corners ringed, and the whole obstacle outlined where no one corner is at fault.
+    const auto obstacleAt = [&](int obstacle, int corner) {
+        const std::vector<Vec2> &ring = field.obstacles[std::size_t(obstacle)].ring;
+        return view.toScreen(toQPointF(ring[std::size_t(corner) % ring.size()]));
+    };
+    painter.setPen(edgePen);
+    for (const auto &[obstacle, edge] : picture.problemObstacleEdges) {
+        QPointF from = obstacleAt(obstacle, edge);
+        QPointF to = obstacleAt(obstacle, edge + 1);
+        if (clipSegment(limit, from, to))
+            painter.drawLine(from, to);
+    }
+    painter.setPen(QPen(style_.invalid, kMarkWidth));
+    painter.setBrush(Qt::NoBrush);
+    for (const auto &[obstacle, corner] : picture.problemObstacleCorners) {
+        const double radius = style_.obstacleNodeRadius + kMarkGap;
+        if (limit.contains(obstacleAt(obstacle, corner)))
+            painter.drawEllipse(obstacleAt(obstacle, corner), radius, radius);
+    }
+    QPen whole(style_.invalid, kMarkWidth);
+    whole.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(whole);
+    for (const int obstacle : picture.problemObstacles) {
+        QPolygonF ring;
+        for (const Vec2 &p : field.obstacles[std::size_t(obstacle)].ring)
+            if (isFinite(p))
+                ring << view.toScreen(toQPointF(p));
+        if (ring.size() >= 2)
+            painter.drawPolygon(clippedToView(ring, viewport));
     }
     painter.restore();
 

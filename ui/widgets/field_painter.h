@@ -8,12 +8,15 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QList>
+#include <QPainterPath>
 #include <QPen>
 #include <QPointF>
 #include <QPolygonF>
 #include <QRectF>
 #include <QString>
 #include <QStringList>
+
+#include <utility>
 
 class QLocale;
 class QPainter;
@@ -38,9 +41,13 @@ struct FieldStyle {
     QColor invalid {0xd3, 0x1b, 0x1b};   ///< a field that cannot be planned, and why
     QColor selection {0x1e, 0x6f, 0xd9}; ///< the selected corner, the corners being drawn
     QColor envelope {0xe0, 0x8a, 0x1c, 0x60}; ///< the machine's swept envelope, semi-transparent
+    QColor obstacleFill {0xef, 0xea, 0xdc};   ///< inside an obstacle: not field, the paper showing
+    QColor obstacleHatch {0x9c, 0x8c, 0x6c};  ///< the hatching and outline of an obstacle
+    QColor obstacleMargin {0x8c, 0x5b, 0x1e}; ///< the dashed outline of its safety margin
     double boundaryWidth {2.0};    // [px]
     double guidingEdgeWidth {5.0}; // [px]
     double nodeRadius {4.5};       // [px]
+    double obstacleNodeRadius {3.5}; // [px] an obstacle's corners, smaller than the boundary's
     double workWidth {1.6};        // [px] the path is drawn in pixels, whatever the zoom
     double turnWidth {1.4};        // [px]
     double transitWidth {1.0};     // [px]
@@ -70,6 +77,12 @@ struct FieldPicture {
     QList<int> problemEdges;       ///< edges (from corner i to i + 1) marked
     QString problemText;           ///< the reason shown in the view
     QRectF problemBanner;          ///< where the reason was shown
+    QList<QPolygonF> obstacles;    ///< each obstacle's finite corners on screen, in the field's order
+    QList<QPainterPath> obstacleMargins; ///< each obstacle's margin outline on screen; empty for margin 0
+    QStringList obstacleLabels;    ///< each obstacle's label as drawn (its name, else "Obstacle 2")
+    QList<std::pair<int, int>> problemObstacleCorners; ///< (obstacle, corner), 0-based, marked
+    QList<std::pair<int, int>> problemObstacleEdges;   ///< (obstacle, edge from corner i to i + 1) marked
+    QList<int> problemObstacles;   ///< obstacles outlined as where a problem is (no one corner)
 };
 
 /// Draws a field to scale through a ViewTransform: one routine for the screen and for
@@ -95,6 +108,10 @@ public:
     void paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const;
     void paintField(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                     FieldPicture &picture) const;
+    /// The obstacles over the field: each ring filled and hatched (not field), its safety
+    /// margin as a dashed outline grown by the margin, its label; part of paintField().
+    void paintObstacles(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
+                        FieldPicture &picture) const;
     /// The unworked areas (hatched) and the path, in pixels of constant width.
     void paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
                    const QRectF &viewport, FieldPicture &picture) const;
@@ -117,8 +134,8 @@ public:
     QRectF paintMessage(QPainter &painter, const QString &text, const QColor &accent, const QRectF &viewport) const;
 
     /// The legend's entries, top to bottom (only those drawn are shown).
-    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked, Envelope };
-    static constexpr int kLegendEntryCount = 7;
+    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked, Envelope, Obstacle, ObstacleMargin };
+    static constexpr int kLegendEntryCount = 9;
     static QString legendText(LegendEntry entry);
     /// How wide the legend is with every entry. [px]
     double legendWidth(const QFont &font) const;
@@ -134,6 +151,15 @@ public:
     static double niceLength(double maximum);
     /// "1.33 ha" or "13,300 m²": in the unit of the preferences (widgets/display_units.h).
     static QString areaText(double squareMetres, const QLocale &locale);
+    /// The field's area as the GUI shows it: "3.42 ha", or with obstacles the net area
+    /// (Field::netArea) and how many: "3.42 ha net, 2 obstacles".
+    static QString areaSummary(const Field &field, const QLocale &locale);
+    /// What an obstacle's label says: its name, else "Obstacle 2" (`index` 0-based).
+    static QString obstacleLabel(const Field &field, int index);
+    /// Obstacle `index`'s ring grown by its margin, on the local plane [m]: the outline the
+    /// machine keeps out of (Qt's stroker with round joins: the ring's Minkowski sum with a
+    /// disc of the margin). Empty when the margin is 0 or not a number.
+    static QPainterPath marginOutline(const Obstacle &obstacle);
     /// "50 m" or "2 km".
     static QString lengthText(double metres, const QLocale &locale);
     /// The pen a stroke of the path is drawn with (cosmetic: its width is in pixels).

@@ -49,6 +49,12 @@ FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(paren
     connect(editing_, &FieldEditing::fieldProblemChanged, this, &FieldView::fieldProblemChanged);
     connect(editing_, &FieldEditing::selectedCornerChanged, this, &FieldView::selectedCornerChanged);
     connect(editing_, &FieldEditing::drawingChanged, this, &FieldView::drawingChanged);
+    connect(editing_, &FieldEditing::obstacleModeChanged, this, [this](bool on) {
+        if (on)
+            setFocus(Qt::OtherFocusReason); // Enter and Esc reach the editing
+        emit obstacleModeChanged(on);
+    });
+    connect(editing_, &FieldEditing::selectedObstacleCornerChanged, this, &FieldView::selectedObstacleCornerChanged);
     view_ = fittedTransform();
     onPlanChanged();
 }
@@ -304,6 +310,11 @@ void FieldView::startDrawing()
 }
 
 void FieldView::selectCorner(int index) { editing_->selectCorner(index); }
+
+void FieldView::selectObstacleCorner(int obstacle, int corner)
+{
+    editing_->selectObstacleCorner(obstacle, corner);
+}
 
 std::unique_ptr<QMenu> FieldView::createContextMenu(QPointF pixel)
 {

@@ -81,6 +81,12 @@ public:
     /// Why the field cannot be planned, as shown in the view; empty when it can.
     const QString &fieldProblem() const { return editing_->problemText(); }
     FieldEditing *editing() const { return editing_; }
+    /// The checkable "Obstacles" action (objectName "actionObstacleMode") of the obstacle
+    /// mode (FieldEditing), for the window's toolbar and Edit menu.
+    QAction *obstacleModeAction() const { return editing_->obstacleModeAction(); }
+    bool isObstacleMode() const { return editing_->isObstacleMode(); }
+    /// The selected obstacle (-1 if none) and its corner (-1: the whole obstacle).
+    ObstacleCorner selectedObstacleCorner() const { return editing_->selectedObstacleCorner(); }
     /// The context menu for `pixel`; null when there is nothing to offer.
     std::unique_ptr<QMenu> createContextMenu(QPointF pixel);
 
@@ -101,6 +107,9 @@ public slots:
     /// cancels.
     void startDrawing();
     void selectCorner(int index);
+    /// Selects obstacle `obstacle`'s corner `corner` (-1: the whole obstacle; obstacle -1:
+    /// none), e.g. from the corner table.
+    void selectObstacleCorner(int obstacle, int corner);
     /// Off: mouse and keys only pan and zoom (playback).
     void setEditingEnabled(bool enabled) { editing_->setEnabled(enabled); }
     void setPassNumbersVisible(bool visible);
@@ -122,6 +131,9 @@ signals:
     void fieldProblemChanged(const QString &problem);
     void selectedCornerChanged(int index);
     void drawingChanged(bool drawing);
+    void obstacleModeChanged(bool on);
+    /// The selected obstacle or its corner changed (-1: none; corner -1: the whole obstacle).
+    void selectedObstacleCornerChanged(int obstacle, int corner);
     /// A different plan is drawn (its timeline, passes and turns may differ).
     void pathChanged();
 
