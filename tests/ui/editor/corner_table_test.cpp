@@ -3,15 +3,22 @@
 // user's locale or the C locale) edit the field in one undo step each and bad text is
 // refused with a reason; Add corner / Remove corner / Delete add and remove rows; x/y
 // columns pasted from a spreadsheet replace from the current row or append; and the table,
-// the document and the field view's drawing agree after edits on either side.
+// the document and the field view's drawing agree after edits on either side. Per ring
+// (issue 11): the selector lists the boundary and each obstacle, shows the chosen obstacle's
+// corners, and a typed cell, a pasted column, Add and Remove corner change that obstacle
+// only, in one undo step each; its margin and name are edited beside the table; its
+// problems show on its own rows; the table and the view's obstacle selection follow each other.
 #include "editor/corner_table.h"
 #include "editor/corner_table_model.h"
 #include "model/field.h"
+#include "text/problem_text.h"
 #include "widgets/field_view.h"
 #include "widgets/project_document.h"
 
 #include <QApplication>
 #include <QClipboard>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -40,6 +47,29 @@ const std::vector<Vec2> kSquare {{0.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}, {0.0,
 
 QString text(const Vec2 &p) { return QStringLiteral("(%1, %2)").arg(p.x()).arg(p.y()); }
 
+const std::vector<Vec2> kPond {{20.0, 20.0}, {40.0, 20.0}, {40.0, 40.0}, {20.0, 40.0}};
+const std::vector<Vec2> kRock {{60.0, 60.0}, {80.0, 60.0}, {70.0, 80.0}};
+
+// The square with a named pond and an unnamed rock.
+Field squareWithObstacles()
+{
+    Field field;
+    field.name = "square";
+    field.boundary = kSquare;
+    field.obstacles.push_back({"pond", kPond, 1.5});
+    field.obstacles.push_back({"", kRock, 0.0});
+    return field;
+}
+
+// The label whose buddy is `control`, or null.
+QLabel *labelOf(QWidget *control)
+{
+    for (QLabel *label : control->window()->findChildren<QLabel *>())
+        if (label->buddy() == control)
+            return label;
+    return nullptr;
+}
+
 double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
 } // namespace
@@ -62,6 +92,13 @@ private slots:
     void ctrlVPastesTheClipboard();
     void tableAndDrawingAgreeAfterEditsOnEitherSide();
     void obstacleProblemsStayOffTheBoundaryRows();
+    void ringSelectorShowsAnObstaclesCorners();
+    void typedCornerEditsThatObstacle();
+    void addsAndRemovesObstacleCorners();
+    void marginAndNameEditedBesideTheTable();
+    void obstacleProblemsShowOnItsRows();
+    void addAndDeleteObstacleButtons();
+    void tableAndViewSelectTheSameObstacleCorner();
 
 private:
     // Types `typed` into cell (row, column) as a user does: open the editor, type, Enter.
@@ -102,6 +139,8 @@ void CornerTableTest::init()
     // As the window wires them: a row selects the corner, a corner the row.
     connect(table_, &CornerTable::currentCornerChanged, view_, &FieldView::selectCorner);
     connect(view_, &FieldView::selectedCornerChanged, table_, &CornerTable::setCurrentCorner);
+    connect(table_, &CornerTable::currentObstacleCornerChanged, view_, &FieldView::selectObstacleCorner);
+    connect(view_, &FieldView::selectedObstacleCornerChanged, table_, &CornerTable::setCurrentObstacleCorner);
     window_->resize(1200, 640);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -171,6 +210,213 @@ void CornerTableTest::obstacleProblemsStayOffTheBoundaryRows()
     for (int row = 0; row < model->rowCount(); ++row)
         shown = shown || !model->data(cell(row, 0), Qt::ToolTipRole).toString().isEmpty();
     QVERIFY(shown);
+}
+
+void CornerTableTest::ringSelectorShowsAnObstaclesCorners()
+{
+    document_->setProject(Project {"", squareWithObstacles()}, QString());
+    auto *rings = table_->findChild<QComboBox *>(QStringLiteral("ringSelector"));
+    QVERIFY(rings);
+    QCOMPARE(rings->count(), 3);
+    QCOMPARE(rings->itemText(0), QStringLiteral("Boundary"));
+    QCOMPARE(rings->itemText(1), QStringLiteral("pond"));
+    QCOMPARE(rings->itemText(2), QStringLiteral("Obstacle 2"));
+    QLabel *label = labelOf(rings);
+    QVERIFY(label);
+    QCOMPARE(rings->accessibleName(), QString(label->text()).remove(QLatin1Char('&')));
+    auto *margin = table_->findChild<QDoubleSpinBox *>(QStringLiteral("obstacleMarginBox"));
+    QVERIFY(margin);
+    QVERIFY(!margin->isVisible()); // the boundary has no margin
+
+    // By keyboard: Alt+O to the selector, Down to the pond.
+    QTest::keyClick(window_.get(), Qt::Key_O, Qt::AltModifier);
+    QTRY_VERIFY(rings->hasFocus());
+    QTest::keyClick(rings, Qt::Key_Down);
+    QCOMPARE(table_->currentRing(), 0);
+    const CornerTableModel *model = table_->model();
+    QCOMPARE(model->rowCount(), int(kPond.size()));
+    for (int row = 0; row < model->rowCount(); ++row) {
+        QCOMPARE(model->data(cell(row, 0)).toString(), QLocale().toString(kPond[std::size_t(row)].x(), 'f', 3));
+        QCOMPARE(model->data(cell(row, 1)).toString(), QLocale().toString(kPond[std::size_t(row)].y(), 'f', 3));
+    }
+    QVERIFY(margin->isVisible());
+    QCOMPARE(margin->value(), 1.5);
+    // The start node is the boundary's: no obstacle row is bold.
+    QVERIFY(!model->headerData(0, Qt::Vertical, Qt::FontRole).value<QFont>().bold());
+    QTest::keyClick(rings, Qt::Key_Down);
+    QCOMPARE(model->rowCount(), int(kRock.size()));
+    QCOMPARE(margin->value(), 0.0);
+
+    // The obstacle shown goes (undo of its adding, another project): the boundary again.
+    document_->setProject(Project {"", {"square", kSquare, std::nullopt, {}}}, QString());
+    QCOMPARE(table_->currentRing(), CornerTableModel::kBoundaryRing);
+    QCOMPARE(rings->count(), 1);
+    QCOMPARE(model->rowCount(), int(kSquare.size()));
+}
+
+void CornerTableTest::typedCornerEditsThatObstacle()
+{
+    document_->setProject(Project {"", squareWithObstacles()}, QString());
+    table_->setCurrentRing(1);
+    typeInto(2, CornerTableModel::YColumn, QStringLiteral("75.5"));
+    QCOMPARE(field().obstacles[1].ring[2], Vec2(70.0, 75.5));
+    QCOMPARE(field().obstacles[0].ring, kPond);
+    QCOMPARE(field().boundary, kSquare);
+    QCOMPARE(undo()->count(), 1);
+    QCOMPARE(undo()->text(0), QStringLiteral("Edit corner 3 of Obstacle 2"));
+    QCOMPARE(table_->model()->data(cell(2, 1)).toString(), QStringLiteral("75.500"));
+    // Refused text changes nothing and says why.
+    typeInto(0, CornerTableModel::XColumn, QStringLiteral("far"));
+    QCOMPARE(field().obstacles[1].ring, (std::vector<Vec2> {kRock[0], kRock[1], {70.0, 75.5}}));
+    QVERIFY(!table_->reason().isEmpty());
+    undo()->undo();
+    QCOMPARE(field().obstacles[1].ring, kRock);
+    // A pasted column replaces the obstacle's corners from the current row on.
+    table_->setCurrentObstacleCorner(1, 1);
+    QVERIFY(table_->paste(QStringLiteral("85\t65\n75\t85\n65\t70")));
+    QCOMPARE(field().obstacles[1].ring, (std::vector<Vec2> {kRock[0], {85.0, 65.0}, {75.0, 85.0}, {65.0, 70.0}}));
+    QCOMPARE(field().boundary, kSquare);
+    QCOMPARE(undo()->count(), 1);
+}
+
+void CornerTableTest::addsAndRemovesObstacleCorners()
+{
+    document_->setProject(Project {"", squareWithObstacles()}, QString());
+    table_->setCurrentObstacleCorner(0, 0);
+    auto *add = table_->findChild<QPushButton *>(QStringLiteral("addCornerButton"));
+    auto *remove = table_->findChild<QPushButton *>(QStringLiteral("removeCornerButton"));
+    QTest::mouseClick(add, Qt::LeftButton);
+    QCOMPARE(field().obstacles[0].ring.size(), std::size_t(5));
+    QCOMPARE(field().obstacles[0].ring[1], Vec2(30.0, 20.0)); // halfway to the next
+    QCOMPARE(table_->currentCorner(), 1);
+    QCOMPARE(field().boundary, kSquare);
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QCOMPARE(field().obstacles[0].ring, kPond);
+    // The rock's three corners stay three: the reason is said.
+    table_->setCurrentObstacleCorner(1, 0);
+    QTest::keyClick(table_->tableView(), Qt::Key_Delete);
+    QCOMPARE(field().obstacles[1].ring, kRock);
+    QVERIFY(table_->reason().contains(QStringLiteral("three")));
+    QCOMPARE(undo()->count(), 2);
+}
+
+void CornerTableTest::marginAndNameEditedBesideTheTable()
+{
+    document_->setProject(Project {"", squareWithObstacles()}, QString());
+    table_->setCurrentRing(0);
+    auto *margin = table_->findChild<QDoubleSpinBox *>(QStringLiteral("obstacleMarginBox"));
+    auto *name = table_->findChild<QLineEdit *>(QStringLiteral("obstacleNameEdit"));
+    QVERIFY(margin && name);
+    for (QWidget *control : std::initializer_list<QWidget *> {margin, name}) {
+        QLabel *label = labelOf(control);
+        QVERIFY2(label, qPrintable(control->objectName()));
+        QCOMPARE(control->accessibleName(), QString(label->text()).remove(QLatin1Char('&')));
+    }
+    QCOMPARE(name->text(), QStringLiteral("pond"));
+    // Typed as a user types: every key an edit, one undo step when the box is left.
+    margin->setFocus();
+    QTRY_VERIFY(margin->hasFocus());
+    QTest::keyClick(margin, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(margin, QStringLiteral("12.5"));
+    QTest::keyClick(margin, Qt::Key_Tab);
+    QCOMPARE(field().obstacles[0].margin, 12.5);
+    QCOMPARE(field().obstacles[1].margin, 0.0);
+    QTRY_VERIFY(name->hasFocus()); // the margin's Tab goes to the name
+    QTest::keyClick(name, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(name, QStringLiteral("duck pond"));
+    QTest::keyClick(name, Qt::Key_Return);
+    QCOMPARE(field().obstacles[0].name, std::string("duck pond"));
+    QCOMPARE(undo()->count(), 2);
+    QCOMPARE(undo()->text(0), QStringLiteral("Safety margin of pond"));
+    // The selector names it anew.
+    QCOMPARE(table_->ringSelector()->itemText(1), QStringLiteral("duck pond"));
+    undo()->undo();
+    QCOMPARE(field().obstacles[0].name, std::string("pond"));
+    QCOMPARE(name->text(), QStringLiteral("pond"));
+    undo()->undo();
+    QCOMPARE(field().obstacles[0].margin, 1.5);
+    QCOMPARE(margin->value(), 1.5);
+}
+
+void CornerTableTest::obstacleProblemsShowOnItsRows()
+{
+    Field bad = squareWithObstacles();
+    bad.obstacles[0].ring[2] = bad.obstacles[0].ring[1]; // corner 3 repeats corner 2
+    bad.obstacles[1].margin = -1.0;                      // the whole rock is at fault
+    document_->setProject(Project {"", bad}, QString());
+    const Problems problems = validate(field());
+    const auto message = [&problems](ProblemCode code) {
+        for (const Problem &p : problems)
+            if (p.code == code)
+                return ProblemText::message(p);
+        return QString();
+    };
+    const QString repeated = message(ProblemCode::ObstacleRepeatedVertex);
+    const QString negative = message(ProblemCode::ObstacleMarginOutOfRange);
+    QVERIFY(!repeated.isEmpty() && !negative.isEmpty());
+    const CornerTableModel *model = table_->model();
+    const auto tip = [&](int row) { return model->data(cell(row, 0), Qt::ToolTipRole).toString(); };
+    // Not on the boundary's rows.
+    for (int row = 0; row < model->rowCount(); ++row)
+        QVERIFY(tip(row).isEmpty());
+    table_->setCurrentRing(0);
+    QVERIFY2(tip(2).contains(repeated), qPrintable(tip(2)));
+    for (const int row : {0, 1, 3})
+        QVERIFY2(tip(row).isEmpty(), qPrintable(tip(row)));
+    QVERIFY(!tip(2).contains(negative));
+    table_->setCurrentRing(1);
+    for (int row = 0; row < model->rowCount(); ++row) {
+        QVERIFY(tip(row).contains(negative));
+        QVERIFY(!tip(row).contains(repeated));
+    }
+}
+
+void CornerTableTest::addAndDeleteObstacleButtons()
+{
+    auto *add = table_->findChild<QPushButton *>(QStringLiteral("addObstacleButton"));
+    auto *remove = table_->findChild<QPushButton *>(QStringLiteral("deleteObstacleButton"));
+    QVERIFY(add && remove);
+    QCOMPARE(add->accessibleName(), add->text());
+    QTest::mouseClick(add, Qt::LeftButton);
+    QCOMPARE(field().obstacles.size(), std::size_t(1));
+    QCOMPARE(table_->currentRing(), 0);
+    // A square in the middle of the field, inside it: the field can still be planned.
+    const std::vector<Vec2> &ring = field().obstacles[0].ring;
+    QCOMPARE(ring.size(), std::size_t(4));
+    QVERIFY(validate(field()).empty());
+    QCOMPARE(table_->model()->rowCount(), 4);
+    QVERIFY(remove->isVisible());
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QVERIFY(field().obstacles.empty());
+    QCOMPARE(table_->currentRing(), CornerTableModel::kBoundaryRing);
+    QCOMPARE(undo()->count(), 2);
+    undo()->undo();
+    QCOMPARE(field().obstacles.size(), std::size_t(1));
+    undo()->undo();
+    QCOMPARE(field(), Field({"square", kSquare, std::nullopt, {}}));
+}
+
+void CornerTableTest::tableAndViewSelectTheSameObstacleCorner()
+{
+    document_->setProject(Project {"", squareWithObstacles()}, QString());
+    // A row of the pond selects its corner in the view.
+    table_->setCurrentRing(0);
+    table_->tableView()->setCurrentIndex(cell(2, 0));
+    QCOMPARE(view_->selectedObstacleCorner(), (ObstacleCorner {0, 2}));
+    QCOMPARE(view_->selectedCorner(), -1);
+    // A corner of the rock pressed in the view (obstacle mode) shows the rock's row.
+    view_->obstacleModeAction()->trigger();
+    const QPoint at = view_->viewTransform().toScreen({kRock[1].x(), kRock[1].y()}).toPoint();
+    QTest::mousePress(view_, Qt::LeftButton, Qt::NoModifier, at);
+    QTest::mouseRelease(view_, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(table_->currentRing(), 1);
+    QCOMPARE(table_->currentCorner(), 1);
+    QCOMPARE(undo()->count(), 0); // a press without a move edits nothing
+    // A boundary corner chosen in the view shows the boundary again.
+    view_->obstacleModeAction()->trigger();
+    view_->selectCorner(3);
+    QCOMPARE(table_->currentRing(), CornerTableModel::kBoundaryRing);
+    QCOMPARE(table_->currentCorner(), 3);
 }
 
 void CornerTableTest::showsTheCornersInOrder()

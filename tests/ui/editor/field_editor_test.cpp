@@ -4,7 +4,11 @@
 // one undo step; Esc takes back the corner being placed; a dragged corner is one step, and a
 // shape that cannot be planned is drawn red with core's reason, not planned, and undone;
 // double clicks insert, Delete and the context menu delete, the context menu sets the start
-// node; every kind of edit undoes and redoes.
+// node; every kind of edit undoes and redoes. Obstacle mode (issue 11): an obstacle placed
+// with clicks is one step that undo removes and redo restores, Esc cancels it; a dragged
+// obstacle corner is one step and the boundary holds still; double clicks insert a corner on
+// an obstacle's edge, Delete removes corners but never below three, and the obstacle; the
+// context menu deletes it; margin and name typed merge into one step each.
 #include "model/field.h"
 #include "text/problem_text.h"
 #include "widgets/field_editing.h"
@@ -42,6 +46,16 @@ Project squareProject()
     return project;
 }
 
+const std::vector<Vec2> kPond {{30.0, 30.0}, {60.0, 30.0}, {60.0, 60.0}, {30.0, 60.0}};
+
+// The square with a pond in it.
+Project pondProject()
+{
+    Project project = squareProject();
+    project.field.obstacles.push_back({"pond", kPond, 2.0});
+    return project;
+}
+
 bool near(const Vec2 &a, const Vec2 &b, double tolerance) { return (a - b).norm() <= tolerance; }
 
 QString text(const Vec2 &p) { return QStringLiteral("(%1, %2)").arg(p.x()).arg(p.y()); }
@@ -66,6 +80,14 @@ private slots:
     void contextMenuDeletesInsertsAndSetsTheStartNode();
     void everyKindOfEditUndoesAndRedoes();
     void editingOffOnlyPans();
+    void obstacleModeIsACheckableAction();
+    void placesAnObstacleWithClicks_data();
+    void placesAnObstacleWithClicks();
+    void escapeCancelsTheObstacle();
+    void dragsAnObstacleCornerInOneStep();
+    void insertsAndDeletesObstacleCorners();
+    void contextMenuDeletesTheObstacle();
+    void marginAndNameMergeIntoOneStep();
 
 private:
     QPoint pixel(const Vec2 &metres) const
@@ -520,6 +542,229 @@ void FieldEditorTest::editingOffOnlyPans()
     QVERIFY(view_->viewTransform().origin() != before.origin());
     view_->startDrawing();
     QVERIFY(!view_->isDrawing());
+}
+
+void FieldEditorTest::obstacleModeIsACheckableAction()
+{
+    setProject(squareProject());
+    QAction *mode = view_->obstacleModeAction();
+    QVERIFY(mode);
+    QCOMPARE(mode->objectName(), QStringLiteral("actionObstacleMode"));
+    QVERIFY(mode->isCheckable());
+    QVERIFY(!mode->text().isEmpty());
+    QVERIFY(!view_->isObstacleMode());
+    QSignalSpy changed(view_.get(), &FieldView::obstacleModeChanged);
+    mode->trigger();
+    QVERIFY(view_->isObstacleMode());
+    QVERIFY(mode->isChecked());
+    QCOMPARE(changed.count(), 1);
+    // Drawing a new field leaves it; the action follows.
+    view_->startDrawing();
+    QVERIFY(!view_->isObstacleMode());
+    QVERIFY(!mode->isChecked());
+    QTest::keyClick(view_.get(), Qt::Key_Escape);
+    // Playback turns editing off: the mode goes and cannot come back until it is on again.
+    mode->trigger();
+    view_->setEditingEnabled(false);
+    QVERIFY(!view_->isObstacleMode());
+    QVERIFY(!mode->isEnabled());
+    view_->setEditingEnabled(true);
+    QVERIFY(mode->isEnabled());
+}
+
+void FieldEditorTest::placesAnObstacleWithClicks_data()
+{
+    QTest::addColumn<QString>("closing");
+    QTest::newRow("Enter") << QStringLiteral("enter");
+    QTest::newRow("double click") << QStringLiteral("double click");
+    QTest::newRow("click on corner 1") << QStringLiteral("first corner");
+}
+
+void FieldEditorTest::placesAnObstacleWithClicks()
+{
+    QFETCH(QString, closing);
+    setProject(squareProject());
+    view_->obstacleModeAction()->trigger();
+    const std::vector<Vec2> corners {{20.0, 20.0}, {45.0, 22.0}, {40.0, 50.0}, {18.0, 44.0}};
+    const std::size_t clicked = closing == QStringLiteral("double click") ? corners.size() - 1 : corners.size();
+    for (std::size_t i = 0; i < clicked; ++i)
+        QTest::mouseClick(view_.get(), Qt::LeftButton, Qt::NoModifier, pixel(corners[i]));
+    QVERIFY(view_->editing()->isPlacingObstacle());
+    QCOMPARE(view_->editing()->drawnCorners().size(), clicked);
+    QVERIFY(field().obstacles.empty());
+    if (closing == QStringLiteral("enter"))
+        QTest::keyClick(view_.get(), Qt::Key_Return);
+    else if (closing == QStringLiteral("double click"))
+        doubleClick(pixel(corners.back()));
+    else
+        QTest::mouseClick(view_.get(), Qt::LeftButton, Qt::NoModifier, pixel(corners.front()));
+
+    QVERIFY(!view_->editing()->isPlacingObstacle());
+    QCOMPARE(field().obstacles.size(), std::size_t(1));
+    const Obstacle &added = field().obstacles.front();
+    QCOMPARE(added.ring.size(), corners.size());
+    for (std::size_t i = 0; i < corners.size(); ++i)
+        QVERIFY2(near(added.ring[i], corners[i], pixelTolerance()), qPrintable(text(added.ring[i])));
+    QCOMPARE(added.margin, 0.0);
+    QCOMPARE(field().boundary, kSquare); // the boundary stays
+    QVERIFY(validate(field()).empty());
+    QCOMPARE(undo()->count(), 1);
+    QCOMPARE(undo()->text(0), QStringLiteral("Add obstacle 1"));
+    view_->repaint();
+    QCOMPARE(view_->picture().obstacles.size(), qsizetype(1));
+    QCOMPARE(view_->selectedObstacleCorner(), (ObstacleCorner {0, -1}));
+
+    // Undo removes it, redo restores it.
+    const Field withObstacle = field();
+    undo()->undo();
+    QVERIFY(field().obstacles.empty());
+    QCOMPARE(field().boundary, kSquare);
+    view_->repaint();
+    QVERIFY(view_->picture().obstacles.isEmpty());
+    undo()->redo();
+    QCOMPARE(field(), withObstacle);
+}
+
+void FieldEditorTest::escapeCancelsTheObstacle()
+{
+    setProject(squareProject());
+    view_->obstacleModeAction()->trigger();
+    // A press on a boundary corner in obstacle mode does not grab it: it starts an obstacle.
+    drag(pixel(kSquare[2]), pixel({80.0, 70.0}));
+    QCOMPARE(field().boundary, kSquare);
+    QVERIFY(view_->editing()->isPlacingObstacle());
+    QCOMPARE(view_->editing()->drawnCorners().size(), std::size_t(1));
+    QTest::mouseClick(view_.get(), Qt::LeftButton, Qt::NoModifier, pixel({50.0, 20.0}));
+    // Two corners are no obstacle: Enter says so and keeps placing.
+    QSignalSpy status(view_.get(), &FieldView::statusMessage);
+    QTest::keyClick(view_.get(), Qt::Key_Return);
+    QVERIFY(view_->editing()->isPlacingObstacle());
+    QCOMPARE(status.count(), 1);
+    QTest::keyClick(view_.get(), Qt::Key_Escape);
+    QVERIFY(!view_->editing()->isPlacingObstacle());
+    QVERIFY(view_->isObstacleMode());
+    QVERIFY(field().obstacles.empty());
+    QCOMPARE(undo()->count(), 0);
+    // With nothing selected, Esc leaves obstacle mode.
+    QTest::keyClick(view_.get(), Qt::Key_Escape);
+    QVERIFY(!view_->isObstacleMode());
+    QVERIFY(!view_->obstacleModeAction()->isChecked());
+}
+
+void FieldEditorTest::dragsAnObstacleCornerInOneStep()
+{
+    setProject(pondProject());
+    view_->obstacleModeAction()->trigger();
+    const Vec2 to(25.0, 20.0);
+    drag(pixel(kPond[2]), pixel(to));
+    QCOMPARE(undo()->count(), 1);
+    QCOMPARE(undo()->text(0), QStringLiteral("Move corner 3 of pond"));
+    QVERIFY2(near(field().obstacles[0].ring[2], to, pixelTolerance()), qPrintable(text(field().obstacles[0].ring[2])));
+    QCOMPARE(field().obstacles[0].ring[0], kPond[0]);
+    QCOMPARE(field().boundary, kSquare);
+    QCOMPARE(view_->selectedObstacleCorner(), (ObstacleCorner {0, 2}));
+    // The next drag of the same corner is a step of its own.
+    drag(pixel(field().obstacles[0].ring[2]), pixel({50.0, 50.0}));
+    QCOMPARE(undo()->count(), 2);
+    undo()->undo();
+    undo()->undo();
+    QCOMPARE(field().obstacles[0].ring, kPond);
+
+    // Out of obstacle mode its corners hold still (the view pans).
+    view_->obstacleModeAction()->trigger();
+    drag(pixel(kPond[0]), pixel({10.0, 10.0}));
+    QCOMPARE(field().obstacles[0].ring, kPond);
+    QCOMPARE(undo()->index(), 0);
+}
+
+void FieldEditorTest::insertsAndDeletesObstacleCorners()
+{
+    setProject(pondProject());
+    view_->obstacleModeAction()->trigger();
+    doubleClick(pixel({45.0, 30.0}));
+    QCOMPARE(field().obstacles[0].ring.size(), std::size_t(5));
+    QVERIFY(near(field().obstacles[0].ring[1], {45.0, 30.0}, pixelTolerance()));
+    QCOMPARE(undo()->text(undo()->count() - 1), QStringLiteral("Insert corner 2 of pond"));
+    QCOMPARE(view_->selectedObstacleCorner(), (ObstacleCorner {0, 1}));
+    // Delete removes the selected corner.
+    QTest::keyClick(view_.get(), Qt::Key_Delete);
+    QCOMPARE(field().obstacles[0].ring, kPond);
+    QCOMPARE(undo()->count(), 2);
+    // Never below three corners: the fourth goes, the third stays with a reason.
+    view_->selectObstacleCorner(0, 3);
+    QTest::keyClick(view_.get(), Qt::Key_Delete);
+    QCOMPARE(field().obstacles[0].ring.size(), std::size_t(3));
+    QSignalSpy status(view_.get(), &FieldView::statusMessage);
+    view_->selectObstacleCorner(0, 0);
+    QTest::keyClick(view_.get(), Qt::Key_Delete);
+    QCOMPARE(field().obstacles[0].ring.size(), std::size_t(3));
+    QCOMPARE(status.count(), 1);
+    QCOMPARE(undo()->count(), 3);
+    // Shift+Delete deletes the whole obstacle; a click inside one selects it and Delete too.
+    QTest::keyClick(view_.get(), Qt::Key_Delete, Qt::ShiftModifier);
+    QVERIFY(field().obstacles.empty());
+    QCOMPARE(undo()->text(undo()->count() - 1), QStringLiteral("Delete pond"));
+    undo()->undo();
+    QCOMPARE(field().obstacles.size(), std::size_t(1));
+    QTest::mouseClick(view_.get(), Qt::LeftButton, Qt::NoModifier, pixel({40.0, 40.0}));
+    QCOMPARE(view_->selectedObstacleCorner(), (ObstacleCorner {0, -1}));
+    QVERIFY(!view_->editing()->isPlacingObstacle());
+    QTest::keyClick(view_.get(), Qt::Key_Delete);
+    QVERIFY(field().obstacles.empty());
+    undo()->undo();
+    undo()->undo();
+    undo()->undo();
+    undo()->undo();
+    QCOMPARE(field(), pondProject().field);
+}
+
+void FieldEditorTest::contextMenuDeletesTheObstacle()
+{
+    setProject(pondProject());
+    view_->obstacleModeAction()->trigger();
+    const std::unique_ptr<QMenu> cornerMenu = view_->createContextMenu(QPointF(pixel(kPond[1])));
+    QVERIFY(cornerMenu);
+    QAction *deleteCorner = cornerMenu->findChild<QAction *>(QStringLiteral("deleteObstacleCornerAction"));
+    QVERIFY(deleteCorner);
+    QVERIFY(deleteCorner->isEnabled());
+    QVERIFY(cornerMenu->findChild<QAction *>(QStringLiteral("obstacleMarginAction")));
+    QVERIFY(cornerMenu->findChild<QAction *>(QStringLiteral("renameObstacleAction")));
+    deleteCorner->trigger();
+    QCOMPARE(field().obstacles[0].ring.size(), std::size_t(3));
+    // A triangle's corner cannot go.
+    const std::unique_ptr<QMenu> again = view_->createContextMenu(QPointF(pixel(kPond[0])));
+    QVERIFY(!again->findChild<QAction *>(QStringLiteral("deleteObstacleCornerAction"))->isEnabled());
+    const std::unique_ptr<QMenu> insideMenu = view_->createContextMenu(QPointF(pixel({35.0, 40.0})));
+    QAction *deleteObstacle = insideMenu->findChild<QAction *>(QStringLiteral("deleteObstacleAction"));
+    QVERIFY(deleteObstacle);
+    deleteObstacle->trigger();
+    QVERIFY(field().obstacles.empty());
+    QCOMPARE(field().boundary, kSquare);
+    // On open ground there is nothing to delete.
+    const std::unique_ptr<QMenu> openGround = view_->createContextMenu(QPointF(pixel({80.0, 80.0})));
+    QVERIFY(!openGround->findChild<QAction *>(QStringLiteral("deleteObstacleAction")));
+    QVERIFY(openGround->findChild<QAction *>(QStringLiteral("leaveObstacleModeAction")));
+}
+
+void FieldEditorTest::marginAndNameMergeIntoOneStep()
+{
+    setProject(pondProject());
+    for (const double margin : {2.5, 3.0, 3.5})
+        ObstacleEdits::setMargin(*document_, 0, margin, ObstacleEdits::marginMergeKey(0));
+    document_->endEditSession();
+    ObstacleEdits::setName(*document_, 0, QStringLiteral("big"), ObstacleEdits::nameMergeKey(0));
+    ObstacleEdits::setName(*document_, 0, QStringLiteral("big pond "), ObstacleEdits::nameMergeKey(0));
+    document_->endEditSession();
+    QCOMPARE(undo()->count(), 2);
+    QCOMPARE(field().obstacles[0].margin, 3.5);
+    QCOMPARE(field().obstacles[0].name, std::string("big pond"));
+    undo()->undo();
+    QCOMPARE(field().obstacles[0].name, std::string("pond"));
+    undo()->undo();
+    QCOMPARE(field().obstacles[0].margin, 2.0);
+    // An edit that changes nothing pushes nothing.
+    ObstacleEdits::setMargin(*document_, 0, 2.0);
+    QCOMPARE(undo()->index(), 0);
 }
 
 QTEST_MAIN(FieldEditorTest)
