@@ -148,7 +148,10 @@ struct FoundPolygon {
 
 class GeoJsonReader {
 public:
-    explicit GeoJsonReader(ProblemList &problems) : problems_(problems) {}
+    GeoJsonReader(ProblemList &problems, bool holesAsObstacles)
+        : problems_(problems), holesAsObstacles_(holesAsObstacles)
+    {
+    }
 
     std::vector<FoundPolygon> polygons;
     std::optional<Problem> unsupported; ///< the first geometry that cannot be a field
@@ -241,14 +244,24 @@ public:
             wrongType(rings, polygon.path, "an array of linear rings [[[longitude, latitude], ...]]");
             return {};
         }
-        if (rings.items().size() > 1) {
+        if (rings.items().size() > 1 && !holesAsObstacles_) {
             // A hole is a pond or a building: planning over it is worse than not planning.
             Problem p = problemAt(ProblemCode::GeoJsonHoles, rings.items()[1], json::pointer(polygon.path, 1));
             p.values = {double(rings.items().size() - 1)};
             problems_.add(std::move(p));
         }
-        const json::Value &ring = rings.items()[0];
-        const std::string ringPath = json::pointer(polygon.path, 0);
+        return ring(rings.items()[0], json::pointer(polygon.path, 0), places);
+    }
+
+    // Linear ring `h` (from 1) of a polygon, a hole, as longitude/latitude; where each vertex stands.
+    std::vector<Vec2> hole(const FoundPolygon &polygon, std::size_t h, std::vector<const json::Value *> &places)
+    {
+        return ring(polygon.coordinates->items()[h], json::pointer(polygon.path, h), places);
+    }
+
+private:
+    std::vector<Vec2> ring(const json::Value &ring, const std::string &ringPath, std::vector<const json::Value *> &places)
+    {
         if (!ring.isArray()) {
             wrongType(ring, ringPath, "a linear ring [[longitude, latitude], ...]");
             return {};
@@ -278,7 +291,6 @@ public:
         return points;
     }
 
-private:
     const json::Value *required(const json::Value &object, const std::string &path, const char *key)
     {
         const json::Value *value = object.find(key);
@@ -298,6 +310,7 @@ private:
     }
 
     ProblemList &problems_;
+    bool holesAsObstacles_;
 };
 
 bool isFieldExtension(const std::string &extension)
@@ -421,7 +434,7 @@ Loaded<Field> fieldFromCsv(std::string_view text, const std::string &fileName)
     return finish(problems, std::move(field));
 }
 
-Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileName)
+Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileName, const FieldFileChoice &choice)
 {
     ProblemList problems(fileName);
     if (isBlank(text))
@@ -431,7 +444,7 @@ Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileNam
         problems.add(root.error());
         return finish(problems, std::nullopt);
     }
-    GeoJsonReader reader(problems);
+    GeoJsonReader reader(problems, choice.holesAsObstacles);
     reader.visit(root.value(), "", fileStem(fileName), true);
     if (problems.hasErrors())
         return finish(problems, std::nullopt);
@@ -490,18 +503,80 @@ Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileNam
     field.name = polygon.name;
     field.boundary = std::move(projected.value->points);
     field.geo = std::move(projected.value->reference);
+
+    // The holes (rings after the first, when asked) become obstacles, margin 0, on the
+    // boundary's plane; where each corner stands in the file, for their problems.
+    const std::size_t holes = choice.holesAsObstacles ? polygon.coordinates->items().size() - 1 : 0;
+    std::vector<std::vector<const json::Value *>> holePlaces;
+    if (holes > kMaximumObstacles) {
+        Problem p = problemAt(ProblemCode::TooManyObstacles, polygon.coordinates->items()[1], json::pointer(polygon.path, 1));
+        p.subject = "obstacles";
+        p.values = {double(holes), double(kMaximumObstacles)};
+        problems.add(std::move(p));
+        return finish(problems, std::nullopt);
+    }
+    std::size_t corners = field.boundary.size();
+    for (std::size_t h = 1; h <= holes && !problems.full(); ++h) {
+        std::vector<const json::Value *> at;
+        std::vector<Vec2> ring = reader.hole(polygon, h, at);
+        if (ring.size() >= 2 && ring.back() == ring.front()) {
+            ring.pop_back();
+            at.pop_back();
+        }
+        corners += ring.size();
+        if (corners > kMaximumFieldVertices) { // boundary and holes together
+            Problem p = problemAt(ProblemCode::TooManyVertices, polygon.coordinates->items()[h], json::pointer(polygon.path, h));
+            p.values = {double(corners), double(kMaximumFieldVertices)};
+            problems.add(std::move(p));
+            return finish(problems, std::nullopt);
+        }
+        Loaded<std::vector<Vec2>> local = projectToPlane(ring, *field.geo);
+        for (Problem p : local.problems) {
+            if (p.index >= 0 && std::size_t(p.index) < at.size()) {
+                p.jsonPath = json::pointer(json::pointer(polygon.path, h), std::size_t(p.index));
+                p.line = at[std::size_t(p.index)]->position().line;
+                p.column = at[std::size_t(p.index)]->position().column;
+            }
+            problems.add(std::move(p));
+        }
+        if (!local.ok())
+            continue;
+        field.obstacles.push_back(Obstacle {"", std::move(*local.value), 0.0});
+        holePlaces.push_back(std::move(at));
+    }
+    if (problems.hasErrors())
+        return finish(problems, std::nullopt);
+    // An obstacle's problem is placed at its corner (otherIndex) in its ring, else at the ring.
+    const auto place = [&](Problem p) {
+        if (p.subject != "obstacles")
+            return placeAtVertex(std::move(p));
+        if (p.index < 0 || std::size_t(p.index) >= holePlaces.size())
+            return p;
+        const std::size_t h = std::size_t(p.index) + 1;
+        const std::vector<const json::Value *> &at = holePlaces[std::size_t(p.index)];
+        const bool corner = p.otherIndex >= 0 && std::size_t(p.otherIndex) < at.size()
+            && p.code != ProblemCode::ObstaclesOverlap; // there otherIndex is the other obstacle
+        const json::Value &where = corner ? *at[std::size_t(p.otherIndex)] : polygon.coordinates->items()[h];
+        p.jsonPath = corner ? json::pointer(json::pointer(polygon.path, h), std::size_t(p.otherIndex))
+                            : json::pointer(polygon.path, h);
+        p.line = where.position().line;
+        p.column = where.position().column;
+        return p;
+    };
     for (Problem p : validate(field))
-        problems.add(placeAtVertex(std::move(p)));
+        problems.add(place(std::move(p)));
     return finish(problems, std::move(field));
 }
 
-Loaded<Field> loadField(const std::string &path)
+Loaded<Field> loadField(const std::string &path, const FieldFileChoice &choice)
 {
     const std::string extension = fileExtension(path);
     if (!isFieldExtension(extension))
         return Loaded<Field> {std::nullopt, {unknownFormat(path)}};
     if (isGisExtension(extension)) { // through GDAL/OGR: the file's only polygon
-        GisImport gis = importGisField(path);
+        GisChoice gisChoice;
+        gisChoice.holesAsObstacles = choice.holesAsObstacles;
+        GisImport gis = importGisField(path, gisChoice);
         return Loaded<Field> {std::move(gis.field), std::move(gis.problems)};
     }
     Expected<std::string, Problem> text = readFileContents(path);
@@ -509,19 +584,22 @@ Loaded<Field> loadField(const std::string &path)
         return Loaded<Field> {std::nullopt, {text.error()}};
     if (extension == ".csv")
         return fieldFromCsv(text.value(), path);
-    if (extension == ".xml") // ISOXML TASKDATA.XML; another root is refused by name
-        return fieldFromIsoxml(text.value(), path);
-    return fieldFromGeoJson(text.value(), path);
+    if (extension == ".xml") { // ISOXML TASKDATA.XML; another root is refused by name
+        IsoxmlChoice isoxml;
+        isoxml.obstacles = choice.holesAsObstacles;
+        return fieldFromIsoxml(text.value(), path, isoxml);
+    }
+    return fieldFromGeoJson(text.value(), path, choice);
 }
 
-Loaded<Project> openFile(const std::string &path)
+Loaded<Project> openFile(const std::string &path, const FieldFileChoice &choice)
 {
     const std::string extension = fileExtension(path);
     if (extension == ".furrow")
         return loadProject(path);
     if (!isFieldExtension(extension))
         return Loaded<Project> {std::nullopt, {unknownFormat(path)}};
-    Loaded<Field> field = loadField(path);
+    Loaded<Field> field = loadField(path, choice);
     Loaded<Project> result;
     result.problems = std::move(field.problems);
     if (field.ok()) {

@@ -3,8 +3,9 @@
 
 #include "exchange/gis_feature_model.h"
 #include "text/problem_text.h"
-#include "widgets/display_units.h"
+#include "widgets/field_painter.h"
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -52,6 +53,7 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
       table_(new QTableView(this)),
       simplify_(toleranceBox(kDefaultSimplifyTolerance, kLargestSimplifyTolerance, "simplifyBox", this)),
       convexTolerance_(toleranceBox(kDefaultConvexTolerance, kLargestConvexTolerance, "convexToleranceBox", this)),
+      holesAsObstacles_(new QCheckBox(tr("Read &holes as obstacles"), this)),
       result_(new QLabel(this)),
       buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
 {
@@ -97,6 +99,12 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     convexTolerance_->setToolTip(tr("A boundary whose dents are no deeper than this is planned as its convex hull; "
                                     "a deeper dent is refused."));
 
+    holesAsObstacles_->setObjectName(QStringLiteral("holesAsObstaclesBox"));
+    holesAsObstacles_->setAccessibleName(QString(holesAsObstacles_->text()).remove(QLatin1Char('&')));
+    holesAsObstacles_->setToolTip(tr("A polygon's holes (ponds, buildings) become the field's obstacles, which the "
+                                     "machine keeps out of; unchecked, a polygon with holes is not imported."));
+    form->addRow(holesAsObstacles_);
+
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(fileLabel_);
     layout->addWidget(featuresLabel_);
@@ -107,7 +115,8 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
 
     setTabOrder(table_, simplify_);
     setTabOrder(simplify_, convexTolerance_);
-    setTabOrder(convexTolerance_, buttons_);
+    setTabOrder(convexTolerance_, holesAsObstacles_);
+    setTabOrder(holesAsObstacles_, buttons_);
 
     const Loaded<GisContents> contents = listGisFile(path.toStdString());
     if (contents.ok())
@@ -118,6 +127,13 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     const bool choosing = model_->rowCount() > 1;
     featuresLabel_->setVisible(choosing);
     table_->setVisible(choosing);
+    // Holes are read as obstacles when the file has any: what it says is kept.
+    bool holes = false;
+    if (contents.ok())
+        for (const GisLayer &layer : contents.value->layers)
+            for (const GisFeature &feature : layer.polygons)
+                holes = holes || feature.holes > 0;
+    holesAsObstacles_->setChecked(holes);
     if (model_->rowCount() > 0)
         table_->selectRow(0);
     table_->resizeColumnsToContents();
@@ -129,6 +145,7 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     });
     connect(simplify_, &QDoubleSpinBox::valueChanged, this, &FieldImportDialog::reimport);
     connect(convexTolerance_, &QDoubleSpinBox::valueChanged, this, &FieldImportDialog::reimport);
+    connect(holesAsObstacles_, &QCheckBox::toggled, this, &FieldImportDialog::reimport);
     connect(buttons_, &QDialogButtonBox::accepted, this, [this] {
         if (field())
             accept();
@@ -152,6 +169,7 @@ GisChoice FieldImportDialog::choice() const
     }
     chosen.cleanup.simplifyTolerance = simplify_->value();
     chosen.cleanup.convexTolerance = convexTolerance_->value();
+    chosen.holesAsObstacles = holesAsObstacles_->isChecked();
     return chosen;
 }
 
@@ -174,7 +192,7 @@ void FieldImportDialog::showResult()
         const Field &field = *import_.field;
         const QString name = field.name.empty() ? tr("The field") : tr("“%1”").arg(QString::fromStdString(field.name));
         lines << tr("%1: %n corners, %2.", nullptr, int(field.boundary.size()))
-                     .arg(name, areaText(field.area(), QLocale()));
+                     .arg(name, FieldPainter::areaSummary(field, QLocale()));
     } else if (listingProblem_) {
         lines << tr("Nothing can be imported from this file:");
     } else {

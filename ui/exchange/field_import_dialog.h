@@ -9,6 +9,7 @@
 
 #include <optional>
 
+class QCheckBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -22,6 +23,10 @@ class GisFeatureModel;
 /// the file's polygon features when it holds more than one, takes the simplify and convex
 /// tolerances, and shows what the import of the chosen feature gives (its warnings, or why
 /// it is refused) before the user accepts. The reading is core's (io/gis_import.h).
+///
+/// "Read holes as obstacles" (objectName "holesAsObstaclesBox", GisChoice::holesAsObstacles)
+/// is checked when the file holds a polygon with holes; unchecked, such a polygon is
+/// refused (GisPolygonHoles).
 ///
 ///     FieldImportDialog dialog(path, this);
 ///     if (dialog.exec() == QDialog::Accepted) use(*dialog.field());
@@ -55,6 +60,7 @@ private:
     QTableView *table_;
     QDoubleSpinBox *simplify_;
     QDoubleSpinBox *convexTolerance_;
+    QCheckBox *holesAsObstacles_;
     QLabel *result_;
     QDialogButtonBox *buttons_;
     std::optional<Problem> listingProblem_; ///< the file could not be listed

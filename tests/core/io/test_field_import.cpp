@@ -76,6 +76,9 @@ private slots:
     void geoJsonKinds();
     void geoJsonHexagonKeepsItsShape();
     void geoJsonAcrossTheAntimeridian();
+    void geoJsonHolesRefusedUnlessAsked();
+    void geoJsonHolesAsObstacles();
+    void geoJsonHoleProblemsPlacedInTheFile();
     void openFileMakesAProjectOfAField();
     void openFileRefusesUnknownTypes();
 };
@@ -300,6 +303,80 @@ void TestFieldImport::geoJsonAcrossTheAntimeridian()
     // the other way round.
     QVERIFY(std::abs((b[1] - b[0]).norm() - 106.764) < 0.01);
     QVERIFY(std::abs(std::abs(loaded.value->geo->originLongitude) - 180.0) < 1e-9);
+}
+
+// A 0.004° x 0.003° field near 42.5° N with a 0.001° square hole (issue 11).
+const std::string kHoled = R"({"type": "Polygon", "coordinates": [
+  [[25.01, 42.5], [25.014, 42.5], [25.014, 42.503], [25.01, 42.503], [25.01, 42.5]],
+  [[25.011, 42.501], [25.011, 42.502], [25.012, 42.502], [25.012, 42.501], [25.011, 42.501]]]})";
+
+void TestFieldImport::geoJsonHolesRefusedUnlessAsked()
+{
+    const Loaded<Field> refused = fieldFromGeoJson(kHoled, "holed.geojson");
+    QVERIFY(!refused.ok());
+    QCOMPARE(refused.problems.at(0).code, ProblemCode::GeoJsonHoles);
+    QCOMPARE(refused.problems.at(0).jsonPath, std::string("/coordinates/1"));
+    const Loaded<Field> fixture = loadField((kFixtures + "/gis/holed_field.geojson").toStdString());
+    QVERIFY(!fixture.ok());
+    QCOMPARE(fixture.problems.at(0).code, ProblemCode::GeoJsonHoles);
+}
+
+void TestFieldImport::geoJsonHolesAsObstacles()
+{
+    FieldFileChoice choice;
+    choice.holesAsObstacles = true;
+    const Loaded<Field> loaded = fieldFromGeoJson(kHoled, "holed.geojson", choice);
+    QVERIFY(loaded.ok());
+    QVERIFY(loaded.problems.empty());
+    const Field &field = *loaded.value;
+    QCOMPARE(field.boundary.size(), std::size_t(4));
+    QCOMPARE(field.obstacles.size(), std::size_t(1));
+    const Obstacle &hole = field.obstacles.front();
+    QCOMPARE(hole.ring.size(), std::size_t(4)); // the closing corner dropped
+    QCOMPARE(hole.margin, 0.0);
+    QVERIFY(hole.name.empty());
+    // On the boundary's plane: 0.001° of longitude at 42.501° N is about 82.2 m, of latitude
+    // about 111.1 m (as geoJsonKinds measures), and it lies 0.001° in from the corner.
+    QVERIFY(std::abs((hole.ring[1] - hole.ring[0]).norm() - 111.08) < 0.05);
+    QVERIFY(std::abs((hole.ring[3] - hole.ring[0]).norm() - 82.20) < 0.05);
+    QVERIFY(std::abs((hole.ring[0] - field.boundary[0]).x() - 82.20) < 0.05);
+    QVERIFY(validate(field).empty());
+    QVERIFY(field.netArea() < field.area() - 9000.0);
+    // The same through loadField and openFile, for the fixture the GIS import reads too.
+    const Loaded<Project> opened = openFile((kFixtures + "/gis/holed_field.geojson").toStdString(), choice);
+    QVERIFY(opened.ok());
+    QCOMPARE(opened.value->field.obstacles.size(), std::size_t(1));
+    QCOMPARE(opened.value->field.name, std::string("Field with a pond"));
+}
+
+void TestFieldImport::geoJsonHoleProblemsPlacedInTheFile()
+{
+    // The second hole's third corner lies outside the field: the problem names that corner
+    // of that ring in the file.
+    const std::string text = R"({"type": "Polygon", "coordinates": [
+  [[25.01, 42.5], [25.014, 42.5], [25.014, 42.503], [25.01, 42.503]],
+  [[25.011, 42.501], [25.011, 42.502], [25.012, 42.502], [25.012, 42.501]],
+  [[25.0125, 42.501], [25.0135, 42.501],
+   [25.0135, 42.504], [25.0125, 42.502]]]})";
+    FieldFileChoice choice;
+    choice.holesAsObstacles = true;
+    const Loaded<Field> loaded = fieldFromGeoJson(text, "outside.geojson", choice);
+    QVERIFY(!loaded.ok());
+    const Problem *outside = nullptr;
+    for (const Problem &p : loaded.problems)
+        if (p.code == ProblemCode::ObstacleOutsideField)
+            outside = &p;
+    QVERIFY(outside);
+    QCOMPARE(outside->index, 1);
+    if (outside->otherIndex >= 0) {
+        QCOMPARE(outside->otherIndex, 2);
+        QCOMPARE(outside->jsonPath, std::string("/coordinates/2/2"));
+        QCOMPARE(outside->line, 5);
+    } else {
+        QCOMPARE(outside->jsonPath, std::string("/coordinates/2"));
+        QCOMPARE(outside->line, 4);
+    }
+    QCOMPARE(outside->file, std::string("outside.geojson"));
 }
 
 void TestFieldImport::openFileMakesAProjectOfAField()

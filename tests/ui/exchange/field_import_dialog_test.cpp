@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The field import dialog as a user drives it, by keyboard: the polygons of a GeoPackage of
 // two layers are listed with core's numbers, the arrow keys pick one and Return imports it
-// (the field is core's import of that feature); a feature with a hole shows why it is
-// refused and cannot be accepted; a 2 m dent is refused until the convex tolerance typed in
+// (the field is core's import of that feature); a feature with a hole is read with its hole
+// as an obstacle (the check box is on for a file with holes), and with the box off shows
+// why it is refused and cannot be accepted; a 2 m dent is refused until the convex tolerance typed in
 // allows it; a file of one polygon needs no choosing; a missing file says so; every control
 // is named as its label and Tab goes through them in order.
 #include "exchange/field_import_dialog.h"
 #include "exchange/gis_feature_model.h"
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
+#include "widgets/field_painter.h"
 
 #include <QSignalSpy>
 #include <QTest>
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -67,6 +70,7 @@ private slots:
     void initTestCase();
     void listsThePolygons();
     void keyboardPicksAndImports();
+    void holesReadAsObstacles();
     void refusalShown();
     void toleranceTypedIn();
     void onePolygonNeedsNoChoice();
@@ -141,6 +145,38 @@ void FieldImportDialogTest::keyboardPicksAndImports()
     QCOMPARE(dialog.field()->geo, direct.field->geo);
 }
 
+void FieldImportDialogTest::holesReadAsObstacles()
+{
+    FieldImportDialog dialog(m_farm);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *holes = dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"));
+    QVERIFY(holes);
+    QVERIFY(holes->isChecked()); // the file has a polygon with a hole
+    QVERIFY(dialog.choice().holesAsObstacles);
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTest::keyClick(table, Qt::Key_Down);
+    QTest::keyClick(table, Qt::Key_Down);
+    QCOMPARE(table->currentIndex().row(), 2);
+    QVERIFY(dialog.field().has_value());
+    GisChoice asked {"holed", 0, {}};
+    asked.holesAsObstacles = true;
+    const GisImport direct = importGisField(m_farm.toStdString(), asked);
+    QVERIFY(direct.ok());
+    QCOMPARE(dialog.field()->obstacles.size(), std::size_t(1));
+    QCOMPARE(*dialog.field(), *direct.field);
+    // The result gives the net area and the obstacle.
+    QVERIFY2(resultText(dialog).contains(FieldPainter::areaSummary(*direct.field, QLocale())),
+             qPrintable(resultText(dialog)));
+    QVERIFY(importButton(dialog)->isEnabled());
+    QTest::keyClick(table, Qt::Key_Return);
+    QTRY_COMPARE(dialog.result(), int(QDialog::Accepted));
+
+    // A file without holes leaves the box off; its field is the same either way.
+    FieldImportDialog plain(kFixtures + QStringLiteral("two_fields.geojson"));
+    QVERIFY(!plain.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"))->isChecked());
+}
+
 void FieldImportDialogTest::refusalShown()
 {
     FieldImportDialog dialog(m_farm);
@@ -150,6 +186,13 @@ void FieldImportDialogTest::refusalShown()
     QTest::keyClick(table, Qt::Key_Down);
     QTest::keyClick(table, Qt::Key_Down);
     QCOMPARE(table->currentIndex().row(), 2);
+    QVERIFY(dialog.field().has_value());
+    // Holes not read as obstacles: the polygon with a hole is refused, as it was before
+    // obstacles (Alt+H toggles the box).
+    QSignalSpy imported(&dialog, &FieldImportDialog::importChanged);
+    QTest::keyClick(&dialog, Qt::Key_H, Qt::AltModifier);
+    QTRY_COMPARE(imported.count(), 1);
+    QVERIFY(!dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"))->isChecked());
     QVERIFY(!dialog.field().has_value());
     const Problem *holes = find(dialog.problems(), ProblemCode::GisPolygonHoles);
     QVERIFY(holes);
@@ -216,6 +259,8 @@ void FieldImportDialogTest::namesAndTabOrder()
     auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
     auto *simplify = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("simplifyBox"));
     auto *convex = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("convexToleranceBox"));
+    auto *holes = dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"));
+    QCOMPARE(holes->accessibleName(), QString(holes->text()).remove(QLatin1Char('&')));
     // Each control's accessible name is its label's text, and the label is its buddy.
     for (QWidget *control : std::initializer_list<QWidget *> {table, simplify, convex}) {
         QLabel *label = nullptr;
@@ -230,6 +275,8 @@ void FieldImportDialogTest::namesAndTabOrder()
     QTRY_VERIFY(simplify->hasFocus());
     QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
     QTRY_VERIFY(convex->hasFocus());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QTRY_VERIFY(holes->hasFocus());
     // Alt+P goes back to the table of polygons.
     QTest::keyClick(&dialog, Qt::Key_P, Qt::AltModifier);
     QTRY_VERIFY(table->hasFocus());
