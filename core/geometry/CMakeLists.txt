@@ -5,4 +5,5 @@ target_sources(furrow_core PRIVATE
     convex_polygon.h convex_polygon.cpp
     dubins.h dubins.cpp
     implement_track.h implement_track.cpp
+    decomposition.h decomposition.cpp
 )
