@@ -492,8 +492,6 @@ void FieldViewTest::drawsObstaclesAsHoles()
     QVERIFY(summary.contains(QStringLiteral("2 obstacle"))); // "obstacle(s)" without a translation loaded
     QVERIFY(areaText(project.field.netArea(), QLocale()) != areaText(project.field.area(), QLocale()));
     QCOMPARE(FieldPainter::areaSummary(shiehHexagonField(), QLocale()), areaText(shiehHexagonField().area(), QLocale()));
-    if (qEnvironmentVariableIsSet("FURROW_TEST_PICTURES"))
-        image.save(QStringLiteral("/tmp/holes-view.png"));
 }
 
 void FieldViewTest::marksTheObstaclesProblems_data()

@@ -289,7 +289,9 @@ void CornerTable::showReason(const QString &refusal)
 
 void CornerTable::updateButtons()
 {
-    removeButton_->setEnabled(model_->rowCount() > 0);
+    // An obstacle keeps three corners; Delete obstacle removes it whole.
+    const int least = currentRing() == CornerTableModel::kBoundaryRing ? 0 : ObstacleEdits::kMinimumCorners;
+    removeButton_->setEnabled(model_->rowCount() > least);
 }
 
 void CornerTable::setCurrentCorner(int index)

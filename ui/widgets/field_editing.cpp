@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QInputDialog>
 #include <QKeyEvent>
+#include <QKeySequence>
 #include <QLineEdit>
 #include <QLocale>
 #include <QMenu>
@@ -376,6 +377,7 @@ FieldEditing::FieldEditing(ProjectDocument *document, QObject *parent) : QObject
     obstacleModeAction_ = new QAction(tr("&Obstacles"), this);
     obstacleModeAction_->setObjectName(QStringLiteral("actionObstacleMode"));
     obstacleModeAction_->setCheckable(true);
+    obstacleModeAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     obstacleModeAction_->setToolTip(tr("Edit the field's obstacles (ponds, pylons, trees) instead of its boundary"));
     obstacleModeAction_->setStatusTip(tr("Obstacle mode: click to place a new obstacle's corners, drag an obstacle's "
                                          "corner, double-click its edge to insert one"));
@@ -1047,7 +1049,8 @@ void FieldEditing::paint(QPainter &painter, const FieldPainter &fieldPainter, co
 {
     const FieldStyle &style = fieldPainter.style();
     const Field &field = document_->field();
-    if (!drawing_ && hasErrors(problems_))
+    // While corners are placed, the hint takes the banner's place.
+    if (!drawing_ && !placingObstacle_ && hasErrors(problems_))
         fieldPainter.paintProblems(painter, field, problems_, view, viewport, picture);
 
     painter.save();

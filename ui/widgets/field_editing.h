@@ -150,8 +150,8 @@ public:
 
     explicit FieldEditing(ProjectDocument *document, QObject *parent = nullptr);
 
-    /// The checkable "Obstacles" action (objectName "actionObstacleMode") that turns obstacle
-    /// mode on and off, for the window's toolbar and Edit menu.
+    /// The checkable "Obstacles" action (objectName "actionObstacleMode", Ctrl+Shift+O) that
+    /// turns obstacle mode on and off, for the window's toolbar and Edit menu.
     QAction *obstacleModeAction() const { return obstacleModeAction_; }
     bool isObstacleMode() const { return obstacleMode_; }
     void setObstacleMode(bool on);

@@ -359,6 +359,32 @@ void FieldPainter::paintObstacles(QPainter &painter, const Field &field, const V
         return;
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setPen(Qt::NoPen);
+    for (const Obstacle &obstacle : field.obstacles) {
+        QPolygonF screen;
+        for (const Vec2 &p : obstacle.ring)
+            if (isFinite(p))
+                screen << view.toScreen(toQPointF(p));
+        picture.obstacles << screen;
+        if (screen.size() < 3)
+            continue;
+        // The paper shows through, hatched: not field.
+        const QPolygonF clipped = clippedToView(screen, viewport);
+        painter.setBrush(style_.obstacleFill);
+        painter.drawPolygon(clipped);
+        painter.setBrush(QBrush(style_.obstacleHatch, Qt::BDiagPattern));
+        painter.drawPolygon(clipped);
+    }
+    painter.restore();
+}
+
+void FieldPainter::paintObstacleMarks(QPainter &painter, const Field &field, const ViewTransform &view,
+                                      const QRectF &viewport, FieldPicture &picture) const
+{
+    if (field.obstacles.empty())
+        return;
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
     const QRectF visible = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
     const QTransform toScreen = view.toQTransform();
     QPen marginPen(style_.obstacleMargin, 1.2, Qt::DashLine);
@@ -366,14 +392,7 @@ void FieldPainter::paintObstacles(QPainter &painter, const Field &field, const V
     QPen ringPen(style_.obstacleHatch, 1.5);
     ringPen.setJoinStyle(Qt::RoundJoin);
     for (std::size_t k = 0; k < field.obstacles.size(); ++k) {
-        const Obstacle &obstacle = field.obstacles[k];
-        QPolygonF screen;
-        for (const Vec2 &p : obstacle.ring)
-            if (isFinite(p))
-                screen << view.toScreen(toQPointF(p));
-        picture.obstacles << screen;
-        // The margin first, so that the ring is drawn whole over it.
-        QPainterPath margin = marginOutline(obstacle);
+        QPainterPath margin = marginOutline(field.obstacles[k]);
         if (!margin.isEmpty()) {
             margin = toScreen.map(margin);
             if (margin.boundingRect().intersects(visible)) {
@@ -383,54 +402,54 @@ void FieldPainter::paintObstacles(QPainter &painter, const Field &field, const V
             }
         }
         picture.obstacleMargins << margin;
-        if (screen.size() < 2)
-            continue;
-        const QPolygonF clipped = clippedToView(screen, viewport);
-        painter.setPen(ringPen);
-        painter.setBrush(style_.obstacleFill);
-        painter.drawPolygon(clipped);
-        painter.setBrush(QBrush(style_.obstacleHatch, Qt::BDiagPattern));
-        painter.drawPolygon(clipped);
+        const QPolygonF &screen = k < std::size_t(picture.obstacles.size()) ? picture.obstacles[qsizetype(k)]
+                                                                              : QPolygonF();
+        if (screen.size() >= 2) {
+            painter.setPen(ringPen);
+            painter.setBrush(Qt::NoBrush);
+            painter.drawPolygon(clippedToView(screen, viewport));
+        }
     }
     // Labels after every ring, so that no ring covers a neighbour's label.
     const QFontMetricsF metrics(painter.font());
     QColor back = style_.background;
     back.setAlpha(220);
-    for (qsizetype k = 0; k < picture.obstacles.size(); ++k) {
+    for (std::size_t k = 0; k < field.obstacles.size(); ++k) {
         const QString label = obstacleLabel(field, int(k));
         picture.obstacleLabels << label;
-        const QRectF box = picture.obstacles[k].boundingRect();
-        if (picture.obstacles[k].size() < 3 || !visible.contains(box.center()))
+        if (k >= std::size_t(picture.obstacles.size()))
+            continue;
+        const QPolygonF &screen = picture.obstacles[qsizetype(k)];
+        const QRectF box = screen.boundingRect();
+        if (screen.size() < 3 || !visible.contains(box.center()))
             continue;
         QRectF text(QPointF(), QSizeF(metrics.horizontalAdvance(label) + 2 * kLabelPadding, metrics.height()));
         text.moveCenter(box.center());
+        // Too small to hold its name: the name goes above it, so that the obstacle shows.
+        if (text.width() > box.width() || text.height() > box.height())
+            text.moveBottom(box.top() - kLabelGap - style_.obstacleNodeRadius);
         painter.setPen(Qt::NoPen);
         painter.setBrush(back);
         painter.drawRoundedRect(text, 3.0, 3.0);
         painter.setPen(style_.text);
         painter.drawText(text, Qt::AlignCenter, label);
     }
+    // The corners: small squares, below the boundary's numbered nodes.
+    painter.setPen(QPen(style_.node, 1.2));
+    painter.setBrush(Qt::white);
+    const double side = 2.0 * style_.obstacleNodeRadius;
+    for (const QPolygonF &screen : picture.obstacles)
+        for (const QPointF &at : screen)
+            if (visible.contains(at))
+                painter.drawRect(QRectF(at.x() - side / 2.0, at.y() - side / 2.0, side, side));
     painter.restore();
 }
 
 void FieldPainter::paintNodes(QPainter &painter, const Field &field, const ViewTransform &view,
                               const QRectF &viewport, FieldPicture &picture) const
 {
-    // An obstacle's corners: small squares, below the boundary's numbered nodes.
-    painter.save();
-    painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.setPen(QPen(style_.node, 1.2));
-    painter.setBrush(Qt::white);
-    const QRectF reach = viewport.adjusted(-kClipSlack, -kClipSlack, kClipSlack, kClipSlack);
-    const double side = 2.0 * style_.obstacleNodeRadius;
-    for (const Obstacle &obstacle : field.obstacles)
-        for (const Vec2 &p : obstacle.ring)
-            if (isFinite(p)) {
-                const QPointF at = view.toScreen(toQPointF(p));
-                if (reach.contains(at))
-                    painter.drawRect(QRectF(at.x() - side / 2.0, at.y() - side / 2.0, side, side));
-            }
-    painter.restore();
+    // The obstacles' outlines, margins, names and corners over the path, so that they read.
+    paintObstacleMarks(painter, field, view, viewport, picture);
 
     struct Node { int number; QPointF at; };
     QList<Node> nodes;

@@ -108,10 +108,14 @@ public:
     void paintBackground(QPainter &painter, const ViewTransform &view, const QRectF &viewport, FieldPicture &picture) const;
     void paintField(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                     FieldPicture &picture) const;
-    /// The obstacles over the field: each ring filled and hatched (not field), its safety
-    /// margin as a dashed outline grown by the margin, its label; part of paintField().
+    /// The obstacles over the field's fill: each ring filled and hatched (not field); part of
+    /// paintField().
     void paintObstacles(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport,
                         FieldPicture &picture) const;
+    /// Over the path: each obstacle's outline, its safety margin as a dashed outline grown by
+    /// the margin, its label and its corners; part of paintNodes(), after paintObstacles().
+    void paintObstacleMarks(QPainter &painter, const Field &field, const ViewTransform &view,
+                            const QRectF &viewport, FieldPicture &picture) const;
     /// The unworked areas (hatched) and the path, in pixels of constant width.
     void paintPlan(QPainter &painter, const PlanDrawing &plan, bool outOfDate, const ViewTransform &view,
                    const QRectF &viewport, FieldPicture &picture) const;

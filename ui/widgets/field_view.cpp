@@ -55,6 +55,8 @@ FieldView::FieldView(ProjectDocument *document, QWidget *parent) : QWidget(paren
         emit obstacleModeChanged(on);
     });
     connect(editing_, &FieldEditing::selectedObstacleCornerChanged, this, &FieldView::selectedObstacleCornerChanged);
+    // Its shortcut works in the view's window even before the window puts it in a menu.
+    addAction(editing_->obstacleModeAction());
     view_ = fittedTransform();
     onPlanChanged();
 }

@@ -458,7 +458,13 @@ void StatisticsPanel::fill(const Plan &plan)
     }
 
     QTreeWidgetItem *area = addSection(tr("Area"));
-    addRow(area, QStringLiteral("fieldArea"), tr("Field area"), FieldPainter::areaText(stats.fieldArea, locale));
+    // With obstacles the field's net area (core's Field::netArea) and how many there are.
+    QTreeWidgetItem *fieldArea = addRow(area, QStringLiteral("fieldArea"), tr("Field area"),
+                                        plan.field.obstacles.empty() ? FieldPainter::areaText(stats.fieldArea, locale)
+                                                                     : FieldPainter::areaSummary(plan.field, locale));
+    if (!plan.field.obstacles.empty())
+        fieldArea->setToolTip(1, tr("Inside the boundary %1, less the obstacles")
+                                     .arg(FieldPainter::areaText(plan.field.area(), locale)));
     addRow(area, QStringLiteral("workedArea"), tr("Worked area"), FieldPainter::areaText(stats.workedArea, locale));
     addRow(area, QStringLiteral("coverage"), tr("Coverage"), percentText(stats.coverageRatio, locale));
     addRow(area, QStringLiteral("doubleWorkedArea"), tr("Worked twice or more"),

@@ -24,6 +24,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -74,7 +75,7 @@ private slots:
     void drawsAFieldWithClicks_data();
     void drawsAFieldWithClicks();
     void escapeTakesBackTheCornerBeingPlaced();
-    void dragToNonConvexIsShownWithItsReasonAndUndone();
+    void dragToACrossingShapeIsShownWithItsReasonAndUndone();
     void doubleClickOnAnEdgeInsertsACorner();
     void deleteKeyRemovesTheSelectedCorner();
     void contextMenuDeletesInsertsAndSetsTheStartNode();
@@ -303,7 +304,7 @@ void FieldEditorTest::escapeTakesBackTheCornerBeingPlaced()
     QVERIFY(field().boundary.empty());
 }
 
-void FieldEditorTest::dragToNonConvexIsShownWithItsReasonAndUndone()
+void FieldEditorTest::dragToACrossingShapeIsShownWithItsReasonAndUndone()
 {
     setProject(squareProject());
     QTRY_VERIFY_WITH_TIMEOUT(!document_->isPlanning(), kPlanTimeout);
@@ -313,14 +314,15 @@ void FieldEditorTest::dragToNonConvexIsShownWithItsReasonAndUndone()
 
     QSignalSpy problem(view_.get(), &FieldView::fieldProblemChanged);
     QSignalSpy failed(document_.get(), &ProjectDocument::planFailed);
-    // Corner 3 pulled in past the diagonal from corner 2 to corner 4.
-    const Vec2 inside(40.0, 35.0);
-    drag(pixel(kSquare[2]), pixel(inside));
+    // Corner 3 pulled across the edge from corner 4 to corner 1: the edge from corner 2
+    // crosses it.
+    const Vec2 across(-30.0, 50.0);
+    drag(pixel(kSquare[2]), pixel(across));
 
     // One step for the whole drag, the corner where it was let go.
     QCOMPARE(undo()->count(), 1);
     QCOMPARE(undo()->text(0), QStringLiteral("Move corner 3"));
-    QVERIFY2(near(field().boundary[2], inside, pixelTolerance()), qPrintable(text(field().boundary[2])));
+    QVERIFY2(near(field().boundary[2], across, pixelTolerance()), qPrintable(text(field().boundary[2])));
     QCOMPARE(field().boundary[0], kSquare[0]);
     QCOMPARE(field().boundary[1], kSquare[1]);
     QCOMPARE(field().boundary[3], kSquare[3]);
@@ -328,9 +330,12 @@ void FieldEditorTest::dragToNonConvexIsShownWithItsReasonAndUndone()
     // Core says why; the view shows it in the banner and tells the window.
     const Problems problems = validate(field());
     QVERIFY(hasErrors(problems));
-    QCOMPARE(problems.front().code, ProblemCode::FieldNotConvex);
-    QCOMPARE(problems.front().index, 2);
-    const QString reason = ProblemText::message(problems.front());
+    const auto error = std::find_if(problems.begin(), problems.end(), [](const Problem &p) { return p.isError(); });
+    QCOMPARE(error->code, ProblemCode::FieldSelfIntersection);
+    QCOMPARE(std::min(error->index, error->otherIndex), 1);
+    QCOMPARE(std::max(error->index, error->otherIndex), 3);
+    const QString reason = FieldPainter::problemText(problems);
+    QVERIFY(reason.contains(ProblemText::message(*error)));
     QCOMPARE(view_->fieldProblem(), reason);
     QVERIFY(!problem.isEmpty());
     QCOMPARE(problem.last().first().toString(), reason);
@@ -338,7 +343,7 @@ void FieldEditorTest::dragToNonConvexIsShownWithItsReasonAndUndone()
     const FieldPicture &picture = view_->picture();
     QVERIFY(picture.fieldInvalid);
     QCOMPARE(picture.problemText, reason);
-    QCOMPARE(picture.problemCorners, QList<int> {2});
+    QVERIFY(picture.problemEdges.contains(1) && picture.problemEdges.contains(3));
     QVERIFY(!picture.problemBanner.isEmpty());
     QVERIFY(QRectF(view_->rect()).contains(picture.problemBanner));
     // Nothing lost: all four corners are still drawn and numbered.
@@ -350,7 +355,7 @@ void FieldEditorTest::dragToNonConvexIsShownWithItsReasonAndUndone()
     QVERIFY(!document_->isPlanCurrent());
     bool sameReason = false;
     for (const Problem &p : document_->planProblems())
-        sameReason = sameReason || (p.code == ProblemCode::FieldNotConvex && p.index == 2);
+        sameReason = sameReason || (p.code == ProblemCode::FieldSelfIntersection && p.index == error->index);
     QVERIFY(sameReason);
 
     // Undo puts the square back, and the view is no longer red.
@@ -570,6 +575,14 @@ void FieldEditorTest::obstacleModeIsACheckableAction()
     QVERIFY(!mode->isEnabled());
     view_->setEditingEnabled(true);
     QVERIFY(mode->isEnabled());
+    // By keyboard: its shortcut in the view's window.
+    QVERIFY(!mode->shortcut().isEmpty());
+    view_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(view_.get()));
+    QTest::keyClick(view_.get(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(view_->isObstacleMode());
+    QTest::keyClick(view_.get(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(!view_->isObstacleMode());
 }
 
 void FieldEditorTest::placesAnObstacleWithClicks_data()
