@@ -5,6 +5,7 @@
 // faded while out of date, hidden on request; the machine's swept envelope on request; the
 // obstacles drawn as holes (hatched, their margin grown around them, named), their problems
 // marked at their corners and edges, and the net area in the title.
+#include "geometry/decomposition.h"
 #include "model/field.h"
 #include "model/presets.h"
 #include "stats/envelope.h"
@@ -19,6 +20,7 @@
 #include <QMouseEvent>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -451,22 +453,33 @@ void FieldViewTest::drawsObstaclesAsHoles()
     const ViewTransform &view = view_->viewTransform();
     QVERIFY(distance(picture.obstacles[0][2], view.toScreen({80.0, 70.0})) < kAnchorTolerance);
 
-    // The margin is the ring grown by 5 m: round corners, so its box is the ring's box grown
-    // by the margin on every side; the triangle without a margin has none.
-    const QRectF grown = FieldPainter::marginOutline(project.field.obstacles[0]).boundingRect();
-    constexpr double kOutlineTolerance = 0.05; // [m] Qt's stroker flattens the round joins
-    QVERIFY2(std::abs(grown.left() - 35.0) < kOutlineTolerance && std::abs(grown.right() - 85.0) < kOutlineTolerance
-                 && std::abs(grown.top() - 25.0) < kOutlineTolerance
-                 && std::abs(grown.bottom() - 75.0) < kOutlineTolerance,
-             qPrintable(QStringLiteral("%1 %2 %3 %4").arg(grown.left()).arg(grown.top()).arg(grown.right()).arg(grown.bottom())));
+    // The margin is core's ring grown by 5 m, the one the planner keeps out of: mitred, so
+    // its box is the ring's box grown by the margin on every side; the triangle without a
+    // margin has none.
+    const QPainterPath margin = FieldPainter::marginOutline(project.field.obstacles[0]);
+    const std::vector<Vec2> grown = grownObstacle(project.field.obstacles[0]);
+    const QPolygonF drawn = margin.toFillPolygon();
+    QVERIFY(drawn.size() >= qsizetype(grown.size()));
+    for (const Vec2 &corner : grown)
+        QVERIFY2(std::any_of(drawn.begin(), drawn.end(),
+                             [&corner](const QPointF &p) { return distance(p, QPointF(corner.x(), corner.y())) < 1e-9; }),
+                 qPrintable(QStringLiteral("(%1, %2)").arg(corner.x()).arg(corner.y())));
+    const QRectF box = margin.boundingRect();
+    constexpr double kOutlineTolerance = 1e-6; // [m]
+    QVERIFY2(std::abs(box.left() - 35.0) < kOutlineTolerance && std::abs(box.right() - 85.0) < kOutlineTolerance
+                 && std::abs(box.top() - 25.0) < kOutlineTolerance && std::abs(box.bottom() - 75.0) < kOutlineTolerance,
+             qPrintable(QStringLiteral("%1 %2 %3 %4").arg(box.left()).arg(box.top()).arg(box.right()).arg(box.bottom())));
     QVERIFY(FieldPainter::marginOutline(project.field.obstacles[1]).isEmpty());
+    // A ring being edited into a bad shape, or with a corner that is not a number, is drawn
+    // without crashing.
+    const Obstacle bowTie {"", {{40.0, 30.0}, {80.0, 70.0}, {80.0, 30.0}, {40.0, 70.0}}, 3.0};
+    (void)FieldPainter::marginOutline(bowTie);
+    const Obstacle notANumber {"", {{40.0, 30.0}, {std::numeric_limits<double>::quiet_NaN(), 70.0}, {80.0, 30.0}}, 3.0};
+    QVERIFY(FieldPainter::marginOutline(notANumber).isEmpty());
     QVERIFY(!picture.obstacleMargins[0].isEmpty());
     QVERIFY(picture.obstacleMargins[1].isEmpty());
     QVERIFY(picture.legend.contains(FieldPainter::legendText(FieldPainter::LegendEntry::Obstacle)));
     QVERIFY(picture.legend.contains(FieldPainter::legendText(FieldPainter::LegendEntry::ObstacleMargin)));
-    // A corner of the grown outline is the margin away from the ring's corner, not 5√2.
-    QVERIFY(!FieldPainter::marginOutline(project.field.obstacles[0]).contains(QPointF(36.0, 26.0)));
-    QVERIFY(FieldPainter::marginOutline(project.field.obstacles[0]).contains(QPointF(37.0, 27.0)));
 
     // Inside the pond the picture is not the field's green; out in the field it is.
     const QImage image = view_->grab().toImage();

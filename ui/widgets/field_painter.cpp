@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/field_painter.h"
 
+#include "geometry/decomposition.h"
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
 
@@ -332,24 +333,22 @@ QString FieldPainter::obstacleLabel(const Field &field, int index)
 
 QPainterPath FieldPainter::marginOutline(const Obstacle &obstacle)
 {
-    if (!(obstacle.margin > 0.0) || !std::isfinite(obstacle.margin))
+    if (!(obstacle.margin > 0.0) || !std::isfinite(obstacle.margin) || obstacle.ring.size() < 3)
         return {};
+    if (!std::all_of(obstacle.ring.begin(), obstacle.ring.end(), [](const Vec2 &p) { return isFinite(p); }))
+        return {};
+    // Core's grown ring, the one the planner keeps the machine out of.
+    const std::vector<Vec2> grown = grownObstacle(obstacle);
     QPolygonF ring;
-    for (const Vec2 &p : obstacle.ring)
+    for (const Vec2 &p : grown)
         if (isFinite(p))
             ring << toQPointF(p);
-    if (ring.size() < 2)
+    if (ring.size() < 3)
         return {};
     QPainterPath path;
     path.addPolygon(ring);
     path.closeSubpath();
-    // A stroke of twice the margin reaches the margin out on either side; with the ring
-    // itself it is the ring grown by the margin.
-    QPainterPathStroker stroker;
-    stroker.setWidth(2.0 * obstacle.margin);
-    stroker.setJoinStyle(Qt::RoundJoin);
-    stroker.setCapStyle(Qt::RoundCap);
-    return stroker.createStroke(path).united(path).simplified();
+    return path;
 }
 
 void FieldPainter::paintObstacles(QPainter &painter, const Field &field, const ViewTransform &view,

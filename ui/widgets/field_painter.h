@@ -160,9 +160,9 @@ public:
     static QString areaSummary(const Field &field, const QLocale &locale);
     /// What an obstacle's label says: its name, else "Obstacle 2" (`index` 0-based).
     static QString obstacleLabel(const Field &field, int index);
-    /// Obstacle `index`'s ring grown by its margin, on the local plane [m]: the outline the
-    /// machine keeps out of (Qt's stroker with round joins: the ring's Minkowski sum with a
-    /// disc of the margin). Empty when the margin is 0 or not a number.
+    /// The obstacle's ring grown by its margin, on the local plane [m]: the outline the
+    /// machine keeps out of, core's (geometry/decomposition.h grownObstacle, mitred corners).
+    /// Empty when the margin is 0 or not a number, or a corner is not.
     static QPainterPath marginOutline(const Obstacle &obstacle);
     /// "50 m" or "2 km".
     static QString lengthText(double metres, const QLocale &locale);
