@@ -18,6 +18,7 @@ CornerTableModel::CornerTableModel(ProjectDocument *document, QObject *parent)
     : QAbstractTableModel(parent), document_(document)
 {
     rows_ = int(corners().size());
+    remember();
     problems_ = validate(document_->field());
     connect(document_, &ProjectDocument::fieldChanged, this, &CornerTableModel::onFieldChanged);
     connect(document_, &ProjectDocument::settingsChanged, this, [this] {
@@ -47,9 +48,21 @@ void CornerTableModel::setRing(int obstacle)
         return;
     beginResetModel();
     ring_ = obstacle;
+    remember();
     rows_ = int(corners().size());
     endResetModel();
     emit ringChanged(ring_);
+}
+
+void CornerTableModel::remember()
+{
+    const Field &field = document_->field();
+    obstacleCount_ = field.obstacles.size();
+    shown_.reset();
+    if (ring_ != kBoundaryRing && std::size_t(ring_) < field.obstacles.size())
+        shown_ = field.obstacles[std::size_t(ring_)];
+    else
+        ring_ = kBoundaryRing;
 }
 
 int CornerTableModel::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
@@ -58,15 +71,24 @@ void CornerTableModel::onFieldChanged()
 {
     const Field &field = document_->field();
     problems_ = field.boundary.empty() ? Problems() : validate(field);
-    if (ring_ != kBoundaryRing && std::size_t(ring_) >= field.obstacles.size()) {
-        // Its obstacle went: the boundary is shown again.
-        beginResetModel();
-        ring_ = kBoundaryRing;
-        rows_ = int(corners().size());
-        endResetModel();
-        emit ringChanged(ring_);
-        return;
+    if (ring_ != kBoundaryRing && field.obstacles.size() != obstacleCount_) {
+        // Obstacles came or went: the table follows the one it showed (the others are
+        // numbered anew), or shows the boundary again when that one went.
+        int found = kBoundaryRing;
+        for (std::size_t k = 0; k < field.obstacles.size() && shown_; ++k)
+            if (field.obstacles[k] == *shown_)
+                found = int(k);
+        if (found != ring_) {
+            beginResetModel();
+            ring_ = found;
+            remember();
+            rows_ = int(corners().size());
+            endResetModel();
+            emit ringChanged(ring_);
+            return;
+        }
     }
+    remember();
     const int rows = int(corners().size());
     if (rows != rows_) {
         // Corners came or went: the rows are numbered anew.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "geometry/vec2.h"
+#include "model/field.h"
 #include "model/problem.h"
 
 #include <QAbstractTableModel>
@@ -65,9 +66,14 @@ signals:
 
 private:
     void onFieldChanged();
+    /// Keeps what the ring shown is, to follow it when obstacles come and go; the boundary
+    /// when ring_ names no obstacle.
+    void remember();
 
     ProjectDocument *document_;
     int ring_ {kBoundaryRing};
+    std::optional<Obstacle> shown_; ///< the obstacle shown, as it was at the last change
+    std::size_t obstacleCount_ {0};
     int rows_ {0};
     Problems problems_;
 };

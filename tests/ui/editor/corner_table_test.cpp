@@ -246,6 +246,17 @@ void CornerTableTest::ringSelectorShowsAnObstaclesCorners()
     QTest::keyClick(rings, Qt::Key_Down);
     QCOMPARE(model->rowCount(), int(kRock.size()));
     QCOMPARE(margin->value(), 0.0);
+    // The pond deleted (in the view, say): the table stays on the rock, now obstacle 1, and
+    // follows it back when the deletion is undone.
+    ObstacleEdits::removeObstacle(*document_, 0);
+    QCOMPARE(table_->currentRing(), 0);
+    QCOMPARE(rings->currentIndex(), 1);
+    QCOMPARE(rings->itemText(1), QStringLiteral("Obstacle 1"));
+    QCOMPARE(model->corners(), kRock);
+    undo()->undo();
+    QCOMPARE(table_->currentRing(), 1);
+    QCOMPARE(rings->currentIndex(), 2);
+    QCOMPARE(model->corners(), kRock);
 
     // The obstacle shown goes (undo of its adding, another project): the boundary again.
     document_->setProject(Project {"", {"square", kSquare, std::nullopt, {}}}, QString());
