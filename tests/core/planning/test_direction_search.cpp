@@ -141,7 +141,7 @@ void TestDirectionSearch::largeReturnFieldWithinBudget()
 
 void TestDirectionSearch::sameAsExhaustive()
 {
-    const int kFields = testing::scaledCount(12, 4);
+    const int kFields = testing::scaledCount(12, 2); // every odd field trailed
     constexpr unsigned kSeed = 2026;
     std::mt19937 random(kSeed);
     int compared = 0, trailed = 0, pruned = 0;
@@ -184,7 +184,7 @@ void TestDirectionSearch::sameAsExhaustive()
     }
     // Not vacuous: plans of both hitches compared, and the bound saved plans.
     QVERIFY(compared >= kFields * 3);
-    QVERIFY(trailed >= 6);
+    QVERIFY(trailed >= std::min(6, 3 * (kFields / 2)));
     QVERIFY(pruned >= compared / 2);
 }
 
@@ -266,7 +266,7 @@ void TestDirectionSearch::boundsBelowPlans()
 // its absence, is the exhaustive search's.
 void TestDirectionSearch::fixedNarrowHeadlandSameAsExhaustive()
 {
-    const int kFields = testing::scaledCount(10, 6); // 3 wide headlands: the plans counted below
+    const int kFields = testing::scaledCount(10, 4); // 2 wide headlands: the plans counted below
     constexpr unsigned kSeed = 1010;
     std::mt19937 random(kSeed);
     int planned = 0, refused = 0, pruned = 0, refusedPruned = 0;

@@ -177,7 +177,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
         QVERIFY2(std::isfinite(p.statistics.totalTime) && p.statistics.totalTime > 0.0, where.constData());
         QVERIFY2(p.statistics.efficiency > 0.0 && p.statistics.efficiency <= 1.0, where.constData());
     }
-    const int tried = (inputs - part.index + part.count - 1) / part.count;
+    const int tried = single ? 1 : (inputs - part.index + part.count - 1) / part.count;
     qInfo("%d of %d inputs (seed %u, part %d/%d), %.2f–%.0f ha: planned %d, refused with a planning reason %d, "
           "settings refused before planning %d",
           tried, inputs, seed, part.index + 1, part.count, smallest / 1e4, largest / 1e4, planned, refused,
