@@ -1088,14 +1088,16 @@ void FieldEditing::paint(QPainter &painter, const FieldPainter &fieldPainter, co
         QPolygonF placed;
         for (const Vec2 &p : drawn_)
             placed << view.toScreen(toQPointF(p));
-        QPen line(style.boundary, style.boundaryWidth);
+        // An obstacle being placed in its own colour, so that it does not read as a boundary.
+        const QColor colour = placingObstacle_ ? style.obstacleMargin : style.boundary;
+        QPen line(colour, style.boundaryWidth);
         line.setJoinStyle(Qt::RoundJoin);
         painter.setPen(line);
         painter.setBrush(Qt::NoBrush);
         painter.drawPolyline(placed);
         if (hover_ && !placed.isEmpty()) {
             // Where the next corner would go, and how the field would close.
-            QPen rubber(style.boundary, 1.0, Qt::DashLine);
+            QPen rubber(colour, 1.0, Qt::DashLine);
             painter.setPen(rubber);
             const QPointF next = view.toScreen(toQPointF(*hover_));
             painter.drawLine(placed.back(), next);
