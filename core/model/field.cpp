@@ -257,8 +257,12 @@ Problems validateBoundary(const Field &field, std::vector<Vec2> *distinct)
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 e0 = points[i] - points[(i + n - 1) % n];
         const Vec2 e1 = points[(i + 1) % n] - points[i];
-        if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) * sense < 0)
-            problems.push_back(problem(ProblemCode::FieldNotConvex, origin[i]));
+        if (orientationSign(cross(e0, e1), e0.norm() * e1.norm()) * sense < 0) {
+            // Planned on convex cells (planning/cell_planner.h): worth knowing, no error.
+            Problem p = problem(ProblemCode::FieldNotConvex, origin[i]);
+            p.severity = Severity::Warning;
+            problems.push_back(std::move(p));
+        }
     }
     return problems;
 }

@@ -40,8 +40,8 @@ struct Field {
     std::string name;
     std::vector<Vec2> boundary;         // [m]
     std::optional<GeoReference> geo;    ///< set when the field came in longitude/latitude
-    /// Holes inside the boundary, in the user's order (issue 11). The planner refuses a field
-    /// that has any (PlanObstaclesNotPlanned) until the decomposition into cells lands.
+    /// Holes inside the boundary, in the user's order (issue 11); the planner plans around them
+    /// on convex cells (planning/cell_planner.h).
     std::vector<Obstacle> obstacles;
 
     /// Signed area of the boundary, positive when counter-clockwise; obstacles not counted. [m2]
@@ -74,8 +74,8 @@ inline constexpr std::size_t kMaximumObstacles = 1000;
 
 /// Every problem with the field: the boundary's in vertex order (subject "boundary"), then
 /// each obstacle's in obstacle order (subject "obstacles", index the obstacle). Empty when
-/// the field is well formed. A boundary that is not convex is a problem (FieldNotConvex) as
-/// long as the planner needs convex fields.
+/// the field is well formed. A boundary that is not convex is a warning (FieldNotConvex at each
+/// corner that turns the wrong way): the planner plans it on convex cells.
 Problems validate(const Field &field);
 
 /// The example field of Shieh (1993), Table 1: a convex hexagon in metres, node 5 corrected

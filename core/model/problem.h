@@ -16,7 +16,7 @@ enum class ProblemCode {
     FieldRepeatedVertex,      ///< index: vertex that repeats otherIndex (the one before it)
     FieldSelfIntersection,    ///< index, otherIndex: the two edges (edge i runs from vertex i to i+1)
     FieldZeroArea,            ///< values[0]: area [m2]
-    FieldNotConvex,           ///< index: the vertex where the boundary turns the wrong way
+    FieldNotConvex,           ///< warning: index: the vertex where the boundary turns the wrong way (planned on convex cells)
     FieldTooLarge,            ///< values[0]: extent [m], values[1]: the limit [m]
 
     // Machine and plan parameters; subject names the parameter as in files ("implement_width_m")
@@ -113,7 +113,8 @@ enum class ProblemCode {
     ObstaclesOverlap,         ///< otherIndex: the other obstacle; values[0]: their distance [m] (0 when they overlap), values[1]: the sum of their margins [m]
     ObstacleMarginOutOfRange, ///< values[0]: the margin [m] (NaN, negative or too large), values[1]: the largest allowed [m]
     TooManyObstacles,         ///< subject "obstacles"; values[0]: obstacles found, values[1]: the limit
-    PlanObstaclesNotPlanned,  ///< the planner does not plan around obstacles yet; values[0]: the field's obstacles
+    PlanObstaclesNotPlanned,  ///< no longer reported (the planner plans around obstacles on cells); values[0]: the field's obstacles
+    PlanCellNotPlanned,       ///< warning: a convex cell of the field (Plan::cells) no plan fits (too small or narrow), left unworked; subject "cells", index: the cell, values[0]: its area [m2]
 };
 
 /// Where PlanTurnDoesNotFit and PlanHeadlandTooWide keep the least headland that fits the

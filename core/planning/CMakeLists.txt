@@ -10,6 +10,7 @@ target_sources(furrow_core PRIVATE
     pass_end_choice.h pass_end_choice.cpp
     zones.h zones.cpp
     transitions.h transitions.cpp
+    cell_planner.h cell_planner.cpp
     scenarios.h scenarios.cpp
     shieh_tables.h shieh_tables.cpp
     batch.h batch.cpp

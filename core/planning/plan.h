@@ -87,6 +87,8 @@ struct UnworkedArea {
         Unexplained,      ///< none of the above: a gap the planner did not mean to leave
         ImplementOffTrack, ///< beside a trailed implement working off the tractor's line: still
                           ///< swinging in behind it after a turn, or cutting inside on a curve
+        ObstacleMargin,   ///< within an obstacle's safety margin (issue 11), kept clear of the machine
+        CellNotPlanned,   ///< a convex cell of the field (Plan::cells) too small or narrow for any plan
     };
     Reason reason {Reason::Unexplained};
     std::vector<Vec2> polygon; // [m]
@@ -117,6 +119,10 @@ struct PlanStatistics {
     double efficiency {0.0};         ///< netTime / totalTime
     double unworkedArea {0.0};       // [m2] fieldArea - workedArea
     double unworkedExplained {0.0};  // [m2] the part of it put down to a turn (Plan::unworked)
+    /// A field planned on cells (Plan::cells): the moves from each cell to the next, also
+    /// booked in turningLength and turningTime (with their gear shifts, as every other move).
+    double cellTransitLength {0.0};  // [m]
+    double cellTransitTime {0.0};    // [s]
     /// The whole machine's outline (tractor and implement) along the path against the
     /// field's boundary (stats/envelope.h): the least signed distance, positive inside.
     double boundaryClearance {0.0};  // [m]
@@ -125,6 +131,26 @@ struct PlanStatistics {
     int excursionTurn {-1};          ///< the turn of that piece, -1 if it is not a turn's
     bool excursionByImplement {false}; ///< the implement's outline, not the tractor's, is nearest
     Vec2 excursionAt {0.0, 0.0};     // [m] the outline's point nearest to (or farthest past) the boundary
+};
+
+/// A convex cell of a field that is not convex or holds obstacles (issue 11), planned by the
+/// convex planner as a field of its own and joined to the next by a transit. The ranges are
+/// into the plan's vectors; a cell that could not be planned has none (counts 0) and its land
+/// is reported unworked (UnworkedArea::Reason::CellNotPlanned).
+struct PlanCell {
+    std::vector<Vec2> polygon;  // [m] counter-clockwise, on the field's plane
+    int order {-1};             ///< position in the driving order (0 first), -1 if not planned
+    double headlandWidth {0.0}; // [m] the cell's own headland (return) or band (continuous)
+    int firstPiece {0};         ///< the cell's own pieces in Plan::pieces (the transit to it excluded)
+    int pieceCount {0};
+    int transitFirstPiece {0};  ///< the transit from the previous cell (Transit pieces), none for the first
+    int transitPieceCount {0};
+    int firstPass {0};          ///< into Plan::passes
+    int passCount {0};
+    int firstTurn {0};          ///< into Plan::turns
+    int turnCount {0};
+    int firstLoop {0};          ///< into Plan::loops
+    int loopCount {0};
 };
 
 /// A plan: everything a view, a chart, a report and an exporter read; nothing downstream
@@ -140,6 +166,10 @@ struct Plan {
     std::vector<PlanPass> passes;
     std::vector<PlanLoop> loops;
     std::vector<UnworkedArea> unworked;
+    /// Empty for a convex field without obstacles (planned whole); else the cells the field
+    /// was cut into (geometry/decomposition.h), in the decomposition's order; PlanCell::order
+    /// gives the driving order. Plan::field stays the user's field.
+    std::vector<PlanCell> cells;
     PlanStatistics statistics;
     Problems warnings;
 };

@@ -9,6 +9,7 @@
 #include "geometry/convex_polygon.h"
 #include "model/names.h"
 #include "model/timing.h"
+#include "planning/cell_planner.h"
 #include "planning/direction_search.h"
 #include "planning/loop_driving.h"
 #include "planning/pass_end_choice.h"
@@ -525,7 +526,7 @@ Expected<Plan, Problems> planOnce(const Field &field, const Machine &machine, co
         p.values = {ctx.drift};
         plan.warnings.push_back(p);
     }
-    finishPlan(plan, options.coverage, options.clearance);
+    finishPlan(plan, options.coverage, options.clearance, options.keepExpectedUnworked);
     return plan;
 }
 
@@ -1128,6 +1129,12 @@ private:
     std::array<std::vector<Circle>, 2> quickCircles_; ///< the pass-end turns' circles, left, right
 };
 
+// Whether validate() found the boundary convex (no corner turning the wrong way).
+bool convexField(const Problems &problems)
+{
+    return std::none_of(problems.begin(), problems.end(), [](const Problem &p) { return p.code == ProblemCode::FieldNotConvex; });
+}
+
 // The headlands planField tries, the least first.
 std::vector<double> headlandsToTry(const Field &field, const Machine &machine, const PlanSettings &settings)
 {
@@ -1156,16 +1163,12 @@ Expected<Plan, Problems> planField(const Field &field, const Machine &machine, c
         problems.push_back(p);
     for (Problem &p : validate(settings, &field))
         problems.push_back(p);
-    // Planned as a convex field without its holes the path would drive through them: refused
-    // until the decomposition into cells plans around them (issue 11).
-    if (!field.obstacles.empty()) {
-        Problem p {ProblemCode::PlanObstaclesNotPlanned};
-        p.subject = "obstacles";
-        p.values = {double(field.obstacles.size())};
-        problems.push_back(std::move(p));
-    }
     if (hasErrors(problems))
         return problems;
+    // A field that is not convex or holds obstacles: on convex cells (issue 11). A convex
+    // field without obstacles takes the paper's planner below, unchanged.
+    if (!field.obstacles.empty() || !convexField(problems))
+        return planning::planOnCells(field, machine, settings, options);
 
     const Prepared prepared = prepare(field, settings);
     const bool returnMethod = settings.method == Method::Return;
@@ -1421,8 +1424,8 @@ namespace furrow {
 
 double planTimeLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
 {
-    if (!field.obstacles.empty() || hasErrors(validate(field)) || hasErrors(validate(machine))
-        || hasErrors(validate(settings, &field)))
+    if (!field.obstacles.empty() || hasErrors(validate(field)) || !convexField(validate(field))
+        || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
         return std::numeric_limits<double>::infinity();
     const std::vector<double> headlands = headlandsToTry(field, machine, settings);
     if (headlands.empty())
@@ -1434,8 +1437,8 @@ double planTimeLowerBound(const Field &field, const Machine &machine, const Plan
 
 double planTimeQuickBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
 {
-    if (!field.obstacles.empty() || hasErrors(validate(field)) || hasErrors(validate(machine))
-        || hasErrors(validate(settings, &field)))
+    if (!field.obstacles.empty() || hasErrors(validate(field)) || !convexField(validate(field))
+        || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
         return std::numeric_limits<double>::quiet_NaN();
     const std::vector<double> headlands = headlandsToTry(field, machine, settings);
     if (headlands.empty())

@@ -44,13 +44,19 @@ struct PlanOptions {
     /// headland so far. Off: each candidate of each headland weighed as before the bound (the
     /// same plan, which test_objective checks it against).
     bool pruneWeighing {true};
+    /// Without coverage, keep in Plan::unworked the areas the planner expects to leave (rule 7's
+    /// strip, the centre too tight for loops), with their reasons: a field planned on cells
+    /// (planning/cell_planner.h) explains its gaps by its cells' (stats/statistics.h finishPlan).
+    bool keepExpectedUnworked {false};
     /// If set, `--direction auto` adds what it did here (plans built, bounds computed).
     planning::DirectionSearchStats *directionStats {nullptr};
 };
 
-/// Plans the tractor's path over a convex field (Shieh 1993, with the trailed turns of
-/// Trendafilov 2018 at every pass end's own headland angle). Invalid input or a plan that
-/// cannot be driven (no turn fits the headland) gives the problems instead.
+/// Plans the tractor's path over a field (Shieh 1993, with the trailed turns of Trendafilov
+/// 2018 at every pass end's own headland angle). A convex field without obstacles is planned
+/// whole; any other is cut into convex cells, each planned so, joined by transits
+/// (planning/cell_planner.h; Plan::cells). Invalid input or a plan that cannot be driven (no
+/// turn fits the headland) gives the problems instead.
 Expected<Plan, Problems> planField(const Field &field, const Machine &machine, const PlanSettings &settings,
                                    const PlanOptions &options = {});
 

@@ -264,10 +264,20 @@ std::vector<ImplementPose> footprintTrack(const std::vector<PathPiece> &pieces, 
 // computeCoverage from the footprints' outlines (of `track`); the off-track outlines only
 // where asked for (they explain gaps, which a search's weighing does not need).
 Coverage coverageOf(const std::vector<Vec2> &fieldBoundary, const std::vector<ImplementPose> &track,
-                    const std::vector<std::vector<Vec2>> &outlines, const Machine &machine, bool offTrack)
+                    const std::vector<std::vector<Vec2>> &outlines, const Machine &machine, bool offTrack,
+                    const std::vector<std::vector<Vec2>> &holes = {})
 {
     Coverage result;
-    const Polygon field = toPolygon(fieldBoundary);
+    Polygon field = toPolygon(fieldBoundary);
+    for (const std::vector<Vec2> &hole : holes) {
+        if (hole.empty())
+            continue;
+        field.inners().emplace_back();
+        for (const Vec2 &p : hole)
+            bg::append(field.inners().back(), Point(p.x(), p.y()));
+        bg::append(field.inners().back(), Point(hole.front().x(), hole.front().y()));
+    }
+    bg::correct(field);
     const double fieldArea = std::abs(bg::area(field));
     if (offTrack)
         result.offTrack = offTrackOutlines(track, machine);
@@ -405,6 +415,13 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
 {
     const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
     return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true);
+}
+
+Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<std::vector<Vec2>> &holes,
+                         const std::vector<PathPiece> &pieces, const Machine &machine)
+{
+    const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
+    return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true, holes);
 }
 
 Coverage computeWorkedCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,

@@ -52,6 +52,11 @@ struct Coverage {
 /// driven at the working speed (Boost.Geometry).
 Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces, const Machine &machine);
 
+/// computeCoverage of a field with holes (its obstacles, issue 11): the land inside the
+/// boundary and outside every hole.
+Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<std::vector<Vec2>> &holes,
+                         const std::vector<PathPiece> &pieces, const Machine &machine);
+
 /// computeCoverage without Coverage::offTrack (the same figures and gaps, not what explains
 /// them): what the objective weighs.
 Coverage computeWorkedCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces,

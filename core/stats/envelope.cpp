@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stats/envelope.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <limits>
 
@@ -280,6 +285,131 @@ BoundaryClearance rigidBoundaryClearance(const ConvexPolygon &boundary, const Ma
             for (const Vec2 &corner : implement)
                 keepNearest(best, trackClearance(boundary, bodyPointTrack(pieces[i], corner)), int(i),
                             BoundaryClearance::Part::Implement);
+    }
+    return best;
+}
+
+namespace {
+
+namespace bgi = boost::geometry::index;
+using RingPoint = boost::geometry::model::d2::point_xy<double>;
+using RingBox = boost::geometry::model::box<RingPoint>;
+using RingEdge = std::pair<RingBox, std::pair<std::size_t, std::size_t>>; // box, (ring, edge)
+
+// A track's chords: a straight is one, an arc as many as keep them within kChordError of it.
+std::vector<std::pair<Vec2, Vec2>> chordsOf(const PathPiece &track)
+{
+    constexpr double kChordError = 0.01; // [m]
+    if (!track.isArc() || track.length <= 0.0)
+        return {{track.start, track.end()}};
+    const double radius = 1.0 / std::abs(track.curvature);
+    // The sagitta of a chord spanning angle a is r (1 - cos(a/2)).
+    const double step = 2.0 * std::acos(std::max(0.0, 1.0 - kChordError / radius));
+    const int count = std::clamp(int(std::ceil(std::abs(track.sweep()) / std::max(step, 1e-3))), 1, 720);
+    std::vector<std::pair<Vec2, Vec2>> chords;
+    Vec2 previous = track.start;
+    for (int k = 1; k <= count; ++k) {
+        const Vec2 next = track.pointAt(track.length * k / count);
+        chords.emplace_back(previous, next);
+        previous = next;
+    }
+    return chords;
+}
+
+double segmentPointDistance(const Vec2 &p, const Vec2 &a, const Vec2 &b)
+{
+    const Vec2 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (p - (a + t * ab)).norm();
+}
+
+bool segmentsCross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
+{
+    const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+    const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+    return ((d1 > 0.0) != (d2 > 0.0)) && ((d3 > 0.0) != (d4 > 0.0)) && d1 != 0.0 && d2 != 0.0;
+}
+
+// Even-odd: whether p lies inside the ring.
+bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    bool inside = false;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 &b = ring[(i + 1) % n];
+        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+            inside = !inside;
+    }
+    return inside;
+}
+
+} // namespace
+
+BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machine &machine,
+                                 const std::vector<PathPiece> &pieces, bool trailedTrack)
+{
+    BoundaryClearance best;
+    const MachineShape shape = machineShape(machine);
+    std::vector<RingEdge> edges;
+    double widestMargin = 0.0;
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+        const std::vector<Vec2> &ring = rings[r].ring;
+        widestMargin = std::max(widestMargin, rings[r].margin);
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            const Vec2 &a = ring[i];
+            const Vec2 &b = ring[(i + 1) % ring.size()];
+            edges.emplace_back(RingBox {RingPoint {std::min(a.x(), b.x()), std::min(a.y(), b.y())},
+                                        RingPoint {std::max(a.x(), b.x()), std::max(a.y(), b.y())}},
+                               std::pair {r, i});
+        }
+    }
+    if (edges.empty() || pieces.empty())
+        return best;
+    const bgi::rtree<RingEdge, bgi::rstar<16>> tree(edges.begin(), edges.end());
+    // The reach of concern: the outline nearer a ring than this is measured. It is wide enough
+    // to hold the machine's own reach past its path and every margin.
+    const double concern = shape.reach() + widestMargin + 1.0; // [m]
+    std::vector<RingEdge> near;
+    const auto measure = [&](const Vec2 &a, const Vec2 &b, int piece, BoundaryClearance::Part part) {
+        near.clear();
+        tree.query(bgi::intersects(RingBox {RingPoint {std::min(a.x(), b.x()) - concern, std::min(a.y(), b.y()) - concern},
+                                            RingPoint {std::max(a.x(), b.x()) + concern, std::max(a.y(), b.y()) + concern}}),
+                   std::back_inserter(near));
+        if (near.empty())
+            return;
+        // Per ring: the least distance of the chord from its near edges, and whether it crosses one.
+        std::map<std::size_t, std::pair<double, bool>> byRing;
+        for (const RingEdge &edge : near) {
+            const std::vector<Vec2> &ring = rings[edge.second.first].ring;
+            const Vec2 &c = ring[edge.second.second];
+            const Vec2 &d = ring[(edge.second.second + 1) % ring.size()];
+            auto &[distance, crosses] = byRing.try_emplace(edge.second.first, std::numeric_limits<double>::infinity(), false)
+                                            .first->second;
+            crosses = crosses || segmentsCross(a, b, c, d);
+            distance = std::min({distance, segmentPointDistance(a, c, d), segmentPointDistance(b, c, d),
+                                 segmentPointDistance(c, a, b), segmentPointDistance(d, a, b)});
+        }
+        for (const auto &entry : byRing) {
+            const KeptRing &kept = rings[entry.first];
+            const double distance = entry.second.second ? 0.0 : entry.second.first;
+            const bool onKeptSide = entry.second.second || insideRing(kept.ring, 0.5 * (a + b)) == kept.keepInside;
+            const double clearance = (onKeptSide ? distance : -distance) - kept.margin;
+            keepNearest(best, TrackClearance {clearance, a}, piece, part);
+        }
+    };
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        for (const Vec2 &corner : shape.tractor.corners())
+            for (const auto &[from, to] : chordsOf(bodyPointTrack(pieces[i], corner)))
+                measure(from, to, int(i), BoundaryClearance::Part::Tractor);
+        if (!shape.trailed)
+            for (const Vec2 &corner : shape.implement.corners())
+                for (const auto &[from, to] : chordsOf(bodyPointTrack(pieces[i], corner)))
+                    measure(from, to, int(i), BoundaryClearance::Part::Implement);
+    }
+    if (shape.trailed && trailedTrack) {
+        for (const ImplementPose &sample : trailedImplementTrack(machine, pieces))
+            for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading))
+                measure(corner, corner, sample.piece, BoundaryClearance::Part::Implement);
     }
     return best;
 }

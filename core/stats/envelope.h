@@ -106,6 +106,23 @@ BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine
 BoundaryClearance rigidBoundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
                                          const std::vector<PathPiece> &pieces);
 
+/// A ring the machine keeps to one side of, with a margin: a field's boundary that need not
+/// be convex (kept inside) or an obstacle (kept outside; issue 11).
+struct KeptRing {
+    std::vector<Vec2> ring;  // [m] implicitly closed, either orientation
+    bool keepInside {true};  ///< the boundary: inside; an obstacle: outside
+    double margin {0.0};     // [m] subtracted from the distance (an obstacle's safety margin)
+};
+
+/// boundaryClearance against rings that need not be convex: the least signed distance of the
+/// outline over the path from each ring less its margin, positive on the kept side. Where an
+/// outline's track crosses a ring it is counted as reaching it (-margin), not how far past.
+/// Arcs are taken by chords (1 cm off at most); a track with no ring within the reach of
+/// concern is not measured: the path starts inside, so any excursion crosses a ring and is
+/// found there.
+BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machine &machine,
+                                 const std::vector<PathPiece> &pieces, bool trailedTrack);
+
 /// The swept envelope for drawing: convex polygons (counter-clockwise) whose union is the
 /// area the outline covers, each the hull of the outline at two neighbouring samples.
 struct SweptEnvelope {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stats/statistics.h"
 
+#include "geometry/decomposition.h"
 #include "stats/coverage.h"
 #include "stats/objective.h"
 #include "stats/envelope.h"
@@ -114,10 +115,49 @@ bool besideOffTrack(const Coverage &coverage, const Gap &gap)
     return 2 * corners > gap.polygon.size();
 }
 
+// The field's rings for ringsClearance: the boundary kept inside, each obstacle outside by its margin.
+std::vector<KeptRing> keptRings(const Field &field)
+{
+    std::vector<KeptRing> rings {KeptRing {field.boundary, true, 0.0}};
+    for (const Obstacle &obstacle : field.obstacles)
+        rings.push_back(KeptRing {obstacle.ring, false, obstacle.margin});
+    return rings;
+}
+
+// Whether p lies inside the ring (even-odd; any simple ring).
+bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    bool inside = false;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 &b = ring[(i + 1) % n];
+        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+            inside = !inside;
+    }
+    return inside;
+}
+
 } // namespace
 
 void setBoundaryClearance(Plan &plan, bool trailedTrack)
 {
+    if (!plan.cells.empty()) {
+        // A field planned on cells need not be convex and has obstacles: against every ring.
+        const BoundaryClearance nearest = ringsClearance(keptRings(plan.field), plan.machine, plan.pieces, trailedTrack);
+        PlanStatistics &stats = plan.statistics;
+        stats.boundaryClearance = nearest.piece >= 0 ? nearest.clearance : 0.0;
+        stats.boundaryExcursion = nearest.excursion();
+        stats.excursionPiece = nearest.piece;
+        stats.excursionAt = nearest.point;
+        stats.excursionByImplement = nearest.part == BoundaryClearance::Part::Implement;
+        stats.excursionTurn = -1;
+        if (nearest.piece >= 0) {
+            const PathPiece &piece = plan.pieces[std::size_t(nearest.piece)];
+            if (piece.kind == PieceKind::Turn && piece.group >= 0)
+                stats.excursionTurn = piece.group;
+        }
+        return;
+    }
     std::vector<Vec2> boundary = plan.field.boundary;
     if (plan.field.orientation() == Orientation::Clockwise)
         std::reverse(boundary.begin(), boundary.end());
@@ -138,7 +178,7 @@ void setBoundaryClearance(Plan &plan, bool trailedTrack)
     }
 }
 
-void finishPlan(Plan &plan, bool coverage, bool clearance)
+void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
 {
     plan.statistics = computeStatistics(plan, false);
     // The trailed implement's track only where it is wanted: the plan shown, or a hard
@@ -147,10 +187,20 @@ void finishPlan(Plan &plan, bool coverage, bool clearance)
         setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
     const std::vector<UnworkedArea> expected = std::move(plan.unworked);
     plan.unworked.clear();
-    if (!coverage)
+    if (!coverage) {
+        if (keepExpected)
+            plan.unworked = expected;
         return;
+    }
     const Machine &m = plan.machine;
-    const Coverage c = computeCoverage(plan.field.boundary, plan.pieces, m);
+    std::vector<std::vector<Vec2>> holes;
+    std::vector<std::vector<Vec2>> margins; // each obstacle grown by its margin
+    for (const Obstacle &obstacle : plan.field.obstacles) {
+        holes.push_back(obstacle.ring);
+        margins.push_back(grownObstacle(obstacle));
+    }
+    const Coverage c = holes.empty() ? computeCoverage(plan.field.boundary, plan.pieces, m)
+                                     : computeCoverage(plan.field.boundary, holes, plan.pieces, m);
     PlanStatistics &stats = plan.statistics;
     stats.workedArea = c.workedArea;
     stats.doubleWorkedArea = c.doubleWorkedArea;
@@ -159,6 +209,10 @@ void finishPlan(Plan &plan, bool coverage, bool clearance)
     for (const Gap &gap : c.gaps) {
         UnworkedArea area;
         area.reason = reasonFor(plan, expected, gap);
+        // Land within an obstacle's margin is kept clear of the machine (issue 11).
+        if (area.reason == UnworkedArea::Reason::Unexplained
+            && std::any_of(margins.begin(), margins.end(), [&](const std::vector<Vec2> &ring) { return insideRing(ring, gap.centroid); }))
+            area.reason = UnworkedArea::Reason::ObstacleMargin;
         if (area.reason == UnworkedArea::Reason::Unexplained && besideOffTrack(c, gap))
             area.reason = UnworkedArea::Reason::ImplementOffTrack;
         area.polygon = gap.polygon;
@@ -176,7 +230,7 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
 {
     PlanStatistics stats;
     const Machine &m = plan.machine;
-    stats.fieldArea = plan.field.area();
+    stats.fieldArea = plan.field.netArea(); // the obstacles are no land to work (area() without them)
     stats.passes = int(plan.passes.size());
     stats.loops = int(plan.loops.size());
     // The playback's timeline: one booking of every piece's time and of the gear shifts.
@@ -202,8 +256,17 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage)
     stats.objective = stats.totalTime; // without coverage the clean-up is not known
     for (const PlanTurn &turn : plan.turns)
         ++stats.turns[name(turn.type)];
+    for (const PlanCell &cell : plan.cells)
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i) {
+            stats.cellTransitLength += plan.pieces[std::size_t(i)].length;
+            stats.cellTransitTime += timeline.entries()[std::size_t(i)].duration + timeline.entries()[std::size_t(i)].shift;
+        }
     if (coverage) {
-        setCoverageFigures(stats, computeCoverage(plan.field.boundary, plan.pieces, m), m);
+        std::vector<std::vector<Vec2>> holes;
+        for (const Obstacle &obstacle : plan.field.obstacles)
+            holes.push_back(obstacle.ring);
+        setCoverageFigures(stats, holes.empty() ? computeCoverage(plan.field.boundary, plan.pieces, m)
+                                                : computeCoverage(plan.field.boundary, holes, plan.pieces, m), m);
     }
     return stats;
 }

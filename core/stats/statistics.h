@@ -20,6 +20,8 @@ void setBoundaryClearance(Plan &plan, bool trailedTrack = true);
 /// Sets the plan's statistics and, with `coverage`, its unworked areas: every gap in the
 /// union of the footprints with the reason for it. Without `clearance` a soft boundary's
 /// clearance is not computed (a hard boundary's always is: the plan is refused by it).
-void finishPlan(Plan &plan, bool coverage, bool clearance = true);
+/// Without coverage and with `keepExpected`, Plan::unworked keeps the areas the planner
+/// expects to leave (with their reasons, no area), for a plan of cells to explain its gaps by.
+void finishPlan(Plan &plan, bool coverage, bool clearance = true, bool keepExpected = false);
 
 } // namespace furrow

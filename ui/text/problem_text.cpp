@@ -121,7 +121,7 @@ QString ProblemText::message(const Problem &p)
             .arg(locale.toString(valueAt(p, 0), 'g', 3));
     case ProblemCode::FieldNotConvex:
         return tr("The field is not convex: the boundary turns the wrong way at corner %1. "
-                  "Only convex fields can be planned for now.").arg(vertex(p.index));
+                  "It is planned on convex cells joined by transits.").arg(vertex(p.index));
     case ProblemCode::FieldTooLarge:
         return tr("The field is %1 km across, more than the %2 km a field can be; are the coordinates in metres?")
             .arg(locale.toString(valueAt(p, 0) / 1000.0, 'f', 1), locale.toString(valueAt(p, 1) / 1000.0, 'f', 0));
@@ -431,6 +431,10 @@ QString ProblemText::message(const Problem &p)
     case ProblemCode::PlanObstaclesNotPlanned:
         return tr("The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not "
                   "planned rather than planned through them.", nullptr, int(valueAt(p, 0)));
+    case ProblemCode::PlanCellNotPlanned:
+        return tr("Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is "
+                  "left unworked.")
+            .arg(locale.toString(p.index + 1), locale.toString(valueAt(p, 0), 'f', 0));
     }
     return tr("Unknown problem.");
 }

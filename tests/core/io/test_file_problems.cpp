@@ -66,7 +66,8 @@ void TestFileProblems::badFiles_data()
     row("csv-one-column.csv", C::CsvWrongColumnCount, Severity::Error, 2, 1, "", -1, false, 1);
     row("csv-empty.csv", C::FileEmpty, Severity::Error, 0, 0, "", -1, false, 1);
     row("csv-header-only.csv", C::CsvNoVertices, Severity::Error, 0, 0, "", -1, false, 1);
-    row("csv-not-convex.csv", C::FieldNotConvex, Severity::Error, 3, 1, "", 2, false, 1);
+    // Not convex: no longer refused (planned on convex cells, issue 11), opened with the warning.
+    row("csv-not-convex.csv", C::FieldNotConvex, Severity::Warning, 3, 1, "", 2, true, 1);
     row("csv-bow-tie.csv", C::FieldSelfIntersection, Severity::Error, 1, 1, "", 0, false, 1);
     row("csv-repeated-corner.csv", C::FieldRepeatedVertex, Severity::Error, 3, 1, "", 2, false, 1);
     row("csv-nan.csv", C::CsvBadNumber, Severity::Error, 3, 5, "", -1, false, 1);
@@ -92,7 +93,7 @@ void TestFileProblems::badFiles_data()
     row("furrow-unknown-hitch.furrow", C::JsonUnknownValue, Severity::Error, 27, 14, "/machine/hitch", -1, false, 1);
     row("furrow-missing-radius.furrow", C::JsonMissingKey, Severity::Error, 15, 14, "/machine", -1, false, 1);
     row("furrow-spacing-wider.furrow", C::SpacingWiderThanImplement, Severity::Error, 25, 23, "/machine/pass_spacing_m", -1, false, 1);
-    row("furrow-not-convex.furrow", C::FieldNotConvex, Severity::Error, 10, 7, "/field/boundary/3", 3, false, 1);
+    row("furrow-not-convex.furrow", C::FieldNotConvex, Severity::Warning, 10, 7, "/field/boundary/3", 3, true, 1);
     row("furrow-start-node.furrow", C::StartNodeOutOfRange, Severity::Error, 35, 19, "/plan/start_node", -1, false, 1);
     row("furrow-missing-comma.furrow", C::JsonSyntax, Severity::Error, 19, 5, "/machine", -1, false, 1);
     row("furrow-duplicate-key.furrow", C::JsonDuplicateKey, Severity::Error, 19, 5, "/machine/tractor_length_m", -1, false, 1);

@@ -114,7 +114,8 @@ void TestFieldValidation::badFields()
     QCOMPARE(first.code, code);
     QCOMPARE(first.index, index);
     QCOMPARE(first.otherIndex, otherIndex);
-    QVERIFY(first.isError());
+    // A boundary that is not convex is planned on convex cells (issue 11): a warning.
+    QCOMPARE(first.isError(), code != furrow::ProblemCode::FieldNotConvex);
     QVERIFY(!ProblemText::message(first).isEmpty());
 }
 

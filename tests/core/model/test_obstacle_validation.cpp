@@ -214,12 +214,13 @@ void TestObstacleValidation::goodObstacles()
     const Problems problems = obstacleProblems(validate(field));
     if (!problems.empty())
         QFAIL(qPrintable(ProblemText::message(problems.front())));
-    QCOMPARE(hasErrors(validate(field)), lShaped); // the L is still not convex
+    QVERIFY(!hasErrors(validate(field))); // the L is not convex: a warning (planned on cells, issue 11)
+    QCOMPARE(validate(field).empty(), !lShaped);
 }
 
 void TestObstacleValidation::nonConvexFieldStillSaysSo()
 {
-    // The rule of today stays: the planner needs convex fields until the decomposition lands.
+    // A field that is not convex still says so, as a warning: it is planned on convex cells (issue 11).
     Field field = lField();
     field.obstacles.push_back(square(10.0, 10.0, 10.0));
     const Problems problems = validate(field);
@@ -227,6 +228,7 @@ void TestObstacleValidation::nonConvexFieldStillSaysSo()
     QCOMPARE(problems.front().code, ProblemCode::FieldNotConvex);
     QCOMPARE(problems.front().index, 3);
     QCOMPARE(problems.front().subject, std::string("boundary"));
+    QCOMPARE(problems.front().severity, Severity::Warning);
 }
 
 void TestObstacleValidation::tooManyObstacles()

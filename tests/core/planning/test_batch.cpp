@@ -96,7 +96,7 @@ void TestBatch::initTestCase()
 void TestBatch::examplesAndBrokenFiles()
 {
     std::vector<std::string> files = examples();
-    const std::string notConvex = kFixtures + "/bad/csv-not-convex.csv";
+    const std::string notConvex = kFixtures + "/bad/csv-bow-tie.csv"; // still refused
     const std::string missingRadius = kFixtures + "/bad/furrow-missing-radius.furrow";
     const std::string missing = dir_.filePath(QStringLiteral("no-such-field.csv")).toStdString();
     files.insert(files.begin() + 1, notConvex);
@@ -118,9 +118,10 @@ void TestBatch::examplesAndBrokenFiles()
         QCOMPARE(summaryOf(*it->figures), plannedDirectly(example));
         QVERIFY(it->figures->statistics.passes > 0);
     }
+    // A boundary that crosses itself (one that is not convex is planned on cells, issue 11).
     const BatchResult &bad = results[1];
     QVERIFY(!bad.ok());
-    QVERIFY(hasCode(bad.problems, ProblemCode::FieldNotConvex));
+    QVERIFY(hasCode(bad.problems, ProblemCode::FieldSelfIntersection));
     QCOMPARE(bad.problems.front().file, notConvex);
     QVERIFY(!results[files.size() - 2].ok());
     QVERIFY(hasCode(results[files.size() - 2].problems, ProblemCode::JsonMissingKey));
@@ -252,7 +253,7 @@ void TestBatch::threadCount()
 
 void TestBatch::summaryRowsNameTheFile()
 {
-    const std::string bad = kFixtures + "/bad/csv-not-convex.csv";
+    const std::string bad = kFixtures + "/bad/csv-bow-tie.csv"; // not convex would be planned (issue 11)
     std::vector<std::string> files = examples();
     files.push_back(bad);
     const std::vector<BatchResult> results = planBatch(files);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A field with obstacles (issue 11) is refused by the planner with the reason until the
-// decomposition into cells plans around them: never planned as if the holes were not there.
+// A field with obstacles (issue 11) is planned around them on convex cells: never as if the
+// holes were not there.
 #include "model/presets.h"
 #include "planning/planner.h"
 #include "text/problem_text.h"
@@ -33,34 +33,35 @@ class TestPlannerObstacles : public QObject {
     Q_OBJECT
 
 private slots:
-    void refusedWithTheReason();
+    void plannedAroundThePond();
     void otherProblemsStillReported();
     void boundsRefuseToo();
 };
 
-void TestPlannerObstacles::refusedWithTheReason()
+void TestPlannerObstacles::plannedAroundThePond()
 {
+    // Planned around the pond: on cells, no point of the path in the pond, the pond's area not
+    // counted as land.
     const Preset preset = shiehPreset();
     const Field field = hexagonWithPond();
-    QVERIFY(validate(field).empty()); // a well-formed field: only the planner cannot take it yet
-    QVERIFY(planField(shiehHexagonField(), preset.machine, preset.settings).ok());
-
-    const auto plan = planField(field, preset.machine, preset.settings);
-    QVERIFY(!plan.ok());
-    QCOMPARE(plan.error().size(), std::size_t(1));
-    const Problem &p = plan.error().front();
-    QCOMPARE(p.code, ProblemCode::PlanObstaclesNotPlanned);
-    QVERIFY(p.isError());
-    QCOMPARE(p.values, std::vector<double> {1.0});
-    const QString message = ProblemText::message(p);
-    QVERIFY2(message.contains(QStringLiteral("obstacle")), qPrintable(message));
-
-    PlanSettings automatic = preset.settings;
-    automatic.direction.mode = DrivingDirection::Mode::Auto;
-    automatic.headlandWidth.reset();
-    const auto searched = planField(field, preset.machine, automatic);
-    QVERIFY(!searched.ok());
-    QVERIFY(hasCode(searched.error(), ProblemCode::PlanObstaclesNotPlanned));
+    QVERIFY(validate(field).empty());
+    for (DrivingDirection::Mode mode : {DrivingDirection::Mode::GuidingEdge, DrivingDirection::Mode::Auto}) {
+        PlanSettings settings = preset.settings;
+        settings.direction.mode = mode;
+        const auto plan = planField(field, preset.machine, settings);
+        QVERIFY(plan.ok());
+        QVERIFY(plan.value().cells.size() >= 4);
+        QCOMPARE(plan.value().statistics.fieldArea, field.netArea());
+        const Obstacle &pond = field.obstacles.front();
+        for (const PathPiece &piece : plan.value().pieces)
+            for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+                const Vec2 p = piece.pointAt(t * piece.length);
+                QVERIFY2(!(p.x() > pond.ring[0].x() && p.x() < pond.ring[1].x() && p.y() > pond.ring[0].y() && p.y() < pond.ring[2].y()),
+                         qPrintable(QStringLiteral("(%1, %2)").arg(p.x()).arg(p.y())));
+            }
+        QVERIFY(std::none_of(plan.value().warnings.begin(), plan.value().warnings.end(),
+                             [](const Problem &p) { return p.code == ProblemCode::PlanObstaclesNotPlanned; }));
+    }
 }
 
 void TestPlannerObstacles::otherProblemsStillReported()
@@ -74,7 +75,7 @@ void TestPlannerObstacles::otherProblemsStillReported()
     QVERIFY(!plan.ok());
     QVERIFY(hasCode(plan.error(), ProblemCode::ObstacleMarginOutOfRange));
     QVERIFY(hasCode(plan.error(), ProblemCode::ParameterNotPositive));
-    QVERIFY(hasCode(plan.error(), ProblemCode::PlanObstaclesNotPlanned));
+    QVERIFY(!hasCode(plan.error(), ProblemCode::PlanObstaclesNotPlanned));
 }
 
 void TestPlannerObstacles::boundsRefuseToo()

@@ -383,9 +383,12 @@ void TestPlannerShieh::badInputIsRefused()
     QCOMPARE(plan.error().front().code, ProblemCode::PlanHeadlandTooWide);
     Field bad = shiehHexagonField();
     bad.boundary[4] = {950.0, 10.0}; // Table 1 as printed
+    // Not convex: validate() warns, and the planner plans it on convex cells (issue 11).
+    QCOMPARE(validate(bad).front().code, ProblemCode::FieldNotConvex);
+    QVERIFY(!hasErrors(validate(bad)));
     plan = planField(bad, preset.machine, preset.settings);
-    QVERIFY(!plan.ok());
-    QCOMPARE(plan.error().front().code, ProblemCode::FieldNotConvex);
+    QVERIFY(plan.ok());
+    QVERIFY(plan.value().cells.size() > 1);
 }
 
 QTEST_APPLESS_MAIN(TestPlannerShieh)

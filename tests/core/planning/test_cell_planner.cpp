@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fields that are not convex or hold obstacles, planned on convex cells (issue 11,
+// planning/cell_planner.h): the cells' order, Fields2Cover's sample parcels, random L, U, T and
+// comb parcels with obstacles, and convex fields planned as before.
+#include "planning/cell_planner.h"
+
+#include "core/random_parcels.h"
+#include "io/field_import.h"
+#include "model/presets.h"
+#include "planning/planner.h"
+#include "test_scale.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+using namespace furrow;
+
+namespace {
+
+constexpr double kInsideTolerance = 1e-6; // [m]
+
+bool warnsOfTransit(const Plan &plan)
+{
+    return std::any_of(plan.warnings.begin(), plan.warnings.end(),
+                       [](const Problem &p) { return p.code == ProblemCode::PlanTransitionLeavesField; });
+}
+
+bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    bool inside = false;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 &b = ring[(i + 1) % n];
+        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+            inside = !inside;
+    }
+    return inside;
+}
+
+double distanceToRing(const Vec2 &p, const std::vector<Vec2> &ring)
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 ab = ring[(i + 1) % ring.size()] - a;
+        const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+        least = std::min(least, (p - (a + t * ab)).norm());
+    }
+    return least;
+}
+
+// Points along the path's reference point, a metre apart at most.
+std::vector<Vec2> pathPoints(const Plan &plan)
+{
+    std::vector<Vec2> points;
+    for (const PathPiece &piece : plan.pieces) {
+        const int steps = std::max(1, int(std::ceil(piece.length)));
+        for (int k = 0; k <= steps; ++k)
+            points.push_back(piece.pointAt(piece.length * k / steps));
+    }
+    return points;
+}
+
+// How many path points lie outside the field or inside an obstacle: on the transits between
+// cells (`transits`), or elsewhere.
+int pointsOutside(const Plan &plan, const Field &field, bool transits = false)
+{
+    std::vector<bool> between(plan.pieces.size(), false);
+    for (const PlanCell &cell : plan.cells)
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i)
+            between[std::size_t(i)] = true;
+    int outside = 0;
+    for (std::size_t i = 0; i < plan.pieces.size(); ++i) {
+        if (between[i] != transits)
+            continue;
+        const PathPiece &piece = plan.pieces[i];
+        const int steps = std::max(1, int(std::ceil(piece.length)));
+        for (int k = 0; k <= steps; ++k) {
+            const Vec2 p = piece.pointAt(piece.length * k / steps);
+            bool bad = !insideRing(field.boundary, p) && distanceToRing(p, field.boundary) > kInsideTolerance;
+            for (const Obstacle &obstacle : field.obstacles)
+                bad = bad || (insideRing(obstacle.ring, p) && distanceToRing(p, obstacle.ring) > kInsideTolerance);
+            if (bad && qEnvironmentVariableIsSet("FURROW_DEBUG_OUTSIDE"))
+                qInfo("piece %zu kind %d group %d at (%.2f, %.2f)", i, int(piece.kind), piece.group, p.x(), p.y());
+            outside += bad ? 1 : 0;
+        }
+    }
+    return outside;
+}
+
+Field loadFixture(const char *name)
+{
+    const Loaded<Field> loaded = loadField(std::string(FURROW_FIXTURES_DIR) + "/fields2cover/" + name);
+    if (!loaded.ok())
+        return {};
+    return *loaded.value;
+}
+
+// A mounted machine of the farm: 6 m implement, 5 m turning radius.
+Machine farmMachine()
+{
+    Machine m = shiehPreset().machine;
+    m.implementWidth = 6.0;
+    m.passSpacing = 6.0;
+    m.turningRadius = 5.0;
+    m.tractorWidth = 2.5;
+    m.tractorLength = 4.5;
+    m.forwardSpeed = fromKmh(8.0);
+    m.turningSpeed = fromKmh(5.0);
+    m.reverseSpeed = fromKmh(4.0);
+    return m;
+}
+
+PlanSettings returnSettings(double direction)
+{
+    PlanSettings s;
+    s.method = Method::Return;
+    s.direction.mode = DrivingDirection::Mode::Angle;
+    s.direction.angle = direction;
+    return s;
+}
+
+} // namespace
+
+class TestCellPlanner : public QObject {
+    Q_OBJECT
+
+private slots:
+    void exactOrderIsTheLeast();
+    void heuristicOrderVisitsEveryCell();
+    void convexFieldPlannedWhole();
+    void fields2coverParcels_data();
+    void fields2coverParcels();
+    void pondPlannedAround();
+    void randomParcels();
+};
+
+void TestCellPlanner::exactOrderIsTheLeast()
+{
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0.0, 100.0);
+    for (int n = 1; n <= 7; ++n) {
+        std::vector<std::vector<double>> cost(std::size_t(n), std::vector<double>(std::size_t(n), 0.0));
+        for (auto &row : cost)
+            for (double &c : row)
+                c = unit(random); // not symmetric
+        const std::vector<int> order = planning::cellOrder(cost);
+        QCOMPARE(int(order.size()), n);
+        // Against every order.
+        std::vector<int> every(static_cast<std::size_t>(n));
+        std::iota(every.begin(), every.end(), 0);
+        double least = std::numeric_limits<double>::infinity();
+        do
+            least = std::min(least, planning::orderCost(every, cost));
+        while (std::next_permutation(every.begin(), every.end()));
+        QVERIFY2(std::abs(planning::orderCost(order, cost) - least) < 1e-9, qPrintable(QString::number(n)));
+    }
+}
+
+void TestCellPlanner::heuristicOrderVisitsEveryCell()
+{
+    // Cells along a line: the best order walks it end to end, cost 19.
+    const int n = 20;
+    std::vector<std::vector<double>> cost(std::size_t(n), std::vector<double>(std::size_t(n), 0.0));
+    std::vector<int> place(static_cast<std::size_t>(n));
+    std::iota(place.begin(), place.end(), 0);
+    std::shuffle(place.begin(), place.end(), std::mt19937(5));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            cost[std::size_t(i)][std::size_t(j)] = std::abs(place[std::size_t(i)] - place[std::size_t(j)]);
+    std::vector<int> order = planning::cellOrder(cost);
+    QCOMPARE(int(order.size()), n);
+    QCOMPARE(planning::orderCost(order, cost), double(n - 1));
+    std::sort(order.begin(), order.end());
+    for (int i = 0; i < n; ++i)
+        QCOMPARE(order[std::size_t(i)], i);
+}
+
+void TestCellPlanner::convexFieldPlannedWhole()
+{
+    // The paper's planner, untouched: no cells, the same figures as planned before issue 11
+    // (test_planner_shieh checks them against Table 1).
+    const Preset preset = shiehPreset();
+    const auto plan = planField(shiehHexagonField(), preset.machine, preset.settings);
+    QVERIFY(plan.ok());
+    QVERIFY(plan.value().cells.empty());
+    QCOMPARE(plan.value().statistics.cellTransitTime, 0.0);
+    QCOMPARE(plan.value().statistics.fieldArea, shiehHexagonField().area());
+}
+
+void TestCellPlanner::fields2coverParcels_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<double>("direction");
+    QTest::newRow("test parcel, auto") << "test.geojson" << -2.0;
+    QTest::newRow("test parcel, guiding edge") << "test.geojson" << -1.0;
+    QTest::newRow("test parcel at 30 deg") << "test.geojson" << radians(30.0);
+    QTest::newRow("field1") << "test_2_cell_field1.geojson" << -1.0;
+    QTest::newRow("field1, auto") << "test_2_cell_field1.geojson" << -2.0;
+    QTest::newRow("field2") << "test_2_cell_field2.geojson" << -1.0;
+    QTest::newRow("field2, auto") << "test_2_cell_field2.geojson" << -2.0;
+    QTest::newRow("field2 at 100 deg") << "test_2_cell_field2.geojson" << radians(100.0);
+}
+
+void TestCellPlanner::fields2coverParcels()
+{
+    QFETCH(QString, file);
+    QFETCH(double, direction);
+    const Field field = loadFixture(file.toUtf8().constData());
+    QVERIFY(field.boundary.size() >= 3);
+    const Problems problems = validate(field);
+    QVERIFY(!hasErrors(problems)); // not convex, but planned
+    PlanSettings settings = returnSettings(direction);
+    if (direction == -1.0)
+        settings.direction.mode = DrivingDirection::Mode::GuidingEdge;
+    else if (direction == -2.0)
+        settings.direction.mode = DrivingDirection::Mode::Auto;
+    const auto plan = planField(field, farmMachine(), settings);
+    QVERIFY2(plan.ok(), plan.ok() ? "" : qPrintable(QString::number(int(plan.error().front().code))));
+    const Plan &p = plan.value();
+    const bool convex = std::none_of(problems.begin(), problems.end(), [](const Problem &q) { return q.code == ProblemCode::FieldNotConvex; });
+    QCOMPARE(p.cells.empty(), convex);
+    qInfo("%s: %.1f ha, %zu cells, coverage %.4f, %.0f s (transits %.0f s), unexplained %.1f m2, path points outside: "
+          "%d in cells, %d on transits", qPrintable(file), field.area() / 1e4, p.cells.size(), p.statistics.coverageRatio,
+          p.statistics.totalTime, p.statistics.cellTransitTime, p.statistics.unworkedArea - p.statistics.unworkedExplained,
+          pointsOutside(p, field), pointsOutside(p, field, true));
+    // One path: every piece starts where the last ended; the cells' own paths inside the field.
+    QVERIFY(continuity(p.pieces).maxPositionGap < 1e-6);
+    QCOMPARE(pointsOutside(p, field), 0);
+    // A transit that finds no Dubins path inside says so; the known shortfalls of this first
+    // design (cells too narrow for a plan, transits that leave the field) are marked.
+    if (pointsOutside(p, field, true) > 0)
+        QVERIFY(warnsOfTransit(p));
+    QCOMPARE(pointsOutside(p, field, true), 0);
+    const QByteArray tag = QTest::currentDataTag();
+    if (tag == "test parcel, auto" || tag == "test parcel, guiding edge" || tag == "field1, auto")
+        QEXPECT_FAIL("", "narrow cells at the dents left unplanned (PlanCellNotPlanned, reason cell_not_planned)", Continue);
+    QVERIFY2(p.statistics.coverageRatio >= 0.97, qPrintable(QString::number(p.statistics.coverageRatio)));
+}
+
+void TestCellPlanner::pondPlannedAround()
+{
+    // A pond in a 300 x 200 m field with a 3 m margin: planned around, every cell in the order
+    // and its ranges, the statistics over the whole field less the pond.
+    Field field;
+    field.name = "pond";
+    field.boundary = {{0, 0}, {300, 0}, {300, 200}, {0, 200}};
+    field.obstacles.push_back(Obstacle {"pond", {{120, 80}, {170, 80}, {170, 120}, {120, 120}}, 3.0});
+    const auto plan = planField(field, farmMachine(), returnSettings(0.0));
+    QVERIFY(plan.ok());
+    const Plan &p = plan.value();
+    QCOMPARE(p.cells.size(), std::size_t(4));
+    QCOMPARE(p.field, field);
+    QCOMPARE(p.statistics.fieldArea, field.netArea());
+    std::vector<int> orders;
+    int pieces = 0, passes = 0;
+    for (const PlanCell &cell : p.cells) {
+        QVERIFY(cell.order >= 0);
+        orders.push_back(cell.order);
+        pieces += cell.pieceCount + cell.transitPieceCount;
+        passes += cell.passCount;
+        for (int i = cell.firstPiece; i < cell.firstPiece + cell.pieceCount; ++i)
+            QVERIFY(p.pieces[std::size_t(i)].kind != PieceKind::Transit || p.pieces[std::size_t(i)].group < 0);
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i)
+            QCOMPARE(p.pieces[std::size_t(i)].kind, PieceKind::Transit);
+    }
+    std::sort(orders.begin(), orders.end());
+    QCOMPARE(orders, (std::vector<int> {0, 1, 2, 3}));
+    QCOMPARE(pieces, int(p.pieces.size()));
+    QCOMPARE(passes, int(p.passes.size()));
+    QVERIFY(p.statistics.cellTransitTime > 0.0);
+    QVERIFY(p.statistics.cellTransitTime < p.statistics.turningTime);
+    QCOMPARE(pointsOutside(p, field), 0);
+    if (pointsOutside(p, field, true) > 0)
+        QVERIFY(warnsOfTransit(p));
+    // 0.964 on 17 December: each cell's own headland and a hard edge at the pond (issue 11's
+    // first design; 0.97 is the goal).
+    QVERIFY2(p.statistics.coverageRatio > 0.95, qPrintable(QString::number(p.statistics.coverageRatio)));
+    // The whole machine keeps the field and the pond's margin in every cell (planned with a hard
+    // edge beside an obstacle); where it does not, it is on a transit, whose path alone keeps
+    // clear (issue 11's first design).
+    if (p.statistics.boundaryClearance < -1e-6) {
+        const PathPiece &nearest = p.pieces[std::size_t(p.statistics.excursionPiece)];
+        QVERIFY2(nearest.kind == PieceKind::Transit && nearest.group < 0, qPrintable(QString::number(p.statistics.boundaryClearance)));
+    }
+    for (const UnworkedArea &area : p.unworked)
+        QVERIFY2(area.reason != UnworkedArea::Reason::Unexplained || area.area < 1.0, qPrintable(QString::number(area.area)));
+}
+
+void TestCellPlanner::randomParcels()
+{
+    std::mt19937 random(20261217);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int count = testing::scaledCount(120, 12);
+    int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0;
+    double leastCoverage = 1.0, unexplained = 0.0, area = 0.0;
+    for (int k = 0; k < count; ++k) {
+        const auto shape = testing::ParcelShape(k % 4);
+        const Field field = testing::randomParcel(shape, random, 150.0 + 250.0 * unit(random), 40.0, 3);
+        Machine machine = farmMachine();
+        machine.implementWidth = machine.passSpacing = 3.0 + 3.0 * unit(random);
+        machine.turningRadius = 3.0 + 3.0 * unit(random);
+        PlanSettings settings = returnSettings(unit(random) * kPi);
+        if (k % 3 == 0)
+            settings.method = Method::Continuous;
+        const QString label = QStringLiteral("parcel %1 (%2, %3 obstacles)").arg(k).arg(testing::shapeName(shape)).arg(field.obstacles.size());
+        const auto plan = planField(field, machine, settings);
+        if (!plan.ok()) {
+            ++refused;
+            continue;
+        }
+        ++planned;
+        const Plan &p = plan.value();
+        QVERIFY2(!p.cells.empty(), qPrintable(label));
+        QVERIFY2(pointsOutside(p, field) == 0, qPrintable(label + QStringLiteral(": %1 path points outside").arg(pointsOutside(p, field))));
+        // A transit that leaves the field is warned of.
+        if (pointsOutside(p, field, true) > 0) {
+            ++leavingTransits;
+            QVERIFY2(warnsOfTransit(p), qPrintable(label));
+        }
+        for (const UnworkedArea &gap : p.unworked)
+            unexplainedPlaces += gap.reason == UnworkedArea::Reason::Unexplained && gap.area >= 1.0 ? 1 : 0;
+        QVERIFY2(continuity(p.pieces).maxPositionGap < 1e-6, qPrintable(label));
+        leastCoverage = std::min(leastCoverage, p.statistics.coverageRatio);
+        unexplained += p.statistics.unworkedArea - p.statistics.unworkedExplained;
+        area += p.statistics.fieldArea;
+    }
+    qInfo("%d parcels: %d planned, %d refused; least coverage %.4f; unexplained %.3f%% of the land (%d places of 1 m2 "
+          "or more); %d plans with a transit leaving the field (warned)", count, planned, refused, leastCoverage,
+          100.0 * unexplained / std::max(area, 1.0), unexplainedPlaces, leavingTransits);
+    QCOMPARE(refused, 0);
+}
+
+QTEST_APPLESS_MAIN(TestCellPlanner)
+#include "test_cell_planner.moc"
