@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# furrow_editor: the field's corners as a table (a dock beside the field view, which does
-# the drawing), in step with the drawing both ways through the document's undoable edits.
+# furrow_editor: the corners of the field's boundary or of one of its obstacles as a table (a
+# dock beside the field view, which does the drawing), in step with the drawing both ways
+# through the document's undoable edits.
 qt_add_library(furrow_editor STATIC
     corner_table_model.h corner_table_model.cpp
     corner_table.h corner_table.cpp

@@ -71,7 +71,8 @@ public:
 
     /// Editing (FieldEditing): a press on a corner drags it, a double click on an edge
     /// inserts one, Delete removes the selected one, the context menu does both and sets
-    /// the start node. Drawing mode places a new field's corners with clicks.
+    /// the start node. Drawing mode places a new field's corners with clicks; obstacle mode
+    /// (obstacleModeAction()) does the same for the obstacles, the boundary held still.
     bool isDrawing() const { return editing_->isDrawing(); }
     /// Grid that placed and dragged corners snap to (0.1, 1, 10 m); 0 is off. [m]
     void setSnapStep(double metres) { editing_->setSnapStep(metres); }
