@@ -388,6 +388,18 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
                 if (retried.ok())
                     planned = std::move(retried);
             }
+            // A strip too narrow for a headland at both ends and passes between: worked by the
+            // continuous method's loops all the way in (rule 6), which need no room for pass-end
+            // turns (the cell says so: PlanCell::method).
+            if (!planned.ok() && settings.method == Method::Return) {
+                PlanSettings loops = cellSettings;
+                loops.method = Method::Continuous;
+                loops.bandWidth.reset();
+                loops.headlandWidth.reset();
+                auto retried = planField(cellField, machine, loops, cellOptions);
+                if (retried.ok())
+                    planned = std::move(retried);
+            }
             if (planned.ok() && !planned.value().pieces.empty())
                 cell.plan = std::move(planned).value();
             else if (!planned.ok())
@@ -450,6 +462,7 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
         PlanCell &record = out.cells[std::size_t(c)];
         record.order = int(k);
         record.headlandWidth = plan.headlandWidth;
+        record.method = plan.settings.method;
         out.headlandWidth = std::max(out.headlandWidth, plan.headlandWidth);
         if (k > 0) {
             const PathPiece &last = out.pieces.back();

@@ -140,6 +140,8 @@ struct PlanStatistics {
 struct PlanCell {
     std::vector<Vec2> polygon;  // [m] counter-clockwise, on the field's plane
     int order {-1};             ///< position in the driving order (0 first), -1 if not planned
+    Method method {Method::Return}; ///< the cell's method: the plan's, or continuous loops where a
+                                    ///< return-plowed strip is too narrow for its pass-end turns
     double headlandWidth {0.0}; // [m] the cell's own headland (return) or band (continuous)
     int firstPiece {0};         ///< the cell's own pieces in Plan::pieces (the transit to it excluded)
     int pieceCount {0};

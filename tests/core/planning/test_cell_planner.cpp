@@ -231,14 +231,10 @@ void TestCellPlanner::fields2coverParcels()
     // One path: every piece starts where the last ended; the cells' own paths inside the field.
     QVERIFY(continuity(p.pieces).maxPositionGap < 1e-6);
     QCOMPARE(pointsOutside(p, field), 0);
-    // A transit that finds no Dubins path inside says so; the known shortfalls of this first
-    // design (cells too narrow for a plan, transits that leave the field) are marked.
+    // A transit that finds no Dubins path inside says so.
     if (pointsOutside(p, field, true) > 0)
         QVERIFY(warnsOfTransit(p));
     QCOMPARE(pointsOutside(p, field, true), 0);
-    const QByteArray tag = QTest::currentDataTag();
-    if (tag == "test parcel, auto" || tag == "test parcel, guiding edge" || tag == "field1, auto")
-        QEXPECT_FAIL("", "narrow cells at the dents left unplanned (PlanCellNotPlanned, reason cell_not_planned)", Continue);
     QVERIFY2(p.statistics.coverageRatio >= 0.97, qPrintable(QString::number(p.statistics.coverageRatio)));
 }
 
