@@ -332,6 +332,22 @@ bool onPass(const PathPiece &piece, const Plan &plan)
     return std::abs(cross(u, piece.start - pass.start)) < kOnLine && std::abs(cross(u, piece.end() - pass.start)) < kOnLine;
 }
 
+// Whether a cell has a corner on a grown obstacle's ring (its sides there run along it).
+bool besideObstacle(const std::vector<Vec2> &cell, const std::vector<std::vector<Vec2>> &grown)
+{
+    constexpr double kOnRing = 1e-3; // [m] Boost's difference puts the region's corners this near
+    for (const std::vector<Vec2> &ring : grown)
+        for (const Vec2 &corner : cell)
+            for (std::size_t i = 0; i < ring.size(); ++i) {
+                const Vec2 &a = ring[i];
+                const Vec2 ab = ring[(i + 1) % ring.size()] - a;
+                const double t = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+                if ((corner - (a + t * ab)).norm() < kOnRing)
+                    return true;
+            }
+    return false;
+}
+
 // One plan of the field's cells at one direction [rad, field's plane].
 Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &machine, const PlanSettings &settings,
                                          const PlanOptions &options, double direction)
@@ -349,6 +365,9 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     cellOptions.keepExpectedUnworked = true;
     cellOptions.weighUnworkedLand = false;
 
+    std::vector<std::vector<Vec2>> grown;
+    for (const Obstacle &obstacle : field.obstacles)
+        grown.push_back(grownObstacle(obstacle));
     std::vector<CellPlan> cells;
     Problems firstRefusal;
     const double smallest = kSmallestCellInWidths * machine.implementWidth * machine.implementWidth; // [m2]
@@ -371,7 +390,7 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
             // An obstacle is no passable edge: beside one, the whole machine keeps to the cell
             // (a hard boundary, so the margin holds), where a cell plans so; else as the user chose.
             PlanSettings ownSettings = cellSettings;
-            if (!field.obstacles.empty())
+            if (besideObstacle(cellField.boundary, grown))
                 ownSettings.boundary = BoundaryKind::Hard;
             auto planned = planField(cellField, machine, ownSettings, cellOptions);
             if (!planned.ok() && ownSettings.boundary != settings.boundary)

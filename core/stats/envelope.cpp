@@ -369,47 +369,80 @@ BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machi
     // The reach of concern: the outline nearer a ring than this is measured. It is wide enough
     // to hold the machine's own reach past its path and every margin.
     const double concern = shape.reach() + widestMargin + 1.0; // [m]
+    // The edges near the piece being measured (queried once per piece), and per ring the
+    // least distance of a chord from them and whether it crosses one.
     std::vector<RingEdge> near;
+    struct RingMeasure {
+        std::size_t ring;
+        double distance;
+        bool crosses;
+    };
+    std::vector<RingMeasure> byRing;
     const auto measure = [&](const Vec2 &a, const Vec2 &b, int piece, BoundaryClearance::Part part) {
-        near.clear();
-        tree.query(bgi::intersects(RingBox {RingPoint {std::min(a.x(), b.x()) - concern, std::min(a.y(), b.y()) - concern},
-                                            RingPoint {std::max(a.x(), b.x()) + concern, std::max(a.y(), b.y()) + concern}}),
-                   std::back_inserter(near));
-        if (near.empty())
-            return;
-        // Per ring: the least distance of the chord from its near edges, and whether it crosses one.
-        std::map<std::size_t, std::pair<double, bool>> byRing;
+        const Vec2 low = a.cwiseMin(b) - Vec2(concern, concern);
+        const Vec2 high = a.cwiseMax(b) + Vec2(concern, concern);
+        byRing.clear();
         for (const RingEdge &edge : near) {
+            const RingBox &box = edge.first;
+            if (box.min_corner().x() > high.x() || box.max_corner().x() < low.x() || box.min_corner().y() > high.y()
+                || box.max_corner().y() < low.y())
+                continue;
             const std::vector<Vec2> &ring = rings[edge.second.first].ring;
             const Vec2 &c = ring[edge.second.second];
             const Vec2 &d = ring[(edge.second.second + 1) % ring.size()];
-            auto &[distance, crosses] = byRing.try_emplace(edge.second.first, std::numeric_limits<double>::infinity(), false)
-                                            .first->second;
-            crosses = crosses || segmentsCross(a, b, c, d);
-            distance = std::min({distance, segmentPointDistance(a, c, d), segmentPointDistance(b, c, d),
-                                 segmentPointDistance(c, a, b), segmentPointDistance(d, a, b)});
+            auto found = std::find_if(byRing.begin(), byRing.end(), [&](const RingMeasure &m) { return m.ring == edge.second.first; });
+            if (found == byRing.end()) {
+                byRing.push_back(RingMeasure {edge.second.first, std::numeric_limits<double>::infinity(), false});
+                found = byRing.end() - 1;
+            }
+            found->crosses = found->crosses || segmentsCross(a, b, c, d);
+            found->distance = std::min({found->distance, segmentPointDistance(a, c, d), segmentPointDistance(b, c, d),
+                                        segmentPointDistance(c, a, b), segmentPointDistance(d, a, b)});
         }
-        for (const auto &entry : byRing) {
-            const KeptRing &kept = rings[entry.first];
-            const double distance = entry.second.second ? 0.0 : entry.second.first;
-            const bool onKeptSide = entry.second.second || insideRing(kept.ring, 0.5 * (a + b)) == kept.keepInside;
+        for (const RingMeasure &entry : byRing) {
+            const KeptRing &kept = rings[entry.ring];
+            const double distance = entry.crosses ? 0.0 : entry.distance;
+            const bool onKeptSide = entry.crosses || insideRing(kept.ring, 0.5 * (a + b)) == kept.keepInside;
             const double clearance = (onKeptSide ? distance : -distance) - kept.margin;
             keepNearest(best, TrackClearance {clearance, a}, piece, part);
         }
     };
+    const auto queryNear = [&](const Vec2 &low, const Vec2 &high) {
+        near.clear();
+        tree.query(bgi::intersects(RingBox {RingPoint {low.x() - concern, low.y() - concern},
+                                            RingPoint {high.x() + concern, high.y() + concern}}),
+                   std::back_inserter(near));
+    };
+    const double reach = shape.reach();
     for (std::size_t i = 0; i < pieces.size(); ++i) {
+        // The piece's reference points lie in this box (an arc within its circle's), the
+        // outline within its reach of them.
+        const PathPiece &piece = pieces[i];
+        Vec2 low = piece.start.cwiseMin(piece.end());
+        Vec2 high = piece.start.cwiseMax(piece.end());
+        if (piece.isArc()) {
+            const double radius = 1.0 / std::abs(piece.curvature);
+            const Vec2 centre = piece.start + leftNormal(unitVector(piece.motionHeading())) / piece.curvature;
+            low = low.cwiseMin(centre - Vec2(radius, radius));
+            high = high.cwiseMax(centre + Vec2(radius, radius));
+        }
+        queryNear(low - Vec2(reach, reach), high + Vec2(reach, reach));
+        if (near.empty())
+            continue;
         for (const Vec2 &corner : shape.tractor.corners())
-            for (const auto &[from, to] : chordsOf(bodyPointTrack(pieces[i], corner)))
+            for (const auto &[from, to] : chordsOf(bodyPointTrack(piece, corner)))
                 measure(from, to, int(i), BoundaryClearance::Part::Tractor);
         if (!shape.trailed)
             for (const Vec2 &corner : shape.implement.corners())
-                for (const auto &[from, to] : chordsOf(bodyPointTrack(pieces[i], corner)))
+                for (const auto &[from, to] : chordsOf(bodyPointTrack(piece, corner)))
                     measure(from, to, int(i), BoundaryClearance::Part::Implement);
     }
     if (shape.trailed && trailedTrack) {
         for (const ImplementPose &sample : trailedImplementTrack(machine, pieces))
-            for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading))
+            for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading)) {
+                queryNear(corner, corner);
                 measure(corner, corner, sample.piece, BoundaryClearance::Part::Implement);
+            }
     }
     return best;
 }

@@ -198,6 +198,35 @@ void BM_PlanBySize(benchmark::State &state)
 }
 BENCHMARK(BM_PlanBySize)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
+// Issue 11: the pentagon with three obstacles (a pond, a pylon's foot, a copse, each with its
+// margin), at a fixed direction: decomposed into convex cells, each planned, joined by
+// transits. The goal: under 50 ms.
+void BM_PentagonWithObstacles(benchmark::State &state)
+{
+    Field field = pentagon();
+    field.obstacles = {
+        Obstacle {"pond", {{300, 300}, {380, 290}, {400, 360}, {320, 380}}, 3.0},
+        Obstacle {"pylon", {{700, 500}, {710, 500}, {710, 510}, {700, 510}}, 2.0},
+        Obstacle {"copse", {{450, 700}, {520, 680}, {560, 740}, {500, 790}, {440, 760}}, 4.0},
+    };
+    PlanSettings s = bench::pentagonSettings(DrivingDirection::Mode::Angle);
+    s.direction.angle = 0.3;
+    std::size_t cells = 0;
+    const Machine m = bench::pentagonMachine();
+    for (auto _ : state) {
+        auto plan = planField(field, m, s, PlanOptions {false});
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        cells = plan.value().cells.size();
+        benchmark::DoNotOptimize(plan);
+    }
+    state.counters["cells"] = double(cells);
+    state.counters["ha"] = field.netArea() / 1e4;
+}
+BENCHMARK(BM_PentagonWithObstacles)->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 BENCHMARK_MAIN();
