@@ -424,6 +424,15 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
     return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true, holes);
 }
 
+double sharedArea(const std::vector<Vec2> &a, const std::vector<Vec2> &b)
+{
+    if (a.size() < 3 || b.size() < 3)
+        return 0.0;
+    MultiPolygon shared;
+    bg::intersection(toPolygon(a), toPolygon(b), shared);
+    return std::abs(bg::area(shared));
+}
+
 Coverage computeWorkedCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<PathPiece> &pieces,
                                const Machine &machine)
 {

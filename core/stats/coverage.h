@@ -57,6 +57,9 @@ Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathP
 Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<std::vector<Vec2>> &holes,
                          const std::vector<PathPiece> &pieces, const Machine &machine);
 
+/// The area two simple polygons share (Boost.Geometry's intersection; either orientation). [m2]
+double sharedArea(const std::vector<Vec2> &a, const std::vector<Vec2> &b);
+
 /// computeCoverage without Coverage::offTrack (the same figures and gaps, not what explains
 /// them): what the objective weighs.
 Coverage computeWorkedCoverage(const std::vector<Vec2> &field, const std::vector<PathPiece> &pieces,

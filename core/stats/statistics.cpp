@@ -213,6 +213,25 @@ void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
         if (area.reason == UnworkedArea::Reason::Unexplained
             && std::any_of(margins.begin(), margins.end(), [&](const std::vector<Vec2> &ring) { return insideRing(ring, gap.centroid); }))
             area.reason = UnworkedArea::Reason::ObstacleMargin;
+        // A plan on cells: a gap may join several parts (a cell left unplanned, an obstacle's
+        // margin, a cell's strip past its last pass) whose corners' mean lies in none of them;
+        // the reason of the part that holds most of it, if one holds at least half.
+        if (area.reason == UnworkedArea::Reason::Unexplained && !plan.cells.empty()) {
+            double most = 0.0;
+            UnworkedArea::Reason reason = UnworkedArea::Reason::Unexplained;
+            for (const UnworkedArea &part : expected)
+                if (const double shared = sharedArea(gap.polygon, part.polygon); shared > most) {
+                    most = shared;
+                    reason = part.reason;
+                }
+            for (const std::vector<Vec2> &ring : margins)
+                if (const double shared = sharedArea(gap.polygon, ring); shared > most) {
+                    most = shared;
+                    reason = UnworkedArea::Reason::ObstacleMargin;
+                }
+            if (most >= 0.5 * gap.area)
+                area.reason = reason;
+        }
         if (area.reason == UnworkedArea::Reason::Unexplained && besideOffTrack(c, gap))
             area.reason = UnworkedArea::Reason::ImplementOffTrack;
         area.polygon = gap.polygon;
