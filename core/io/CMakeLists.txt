@@ -12,6 +12,7 @@ target_sources(furrow_core PRIVATE
     field_import.h field_import.cpp
     plan_export.h plan_export.cpp
     pass_table.h pass_table.cpp
+    cell_table.h cell_table.cpp
     report_csv.h report_csv.cpp
     gdal_support.h gdal_support.cpp
     isoxml.h isoxml.cpp

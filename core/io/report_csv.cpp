@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/report_csv.h"
 
+#include "io/cell_table.h"
 #include "io/pass_table.h"
+#include "model/names.h"
 #include "turns/turn_catalogue.h"
 
 #include <algorithm>
@@ -135,7 +137,7 @@ std::string summaryCsv(const std::vector<SummaryRow> &rows, const SummaryCsvOpti
     return out;
 }
 
-const std::vector<std::string> &passTableColumns()
+const std::vector<std::string> &passTableColumns(bool withCells)
 {
     static const std::vector<std::string> columns = [] {
         std::vector<std::string> c {"pass", "zone", "position", "length_m"};
@@ -144,19 +146,51 @@ const std::vector<std::string> &passTableColumns()
                 c.push_back(std::string(end) + field);
         return c;
     }();
-    return columns;
+    // Last, so that the columns of a plan without cells keep their places.
+    static const std::vector<std::string> withCellColumn = [] {
+        std::vector<std::string> c = columns;
+        c.emplace_back("cell");
+        return c;
+    }();
+    return withCells ? withCellColumn : columns;
 }
 
 std::string passTableCsv(const Plan &plan)
 {
-    std::string out = csvRecord(passTableColumns());
+    const bool withCells = !plan.cells.empty();
+    const std::vector<int> cells = cellOfPass(plan);
+    std::string out = csvRecord(passTableColumns(withCells));
     for (const PassRow &row : passTable(plan)) {
         std::vector<std::string> fields {countText(row.number), countText(row.zone), countText(row.position),
                                          csvNumber(row.length)};
         appendEnd(fields, row.start);
         appendEnd(fields, row.end);
+        if (withCells) {
+            const std::size_t pass = std::size_t(row.number - 1);
+            const int cell = pass < cells.size() ? cells[pass] : -1;
+            fields.push_back(cell >= 0 ? countText(cell + 1) : std::string());
+        }
         out += csvRecord(fields);
     }
+    return out;
+}
+
+const std::vector<std::string> &cellTableColumns()
+{
+    static const std::vector<std::string> columns {"cell", "order", "method", "headland_m", "area_m2",
+                                                   "passes", "turns", "loops", "length_m", "time_s",
+                                                   "transit_length_m", "transit_time_s"};
+    return columns;
+}
+
+std::string cellTableCsv(const Plan &plan)
+{
+    std::string out = csvRecord(cellTableColumns());
+    for (const CellRow &row : cellTable(plan))
+        out += csvRecord({countText(row.cell + 1), row.order >= 0 ? countText(row.order + 1) : std::string(),
+                          name(row.method), csvNumber(row.headlandWidth), csvNumber(row.area),
+                          countText(row.passes), countText(row.turns), countText(row.loops), csvNumber(row.length),
+                          csvNumber(row.time), csvNumber(row.transitLength), csvNumber(row.transitTime)});
     return out;
 }
 

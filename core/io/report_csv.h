@@ -46,8 +46,9 @@ struct SummaryCsvOptions {
 /// options.problemColumn a last column "problem".
 std::string summaryCsv(const std::vector<SummaryRow> &rows, const SummaryCsvOptions &options = {});
 
-/// The columns of passTableCsv(), in order.
-const std::vector<std::string> &passTableColumns();
+/// The columns of passTableCsv(), in order; a plan planned on cells (Plan::cells) has a last
+/// column "cell" (1-based into Plan::cells, as cellTableCsv() numbers them).
+const std::vector<std::string> &passTableColumns(bool withCells = false);
 
 /// The per-pass table (passTable()) as CSV, one row per pass in driving order: pass, zone,
 /// position (across the field, 0 at the guiding edge), length_m, then start_ and end_ for each
@@ -55,5 +56,15 @@ const std::vector<std::string> &passTableColumns();
 /// turn_length_m, turn_time_s (with gear shifts), reason (reasonKey()); empty where no turn
 /// is made. Zones and passes count from 1.
 std::string passTableCsv(const Plan &plan);
+
+/// The columns of cellTableCsv(), in order.
+const std::vector<std::string> &cellTableColumns();
+
+/// The per-cell table (cellTable()) of a plan planned on convex cells, one row per cell, the
+/// planned ones in driving order: cell (1-based into Plan::cells), order (1-based, empty for a
+/// cell not planned), method, headland_m, area_m2, passes, turns, loops, length_m, time_s
+/// (the cell's own pieces with their gear shifts), transit_length_m, transit_time_s (from the
+/// previous cell; 0 for the first). Only the header for a plan without cells.
+std::string cellTableCsv(const Plan &plan);
 
 } // namespace furrow

@@ -2,9 +2,12 @@
 // The report's CSV files (io/report_csv.h) and the per-pass table (io/pass_table.h), read back
 // with the tests' own RFC 4180 reader and checked column by column against the plans' own
 // figures; names with commas and quotes; the C locale whatever the user's locale.
+#include "cell_fields.h"
 #include "csv_reader.h"
+#include "io/cell_table.h"
 #include "io/pass_table.h"
 #include "io/report_csv.h"
+#include "model/names.h"
 #include "model/presets.h"
 #include "planning/planner.h"
 #include "turns/turn_catalogue.h"
@@ -99,6 +102,9 @@ private slots:
     void passTableCsvColumns();
     void fieldQuoting_data();
     void fieldQuoting();
+    void cellPlansListTheirCells_data();
+    void cellPlansListTheirCells();
+    void convexPlanHasNoCellColumns();
 
 private:
     Plan continuous_; ///< Shieh's Fig. 10 plan: loops with corner turns, passes with U turns
@@ -378,6 +384,102 @@ void TestReportCsv::fieldQuoting()
     QVERIFY(records);
     QCOMPARE(records->size(), 1);
     QCOMPARE(records->front(), (QStringList {field, text("x")}));
+}
+
+void TestReportCsv::cellPlansListTheirCells_data()
+{
+    QTest::addColumn<bool>("pond");
+    QTest::newRow("L") << false;
+    QTest::newRow("pond") << true;
+}
+
+void TestReportCsv::cellPlansListTheirCells()
+{
+    QFETCH(bool, pond);
+    const Field field = pond ? test::pondField() : test::lShapedField();
+    const auto planned = planField(field, test::cellMachine(), test::cellSettings());
+    QVERIFY(planned.ok());
+    const Plan &plan = planned.value();
+    QVERIFY(plan.cells.size() >= 2);
+
+    // The cells' table read back: one row per cell, the planned ones in driving order, each
+    // with its own ranges' counts, and the transits adding up to the plan's statistics.
+    const auto cells = test::readCsv(QString::fromStdString(cellTableCsv(plan)));
+    QVERIFY(cells);
+    QCOMPARE(cells->size(), qsizetype(plan.cells.size()) + 1);
+    const QStringList header = cells->front();
+    QCOMPARE(header.size(), qsizetype(cellTableColumns().size()));
+    const auto column = [&header](const char *key) {
+        const qsizetype at = header.indexOf(text(key));
+        if (at < 0)
+            qFatal("no column %s", key);
+        return at;
+    };
+    double transitLength = 0.0;
+    double transitTime = 0.0;
+    double area = 0.0;
+    int expectedOrder = 1;
+    std::set<int> listed;
+    for (qsizetype r = 1; r < cells->size(); ++r) {
+        const QStringList &record = cells->at(r);
+        QCOMPARE(record.size(), header.size());
+        const int index = record.at(column("cell")).toInt() - 1;
+        QVERIFY(index >= 0 && std::size_t(index) < plan.cells.size());
+        QVERIFY(listed.insert(index).second);
+        const PlanCell &cell = plan.cells[std::size_t(index)];
+        if (cell.order >= 0) {
+            QCOMPARE(record.at(column("order")).toInt(), expectedOrder);
+            QCOMPARE(cell.order + 1, expectedOrder);
+            ++expectedOrder;
+        } else {
+            QVERIFY(record.at(column("order")).isEmpty());
+        }
+        QCOMPARE(record.at(column("method")), text(name(cell.method)));
+        QCOMPARE(number(record.at(column("headland_m"))), cell.headlandWidth);
+        QCOMPARE(record.at(column("passes")).toInt(), cell.passCount);
+        QCOMPARE(record.at(column("turns")).toInt(), cell.turnCount);
+        QCOMPARE(record.at(column("loops")).toInt(), cell.loopCount);
+        double length = 0.0;
+        for (int i = cell.firstPiece; i < cell.firstPiece + cell.pieceCount; ++i)
+            length += plan.pieces[std::size_t(i)].length;
+        QVERIFY(qAbs(number(record.at(column("length_m"))) - length) < 1e-6);
+        QVERIFY(number(record.at(column("time_s"))) > 0.0 || cell.pieceCount == 0);
+        transitLength += number(record.at(column("transit_length_m")));
+        transitTime += number(record.at(column("transit_time_s")));
+        area += number(record.at(column("area_m2")));
+    }
+    QCOMPARE(int(listed.size()), int(plan.cells.size()));
+    QVERIFY(plan.statistics.cellTransitLength > 0.0);
+    QVERIFY(qAbs(transitLength - plan.statistics.cellTransitLength) < 1e-6);
+    QVERIFY(qAbs(transitTime - plan.statistics.cellTransitTime) < 1e-6);
+    // The cells cover the field less the obstacles and their margins.
+    QVERIFY(area <= field.netArea() + 1e-3);
+    QVERIFY(area > 0.9 * field.netArea());
+
+    // The passes' table names each pass's cell, as the cells' ranges hold them.
+    const auto passes = test::readCsv(QString::fromStdString(passTableCsv(plan)));
+    QVERIFY(passes);
+    QCOMPARE(passes->front().last(), text("cell"));
+    QCOMPARE(passes->size(), qsizetype(plan.passes.size()) + 1);
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const PlanCell &cell = plan.cells[c];
+        for (int p = cell.firstPass; p < cell.firstPass + cell.passCount; ++p)
+            QCOMPARE(passes->at(p + 1).last().toInt(), int(c) + 1);
+    }
+}
+
+void TestReportCsv::convexPlanHasNoCellColumns()
+{
+    // A convex field's files as before: no cell column, a cells' table of its header only.
+    QVERIFY(trailed_.cells.empty());
+    const auto passes = test::readCsv(QString::fromStdString(passTableCsv(trailed_)));
+    QVERIFY(passes);
+    QVERIFY(!passes->front().contains(text("cell")));
+    QCOMPARE(passes->front().size(), qsizetype(passTableColumns().size()));
+    const auto cells = test::readCsv(QString::fromStdString(cellTableCsv(trailed_)));
+    QVERIFY(cells);
+    QCOMPARE(cells->size(), 1);
+    QVERIFY(cellTable(trailed_).empty());
 }
 
 QTEST_GUILESS_MAIN(TestReportCsv)
