@@ -87,6 +87,7 @@ private slots:
     void badFileIsExplainedAndProjectKept();
     void badFileAtStartHasNoProjectToKeep();
     void opensFieldFile();
+    void opensHolesAsObstaclesAndPlansOnCells();
     void warningsAreShownButFileOpens();
     void statusBarShowsCursorInMetres();
     void remembersGeometry();
@@ -174,9 +175,11 @@ void MainWindowTest::badFileIsExplainedAndProjectKept_data()
                                                   << ProblemCode::CsvBadNumber << 3;
     QTest::newRow("CSV with three columns") << "columns.csv" << QByteArray("0,0\n100,0,7\n100,100\n")
                                             << ProblemCode::CsvWrongColumnCount << 2;
-    // Corner 4 (50,20) turns the wrong way; it is on line 4 of the file.
-    QTest::newRow("non-convex field") << "notch.csv" << QByteArray("0,0\n100,0\n100,100\n50,20\n0,100\n")
-                                      << ProblemCode::FieldNotConvex << 4;
+    // The edge from corner 2 crosses the one back to corner 1 (a bow tie): the problem is at
+    // corner 2, line 2 of the file. (A field that is only not convex opens and plans on cells,
+    // issue 11.)
+    QTest::newRow("self-crossing field") << "bow-tie.csv" << QByteArray("0,0\n100,0\n0,100\n100,100\n")
+                                         << ProblemCode::FieldSelfIntersection << 2;
     QTest::newRow("empty file") << "empty.geojson" << QByteArray() << ProblemCode::FileEmpty << 0;
     QTest::newRow("broken JSON") << "broken.furrow" << QByteArray("{\"schema_version\": 1,\n  \"field\": [\n")
                                  << ProblemCode::JsonSyntax << 3;
@@ -273,6 +276,35 @@ void MainWindowTest::opensFieldFile()
     // A 100 m square stays square on screen.
     const QRectF drawn = window.fieldView()->picture().boundary.boundingRect();
     QVERIFY(std::abs(drawn.width() - drawn.height()) < 1e-9);
+}
+
+// Issue 11 from the window: a GeoJSON polygon with a hole opens with the hole as an obstacle,
+// an L-shaped field too, and both are planned on convex cells; obstacle mode is in the Edit menu.
+void MainWindowTest::opensHolesAsObstaclesAndPlansOnCells()
+{
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openFile(QStringLiteral(FURROW_FIXTURES_DIR "/bad/geojson-hole.geojson")));
+    QCOMPARE(window.document()->field().obstacles.size(), std::size_t(1));
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(window.document()->plan());
+    QVERIFY(window.document()->plan()->cells.size() >= 2);
+
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("ell.csv"), "0,0\n120,0\n120,50\n50,50\n50,110\n0,110\n");
+    QVERIFY(window.openFile(path));
+    QVERIFY(!problemBox(&window));
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(window.document()->plan());
+    QVERIFY(window.document()->plan()->cells.size() >= 2);
+    QVERIFY(window.findChild<QLabel *>(QStringLiteral("fieldProblem"))->isHidden());
+
+    auto *edit = window.findChild<QMenu *>(QStringLiteral("menuEdit"));
+    QVERIFY(edit);
+    QVERIFY(edit->actions().contains(window.fieldView()->obstacleModeAction()));
+    QCOMPARE(window.fieldView()->obstacleModeAction()->objectName(), QStringLiteral("actionObstacleMode"));
 }
 
 void MainWindowTest::warningsAreShownButFileOpens()
@@ -710,10 +742,10 @@ void MainWindowTest::unplannableFieldIsNamedInStatusBar()
     auto *label = window.findChild<QLabel *>(QStringLiteral("fieldProblem"));
     QVERIFY(label);
     QVERIFY(label->isHidden());
-    // Node 3 dragged inside: not convex.
+    // Nodes 3 and 4 swapped: the boundary crosses itself (a dent alone now plans on cells).
     Field dented = window.document()->field();
-    dented.boundary[2] = Vec2(60.0, 60.0);
-    window.document()->editField(dented, QStringLiteral("Move corner 3"));
+    std::swap(dented.boundary[2], dented.boundary[3]);
+    window.document()->editField(dented, QStringLiteral("Swap corners 3 and 4"));
     const Problems problems = validate(dented);
     QVERIFY(hasErrors(problems));
     QTRY_VERIFY(label->isVisible());

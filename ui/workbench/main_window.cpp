@@ -50,6 +50,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 
 namespace furrow {
@@ -61,6 +62,19 @@ constexpr int kProblemsListed = 8;
 // The first window covers this share of the screen.
 constexpr double kInitialScreenShare = 0.9;
 constexpr int kStatusMessageTimeout = 5000; // [ms]
+// A polygon's holes are the field's obstacles, which the planner plans around (issue 11).
+constexpr FieldFileChoice kFieldFileChoice {true};
+
+// The warnings of a file just read that ask something of the user. A boundary that is not
+// convex is planned on convex cells (issue 11): core says so at each dent, which is nothing to
+// act on and would greet every real parcel with a box.
+Problems worthShowing(const Problems &problems)
+{
+    Problems shown;
+    std::copy_if(problems.begin(), problems.end(), std::back_inserter(shown),
+                 [](const Problem &p) { return p.isError() || p.code != ProblemCode::FieldNotConvex; });
+    return shown;
+}
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
 constexpr int kSetupDockWidth = 500;        // [px] first width: the setup panel's widest form
 constexpr double kChartsDockShare = 0.3;    // first height of the charts, of the window's
@@ -404,6 +418,7 @@ void MainWindow::createMenus()
     edit->addAction(redoAction_);
     edit->addSeparator();
     edit->addAction(drawFieldAction_);
+    edit->addAction(fieldView_->obstacleModeAction());
     QMenu *snap = edit->addMenu(tr("&Snap to Grid"));
     snap->setObjectName(QStringLiteral("menuSnap"));
     snap->addActions(snapGroup_->actions());
@@ -447,6 +462,9 @@ void MainWindow::createToolBar()
     fileToolBar_->addSeparator();
     fileToolBar_->addAction(undoAction_);
     fileToolBar_->addAction(redoAction_);
+    fileToolBar_->addSeparator();
+    fileToolBar_->addAction(drawFieldAction_);
+    fileToolBar_->addAction(fieldView_->obstacleModeAction());
     fileToolBar_->addSeparator();
     fileToolBar_->addAction(fitAction_);
     fileToolBar_->addAction(zoomInAction_);
@@ -519,6 +537,8 @@ void MainWindow::createDocks()
     // A row selects the corner in the view, a corner its row.
     connect(cornerTable_, &CornerTable::currentCornerChanged, fieldView_, &FieldView::selectCorner);
     connect(fieldView_, &FieldView::selectedCornerChanged, cornerTable_, &CornerTable::setCurrentCorner);
+    connect(cornerTable_, &CornerTable::currentObstacleCornerChanged, fieldView_, &FieldView::selectObstacleCorner);
+    connect(fieldView_, &FieldView::selectedObstacleCornerChanged, cornerTable_, &CornerTable::setCurrentObstacleCorner);
 
     chartsPanel_ = new ChartsPanel(document_, this);
     chartsPanel_->setObjectName(QStringLiteral("chartsPanel"));
@@ -657,7 +677,7 @@ void MainWindow::chooseAndOpen()
 
 bool MainWindow::openFile(const QString &path)
 {
-    const Loaded<Project> loaded = furrow::openFile(QFile::encodeName(path).toStdString());
+    const Loaded<Project> loaded = furrow::openFile(QFile::encodeName(path).toStdString(), kFieldFileChoice);
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
         return false;
@@ -668,8 +688,8 @@ bool MainWindow::openFile(const QString &path)
     document_->setProject(*loaded.value, isProject ? QFileInfo(path).absoluteFilePath() : QString());
     addRecentFile(path);
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), kStatusMessageTimeout);
-    if (!loaded.problems.empty())
-        showProblems(path, loaded.problems, true);
+    if (const Problems shown = worthShowing(loaded.problems); !shown.empty())
+        showProblems(path, shown, true);
     return true;
 }
 
@@ -762,19 +782,19 @@ bool MainWindow::importField(const QString &path)
             return false;
         document_->editField(*dialog.field(), undoText);
         fieldView_->fitToField();
-        if (!dialog.problems().empty())
-            showProblems(path, dialog.problems(), true);
+        if (const Problems shown = worthShowing(dialog.problems()); !shown.empty())
+            showProblems(path, shown, true);
         return true;
     }
-    const Loaded<Field> loaded = loadField(QFile::encodeName(path).toStdString());
+    const Loaded<Field> loaded = loadField(QFile::encodeName(path).toStdString(), kFieldFileChoice);
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
         return false;
     }
     document_->editField(*loaded.value, undoText);
     fieldView_->fitToField();
-    if (!loaded.problems.empty())
-        showProblems(path, loaded.problems, true);
+    if (const Problems shown = worthShowing(loaded.problems); !shown.empty())
+        showProblems(path, shown, true);
     return true;
 }
 
