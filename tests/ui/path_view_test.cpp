@@ -4,6 +4,7 @@
 // driven; the tooltip names the piece under the cursor as the plan has it (pass, turn type
 // and reason, lengths, times); the selected turn or pass highlighted where its pieces are;
 // the tractor drawn where core's Timeline puts it; PNG and SVG exports that read back.
+#include "cell_fields.h"
 #include "model/presets.h"
 #include "stats/timeline.h"
 #include "text/problem_text.h"
@@ -13,6 +14,7 @@
 
 #include <QHelpEvent>
 #include <QImage>
+#include <QPainter>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -65,9 +67,15 @@ private slots:
     void tractorFollowsTheTimeline();
     void trailedImplementRunsOnItsTrack();
     void exportsPngAndSvg();
+    void cellsOutlinedAndNumbered_data();
+    void cellsOutlinedAndNumbered();
+    void transitsDrawnInTheirColourWithArrows();
+    void cellNotPlannedIsTintedWithItsReason();
+    void convexPlanDrawsAsBefore();
 
 private:
     void load(ReturnTurns turns);
+    void loadCells(const Field &field);
 
     std::unique_ptr<ProjectDocument> document_;
     std::unique_ptr<FieldView> view_;
@@ -102,6 +110,21 @@ void PathViewTest::load(ReturnTurns turns)
     QVERIFY(changed.count() >= 1);
     QVERIFY(plan_->passes.size() >= 10);
     QVERIFY(plan_->turns.size() >= 9);
+    view_->repaint();
+}
+
+void PathViewTest::loadCells(const Field &field)
+{
+    Project project;
+    project.field = field;
+    project.machine = test::cellMachine();
+    project.settings = test::cellSettings();
+    document_->setProject(project, QString());
+    QVERIFY(QTest::qWaitFor([this] { return !document_->isPlanning(); }, 60'000));
+    plan_ = document_->plan();
+    QVERIFY(plan_);
+    QVERIFY(document_->isPlanCurrent());
+    QVERIFY(plan_->cells.size() >= 2);
     view_->repaint();
 }
 
@@ -471,6 +494,216 @@ void PathViewTest::exportsPngAndSvg()
     QVERIFY(!view_->exportPng(nowhere));
     QVERIFY(!view_->exportSvg(dir.filePath(QStringLiteral("missing/view.svg"))));
     QVERIFY(!QFileInfo::exists(nowhere));
+}
+
+namespace {
+
+// Whether a pixel within `reach` of `at` has about the colour `colour` (antialiasing and
+// dotted lines blend it with what lies under).
+bool colourNear(const QImage &image, QPointF at, const QColor &colour, int reach)
+{
+    constexpr int kColourTolerance = 40; // per channel, of 255
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+            const QPoint p(int(std::lround(at.x())) + dx, int(std::lround(at.y())) + dy);
+            if (!image.rect().contains(p))
+                continue;
+            const QColor c = image.pixelColor(p);
+            if (std::abs(c.red() - colour.red()) <= kColourTolerance
+                && std::abs(c.green() - colour.green()) <= kColourTolerance
+                && std::abs(c.blue() - colour.blue()) <= kColourTolerance)
+                return true;
+        }
+    return false;
+}
+
+bool insidePolygon(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    QPolygonF polygon;
+    for (const Vec2 &corner : ring)
+        polygon << toQPointF(corner);
+    return polygon.containsPoint(toQPointF(p), Qt::OddEvenFill);
+}
+
+} // namespace
+
+void PathViewTest::cellsOutlinedAndNumbered_data()
+{
+    QTest::addColumn<bool>("pond");
+    QTest::newRow("L") << false;
+    QTest::newRow("pond") << true;
+}
+
+void PathViewTest::cellsOutlinedAndNumbered()
+{
+    QFETCH(bool, pond);
+    loadCells(pond ? test::pondField() : test::lShapedField());
+    const PathPicture &picture = view_->pathPicture();
+    const ViewTransform &view = view_->viewTransform();
+    const QLocale locale;
+    // One outline per cell, on the cell's corners.
+    QCOMPARE(picture.cellOutlines.size(), qsizetype(plan_->cells.size()));
+    for (std::size_t c = 0; c < plan_->cells.size(); ++c) {
+        const PlanCell &cell = plan_->cells[c];
+        QCOMPARE(picture.cellOutlines[int(c)].size(), qsizetype(cell.polygon.size()));
+        for (std::size_t k = 0; k < cell.polygon.size(); ++k)
+            QVERIFY(distance(picture.cellOutlines[int(c)][int(k)], view.toScreen(toQPointF(cell.polygon[k]))) <= kPixel);
+    }
+    // A badge per cell at a point inside it, with its 1-based place in the driving order.
+    QCOMPARE(picture.badgeCells.size(), qsizetype(plan_->cells.size()));
+    QList<int> orders;
+    for (int b = 0; b < picture.badgeCells.size(); ++b) {
+        const PlanCell &cell = plan_->cells[std::size_t(picture.badgeCells[b])];
+        QVERIFY(cell.order >= 0);
+        QCOMPARE(picture.badgeTexts[b], locale.toString(cell.order + 1));
+        const Vec2 anchor = PathOverlay::cellAnchor(cell);
+        QVERIFY(insidePolygon(cell.polygon, anchor));
+        QVERIFY(picture.badgeBoxes[b].contains(view.toScreen(toQPointF(anchor))));
+        orders << cell.order;
+    }
+    std::sort(orders.begin(), orders.end());
+    for (int i = 0; i < orders.size(); ++i)
+        QCOMPARE(orders[i], i);
+    QVERIFY(picture.unplannedCells.isEmpty());
+    // The badges' cells' colour where each is drawn.
+    const QImage image = view_->grab().toImage();
+    for (const QRectF &box : picture.badgeBoxes)
+        QVERIFY(colourNear(image, box.center() + QPointF(box.width() / 2.0 - 3.0, 0.0), PathOverlay::cellColour(), 1));
+    // The tooltip over a cell's badge (away from the path) says which cell it is.
+    const int first = picture.badgeCells.front();
+    const QString tip = view_->pathOverlay().cellToolTip(first);
+    QVERIFY2(tip.contains(locale.toString(plan_->cells[std::size_t(first)].order + 1)), qPrintable(tip));
+    QCOMPARE(view_->pathOverlay().cellAt(PathOverlay::cellAnchor(plan_->cells[std::size_t(first)])), first);
+}
+
+void PathViewTest::transitsDrawnInTheirColourWithArrows()
+{
+    loadCells(test::pondField());
+    const PathPicture &picture = view_->pathPicture();
+    const ViewTransform &view = view_->viewTransform();
+    const QImage image = view_->grab().toImage();
+    const QColor transit = FieldStyle().transit;
+    int samples = 0, seen = 0, transits = 0;
+    for (const PlanCell &cell : plan_->cells) {
+        transits += cell.transitPieceCount > 0 ? 1 : 0;
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i) {
+            const PathPiece &piece = plan_->pieces[std::size_t(i)];
+            QCOMPARE(piece.kind, PieceKind::Transit);
+            // Every two pixels along the piece.
+            const int steps = int(piece.length * view.scale() / 2.0);
+            for (int k = 1; k < steps; ++k) {
+                ++samples;
+                seen += colourNear(image, view.toScreen(toQPointF(piece.pointAt(piece.length * k / steps))), transit, 1)
+                    ? 1 : 0;
+            }
+        }
+    }
+    QVERIFY(transits >= 1);
+    QVERIFY(samples > 20);
+    // Dotted, and crossed here and there by the turns drawn over it.
+    QVERIFY2(seen >= samples * 6 / 10, qPrintable(QStringLiteral("%1 of %2").arg(seen).arg(samples)));
+    // Arrows on the transits, pointing the way each is driven.
+    QVERIFY(!picture.transitArrows.isEmpty());
+    QCOMPARE(picture.transitArrows.size(), picture.transitArrowPieces.size());
+    for (int a = 0; a < picture.transitArrows.size(); ++a) {
+        const PathPiece &piece = plan_->pieces[std::size_t(picture.transitArrowPieces[a])];
+        QCOMPARE(piece.kind, PieceKind::Transit);
+        const QPolygonF &arrow = picture.transitArrows[a];
+        const QPointF base = (arrow[1] + arrow[2]) / 2.0;
+        const Vec2 middle = piece.pointAt(piece.length / 2.0);
+        const double heading = piece.headingAt(piece.length / 2.0) + (piece.gear == Gear::Reverse ? kPi : 0.0);
+        const QPointF ahead = view.toScreen(toQPointF(middle + unitVector(heading))) - view.toScreen(toQPointF(middle));
+        const QPointF pointing = arrow[0] - base;
+        QVERIFY(pointing.x() * ahead.x() + pointing.y() * ahead.y() > 0.0);
+        QVERIFY(distance((arrow[0] + base) / 2.0, view.toScreen(toQPointF(middle))) <= kPixel);
+        QVERIFY(colourNear(image, (arrow[0] + arrow[1] + arrow[2]) / 3.0, transit, 0));
+    }
+}
+
+void PathViewTest::cellNotPlannedIsTintedWithItsReason()
+{
+    // A cell as core leaves one it cannot plan: no order, no ranges, a warning naming it.
+    loadCells(test::lShapedField());
+    Plan plan = *plan_;
+    const int unplanned = int(plan.cells.size()) - 1;
+    PlanCell &cell = plan.cells[std::size_t(unplanned)];
+    for (PlanCell &other : plan.cells)
+        if (other.order > cell.order)
+            --other.order;
+    cell.order = -1;
+    Problem warning {ProblemCode::PlanCellNotPlanned, Severity::Warning};
+    warning.subject = "cells";
+    warning.index = unplanned;
+    warning.values = {1234.0};
+    plan.warnings.push_back(warning);
+
+    PathOverlay overlay;
+    overlay.setPlan(std::make_shared<const Plan>(plan));
+    QImage image(view_->size(), QImage::Format_ARGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    const PathPicture picture = overlay.paint(painter, FieldStyle(), false, view_->viewTransform(), QRectF(image.rect()));
+    painter.end();
+    QCOMPARE(picture.unplannedCells, QList<int> {unplanned});
+    const int badge = picture.badgeCells.indexOf(unplanned);
+    QVERIFY(badge >= 0);
+    QCOMPARE(picture.badgeTexts[badge], PathOverlay::tr("—", "a cell not planned"));
+    // The others keep numbers 1..n-1.
+    QStringList numbers;
+    for (int b = 0; b < picture.badgeTexts.size(); ++b)
+        if (b != badge)
+            numbers << picture.badgeTexts[b];
+    numbers.sort();
+    QStringList expected;
+    for (int i = 1; i < int(plan.cells.size()); ++i)
+        expected << QLocale().toString(i);
+    expected.sort();
+    QCOMPARE(numbers, expected);
+    // Tinted: inside the cell, away from its badge, the white paper shows grey.
+    const Vec2 anchor = PathOverlay::cellAnchor(cell);
+    const Vec2 corner = cell.polygon.front();
+    const QColor under = image.pixelColor(view_->viewTransform().toScreen(toQPointF(anchor + (corner - anchor) * 0.5)).toPoint());
+    QVERIFY2(under != QColor(Qt::white) && under.red() == under.green() && under.green() == under.blue(),
+             qPrintable(under.name()));
+    // Its tooltip is core's reason in words.
+    QVERIFY(overlay.cellToolTip(unplanned).contains(ProblemText::message(warning)));
+    // Off the path (the plan still drives there), the view's tooltip is the cell's.
+    Vec2 offPath = anchor;
+    for (double dy = 0.0; overlay.pieceAt(offPath, 0.5) >= 0 && dy < 6.0; dy += 0.5)
+        offPath = anchor + Vec2(0.0, dy);
+    QCOMPARE(overlay.pieceAt(offPath, 0.5), -1);
+    QCOMPARE(overlay.toolTipAt(offPath, 0.5), overlay.cellToolTip(unplanned));
+    // Hidden: nothing of the cells is drawn.
+    overlay.setCellsVisible(false);
+    QPainter again(&image);
+    const PathPicture hidden = overlay.paint(again, FieldStyle(), false, view_->viewTransform(), QRectF(image.rect()));
+    again.end();
+    QVERIFY(hidden.cellOutlines.isEmpty() && hidden.badgeCells.isEmpty() && hidden.transitArrows.isEmpty());
+    QVERIFY(overlay.toolTipAt(offPath, 0.5).isEmpty());
+}
+
+void PathViewTest::convexPlanDrawsAsBefore()
+{
+    // A convex field has no cells: nothing of them is drawn, and the picture is the same pixel
+    // for pixel with the cells hidden.
+    QVERIFY(plan_->cells.empty());
+    const PathPicture &picture = view_->pathPicture();
+    QVERIFY(picture.cellOutlines.isEmpty() && picture.badgeCells.isEmpty() && picture.transitArrows.isEmpty());
+    PathOverlay overlay;
+    overlay.setPlan(plan_);
+    overlay.setPassNumbersVisible(true);
+    overlay.setDirectionArrowsVisible(true);
+    QImage shown(view_->size(), QImage::Format_ARGB32);
+    QImage hidden(view_->size(), QImage::Format_ARGB32);
+    for (QImage *image : {&shown, &hidden}) {
+        image->fill(Qt::white);
+        overlay.setCellsVisible(image == &shown);
+        QPainter painter(image);
+        overlay.paint(painter, FieldStyle(), false, view_->viewTransform(), QRectF(image->rect()));
+    }
+    QCOMPARE(shown, hidden);
+    // The tooltip away from the path: none, as before.
+    QVERIFY(overlay.toolTipAt(Vec2(-1000.0, -1000.0), 1.0).isEmpty());
 }
 
 QTEST_MAIN(PathViewTest)

@@ -3,6 +3,7 @@
 // figures of core's planField() on the same project, worded with QLocale and units; while
 // planning it says so; a project that cannot be planned shows why, keeps the last figures
 // greyed, and the window stays usable.
+#include "cell_fields.h"
 #include "io/project_file.h"
 #include "model/presets.h"
 #include "planning/planner.h"
@@ -24,6 +25,7 @@
 #include <QTreeWidget>
 #include <QHeaderView>
 
+#include <algorithm>
 #include <map>
 
 using namespace furrow;
@@ -52,6 +54,8 @@ private slots:
     void showPathIsRemembered();
     void longTextsWrapWhole_data();
     void longTextsWrapWhole();
+    void cellsAndTheirTransits_data();
+    void cellsAndTheirTransits();
 };
 
 void StatisticsPanelTest::initTestCase()
@@ -304,6 +308,61 @@ void StatisticsPanelTest::longTextsWrapWhole()
         QVERIFY(metrics.horizontalAdvance(item->text(1)) <= tree->header()->sectionSize(1));
     }
     QVERIFY(wrapped > 0); // the warning at least takes more than a line
+}
+
+void StatisticsPanelTest::cellsAndTheirTransits_data()
+{
+    QTest::addColumn<QString>("shape");
+    QTest::newRow("L") << "L";
+    QTest::newRow("pond") << "pond";
+    QTest::newRow("convex") << "convex";
+}
+
+void StatisticsPanelTest::cellsAndTheirTransits()
+{
+    QFETCH(QString, shape);
+    Project project;
+    project.machine = test::cellMachine();
+    project.settings = test::cellSettings();
+    if (shape == QLatin1String("L")) {
+        project.field = test::lShapedField();
+    } else if (shape == QLatin1String("pond")) {
+        project.field = test::pondField();
+    } else {
+        project.field = test::pondField();
+        project.field.obstacles.clear();
+    }
+    ProjectDocument document;
+    StatisticsPanel panel(&document);
+    document.setProject(project, QString());
+    QVERIFY(waitForPlan(document));
+    QVERIFY(panel.isShowingCurrentPlan());
+
+    // The figures of core's plan of the same project, made here.
+    const auto direct = planField(project.field, project.machine, project.settings);
+    QVERIFY(direct.ok());
+    const Plan &plan = direct.value();
+    const QLocale locale;
+    const QStringList keys = panel.keys();
+    if (plan.cells.empty()) {
+        // A convex field: no rows of cells, as before.
+        QCOMPARE(shape, QStringLiteral("convex"));
+        for (const char *key : {"cells", "cellTransitLength", "cellTransitTime"})
+            QVERIFY2(!keys.contains(QLatin1String(key)), key);
+        return;
+    }
+    const int planned = int(std::count_if(plan.cells.begin(), plan.cells.end(),
+                                          [](const PlanCell &cell) { return cell.order >= 0; }));
+    QCOMPARE(panel.valueText(QStringLiteral("cells")),
+             QStringLiteral("%1 of %2").arg(locale.toString(planned), locale.toString(int(plan.cells.size()))));
+    QCOMPARE(panel.labelText(QStringLiteral("cells")), QStringLiteral("Cells planned"));
+    QVERIFY(plan.statistics.cellTransitLength > 0.0);
+    QCOMPARE(panel.valueText(QStringLiteral("cellTransitLength")),
+             StatisticsPanel::lengthText(plan.statistics.cellTransitLength, locale));
+    QCOMPARE(panel.valueText(QStringLiteral("cellTransitTime")),
+             StatisticsPanel::durationText(plan.statistics.cellTransitTime, locale));
+    // The rows of cells come before the areas.
+    QVERIFY(keys.indexOf(QStringLiteral("cellTransitTime")) < keys.indexOf(QStringLiteral("fieldArea")));
 }
 
 QTEST_MAIN(StatisticsPanelTest)

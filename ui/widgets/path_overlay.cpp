@@ -3,6 +3,7 @@
 
 #include "geometry/piece_distance.h"
 #include "stats/envelope.h"
+#include "text/problem_text.h"
 #include "widgets/plan_drawing.h"
 #include "widgets/statistics_panel.h"
 
@@ -28,6 +29,15 @@ constexpr double kArrowHalfWidth = 0.45;  // of the arrow's length
 constexpr double kArrowSpacingShare = 0.8; // an arrow at most this share of the pass spacing
 constexpr int kHighlightAlpha = 150;
 constexpr int kFootprintAlpha = 110;
+// The cells of a plan on cells: a thin dash-dotted outline (the boundary is solid and thicker,
+// the obstacles' margins dashed), a badge with the driving order, a grey tint over a cell
+// not planned.
+constexpr double kCellOutlineWidth = 1.2; // [px]
+constexpr double kBadgePadding = 4.0;     // [px] around a badge's number
+constexpr double kBadgeOutlineWidth = 1.5; // [px]
+constexpr int kUnplannedTintAlpha = 70;
+// A transit piece shorter than this many arrow lengths on screen gets no arrow of its own.
+constexpr double kTransitArrowRoom = 2.0;
 
 // Fixed "paper" colours, as FieldStyle's: a warm yellow that no stroke of the path uses,
 // and a tractor red.
@@ -51,7 +61,188 @@ QPolygonF onScreen(const std::vector<Vec2> &points, const ViewTransform &view)
     return polygon;
 }
 
+bool isFinite(const Vec2 &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+// An arrowhead of `size` pixels with its tip `size / 2` ahead of `middle` along `u` (a unit
+// vector), as the passes' arrows are drawn.
+QPolygonF arrowHead(const QPointF &middle, const QPointF &u, double size)
+{
+    const QPointF side(-u.y(), u.x());
+    const QPointF tip = middle + u * (size / 2.0);
+    return {tip, tip - u * size + side * (size * kArrowHalfWidth), tip - u * size - side * (size * kArrowHalfWidth)};
+}
+
+// The cells' outlines and the tint of those not planned, under the path's marks.
+void paintCellOutlines(QPainter &painter, const Plan &plan, const ViewTransform &view, PathPicture &picture)
+{
+    const QPen outline(PathOverlay::cellColour(), kCellOutlineWidth, Qt::DashDotLine);
+    QColor tint(Qt::darkGray);
+    tint.setAlpha(kUnplannedTintAlpha);
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const PlanCell &cell = plan.cells[c];
+        QPolygonF polygon;
+        for (const Vec2 &p : cell.polygon)
+            if (isFinite(p))
+                polygon << view.toScreen(toQPointF(p));
+        picture.cellOutlines << polygon;
+        if (polygon.size() < 3)
+            continue;
+        const bool planned = cell.order >= 0;
+        painter.setPen(outline);
+        painter.setBrush(planned ? QBrush(Qt::NoBrush) : QBrush(tint));
+        painter.drawPolygon(polygon);
+        if (!planned)
+            picture.unplannedCells << int(c);
+    }
+}
+
+// An arrow on every transit piece long enough on screen, in the transits' colour, pointing
+// the way it is driven.
+void paintTransitArrows(QPainter &painter, const Plan &plan, const FieldStyle &style, const ViewTransform &view,
+                        const QRectF &visible, PathPicture &picture)
+{
+    painter.setPen(QPen(style.transit.darker(130), 1.0));
+    painter.setBrush(style.transit);
+    for (const PlanCell &cell : plan.cells)
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i) {
+            if (i < 0 || std::size_t(i) >= plan.pieces.size() || !PlanDrawing::isDrawable(plan.pieces[std::size_t(i)]))
+                continue;
+            const PathPiece &piece = plan.pieces[std::size_t(i)];
+            if (piece.length * view.scale() < kTransitArrowRoom * PathOverlay::kArrowSize)
+                continue;
+            const QPointF middle = view.toScreen(toQPointF(piece.pointAt(piece.length / 2.0)));
+            if (!visible.contains(middle))
+                continue;
+            // The direction of travel on screen: the motion heading mapped through the view
+            // (its y axis flipped), from two points a centimetre apart.
+            const double heading = piece.headingAt(piece.length / 2.0) + (piece.gear == Gear::Reverse ? kPi : 0.0);
+            const Vec2 ahead = piece.pointAt(piece.length / 2.0) + unitVector(heading) * 0.01;
+            const QPointF d = view.toScreen(toQPointF(ahead)) - middle;
+            const double length = std::hypot(d.x(), d.y());
+            if (!(length > 0.0))
+                continue;
+            const QPolygonF arrow = arrowHead(middle, d / length, PathOverlay::kArrowSize);
+            painter.drawPolygon(arrow);
+            picture.transitArrowPieces << i;
+            picture.transitArrows << arrow;
+        }
+}
+
+// Each cell's badge at its centroid: its 1-based place in the driving order, "—" for a cell
+// not planned.
+void paintCellBadges(QPainter &painter, const Plan &plan, const FieldStyle &style, const ViewTransform &view,
+                     const QRectF &viewport, PathPicture &picture)
+{
+    const QLocale locale;
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    const QFontMetricsF metrics(font);
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const PlanCell &cell = plan.cells[c];
+        const Vec2 anchor = PathOverlay::cellAnchor(cell);
+        if (!isFinite(anchor))
+            continue;
+        const QPointF at = view.toScreen(toQPointF(anchor));
+        if (!viewport.contains(at))
+            continue;
+        const bool planned = cell.order >= 0;
+        const QString text = planned ? locale.toString(cell.order + 1) : PathOverlay::tr("—", "a cell not planned");
+        const double height = metrics.height() + kBadgePadding;
+        QRectF box(QPointF(), QSizeF(std::max(height, metrics.horizontalAdvance(text) + 2 * kBadgePadding), height));
+        box.moveCenter(at);
+        painter.setPen(QPen(planned ? PathOverlay::cellColour().darker(130) : style.mutedText, kBadgeOutlineWidth));
+        painter.setBrush(planned ? PathOverlay::cellColour() : QColor(Qt::white));
+        painter.drawRoundedRect(box, height / 2.0, height / 2.0);
+        painter.setPen(planned ? QColor(Qt::white) : style.mutedText);
+        painter.drawText(box, Qt::AlignCenter, text);
+        picture.badgeCells << int(c);
+        picture.badgeTexts << text;
+        picture.badgeBoxes << box;
+    }
+}
+
 } // namespace
+
+QColor PathOverlay::cellColour() { return {0x00, 0x7c, 0x89}; }
+
+Vec2 PathOverlay::cellAnchor(const PlanCell &cell)
+{
+    // The area centroid (the shoelace formula's first moments).
+    const std::size_t n = cell.polygon.size();
+    if (n == 0)
+        return {std::nan(""), std::nan("")};
+    double twiceArea = 0.0;
+    Vec2 moment(0.0, 0.0);
+    Vec2 mean(0.0, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 &a = cell.polygon[i];
+        const Vec2 &b = cell.polygon[(i + 1) % n];
+        const double w = cross(a, b);
+        twiceArea += w;
+        moment += (a + b) * w;
+        mean += a / double(n);
+    }
+    // Below this share of the corners' spread squared the polygon is taken as degenerate.
+    constexpr double kDegenerateArea = 1e-9;
+    const Vec2 first = cell.polygon.front();
+    double spread = 0.0;
+    for (const Vec2 &p : cell.polygon)
+        spread = std::max(spread, (p - first).squaredNorm());
+    if (std::abs(twiceArea) <= kDegenerateArea * spread || !(std::abs(twiceArea) > 0.0))
+        return mean;
+    return moment / (3.0 * twiceArea);
+}
+
+int PathOverlay::cellAt(const Vec2 &metres) const
+{
+    if (!plan_)
+        return -1;
+    for (std::size_t c = 0; c < plan_->cells.size(); ++c) {
+        QPolygonF polygon;
+        for (const Vec2 &p : plan_->cells[c].polygon)
+            polygon << toQPointF(p);
+        if (polygon.size() >= 3 && polygon.containsPoint(toQPointF(metres), Qt::OddEvenFill))
+            return int(c);
+    }
+    return -1;
+}
+
+QString PathOverlay::cellToolTip(int index) const
+{
+    if (!plan_ || index < 0 || std::size_t(index) >= plan_->cells.size())
+        return QString();
+    const QLocale locale;
+    const PlanCell &cell = plan_->cells[std::size_t(index)];
+    if (cell.order < 0) {
+        // Core says why in its warning on this cell.
+        const auto warning = std::find_if(plan_->warnings.begin(), plan_->warnings.end(), [index](const Problem &p) {
+            return p.code == ProblemCode::PlanCellNotPlanned && p.index == index;
+        });
+        const QString why = warning != plan_->warnings.end()
+            ? ProblemText::message(*warning)
+            : StatisticsPanel::unworkedReasonExplanation(UnworkedArea::Reason::CellNotPlanned);
+        return tr("Cell not planned\n%1").arg(why);
+    }
+    const int planned = int(std::count_if(plan_->cells.begin(), plan_->cells.end(),
+                                          [](const PlanCell &c) { return c.order >= 0; }));
+    QStringList lines;
+    lines << tr("Cell %1 of %2 in the driving order").arg(locale.toString(cell.order + 1), locale.toString(planned));
+    lines << (cell.method == Method::Return ? tr("Return plowing, headland %1")
+                                            : tr("Continuous plowing, band of loops %1"))
+                 .arg(StatisticsPanel::lengthText(cell.headlandWidth, locale));
+    lines << tr("%n pass(es)", nullptr, cell.passCount) + tr(", ") + tr("%n turn(s)", nullptr, cell.turnCount)
+                 + tr(", ") + tr("%n loop(s)", nullptr, cell.loopCount);
+    return lines.join(QLatin1Char('\n'));
+}
+
+QString PathOverlay::toolTipAt(const Vec2 &metres, double tolerance) const
+{
+    const QString piece = toolTip(pieceAt(metres, tolerance));
+    if (!piece.isEmpty() || !cells_)
+        return piece;
+    return cellToolTip(cellAt(metres));
+}
 
 void PathOverlay::setPlan(std::shared_ptr<const Plan> plan)
 {
@@ -135,6 +326,9 @@ PathPicture PathOverlay::paint(QPainter &painter, const FieldStyle &style, bool 
     painter.setClipRect(viewport);
     if (outOfDate)
         painter.setOpacity(style.outOfDateOpacity);
+    const bool cells = cells_ && !plan_->cells.empty();
+    if (cells)
+        paintCellOutlines(painter, *plan_, view, picture);
 
     if (!highlightPath_.isEmpty()) {
         QColor glow = highlightColour();
@@ -210,6 +404,13 @@ PathPicture PathOverlay::paint(QPainter &painter, const FieldStyle &style, bool 
             picture.passNumbers << int(p) + 1;
             picture.passNumberBoxes << box;
         }
+    }
+
+    if (cells) {
+        painter.save();
+        paintTransitArrows(painter, *plan_, style, view, visible, picture);
+        paintCellBadges(painter, *plan_, style, view, viewport, picture);
+        painter.restore();
     }
 
     if (playbackTime_ && !timeline_.entries().empty()) {

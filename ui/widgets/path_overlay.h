@@ -7,6 +7,7 @@
 #include "widgets/field_painter.h"
 #include "widgets/view_transform.h"
 
+#include <QColor>
 #include <QCoreApplication>
 #include <QList>
 #include <QMetaType>
@@ -15,6 +16,7 @@
 #include <QPolygonF>
 #include <QRectF>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -49,6 +51,14 @@ struct PathPicture {
     QPolygonF tractor;
     QPolygonF implement;
     QPointF machineAt;             ///< the tractor's reference point
+    /// A plan on convex cells (Plan::cells), when the cells are shown; all empty otherwise.
+    QList<QPolygonF> cellOutlines; ///< each cell's outline on screen, in the order of Plan::cells
+    QList<int> badgeCells;         ///< the cells (into Plan::cells) given a badge, in that order
+    QStringList badgeTexts;        ///< each badge's text: the 1-based driving order, "—" if not planned
+    QList<QRectF> badgeBoxes;      ///< the box of each badge
+    QList<int> unplannedCells;     ///< the cells tinted as not planned
+    QList<int> transitArrowPieces; ///< the transit pieces (into Plan::pieces) given an arrow
+    QList<QPolygonF> transitArrows; ///< each arrowhead; its first point is the tip
 };
 
 /// The path view's marks on top of the plan's path: pass numbers, driving-direction
@@ -73,6 +83,12 @@ public:
     bool passNumbersVisible() const { return passNumbers_; }
     void setDirectionArrowsVisible(bool visible) { arrows_ = visible; }
     bool directionArrowsVisible() const { return arrows_; }
+    /// Whether a plan on convex cells (Plan::cells) shows them: each cell's outline, its
+    /// place in the driving order in a badge (a cell not planned tinted, "—"), and an arrow
+    /// on every transit between cells showing which way it is driven. On by default; a plan
+    /// without cells draws nothing more.
+    void setCellsVisible(bool visible) { cells_ = visible; }
+    bool cellsVisible() const { return cells_; }
     /// False when the index is not in the plan (the highlight is then cleared).
     bool setHighlight(PlanHighlight highlight);
     PlanHighlight highlight() const { return highlight_; }
@@ -92,6 +108,20 @@ public:
     /// What a piece is, for the tooltip: its kind, its turn's type and why it was chosen,
     /// lengths and times.
     QString toolTip(int piece) const;
+    /// The cell (into Plan::cells) under a point, or -1 (also for a plan without cells). [m]
+    int cellAt(const Vec2 &metres) const;
+    /// What a cell is, for the tooltip: its place in the driving order with its passes and
+    /// turns, or that it is not planned and why (core's warning, as ProblemText words it).
+    QString cellToolTip(int cell) const;
+    /// The tooltip at a point: the piece's within `tolerance` (toolTip(pieceAt())), else that
+    /// of the cell under it when the cells are shown; empty over nothing. [m]
+    QString toolTipAt(const Vec2 &metres, double tolerance) const;
+    /// Where a cell's badge goes: the centroid of its polygon, inside it as the cells are
+    /// convex (the mean of its corners for a degenerate one). [m]
+    static Vec2 cellAnchor(const PlanCell &cell);
+    /// The cells' outline and badge colour, distinct from the boundary's and the path's.
+    static QColor cellColour();
+
     /// What the tractor does at a time: "Working pass 3", "Turn 2: Ω turn …, reversing".
     QString activityText(double seconds) const;
 
@@ -119,6 +149,7 @@ private:
     std::vector<double> pieceStart_;            // [m] arc length at each piece's start
     bool passNumbers_ {false};
     bool arrows_ {false};
+    bool cells_ {true};
     PlanHighlight highlight_;
     std::vector<int> highlightPieces_;
     QPainterPath highlightPath_; // [m]

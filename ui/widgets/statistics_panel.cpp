@@ -13,6 +13,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -176,6 +177,10 @@ QString StatisticsPanel::unworkedReasonText(UnworkedArea::Reason reason)
         return tr("Unexplained gaps");
     case UnworkedArea::Reason::ImplementOffTrack:
         return tr("Beside a trailed implement off the tractor's line");
+    case UnworkedArea::Reason::ObstacleMargin:
+        return tr("Within obstacles' safety margins");
+    case UnworkedArea::Reason::CellNotPlanned:
+        return tr("Cells not planned");
     }
     return tr("Other gaps");
 }
@@ -199,6 +204,10 @@ QString StatisticsPanel::unworkedReasonExplanation(UnworkedArea::Reason reason)
     case UnworkedArea::Reason::ImplementOffTrack:
         return tr("A trailed implement follows its hitch: after a turn it swings in behind the tractor for a "
                   "few kinematic lengths, and on a curve it cuts inside, so it misses land beside its pass.");
+    case UnworkedArea::Reason::ObstacleMargin:
+        return tr("Land within an obstacle's safety margin, which the whole machine keeps clear of.");
+    case UnworkedArea::Reason::CellNotPlanned:
+        return tr("A part (cell) of the field too small or too narrow for any plan of this machine.");
     }
     return QString();
 }
@@ -220,6 +229,10 @@ QString StatisticsPanel::unworkedReasonKey(UnworkedArea::Reason reason)
         return QStringLiteral("unexplained");
     case UnworkedArea::Reason::ImplementOffTrack:
         return QStringLiteral("implement_off_track");
+    case UnworkedArea::Reason::ObstacleMargin:
+        return QStringLiteral("obstacle_margin");
+    case UnworkedArea::Reason::CellNotPlanned:
+        return QStringLiteral("cell_not_planned");
     }
     return QStringLiteral("other");
 }
@@ -455,6 +468,22 @@ void StatisticsPanel::fill(const Plan &plan)
                                                 locale.toString(stats.excursionAt.y(), 'f', 1))
                                      : tr("Nearest to the boundary: %1 in %2, %3 inside")
                                            .arg(part, where, lengthText(stats.boundaryClearance, locale)));
+    }
+
+    // A field planned on convex cells (issue 11): how many of them are planned, and the moves
+    // between them (also in the turning path and time above, as core books them).
+    if (!plan.cells.empty()) {
+        const int planned = int(std::count_if(plan.cells.begin(), plan.cells.end(),
+                                              [](const PlanCell &cell) { return cell.order >= 0; }));
+        QTreeWidgetItem *cells = addSection(tr("Cells"));
+        QTreeWidgetItem *count = addRow(cells, QStringLiteral("cells"), tr("Cells planned"),
+                                        tr("%1 of %2").arg(locale.toString(planned), locale.toString(int(plan.cells.size()))));
+        count->setToolTip(0, tr("The field is not convex or holds obstacles: it is cut into convex cells along the "
+                                "driving direction, each planned on its own and joined to the next by a transit"));
+        addRow(cells, QStringLiteral("cellTransitLength"), tr("Transits between cells"),
+               lengthText(stats.cellTransitLength, locale));
+        addRow(cells, QStringLiteral("cellTransitTime"), tr("Transit time (with gear shifts)"),
+               durationText(stats.cellTransitTime, locale));
     }
 
     QTreeWidgetItem *area = addSection(tr("Area"));

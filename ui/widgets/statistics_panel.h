@@ -38,7 +38,9 @@ public:
     /// "turningTime", "totalTime", "efficiency", "passes", "loops", "headlandWidth",
     /// "reverseLength", "gearShifts", "turns", "turns/<type>" (as in files: "turns/u"),
     /// "fieldArea", "workedArea", "coverage", "doubleWorkedArea", "unworkedArea",
-    /// "unworked/<reason>" ("unworked/corner_tip"); empty when the figure is not shown.
+    /// "unworked/<reason>" ("unworked/corner_tip"), and for a plan on convex cells "cells"
+    /// ("3 of 4" planned), "cellTransitLength", "cellTransitTime"; empty when the figure is
+    /// not shown.
     QString valueText(const QString &key) const;
     /// The label shown beside a figure; empty when it is not shown.
     QString labelText(const QString &key) const;
