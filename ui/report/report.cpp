@@ -2,12 +2,14 @@
 #include "report/report.h"
 
 #include "charts/charts_panel.h"
+#include "io/cell_table.h"
 #include "io/file_access.h"
 #include "io/pass_table.h"
 #include "model/names.h"
 #include "scenarios/scenario_text.h"
 #include "text/problem_text.h"
 #include "widgets/field_painter.h"
+#include "widgets/path_overlay.h"
 #include "widgets/plan_drawing.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
@@ -491,6 +493,12 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
             const QRectF area = fieldPainter.fieldArea(map, base, world.size());
             const ViewTransform view = ViewTransform::fitting(world, area);
             fieldPainter.paint(*painter, field, &drawing, !document.isPlanCurrent(), view, map);
+            if (!plan.cells.empty()) {
+                // The cells, their order and the transits' arrows, as the path view shows them.
+                PathOverlay cells;
+                cells.setPlan(document.plan());
+                cells.paint(*painter, fieldPainter.style(), !document.isPlanCurrent(), view, map);
+            }
             if (field.geo) {
                 // The local plane's y axis points north (the projection is centred on the field).
                 const QPointF tip(map.right() - 2 * kNorthArrowLength, map.top() + kNorthArrowLength);
@@ -524,7 +532,7 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
         // The map's own words for the area and corners (translated, with their plural forms).
         const QString facts = QCoreApplication::translate("FieldPainter", "Area %1 · %n corner(s)", nullptr,
                                                           int(field.boundary.size()))
-                                  .arg(FieldPainter::areaText(field.area(), locale));
+                                  .arg(FieldPainter::areaSummary(field, locale));
         rows.emplace_back(tr("Field"), tr("%1 · %2").arg(fieldName, facts));
         if (field.geo)
             rows.emplace_back(tr("Geographic reference"),
@@ -626,6 +634,50 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
         layout.heading(tr("Warnings"));
         for (const Problem &warning : plan.warnings)
             layout.paragraph(ProblemText::message(warning), base);
+    }
+
+    // A field planned on convex cells: each cell in driving order with its own figures, summed
+    // from the plan's ranges (core's cellTable), and the transit that reaches it.
+    if (!plan.cells.empty()) {
+        layout.heading(tr("Cells in driving order"));
+        Table table;
+        table.weights = {0.5, 0.5, 1.4, 0.8, 0.9, 0.6, 0.6, 1.1, 0.9, 1.1};
+        table.alignments = {Qt::AlignRight, Qt::AlignRight, Qt::AlignLeft, Qt::AlignRight, Qt::AlignRight,
+                            Qt::AlignRight, Qt::AlignRight, Qt::AlignRight, Qt::AlignRight, Qt::AlignRight};
+        table.header = {{{QString(), 8}, {tr("Transit to it"), 2}},
+                         {{tr("Order")}, {tr("Cell")}, {tr("Method")}, {tr("Headland")}, {tr("Area")}, {tr("Passes")},
+                          {tr("Turns")}, {tr("Time")}, {tr("Length")}, {tr("Time")}}};
+        const std::vector<CellRow> rows = cellTable(plan);
+        for (const CellRow &row : rows) {
+            const bool planned = row.order >= 0;
+            const bool first = planned && row.order == 0;
+            table.rows.push_back(
+                {planned ? locale.toString(row.order + 1) : tr("–"), locale.toString(row.cell + 1),
+                 planned ? ScenarioText::methodName(row.method) : tr("not planned"),
+                 planned ? metresText(row.headlandWidth, locale) : QString(),
+                 FieldPainter::areaText(row.area, locale), locale.toString(row.passes), locale.toString(row.turns),
+                 planned ? turnTimeText(row.time, locale) : QString(),
+                 planned && !first ? passLengthText(row.transitLength, locale) : tr("–"),
+                 planned && !first ? turnTimeText(row.transitTime, locale) : tr("–")});
+        }
+        // The totals: the transits as the statistics book them (also in the turning figures).
+        double area = 0.0;
+        double time = 0.0;
+        int passes = 0;
+        int turns = 0;
+        for (const CellRow &row : rows) {
+            area += row.area;
+            time += row.time;
+            passes += row.passes;
+            turns += row.turns;
+        }
+        table.rows.push_back({QString(), QString(), tr("All cells"), QString(), FieldPainter::areaText(area, locale),
+                              locale.toString(passes), locale.toString(turns),
+                              turnTimeText(time, locale), passLengthText(plan.statistics.cellTransitLength, locale),
+                              turnTimeText(plan.statistics.cellTransitTime, locale)});
+        table.emphasised.assign(table.rows.size(), false);
+        table.emphasised.back() = true;
+        layout.table(table);
     }
 
     // The per-pass table.

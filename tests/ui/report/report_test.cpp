@@ -6,12 +6,16 @@
 // blank and the map shows the path's colours; a file that cannot be written is named with
 // the reason and an existing file is left as it was. furrow-cli plan --report-pdf as well.
 #include "process_run.h"
+#include "cell_fields.h"
+#include "io/cell_table.h"
 #include "benchmarks/pentagon.h"
 #include "io/pass_table.h"
 #include "planning/planner.h"
 #include "preferences/language.h"
 #include "report/report.h"
+#include "stats/timeline.h"
 #include "report/report_preview.h"
+#include "scenarios/scenario_text.h"
 #include "widgets/display_units.h"
 #include "widgets/field_painter.h"
 #include "widgets/project_document.h"
@@ -135,9 +139,14 @@ private slots:
     void printing();
     void printPreview();
     void commandLine();
+    void listsTheCellsInDrivingOrder_data();
+    void listsTheCellsInDrivingOrder();
+    void convexPlanHasNoCells();
 
 private:
     QString writeReport(ProjectDocument &document, const QString &name, ReportInput input = {});
+    QString writeReportOf(ProjectDocument &document, const Project &project, const QString &name,
+                          ReportInput input = {});
     QTemporaryDir directory_;
 };
 
@@ -161,7 +170,13 @@ void ReportTest::cleanup()
 
 QString ReportTest::writeReport(ProjectDocument &document, const QString &name, ReportInput input)
 {
-    const Problems problems = planForReport(document, testProject(), QString());
+    return writeReportOf(document, testProject(), name, input);
+}
+
+QString ReportTest::writeReportOf(ProjectDocument &document, const Project &project, const QString &name,
+                                  ReportInput input)
+{
+    const Problems problems = planForReport(document, project, QString());
     if (!problems.empty())
         return {};
     input.document = &document;
@@ -454,6 +469,123 @@ void ReportTest::commandLine()
                             noDisplay);
     QVERIFY2(summary.exitCode == 0, summary.err.constData());
     QVERIFY(summary.out.contains("net_length_m"));
+}
+
+namespace {
+
+// The whole report's text.
+QString reportText(const QString &pdf)
+{
+    QString all;
+    const int pages = pageCountOf(pdf);
+    for (int page = 1; page <= pages; ++page)
+        all += pageText(pdf, page);
+    return all;
+}
+
+} // namespace
+
+void ReportTest::listsTheCellsInDrivingOrder_data()
+{
+    QTest::addColumn<bool>("pond");
+    QTest::newRow("L") << false;
+    QTest::newRow("pond") << true;
+}
+
+void ReportTest::listsTheCellsInDrivingOrder()
+{
+    QFETCH(bool, pond);
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    Project project;
+    project.name = "Cells";
+    project.field = pond ? test::pondField() : test::lShapedField();
+    project.machine = test::cellMachine();
+    project.settings = test::cellSettings();
+    ProjectDocument document;
+    const QString pdf = writeReportOf(document, project, QStringLiteral("cells-%1.pdf").arg(pond ? "pond" : "L"));
+    QVERIFY(!pdf.isEmpty());
+    const auto planned = planField(project.field, project.machine, project.settings);
+    QVERIFY(planned.ok());
+    const Plan &plan = planned.value();
+    QVERIFY(plan.cells.size() >= 2);
+    const QLocale locale;
+    const QString all = reportText(pdf);
+
+    // The field's line: its net area and its obstacles, as the map's title words them.
+    QVERIFY2(all.contains(normalised(FieldPainter::areaSummary(project.field, locale))), qPrintable(all.left(2000)));
+    // The figures: the cells planned and the transits' totals.
+    const auto figure = [&all](const QString &label, const QString &value) {
+        return all.contains(QRegularExpression(QRegularExpression::escape(normalised(label)) + QStringLiteral("\\s+")
+                                               + QRegularExpression::escape(normalised(value))));
+    };
+    QVERIFY(figure(QStringLiteral("Cells planned"),
+                   QStringLiteral("%1 of %2").arg(locale.toString(int(plan.cells.size())),
+                                                  locale.toString(int(plan.cells.size())))));
+    QVERIFY(figure(QStringLiteral("Transits between cells"),
+                   StatisticsPanel::lengthText(plan.statistics.cellTransitLength, locale)));
+    QVERIFY(figure(QStringLiteral("Transit time (with gear shifts)"),
+                   StatisticsPanel::durationText(plan.statistics.cellTransitTime, locale)));
+
+    // The cells' table: every cell in driving order, its numbers from the plan's own ranges.
+    const qsizetype table = all.indexOf(normalised(ReportPainter::tr("Cells in driving order")));
+    QVERIFY(table >= 0);
+    const QString after = all.mid(table);
+    const auto e = [](const QString &text) { return QRegularExpression::escape(normalised(text)); };
+    std::vector<int> byOrder(plan.cells.size(), -1);
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        QVERIFY(plan.cells[c].order >= 0);
+        byOrder[std::size_t(plan.cells[c].order)] = int(c);
+    }
+    const Timeline timeline(plan.pieces, plan.machine);
+    qsizetype at = 0;
+    for (std::size_t order = 0; order < byOrder.size(); ++order) {
+        const PlanCell &cell = plan.cells[std::size_t(byOrder[order])];
+        double time = 0.0, transitLength = 0.0, transitTime = 0.0;
+        for (int i = cell.firstPiece; i < cell.firstPiece + cell.pieceCount; ++i)
+            time += timeline.entries()[std::size_t(i)].duration + timeline.entries()[std::size_t(i)].shift;
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i) {
+            transitLength += plan.pieces[std::size_t(i)].length;
+            transitTime += timeline.entries()[std::size_t(i)].duration + timeline.entries()[std::size_t(i)].shift;
+        }
+        Field polygon;
+        polygon.boundary = cell.polygon;
+        QString pattern = QStringLiteral("^\\s*") + e(locale.toString(int(order) + 1)) + QStringLiteral("\\s+")
+            + e(locale.toString(byOrder[order] + 1)) + QStringLiteral("\\s+") + e(ScenarioText::methodName(cell.method))
+            + QStringLiteral("\\s+") + e(ReportPainter::tr("%1 m").arg(locale.toString(cell.headlandWidth, 'g', 6)))
+            + QStringLiteral("\\s+") + e(FieldPainter::areaText(polygon.area(), locale)) + QStringLiteral("\\s+")
+            + e(locale.toString(cell.passCount)) + QStringLiteral("\\s+") + e(locale.toString(cell.turnCount))
+            + QStringLiteral("\\s+") + e(ReportPainter::turnTimeText(time, locale)) + QStringLiteral("\\s+");
+        pattern += order == 0 ? e(ReportPainter::tr("–")) + QStringLiteral("\\s+") + e(ReportPainter::tr("–"))
+                              : e(ReportPainter::passLengthText(transitLength, locale)) + QStringLiteral("\\s+")
+                                    + e(ReportPainter::turnTimeText(transitTime, locale));
+        const QRegularExpressionMatch match
+            = QRegularExpression(pattern, QRegularExpression::MultilineOption).match(after, at);
+        QVERIFY2(match.hasMatch(), qPrintable(QStringLiteral("cell %1 in order: %2\n%3")
+                                                  .arg(order + 1)
+                                                  .arg(pattern, after.left(3000))));
+        at = match.capturedEnd();
+    }
+    // The totals' row: the transits as the statistics book them.
+    QVERIFY(QRegularExpression(e(ReportPainter::tr("All cells")) + QStringLiteral(".*")
+                               + e(ReportPainter::passLengthText(plan.statistics.cellTransitLength, locale))
+                               + QStringLiteral("\\s+") + e(ReportPainter::turnTimeText(plan.statistics.cellTransitTime, locale)))
+                .match(after, at)
+                .hasMatch());
+}
+
+void ReportTest::convexPlanHasNoCells()
+{
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    ProjectDocument document;
+    const QString pdf = writeReport(document, QStringLiteral("convex.pdf"));
+    QVERIFY(!pdf.isEmpty());
+    QVERIFY(document.plan()->cells.empty());
+    const QString all = reportText(pdf);
+    QVERIFY(!all.contains(normalised(ReportPainter::tr("Cells in driving order"))));
+    QVERIFY(!all.contains(QStringLiteral("Cells planned")));
+    QVERIFY(!all.contains(QStringLiteral("Transits between cells")));
+    // The field's line as before: the area inside the boundary.
+    QVERIFY(all.contains(normalised(FieldPainter::areaText(document.field().area(), QLocale()))));
 }
 
 QTEST_MAIN(ReportTest)
