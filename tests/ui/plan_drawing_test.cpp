@@ -3,6 +3,7 @@
 // circles (left and right, forward and reverse, any heading), every piece goes to the
 // stroke of its kind and gear, consecutive pieces join, a 5 000-piece plan is held whole,
 // and bad numbers are skipped rather than drawn.
+#include "cell_fields.h"
 #include "geometry/path_piece.h"
 #include "geometry/piece_distance.h"
 #include "widgets/plan_drawing.h"
@@ -62,6 +63,7 @@ private slots:
     void unworkedAreasAreFilled();
     void linesAreChordsOfThePieces_data();
     void linesAreChordsOfThePieces();
+    void cellPlanHasItsOutlinesAndTransits();
 };
 
 void PlanDrawingTest::arcsAreThePiecesCircles_data()
@@ -252,6 +254,45 @@ void PlanDrawingTest::linesAreChordsOfThePieces()
     // Dashed strokes are drawn as paths only.
     piece.gear = Gear::Reverse;
     QVERIFY(PlanDrawing(planOf({piece})).lines(PlanDrawing::strokeOf(piece)).isEmpty());
+}
+
+void PlanDrawingTest::cellPlanHasItsOutlinesAndTransits()
+{
+    // The pond field planned on cells: one closed outline per cell on its corners, and every
+    // transit between cells in the transit stroke.
+    const auto planned = planField(test::pondField(), test::cellMachine(), test::cellSettings());
+    QVERIFY(planned.ok());
+    const Plan &plan = planned.value();
+    QVERIFY(plan.cells.size() >= 2);
+    const PlanDrawing drawing(plan);
+    QCOMPARE(drawing.cellCount(), int(plan.cells.size()));
+    const QList<QPolygonF> outlines = drawing.cellOutlines().toSubpathPolygons();
+    QCOMPARE(outlines.size(), qsizetype(plan.cells.size()));
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const std::vector<Vec2> &corners = plan.cells[c].polygon;
+        // A closed subpath repeats its first corner at the end.
+        QCOMPARE(outlines[int(c)].size(), qsizetype(corners.size()) + 1);
+        for (std::size_t k = 0; k < corners.size(); ++k)
+            QVERIFY(distance(outlines[int(c)][int(k)], corners[k]) < 1e-9);
+    }
+    int transits = 0;
+    for (const PlanCell &cell : plan.cells)
+        for (int i = cell.transitFirstPiece; i < cell.transitFirstPiece + cell.transitPieceCount; ++i) {
+            QCOMPARE(PlanDrawing::strokeOf(plan.pieces[std::size_t(i)]), PlanDrawing::Stroke::Transit);
+            ++transits;
+        }
+    QVERIFY(transits > 0);
+    QVERIFY(!drawing.stroke(PlanDrawing::Stroke::Transit).isEmpty());
+
+    // A convex field: no cells, as before.
+    Field convex = test::pondField();
+    convex.obstacles.clear();
+    const auto whole = planField(convex, test::cellMachine(), test::cellSettings());
+    QVERIFY(whole.ok());
+    QVERIFY(whole.value().cells.empty());
+    const PlanDrawing plain(whole.value());
+    QCOMPARE(plain.cellCount(), 0);
+    QVERIFY(plain.cellOutlines().isEmpty());
 }
 
 QTEST_MAIN(PlanDrawingTest)

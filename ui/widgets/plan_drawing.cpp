@@ -119,6 +119,18 @@ PlanDrawing::PlanDrawing(const Plan &plan)
             unworked_.closeSubpath();
         }
     }
+
+    cellCount_ = int(plan.cells.size());
+    for (const PlanCell &cell : plan.cells) {
+        QPolygonF polygon;
+        for (const Vec2 &p : cell.polygon)
+            if (isFinite(p))
+                polygon << toQPointF(p);
+        if (polygon.size() >= 3) {
+            cellOutlines_.addPolygon(polygon);
+            cellOutlines_.closeSubpath();
+        }
+    }
 }
 
 QPainterPath PlanDrawing::envelopePath(const Plan &plan)

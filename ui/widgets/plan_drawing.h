@@ -44,6 +44,12 @@ public:
     static constexpr double kChordTolerance = 0.01;
     /// The unworked areas, all reasons together (a hatched fill).
     const QPainterPath &unworked() const { return unworked_; }
+    /// A plan on convex cells (Plan::cells): every cell's outline, one closed subpath each in
+    /// the order of Plan::cells [m]; empty for a plan without cells. The path view draws them
+    /// with their order (PathOverlay); a legend can name them when this is not empty.
+    const QPainterPath &cellOutlines() const { return cellOutlines_; }
+    /// How many cells the plan has (0 for a field planned whole).
+    int cellCount() const { return cellCount_; }
     /// How many pieces the strokes hold.
     int pieceCount() const { return pieceCount_; }
     /// The box of every stroke [m]; null when there are none.
@@ -71,6 +77,8 @@ private:
     std::array<QPainterPath, kStrokeCount> strokes_;
     std::array<QList<QLineF>, kStrokeCount> lines_;
     QPainterPath unworked_;
+    QPainterPath cellOutlines_;
+    int cellCount_ {0};
     int pieceCount_ {0};
     QRectF pathBounds_;
 };

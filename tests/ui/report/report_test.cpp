@@ -18,6 +18,7 @@
 #include "scenarios/scenario_text.h"
 #include "widgets/display_units.h"
 #include "widgets/field_painter.h"
+#include "widgets/path_overlay.h"
 #include "widgets/project_document.h"
 #include "widgets/statistics_panel.h"
 
@@ -473,6 +474,24 @@ void ReportTest::commandLine()
 
 namespace {
 
+// How many pixels of the report's first page (the map) at 100 dpi have about the colour.
+qsizetype mapPixelsOf(const QString &pdf, const QString &prefix, const QColor &colour)
+{
+    constexpr double kTolerance = 45.0;
+    if (run(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("100"), QStringLiteral("-png"),
+                                         QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                                         QStringLiteral("1"), QStringLiteral("-singlefile"), pdf, prefix})
+            .exitCode
+        != 0)
+        return -1;
+    const QImage map(prefix + QStringLiteral(".png"));
+    qsizetype count = 0;
+    for (int y = 0; y < map.height(); ++y)
+        for (int x = 0; x < map.width(); ++x)
+            count += colourDistance(map.pixel(x, y), colour) < kTolerance;
+    return map.isNull() ? -1 : count;
+}
+
 // The whole report's text.
 QString reportText(const QString &pdf)
 {
@@ -511,6 +530,9 @@ void ReportTest::listsTheCellsInDrivingOrder()
     const QLocale locale;
     const QString all = reportText(pdf);
 
+    // The map shows the cells' badges and outlines in their colour.
+    const qsizetype cellPixels = mapPixelsOf(pdf, directory_.filePath(QStringLiteral("cells-map")), PathOverlay::cellColour());
+    QVERIFY2(cellPixels > 200, qPrintable(QString::number(cellPixels)));
     // The field's line: its net area and its obstacles, as the map's title words them.
     QVERIFY2(all.contains(normalised(FieldPainter::areaSummary(project.field, locale))), qPrintable(all.left(2000)));
     // The figures: the cells planned and the transits' totals.
@@ -584,6 +606,9 @@ void ReportTest::convexPlanHasNoCells()
     QVERIFY(!all.contains(normalised(ReportPainter::tr("Cells in driving order"))));
     QVERIFY(!all.contains(QStringLiteral("Cells planned")));
     QVERIFY(!all.contains(QStringLiteral("Transits between cells")));
+    // Nothing of cells on the map.
+    const qsizetype cellPixels = mapPixelsOf(pdf, directory_.filePath(QStringLiteral("convex-map")), PathOverlay::cellColour());
+    QVERIFY2(cellPixels >= 0 && cellPixels < 20, qPrintable(QString::number(cellPixels)));
     // The field's line as before: the area inside the boundary.
     QVERIFY(all.contains(normalised(FieldPainter::areaText(document.field().area(), QLocale()))));
 }
