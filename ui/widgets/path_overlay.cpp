@@ -231,8 +231,9 @@ QString PathOverlay::cellToolTip(int index) const
     lines << (cell.method == Method::Return ? tr("Return plowing, headland %1")
                                             : tr("Continuous plowing, band of loops %1"))
                  .arg(StatisticsPanel::lengthText(cell.headlandWidth, locale));
-    lines << tr("%n pass(es)", nullptr, cell.passCount) + tr(", ") + tr("%n turn(s)", nullptr, cell.turnCount)
-                 + tr(", ") + tr("%n loop(s)", nullptr, cell.loopCount);
+    lines << tr("%1, %2, %3", "a cell's passes, turns and loops")
+                 .arg(tr("%n pass(es)", nullptr, cell.passCount), tr("%n turn(s)", nullptr, cell.turnCount),
+                      tr("%n loop(s)", nullptr, cell.loopCount));
     return lines.join(QLatin1Char('\n'));
 }
 
