@@ -47,8 +47,10 @@ struct ReportInput {
 /// a title block with the field map (FieldPainter, the screen's drawing: the path coloured
 /// by kind with its legend, the scale bar, unworked areas hatched, a north arrow when the
 /// field is geo-referenced), every input, the figures as the statistics panel words them,
-/// the count of each turn with its reason, the per-pass table (its header repeated on every
-/// page), the charts dock's charts and, when given, the scenario table and chart. A header
+/// the count of each turn with its reason, for a field planned on convex cells the cells in
+/// driving order with the transit to each (core's cellTable; the map shows them as the path
+/// view does), the per-pass table (its header repeated on every page), the charts dock's
+/// charts and, when given, the scenario table and chart. A header
 /// and the page number on every page. Text is drawn as text, so the PDF's is selectable.
 ///
 /// The page is laid out in pixels of kResolution per inch, the unit the screen's painting
