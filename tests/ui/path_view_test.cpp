@@ -600,6 +600,23 @@ void PathViewTest::transitsDrawnInTheirColourWithArrows()
     }
     QVERIFY(transits >= 1);
     QVERIFY(samples > 20);
+    // A transit's piece says which cells it joins, and the tractor on it where it is going.
+    const QLocale locale;
+    const Timeline timeline(plan_->pieces, plan_->machine);
+    for (const PlanCell &cell : plan_->cells) {
+        if (cell.transitPieceCount == 0)
+            continue;
+        const QString tip = view_->pathOverlay().toolTip(cell.transitFirstPiece);
+        QVERIFY2(tip.contains(PathOverlay::tr("Transit from cell %1 to cell %2 in the driving order")
+                                  .arg(locale.toString(cell.order), locale.toString(cell.order + 1))),
+                 qPrintable(tip));
+        const Timeline::Entry &entry = timeline.entries()[std::size_t(cell.transitFirstPiece)];
+        const QString moving = PathOverlay::tr("Moving to cell %1").arg(locale.toString(cell.order + 1));
+        QCOMPARE(view_->pathOverlay().activityText((entry.moveBegin() + entry.end()) / 2.0),
+                 plan_->pieces[std::size_t(cell.transitFirstPiece)].gear == Gear::Reverse
+                     ? PathOverlay::tr("%1, reversing").arg(moving)
+                     : moving);
+    }
     // Dotted, and crossed here and there by the turns drawn over it.
     QVERIFY2(seen >= samples * 6 / 10, qPrintable(QStringLiteral("%1 of %2").arg(seen).arg(samples)));
     // Arrows on the transits, pointing the way each is driven.

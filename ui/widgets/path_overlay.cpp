@@ -72,6 +72,17 @@ QPolygonF arrowHead(const QPointF &middle, const QPointF &u, double size)
     return {tip, tip - u * size + side * (size * kArrowHalfWidth), tip - u * size - side * (size * kArrowHalfWidth)};
 }
 
+// The cell (into Plan::cells) whose transit from the previous cell holds a piece, or -1.
+int transitCellOf(const Plan &plan, int piece)
+{
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const PlanCell &cell = plan.cells[c];
+        if (piece >= cell.transitFirstPiece && piece < cell.transitFirstPiece + cell.transitPieceCount)
+            return int(c);
+    }
+    return -1;
+}
+
 // The cells' outlines and the tint of those not planned, under the path's marks.
 void paintCellOutlines(QPainter &painter, const Plan &plan, const ViewTransform &view, PathPicture &picture)
 {
@@ -530,7 +541,12 @@ QString PathOverlay::toolTip(int index) const
         }
         break;
     case PieceKind::Transit:
-        lines << tr("Transit between parts of the field");
+        if (const int cell = transitCellOf(*plan_, index); cell >= 0 && plan_->cells[std::size_t(cell)].order > 0)
+            lines << tr("Transit from cell %1 to cell %2 in the driving order")
+                         .arg(locale.toString(plan_->cells[std::size_t(cell)].order),
+                              locale.toString(plan_->cells[std::size_t(cell)].order + 1));
+        else
+            lines << tr("Transit between parts of the field");
         break;
     }
     const QString shape = piece.isArc() ? tr("arc of radius %1").arg(StatisticsPanel::lengthText(
@@ -573,7 +589,10 @@ QString PathOverlay::activityText(double seconds) const
             : tr("Turning");
         break;
     case PieceKind::Transit:
-        what = tr("Moving to the next part of the field");
+        if (const int cell = transitCellOf(*plan_, pose.piece); cell >= 0 && plan_->cells[std::size_t(cell)].order >= 0)
+            what = tr("Moving to cell %1").arg(locale.toString(plan_->cells[std::size_t(cell)].order + 1));
+        else
+            what = tr("Moving to the next part of the field");
         break;
     }
     return piece.gear == Gear::Reverse ? tr("%1, reversing").arg(what) : what;
