@@ -694,6 +694,15 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
             table.header = {{{QString(), 2}, {tr("Start of the pass"), 4}, {tr("End of the pass"), 4}},
                             {{tr("Pass")}, {tr("Length")}, {tr("α")}, {tr("Turn")}, {tr("Length")}, {tr("Time")},
                              {tr("α")}, {tr("Turn")}, {tr("Length")}, {tr("Time")}}};
+            // A plan on cells: each pass's cell beside its number (as the cells' table numbers them).
+            const bool withCells = !plan.cells.empty();
+            const std::vector<int> cellOf = cellOfPass(plan);
+            if (withCells) {
+                table.weights.insert(table.weights.begin() + 1, 0.45);
+                table.alignments.insert(table.alignments.begin() + 1, Qt::AlignRight);
+                table.header[0][0].span = 3;
+                table.header[1].insert(table.header[1].begin() + 1, {tr("Cell")});
+            }
             const auto end = [&locale](const std::optional<PassEndTurn> &turn, QStringList &cells) {
                 if (!turn) {
                     cells << tr("–") << tr("none") << QString() << QString();
@@ -704,6 +713,11 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
             };
             for (const PassRow &row : rows) {
                 QStringList cells {locale.toString(row.number), passLengthText(row.length, locale)};
+                if (withCells) {
+                    const std::size_t pass = std::size_t(row.number - 1);
+                    const int cell = pass < cellOf.size() ? cellOf[pass] : -1;
+                    cells.insert(1, cell >= 0 ? locale.toString(cell + 1) : tr("–"));
+                }
                 end(row.start, cells);
                 end(row.end, cells);
                 table.rows.push_back(cells);

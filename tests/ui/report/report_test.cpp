@@ -587,6 +587,24 @@ void ReportTest::listsTheCellsInDrivingOrder()
                                                   .arg(pattern, after.left(3000))));
         at = match.capturedEnd();
     }
+    // The passes' table gives each pass's cell beside its number, as the cells' ranges hold them.
+    const qsizetype passes = all.indexOf(normalised(ReportPainter::tr("Start of the pass")));
+    QVERIFY(passes > table);
+    qsizetype from = passes;
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+        const PlanCell &cell = plan.cells[c];
+        for (int p = cell.firstPass; p < cell.firstPass + cell.passCount; ++p) {
+            const QRegularExpression row(QStringLiteral("^\\s*") + e(locale.toString(p + 1)) + QStringLiteral("\\s+")
+                                             + e(locale.toString(int(c) + 1)) + QStringLiteral("\\s+")
+                                             + e(ReportPainter::passLengthText(
+                                                 (plan.passes[std::size_t(p)].end - plan.passes[std::size_t(p)].start).norm(),
+                                                 locale)),
+                                         QRegularExpression::MultilineOption);
+            QVERIFY2(row.match(all, passes).hasMatch(), qPrintable(row.pattern()));
+            from = std::max(from, row.match(all, passes).capturedEnd());
+        }
+    }
+    QVERIFY(from > passes);
     // The totals' row: the transits as the statistics book them.
     QVERIFY(QRegularExpression(e(ReportPainter::tr("All cells")) + QStringLiteral(".*")
                                + e(ReportPainter::passLengthText(plan.statistics.cellTransitLength, locale))
