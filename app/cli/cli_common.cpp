@@ -86,6 +86,14 @@ std::optional<double> Arguments::number(const std::string &option) const
     return parsed;
 }
 
+bool holesAsObstacles(const Arguments &args)
+{
+    const std::string holes = args.value("--holes").value_or("obstacles");
+    if (holes != "obstacles" && holes != "refuse")
+        throw UsageError {utf8(FurrowCli::tr("--holes expects obstacles or refuse, not “%1”").arg(QString::fromStdString(holes)))};
+    return holes == "obstacles";
+}
+
 std::optional<int> Arguments::integer(const std::string &option) const
 {
     const auto text = value(option);

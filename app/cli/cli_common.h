@@ -57,6 +57,11 @@ std::set<std::string> machineOptions();
 /// option given on top. Speeds on the command line are in km/h. Throws UsageError.
 Machine machineFromArguments(const Arguments &args, const std::string &fallbackPreset, const Machine *base = nullptr);
 
+/// `--holes obstacles|refuse`: whether a field file's holes become the field's obstacles
+/// (the default: the planner plans around them on convex cells) or refuse the file.
+/// Throws UsageError for another word.
+bool holesAsObstacles(const Arguments &args);
+
 /// Prints problems to stderr, one line each; returns whether any is an error.
 bool printProblems(const Problems &problems, const std::string &file = std::string());
 

@@ -31,8 +31,9 @@ void printImportHelp()
         "a project with the default machine and plan (the Shieh 1993 preset). A layer that\n"
         "does not say its coordinate reference system is refused. A boundary recorded by GPS\n"
         "is simplified; when its dents are within the convex tolerance, its convex hull is\n"
-        "planned and the area that adds is reported. Holes, multipolygons and deeper dents\n"
-        "are refused with the reason.\n"
+        "planned and the area that adds is reported; deeper dents are the field's own and\n"
+        "kept (a field that is not convex is planned on convex cells). A polygon's holes\n"
+        "are its obstacles; multipolygons are refused with the reason.\n"
         "\n"
         "  --list                 print the layers and their polygon features; write nothing\n"
         "  --layer NAME           the layer holding the field\n"
@@ -41,7 +42,9 @@ void printImportHelp()
         "  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps\n"
         "                         every corner)\n"
         "  --convex-tolerance M   plan the convex hull over dents up to M metres deep\n"
-        "                         (default 0.5)\n"
+        "                         (default 0.5; 0 keeps every dent)\n"
+        "  --holes obstacles|refuse  a polygon's holes become the field's obstacles, planned\n"
+        "                         around (default), or refuse the feature\n"
         "  -o, --output FILE      the project to write (written atomically)\n"
         "  --help                 show this help\n"
         "\n"
@@ -101,7 +104,7 @@ int runImport(const std::vector<std::string> &args)
     for (std::string &arg : expanded)
         if (arg == "-o")
             arg = "--output";
-    const Arguments arguments(expanded, {"--layer", "--feature", "--simplify", "--convex-tolerance", "--output"},
+    const Arguments arguments(expanded, {"--layer", "--feature", "--simplify", "--convex-tolerance", "--output", "--holes"},
                               {"--help", "--list"});
     if (arguments.flag("--help")) {
         printImportHelp();
@@ -130,6 +133,7 @@ int runImport(const std::vector<std::string> &args)
             throw UsageError {utf8(FurrowCli::tr("--feature counts from 1, not %1").arg(*feature))};
         choice.featureIndex = *feature - 1;
     }
+    choice.holesAsObstacles = holesAsObstacles(arguments);
     choice.cleanup.simplifyTolerance = tolerance(arguments, "--simplify", kDefaultSimplifyTolerance);
     choice.cleanup.convexTolerance = tolerance(arguments, "--convex-tolerance", kDefaultConvexTolerance);
 

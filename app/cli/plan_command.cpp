@@ -34,14 +34,18 @@ void printHelp()
     const QString help = FurrowCli::tr(
         "Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]\n"
         "\n"
-        "Plans the tractor's path over a convex field: headland loops, passes and every\n"
-        "turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end's own angle).\n"
+        "Plans the tractor's path over a field: headland loops, passes and every turn\n"
+        "(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end's own angle). A\n"
+        "field that is not convex or holds obstacles is planned on convex cells joined by\n"
+        "transits.\n"
         "Without a project, the machine and plan come from --preset (default shieh1993).\n"
         "\n"
         "  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file\n"
         "                             with one polygon (.shp .gpkg .kml .gml; several: use\n"
         "                             furrow-cli import) or an ISOXML TASKDATA.XML (its first\n"
         "                             partfield)\n"
+        "  --holes obstacles|refuse   the field file's holes become its obstacles (default)\n"
+        "                             or refuse the file\n"
         "  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings\n"
         "  --method continuous|return\n"
         "  --headland M|auto          return method: headland width; auto = the least k·B\n"
@@ -153,7 +157,7 @@ int runPlan(const std::vector<std::string> &argv)
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
                           "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
-                          "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin"})
+                          "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin", "--holes"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -182,7 +186,7 @@ int runPlan(const std::vector<std::string> &argv)
         }
     }
     if (const auto fieldFile = args.value("--field")) {
-        Loaded<Field> loaded = loadField(*fieldFile);
+        Loaded<Field> loaded = loadField(*fieldFile, FieldFileChoice {holesAsObstacles(args)});
         if (printProblems(loaded.problems, *fieldFile) || !loaded.ok())
             return kExitBadInput;
         project.field = *loaded.value;

@@ -172,18 +172,21 @@ Loaded<CleanedBoundary> cleanRecordedBoundary(const std::vector<Vec2> &ring, con
         }
     }
 
-    if (cleaned.deepestDent > cleanup.convexTolerance) {
-        Problem p {ProblemCode::DentTooDeep};
+    // A dent deeper than the tolerance is the field's shape, not the recording's noise: the
+    // boundary is kept as it is and planned on convex cells (issue 11), and the warning says
+    // where the hull was not taken.
+    const bool keepDents = cleaned.deepestDent > cleanup.convexTolerance;
+    if (keepDents) {
+        Problem p {ProblemCode::DentTooDeep, Severity::Warning};
         p.index = cleaned.deepestDentCorner;
         p.values = {cleaned.deepestDent, cleanup.convexTolerance, cleaned.deepestDentPlace.x(),
                     cleaned.deepestDentPlace.y()};
         result.problems.push_back(std::move(p));
-        return result;
     }
 
     std::vector<Vec2> planned = simplified;
     std::vector<int> plannedOriginal = original;
-    if (onHull.size() < simplified.size() && onHull.size() >= 3) {
+    if (!keepDents && onHull.size() < simplified.size() && onHull.size() >= 3) {
         planned.clear();
         plannedOriginal.clear();
         for (const std::size_t i : onHull) {

@@ -34,7 +34,7 @@ inline constexpr std::size_t kMaximumListedPolygons = 10'000;
 /// How a boundary read from a GIS file is made plannable.
 struct BoundaryCleanup {
     double simplifyTolerance {kDefaultSimplifyTolerance}; // [m] 0 keeps every corner
-    double convexTolerance {kDefaultConvexTolerance};     // [m] 0 plans only convex fields
+    double convexTolerance {kDefaultConvexTolerance};     // [m] the deepest dent the hull may span (0: none)
 };
 
 /// What cleanRecordedBoundary() did to a boundary.
@@ -54,8 +54,10 @@ struct CleanedBoundary {
 /// corner of the result lies deeper than `cleanup.convexTolerance` inside its convex hull,
 /// replaces it by that hull. The hull keeps the ring's orientation and starts at its
 /// corner nearest the ring's first. Warnings BoundarySimplified and ConvexHullPlanned
-/// say what changed; a deeper dent is refused (DentTooDeep) with its place and depth, and
-/// a boundary that crosses itself with validate()'s problems at the corners as read.
+/// say what changed; with a deeper dent the simplified ring is kept as it is, not convex
+/// (planned on convex cells), and the warning DentTooDeep gives the deepest dent's place and
+/// depth. A boundary that crosses itself is refused with validate()'s problems at the
+/// corners as read.
 Loaded<CleanedBoundary> cleanRecordedBoundary(const std::vector<Vec2> &ring, const BoundaryCleanup &cleanup = {});
 
 /// One feature of a layer that holds a polygon.

@@ -35,7 +35,11 @@ double degreesIn0To360(double radiansValue)
 
 PlanFigures planFigures(const Plan &plan)
 {
-    return {plan.statistics, plan.direction, plan.headlandWidth, plan.settings.boundary, plan.settings.boundaryMargin};
+    PlanFigures figures {plan.statistics, plan.direction, plan.headlandWidth, plan.settings.boundary,
+                         plan.settings.boundaryMargin};
+    figures.cells = int(plan.cells.size());
+    figures.cellsPlanned = int(std::count_if(plan.cells.begin(), plan.cells.end(), [](const PlanCell &c) { return c.order >= 0; }));
+    return figures;
 }
 
 std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
@@ -67,6 +71,11 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
         {"boundary", std::string(name(figures.boundary))},
         {"boundary_margin_m", figures.boundaryMargin},
         {"boundary_excursion_m", s.boundaryExcursion},
+        // Last, so that the columns before keep their places.
+        {"cells", figures.cells},
+        {"cells_planned", figures.cellsPlanned},
+        {"cell_transit_length_m", s.cellTransitLength},
+        {"cell_transit_time_s", s.cellTransitTime},
     };
 }
 

@@ -20,6 +20,10 @@ struct PlanFigures {
     /// The settings the boundary excursion (PlanStatistics::boundaryExcursion) was planned under.
     BoundaryKind boundary {BoundaryKind::Soft};
     double boundaryMargin {0.0}; // [m]
+    /// A field planned on convex cells (Plan::cells, issue 11): how many, and how many planned;
+    /// 0 for a convex field planned whole.
+    int cells {0};
+    int cellsPlanned {0};
 };
 
 PlanFigures planFigures(const Plan &plan);

@@ -83,7 +83,7 @@ enum class ProblemCode {
     // Boundaries recorded by GPS (io/gis_import.h cleanRecordedBoundary)
     BoundarySimplified,       ///< warning; values[0]: corners read, values[1]: corners kept, values[2]: tolerance [m]
     ConvexHullPlanned,        ///< warning; values[0]: area added [m2], values[1]: deepest dent [m], values[2]: area read [m2]; index: the dent's corner
-    DentTooDeep,              ///< index: the corner (0-based, as read); values[0]: depth [m], values[1]: tolerance [m], values[2], values[3]: x, y on the local plane [m]
+    DentTooDeep,              ///< warning: the dents are kept (the hull is not planned); index: the corner (0-based, as read); values[0]: depth [m], values[1]: tolerance [m], values[2], values[3]: x, y on the local plane [m]
 
     // Turns (core/turns); detail names the turn as in files ("u", "oblong_pear")
     TurnNeedsWiderSpacing,    ///< values[0]: pass spacing [m], values[1]: the least the turn needs [m]

@@ -305,6 +305,12 @@ void MainWindowTest::opensHolesAsObstaclesAndPlansOnCells()
     QVERIFY(edit);
     QVERIFY(edit->actions().contains(window.fieldView()->obstacleModeAction()));
     QCOMPARE(window.fieldView()->obstacleModeAction()->objectName(), QStringLiteral("actionObstacleMode"));
+    // The cells are drawn until the View menu hides them.
+    auto *cells = window.findChild<QAction *>(QStringLiteral("actionShowCells"));
+    QVERIFY(cells && cells->isChecked());
+    QVERIFY(window.fieldView()->pathOverlay().cellsVisible());
+    cells->setChecked(false);
+    QVERIFY(!window.fieldView()->pathOverlay().cellsVisible());
 }
 
 void MainWindowTest::warningsAreShownButFileOpens()

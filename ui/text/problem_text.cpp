@@ -295,7 +295,7 @@ QString ProblemText::message(const Problem &p)
         QLocale plain = locale;
         plain.setNumberOptions(QLocale::OmitGroupSeparator);
         return tr("The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, "
-                  "more than the %5 allowed. Only convex fields can be planned for now.")
+                  "more than the %5 the hull may span. The boundary is kept as it is and planned on convex cells.")
             .arg(vertex(p.index), plain.toString(valueAt(p, 2), 'f', 2), plain.toString(valueAt(p, 3), 'f', 2),
                  tr("%1 m").arg(locale.toString(valueAt(p, 0), 'f', 2)), valueWithUnit("_m", valueAt(p, 1)));
     }

@@ -357,6 +357,12 @@ void FieldView::setPassNumbersVisible(bool visible)
     update();
 }
 
+void FieldView::setCellsVisible(bool visible)
+{
+    overlay_.setCellsVisible(visible);
+    update();
+}
+
 void FieldView::setDirectionArrowsVisible(bool visible)
 {
     overlay_.setDirectionArrowsVisible(visible);
@@ -386,7 +392,8 @@ QString FieldView::pathToolTip(QPointF pixel) const
     if (!pathVisible_ || !drawnPlan_ || !(view_.scale() > 0.0))
         return QString();
     const QPointF metres = view_.toWorld(pixel);
-    return overlay_.toolTip(overlay_.pieceAt(Vec2(metres.x(), metres.y()), kToolTipReach / view_.scale()));
+    // A piece under the cursor, else the cell it is in (an unplanned cell says why).
+    return overlay_.toolTipAt(Vec2(metres.x(), metres.y()), kToolTipReach / view_.scale());
 }
 
 bool FieldView::event(QEvent *event)

@@ -114,6 +114,8 @@ public slots:
     /// Off: mouse and keys only pan and zoom (playback).
     void setEditingEnabled(bool enabled) { editing_->setEnabled(enabled); }
     void setPassNumbersVisible(bool visible);
+    /// A plan on convex cells: each cell's outline and driving order, the transits' arrows.
+    void setCellsVisible(bool visible);
     void setDirectionArrowsVisible(bool visible);
     /// Marks a turn or a pass of the plan (PlanHighlight::turn(i), ::pass(i), {} for none).
     void setHighlight(furrow::PlanHighlight highlight);

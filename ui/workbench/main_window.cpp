@@ -66,13 +66,15 @@ constexpr int kStatusMessageTimeout = 5000; // [ms]
 constexpr FieldFileChoice kFieldFileChoice {true};
 
 // The warnings of a file just read that ask something of the user. A boundary that is not
-// convex is planned on convex cells (issue 11): core says so at each dent, which is nothing to
-// act on and would greet every real parcel with a box.
+// convex is planned on convex cells (issue 11): core says so at each dent (and the GIS import
+// where a dent is too deep for the hull, which its dialog shows), nothing to act on, and it
+// would greet every real parcel with a box.
 Problems worthShowing(const Problems &problems)
 {
     Problems shown;
-    std::copy_if(problems.begin(), problems.end(), std::back_inserter(shown),
-                 [](const Problem &p) { return p.isError() || p.code != ProblemCode::FieldNotConvex; });
+    std::copy_if(problems.begin(), problems.end(), std::back_inserter(shown), [](const Problem &p) {
+        return p.isError() || (p.code != ProblemCode::FieldNotConvex && p.code != ProblemCode::DentTooDeep);
+    });
     return shown;
 }
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
@@ -85,6 +87,7 @@ const char *const kLastDirectoryKey = "files/lastDirectory";
 const char *const kShowPathKey = "view/showPath";
 const char *const kRecentFilesKey = "files/recent";
 const char *const kPassNumbersKey = "view/passNumbers";
+const char *const kCellsKey = "view/cells";
 const char *const kArrowsKey = "view/directionArrows";
 const char *const kEnvelopeKey = "view/machineEnvelope";
 const char *const kPlaybackKey = "view/playbackBar";
@@ -343,6 +346,15 @@ void MainWindow::createActions()
     passNumbersAction_->setStatusTip(tr("Number the working passes in the order they are driven"));
     connect(passNumbersAction_, &QAction::toggled, fieldView_, &FieldView::setPassNumbersVisible);
 
+    cellsAction_ = new QAction(tr("&Cells"), this);
+    cellsAction_->setObjectName(QStringLiteral("actionShowCells"));
+    cellsAction_->setCheckable(true);
+    cellsAction_->setChecked(true);
+    cellsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    cellsAction_->setStatusTip(tr("Outline the convex cells a field that is not convex or holds obstacles is planned on, "
+                                  "with their driving order"));
+    connect(cellsAction_, &QAction::toggled, fieldView_, &FieldView::setCellsVisible);
+
     arrowsAction_ = new QAction(tr("Driving &Direction Arrows"), this);
     arrowsAction_->setObjectName(QStringLiteral("actionDirectionArrows"));
     arrowsAction_->setCheckable(true);
@@ -433,6 +445,7 @@ void MainWindow::createMenus()
     viewMenu_->addSeparator();
     viewMenu_->addAction(showPathAction_);
     viewMenu_->addAction(passNumbersAction_);
+    viewMenu_->addAction(cellsAction_);
     viewMenu_->addAction(arrowsAction_);
     viewMenu_->addAction(envelopeAction_);
     viewMenu_->addAction(playbackAction_);
@@ -582,6 +595,7 @@ void MainWindow::readSettings()
     }
     showPathAction_->setChecked(settings.value(kShowPathKey, true).toBool());
     passNumbersAction_->setChecked(settings.value(kPassNumbersKey, false).toBool());
+    cellsAction_->setChecked(settings.value(kCellsKey, true).toBool());
     arrowsAction_->setChecked(settings.value(kArrowsKey, false).toBool());
     envelopeAction_->setChecked(settings.value(kEnvelopeKey, false).toBool());
     playbackAction_->setChecked(settings.value(kPlaybackKey, true).toBool());
@@ -594,6 +608,7 @@ void MainWindow::writeSettings() const
     settings.setValue(kStateKey, saveState(kStateVersion));
     settings.setValue(kShowPathKey, showPathAction_->isChecked());
     settings.setValue(kPassNumbersKey, passNumbersAction_->isChecked());
+    settings.setValue(kCellsKey, cellsAction_->isChecked());
     settings.setValue(kArrowsKey, arrowsAction_->isChecked());
     settings.setValue(kEnvelopeKey, envelopeAction_->isChecked());
     settings.setValue(kPlaybackKey, playbackAction_->isChecked());

@@ -145,6 +145,7 @@ private:
     QAction *drawFieldAction_ {nullptr};
     QAction *preferencesAction_ {nullptr};
     QAction *passNumbersAction_ {nullptr};
+    QAction *cellsAction_ {nullptr};
     QAction *arrowsAction_ {nullptr};
     QAction *envelopeAction_ {nullptr};
     QAction *playbackAction_ {nullptr};

@@ -10,8 +10,12 @@
 
 #include <QTest>
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+
+#include <cmath>
 
 namespace {
 
@@ -47,6 +51,7 @@ private slots:
     void initTestCase();
     void listsLayersAndFeatures();
     void writesProjectThatPlans();
+    void holesBecomeObstacles();
     void onlyPolygonByDefault();
     void refusals_data();
     void refusals();
@@ -116,6 +121,27 @@ void TestImportCommand::writesProjectThatPlans()
     QVERIFY(planned.out.contains(QStringLiteral("\"passes\"")));
 }
 
+// Issue 11: by default the pond is the field's obstacle, and the project plans on cells.
+void TestImportCommand::holesBecomeObstacles()
+{
+    const QString out = path(QStringLiteral("pond.furrow"));
+    const Run r = cli({m_farm, QStringLiteral("--layer"), QStringLiteral("holed"), QStringLiteral("-o"), out});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const furrow::Loaded<furrow::Project> project = furrow::loadProject(out.toStdString());
+    QVERIFY(project.ok());
+    QCOMPARE(project.value->field.obstacles.size(), std::size_t(1));
+    const auto plan = furrow::planField(project.value->field, project.value->machine, project.value->settings);
+    QVERIFY(plan.ok());
+    QVERIFY(plan.value().cells.size() >= 2);
+    const Run planned = run(kCli, {QStringLiteral("plan"), out, QStringLiteral("--summary"), QStringLiteral("json")});
+    QVERIFY2(planned.exitCode == 0, qPrintable(planned.err));
+    const QJsonObject summary = QJsonDocument::fromJson(planned.out.toUtf8()).object();
+    QCOMPARE(summary.value(QStringLiteral("cells")).toInt(), int(plan.value().cells.size()));
+    QVERIFY(summary.value(QStringLiteral("cells_planned")).toInt() >= 2);
+    QVERIFY(summary.value(QStringLiteral("cell_transit_length_m")).toDouble() > 0.0);
+    QVERIFY(std::abs(summary.value(QStringLiteral("field_area_m2")).toDouble() - project.value->field.netArea()) < 1e-6);
+}
+
 void TestImportCommand::onlyPolygonByDefault()
 {
     const QString out = path(QStringLiteral("only.furrow"));
@@ -133,7 +159,8 @@ void TestImportCommand::refusals_data()
     QTest::newRow("several polygons") << QStringList {QStringLiteral("FARM"), QStringLiteral("-o"), QStringLiteral("OUT")}
                                       << QStringList {QStringLiteral("farm.gpkg"), QStringLiteral("3 polygons")};
     QTest::newRow("hole") << QStringList {QStringLiteral("FARM"), QStringLiteral("--layer"), QStringLiteral("holed"),
-                                          QStringLiteral("-o"), QStringLiteral("OUT")}
+                                          QStringLiteral("--holes"), QStringLiteral("refuse"), QStringLiteral("-o"),
+                                          QStringLiteral("OUT")}
                           << QStringList {QStringLiteral("farm.gpkg"), QStringLiteral("layer “holed”, feature 1"),
                                           QStringLiteral("Field with a pond"), QStringLiteral("hole")};
     QTest::newRow("no such feature") << QStringList {QStringLiteral("FARM"), QStringLiteral("--layer"),
@@ -146,6 +173,9 @@ void TestImportCommand::refusals_data()
                                                         QStringLiteral("-1"), QStringLiteral("-o"), QStringLiteral("OUT")}
                                         << QStringList {QStringLiteral("--simplify")};
     QTest::newRow("no output") << QStringList {QStringLiteral("FARM")} << QStringList {QStringLiteral("-o")};
+    QTest::newRow("holes neither") << QStringList {QStringLiteral("FARM"), QStringLiteral("--holes"), QStringLiteral("keep"),
+                                                   QStringLiteral("-o"), QStringLiteral("OUT")}
+                                   << QStringList {QStringLiteral("--holes"), QStringLiteral("keep")};
     QTest::newRow("unwritable output") << QStringList {QStringLiteral("SOUTH"), QStringLiteral("-o"),
                                                        QStringLiteral("/nonexistent-dir/x.furrow")}
                                        << QStringList {QStringLiteral("/nonexistent-dir/x.furrow"),

@@ -108,10 +108,11 @@ void TestCliValidate::invalidFiles_data()
                                                              "format; this Furrow reads up to version 1. Open it with a newer Furrow."};
     const QString csv = fixture("bad/csv-three-columns.csv");
     QTest::newRow("CSV columns") << csv << QStringList {csv + ":2:7: error: Expected 2 values (x,y in metres); found 3."};
-    const QString convex = fixture("bad/furrow-not-convex.furrow");
-    QTest::newRow("not convex") << convex
-                                << QStringList {convex + ":10:7 at /field/boundary/3: error: The field is not convex: the boundary "
-                                                         "turns the wrong way at corner 4. Only convex fields can be planned for now."};
+    // (A field that is only not convex is planned on cells: a warning, everyBadFixtureAtOnce.)
+    const QString crossing = fixture("bad/csv-bow-tie.csv");
+    QTest::newRow("crosses itself") << crossing
+                                    << QStringList {crossing + ":1:1: error: The field boundary crosses itself: the edge from "
+                                                               "corner 1 meets the edge from corner 3."};
     const QString range = fixture("bad/geojson-latitude-out-of-range.geojson");
     QTest::newRow("GeoJSON range") << range
                                    << QStringList {range + ":5:4 at /coordinates/0/2: error: Longitude 26.49908758, latitude 142.500045 "
@@ -167,8 +168,13 @@ void TestCliValidate::everyBadFixtureAtOnce()
             named = named || line.startsWith(file + ':');
         QVERIFY2(named, qPrintable(file));
     }
-    // Exactly the two warning-only files are OK (geojson-two-fields, furrow-comment-key).
-    QCOMPARE(run.out.size(), 2);
+    // Exactly the warning-only files are OK: geojson-two-fields, furrow-comment-key, and the two
+    // fields that are not convex (planned on convex cells), their warning at the dent's corner.
+    QCOMPARE(run.out.size(), 4);
+    const QString notConvex = fixture("bad/furrow-not-convex.furrow");
+    QVERIFY(run.out.contains(notConvex + ": OK (field Shieh 1993, Table 1 hexagon, 6 corners, 1.04 ha)"));
+    QVERIFY(run.err.contains(notConvex + ":10:7 at /field/boundary/3: warning: The field is not convex: the boundary "
+                                         "turns the wrong way at corner 4. It is planned on convex cells joined by transits."));
 }
 
 void TestCliValidate::hostileInputNeverCrashes_data()

@@ -208,7 +208,7 @@ private slots:
     void refusedShapes_data();
     void refusedShapes();
     void noReferenceRefused();
-    void dentRefusedWithPlace();
+    void dentKeptWithPlace();
     void gpsBoundarySimplifiedAndHull();
     void gpsNoiseTolerances();
     void hullKeepsOrientationAndStart();
@@ -393,17 +393,22 @@ void TestGisImport::noReferenceRefused()
     QVERIFY(!listed.value->layers.at(0).polygons.at(0).area.has_value());
 }
 
-void TestGisImport::dentRefusedWithPlace()
+void TestGisImport::dentKeptWithPlace()
 {
     // 200 × 100 m in UTM 35N, clockwise as Shapefiles are, the middle of the north side
     // pushed 2 m in (corner 3, index 2).
     const Vec2 o(330'000.0, 4'707'000.0);
     const Ring utm = {o, o + Vec2(0, 100), o + Vec2(100, 98), o + Vec2(200, 100), o + Vec2(200, 0)};
     QVERIFY(writeWithGdal("ESRI Shapefile", path("dent.shp"), {{"dent", kUtm35North, {{"Dented", wkt({utm})}}}}));
+    // Deeper than the tolerance: the field's shape, kept as it is (planned on convex cells).
     const GisImport imported = importGisField(path("dent.shp").toStdString());
-    QVERIFY(!imported.ok());
+    QVERIFY2(imported.ok(), qPrintable(lines(imported.problems)));
+    QCOMPARE(imported.field->boundary.size(), std::size_t(5));
+    QVERIFY(!find(imported.problems, ProblemCode::ConvexHullPlanned));
+    QVERIFY(std::abs(imported.field->area() - (20'000.0 - 200.0)) < 3.0); // less the dent's triangle
     const Problem *dent = find(imported.problems, ProblemCode::DentTooDeep);
     QVERIFY2(dent, qPrintable(lines(imported.problems)));
+    QCOMPARE(dent->severity, Severity::Warning);
     QCOMPARE(dent->index, 2);
     QVERIFY2(std::abs(dent->values.at(0) - 2.0) < 0.01, qPrintable(QString::number(dent->values.at(0))));
     QCOMPARE(dent->values.at(1), kDefaultConvexTolerance);
@@ -457,7 +462,7 @@ void TestGisImport::gpsBoundarySimplifiedAndHull()
 void TestGisImport::gpsNoiseTolerances()
 {
     // Every recorded corner kept: the 3 cm dents are within the tolerance and the hull
-    // plans over them; with a tolerance of 1 cm they are refused.
+    // plans over them; with a tolerance of 1 cm they are the field's, kept and said.
     const Ring ring = gpsBoundary(Vec2(0.0, 0.0), false);
     const Loaded<CleanedBoundary> kept = cleanRecordedBoundary(ring, BoundaryCleanup {0.0, kDefaultConvexTolerance});
     QVERIFY(kept.ok());
@@ -465,7 +470,9 @@ void TestGisImport::gpsNoiseTolerances()
     QVERIFY(kept.value->deepestDent <= kGpsNoise && kept.value->deepestDent > 0.02);
     QVERIFY(kept.value->addedArea > 0.0 && kept.value->addedArea < 1000.0 * kGpsNoise);
     const Loaded<CleanedBoundary> strict = cleanRecordedBoundary(ring, BoundaryCleanup {0.0, 0.01});
-    QVERIFY(!strict.ok());
+    QVERIFY(strict.ok());
+    QVERIFY(!strict.value->hullPlanned());
+    QCOMPARE(strict.value->boundary.size(), ring.size());
     const Problem *dent = find(strict.problems, ProblemCode::DentTooDeep);
     QVERIFY(dent);
     QVERIFY(dent->index > 0 && dent->index < kGpsCorners);

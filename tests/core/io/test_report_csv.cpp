@@ -84,7 +84,12 @@ QList<QPair<QString, double>> expectedFigures(const Plan &plan)
             {"cleanup_time_s", s.cleanupTime},
             {"objective_s", s.objective},
             {"boundary_margin_m", plan.settings.boundaryMargin},
-            {"boundary_excursion_m", s.boundaryExcursion}};
+            {"boundary_excursion_m", s.boundaryExcursion},
+            {"cells", double(plan.cells.size())},
+            {"cells_planned", double(std::count_if(plan.cells.begin(), plan.cells.end(),
+                                                   [](const PlanCell &c) { return c.order >= 0; }))},
+            {"cell_transit_length_m", s.cellTransitLength},
+            {"cell_transit_time_s", s.cellTransitTime}};
 }
 
 } // namespace

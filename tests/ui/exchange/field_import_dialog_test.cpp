@@ -209,10 +209,13 @@ void FieldImportDialogTest::toleranceTypedIn()
     FieldImportDialog dialog(kFixtures + QStringLiteral("dented_field_utm35n.geojson"));
     dialog.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    // The 2 m dent is deeper than the default tolerance: kept, the field planned on cells.
     const Problem *dent = find(dialog.problems(), ProblemCode::DentTooDeep);
     QVERIFY(dent);
     QVERIFY(resultText(dialog).contains(ProblemText::message(*dent)));
-    QVERIFY(!importButton(dialog)->isEnabled());
+    QVERIFY(dialog.field().has_value());
+    QCOMPARE(dialog.field()->boundary.size(), std::size_t(5));
+    QVERIFY(importButton(dialog)->isEnabled());
 
     auto *convex = dialog.findChild<QDoubleSpinBox *>(QStringLiteral("convexToleranceBox"));
     convex->setFocus();
