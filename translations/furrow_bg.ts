@@ -79,6 +79,25 @@
         <source>machine&apos;s swept envelope</source>
         <translation>габарит на агрегата по пътя</translation>
     </message>
+    <message>
+        <source>Obstacle %1</source>
+        <translation>Препятствие %1</translation>
+    </message>
+    <message>
+        <source>obstacle (not worked)</source>
+        <translation>препятствие (не се обработва)</translation>
+    </message>
+    <message>
+        <source>obstacle&apos;s safety margin</source>
+        <translation>предпазен отстъп на препятствието</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 net, %n obstacle(s)</source>
+        <translation>
+            <numerusform>%1 нето, %n препятствие</numerusform>
+            <numerusform>%1 нето, %n препятствия</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -359,57 +378,6 @@ TASKDATA.XML) и проекти (.furrow). Всеки проблем се изв
         <translation>--reference очаква ДЪЛЖИНА,ШИРИНА в градуси, а не „%1“</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported. Holes, multipolygons and deeper dents
-are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5)
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
-
-Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
-записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
-който не посочва координатната си референтна система, не се приема. Граница,
-записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
-изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ.
-Дупки, мултиполигони и по-дълбоки вдлъбнатини не се приемат, като се посочва
-причината.
-
-  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
-                         се записва
-  --layer ИМЕ            слоят, който съдържа нивата
-  --feature N            обектът в този слой, номериран от 1, както го показва
-                         --list (по подразбиране: единственият полигон в слоя или
-                         във файла)
-  --simplify M           опростяване на границата с допуск M метра (по
-                         подразбиране 0.1; 0 запазва всички ъгли)
-  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
-                         дълбочина до M метра (по подразбиране 0.5)
-  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
-  --help                 показване на тази помощ
-
-Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
-</translation>
-    </message>
-    <message>
         <source>%1 expects a length of 0 m or more, not %2</source>
         <translation>%1 очаква дължина от 0 м или повече, а не %2</translation>
     </message>
@@ -556,16 +524,24 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <translation>--report-pdf изисква furrow-cli, компилиран с библиотеките за работния плот (FURROW_BUILD_GUI)</translation>
     </message>
     <message>
+        <source>--holes expects obstacles or refuse, not “%1”</source>
+        <translation>--holes очаква obstacles или refuse, а не „%1“</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
 Without a project, the machine and plan come from --preset (default shieh1993).
 
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
                              partfield)
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -625,15 +601,18 @@ cannot be written, or no plan possible.
 </source>
         <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
 
-Планира пътя на трактора в изпъкнала нива: обиколките в ивицата за завиване,
-ходовете и всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov
-2018 при собствения ъгъл на всеки край на ход). Без проект агрегатът и планът се
-вземат от --preset (по подразбиране shieh1993).
+Планира пътя на трактора в нива: обиколките в ивицата за завиване, ходовете и
+всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov 2018 при
+собствения ъгъл на всеки край на ход). Нива, която не е изпъкнала или съдържа
+препятствия, се планира на изпъкнали клетки, свързани с преходи.
+Без проект агрегатът и планът се вземат от --preset (по подразбиране shieh1993).
 
   --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
                              полигон (.shp .gpkg .kml .gml; при няколко използвайте
                              furrow-cli import) или ISOXML TASKDATA.XML (първият
                              парцел в него)
+  --holes obstacles|refuse   дупките във файла на нивата стават нейни препятствия
+                             (по подразбиране), или файлът не се приема
   --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
                              на плана
   --method continuous|return
@@ -706,6 +685,99 @@ cannot be written, or no plan possible.
 Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
 изходен файл, който не може да бъде записан, или когато план не е възможен.
 </translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
+
+Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
+записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
+който не посочва координатната си референтна система, не се приема. Граница,
+записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
+изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ;
+по-дълбоките вдлъбнатини са част от самата нива и се запазват (нива, която не е
+изпъкнала, се планира на изпъкнали клетки). Дупките в полигона стават
+препятствия на нивата; мултиполигони не се приемат, като се посочва причината.
+
+  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
+                         се записва
+  --layer ИМЕ            слоят, който съдържа нивата
+  --feature N            обектът в този слой, номериран от 1, както го показва
+                         --list (по подразбиране: единственият полигон в слоя или
+                         във файла)
+  --simplify M           опростяване на границата с допуск M метра (по
+                         подразбиране 0.1; 0 запазва всички ъгли)
+  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
+                         дълбочина до M метра (по подразбиране 0.5; 0 запазва
+                         всички вдлъбнатини)
+  --holes obstacles|refuse  дупките в полигона стават препятствия на нивата, които
+                         планът заобикаля (по подразбиране), или обектът не се
+                         приема
+  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
+  --help                 показване на тази помощ
+
+Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
+</translation>
+    </message>
+</context>
+<context>
+    <name>ObstacleEdits</name>
+    <message>
+        <source>Add obstacle %1</source>
+        <translation>Добавяне на препятствие %1</translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation>Изтриване на %1</translation>
+    </message>
+    <message>
+        <source>Insert corner %1 of %2</source>
+        <translation>Вмъкване на ъгъл %1 на %2</translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation>Изтриване на ъгъл %1 на %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s) of %1</source>
+        <translation>
+            <numerusform>Изтриване на %n ъгъл на %1</numerusform>
+            <numerusform>Изтриване на %n ъгъла на %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Safety margin of %1</source>
+        <translation>Предпазен отстъп на %1</translation>
+    </message>
+    <message>
+        <source>Rename %1</source>
+        <translation>Преименуване на %1</translation>
     </message>
 </context>
 <context>
@@ -789,6 +861,63 @@ cannot be written, or no plan possible.
     <message>
         <source>%1, reversing</source>
         <translation>%1, заден ход</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <comment>a cell not planned</comment>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Cell not planned
+%1</source>
+        <translation>Клетката не е планирана
+%1</translation>
+    </message>
+    <message>
+        <source>Cell %1 of %2 in the driving order</source>
+        <translation>Клетка %1 от %2 по реда на движение</translation>
+    </message>
+    <message>
+        <source>Return plowing, headland %1</source>
+        <translation>Совалкова обработка, ивица за завиване %1</translation>
+    </message>
+    <message>
+        <source>Continuous plowing, band of loops %1</source>
+        <translation>Кръгова обработка, лента от обиколки %1</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <comment>a cell&apos;s passes, turns and loops</comment>
+        <translation>%1, %2, %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pass(es)</source>
+        <translation>
+            <numerusform>%n ход</numerusform>
+            <numerusform>%n хода</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n turn(s)</source>
+        <translation>
+            <numerusform>%n завой</numerusform>
+            <numerusform>%n завоя</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop(s)</source>
+        <translation>
+            <numerusform>%n обиколка</numerusform>
+            <numerusform>%n обиколки</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Transit from cell %1 to cell %2 in the driving order</source>
+        <translation>Преход от клетка %1 към клетка %2 по реда на движение</translation>
+    </message>
+    <message>
+        <source>Moving to cell %1</source>
+        <translation>Преминаване към клетка %1</translation>
     </message>
 </context>
 <context>
@@ -907,10 +1036,6 @@ cannot be written, or no plan possible.
     <message>
         <source>The field has no area to work (%1 m²): its corners lie on one line or too close together.</source>
         <translation>Нивата няма площ за обработка (%1 м²): ъглите ѝ лежат на една права или са твърде близо един до друг.</translation>
-    </message>
-    <message>
-        <source>The field is not convex: the boundary turns the wrong way at corner %1. Only convex fields can be planned for now.</source>
-        <translation>Нивата не е изпъкнала: границата завива в обратна посока при ъгъл %1. Засега могат да се планират само изпъкнали ниви.</translation>
     </message>
     <message>
         <source>The field is %1 km across, more than the %2 km a field can be; are the coordinates in metres?</source>
@@ -1360,10 +1485,6 @@ cannot be written, or no plan possible.
         <translation>Границата има вдлъбнатини до %1; планира се изпъкналата ѝ обвивка, което добавя %2 м² към прочетените %3 м².</translation>
     </message>
     <message>
-        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
-        <translation>Нивата не е изпъкнала: при ъгъл %1 (x %2 м, y %3 м) границата е вдлъбната с %4 навътре от изпъкналата си обвивка, повече от допустимите %5. Засега могат да се планират само изпъкнали ниви.</translation>
-    </message>
-    <message>
         <source>set-up time per unworked place</source>
         <translation>време за подготовка на необработено място</translation>
     </message>
@@ -1476,6 +1597,18 @@ cannot be written, or no plan possible.
             <numerusform>Нивата има %n препятствие, а Furrow още не може да планира около препятствия: нивата не се планира, вместо да се планира през тях.</numerusform>
             <numerusform>Нивата има %n препятствия, а Furrow още не може да планира около препятствия: нивата не се планира, вместо да се планира през тях.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The field is not convex: the boundary turns the wrong way at corner %1. It is planned on convex cells joined by transits.</source>
+        <translation>Нивата не е изпъкнала: при ъгъл %1 границата завива в обратна посока. Тя се планира на изпъкнали клетки, свързани с преходи.</translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 the hull may span. The boundary is kept as it is and planned on convex cells.</source>
+        <translation>Нивата не е изпъкнала: при ъгъл %1 (x %2 м, y %3 м) границата е вдлъбната с %4 навътре от изпъкналата си обвивка – повече от %5, които обвивката може да покрие. Границата се запазва такава, каквато е, и се планира на изпъкнали клетки.</translation>
+    </message>
+    <message>
+        <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
+        <translation>Клетка %1 на нивата (%2 м²) е твърде малка или твърде тясна за какъвто и да е план с този агрегат; тя остава необработена.</translation>
     </message>
 </context>
 <context>
@@ -1740,6 +1873,42 @@ cannot be written, or no plan possible.
     <message>
         <source>Boundary margin</source>
         <translation>Отстъп от границата</translation>
+    </message>
+    <message>
+        <source>Cells in driving order</source>
+        <translation>Клетки по реда на движение</translation>
+    </message>
+    <message>
+        <source>Transit to it</source>
+        <translation>Преход до нея</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>Поредност</translation>
+    </message>
+    <message>
+        <source>Cell</source>
+        <translation>Клетка</translation>
+    </message>
+    <message>
+        <source>Headland</source>
+        <translation>Ивица за завиване</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Площ</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>Завои</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>не е планирана</translation>
+    </message>
+    <message>
+        <source>All cells</source>
+        <translation>Всички клетки</translation>
     </message>
 </context>
 <context>
@@ -2201,6 +2370,58 @@ cannot be written, or no plan possible.
             <numerusform>Поставяне на %n ъгъла</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Corners &amp;of:</source>
+        <translation>Ъгли &amp;на:</translation>
+    </message>
+    <message>
+        <source>Safety &amp;margin:</source>
+        <translation>Предпазен &amp;отстъп:</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Име:</translation>
+    </message>
+    <message>
+        <source>Add obstacle</source>
+        <translation>Добавяне на препятствие</translation>
+    </message>
+    <message>
+        <source>Delete obstacle</source>
+        <translation>Изтриване на препятствие</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s corners or an obstacle&apos;s</source>
+        <translation>Ъглите на границата или на препятствие</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <source>How far the machine keeps from the obstacle</source>
+        <translation>На какво разстояние агрегатът стои от препятствието</translation>
+    </message>
+    <message>
+        <source>pond, pylon, tree…</source>
+        <translation>езерце, стълб, дърво…</translation>
+    </message>
+    <message>
+        <source>Add a square obstacle in the middle of the field; type its corners or drag them in obstacle mode</source>
+        <translation>Добавяне на квадратно препятствие в средата на нивата; въведете ъглите му или ги преместете с влачене в режим на препятствия</translation>
+    </message>
+    <message>
+        <source>Delete the obstacle shown</source>
+        <translation>Изтриване на показаното препятствие</translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation>Граница</translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Delete obstacle removes the whole obstacle.</source>
+        <translation>Препятствието запазва поне три ъгъла; „Изтриване на препятствие“ премахва цялото препятствие.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::CornerTableModel</name>
@@ -2231,6 +2452,18 @@ cannot be written, or no plan possible.
     <message>
         <source>Start node: the plan starts at this corner</source>
         <translation>Начален ъгъл: планът започва от този ъгъл</translation>
+    </message>
+    <message>
+        <source>%1, corner %2, x %3 m</source>
+        <translation>%1, ъгъл %2, x %3 м</translation>
+    </message>
+    <message>
+        <source>%1, corner %2, y %3 m</source>
+        <translation>%1, ъгъл %2, y %3 м</translation>
+    </message>
+    <message>
+        <source>Edit corner %1 of %2</source>
+        <translation>Редактиране на ъгъл %1 на %2</translation>
     </message>
 </context>
 <context>
@@ -2499,6 +2732,104 @@ cannot be written, or no plan possible.
         <source>Corners snap to a %1 grid.</source>
         <translation>Ъглите се прилепват към мрежа през %1.</translation>
     </message>
+    <message>
+        <source>&amp;Obstacles</source>
+        <translation>П&amp;репятствия</translation>
+    </message>
+    <message>
+        <source>Edit the field&apos;s obstacles (ponds, pylons, trees) instead of its boundary</source>
+        <translation>Редактиране на препятствията в нивата (езерца, стълбове, дървета) вместо на границата ѝ</translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners, drag an obstacle&apos;s corner, double-click its edge to insert one</source>
+        <translation>Режим на препятствия: щракнете, за да поставите ъглите на ново препятствие, влачете ъгъл на препятствие, щракнете двукратно върху страна, за да вмъкнете ъгъл</translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it, Esc cancels. Drag an obstacle&apos;s corner to move it, double-click its edge to insert one; Delete removes the selected corner or obstacle.</source>
+        <translation>Режим на препятствия: щракнете, за да поставите ъглите на ново препятствие; Enter, двукратно щракване или щракване върху първия му ъгъл го затваря, Esc отменя. Влачете ъгъл на препятствие, за да го преместите, щракнете двукратно върху страна, за да вмъкнете ъгъл; Delete премахва избрания ъгъл или препятствие.</translation>
+    </message>
+    <message>
+        <source>Obstacle mode off: the boundary&apos;s corners can be edited.</source>
+        <translation>Режимът на препятствия е изключен: могат да се редактират ъглите на границата.</translation>
+    </message>
+    <message numerus="yes">
+        <source>An obstacle needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>Препятствието трябва да има поне три ъгъла; досега е поставен %n.</numerusform>
+            <numerusform>Препятствието трябва да има поне три ъгъла; досега са поставени %n.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle added with %n corner(s).</source>
+        <translation>
+            <numerusform>Добавено е препятствие с %n ъгъл.</numerusform>
+            <numerusform>Добавено е препятствие с %n ъгъла.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>New obstacle cancelled.</source>
+        <translation>Новото препятствие е отменено.</translation>
+    </message>
+    <message>
+        <source>Move corner %1 of %2</source>
+        <translation>Преместване на ъгъл %1 на %2</translation>
+    </message>
+    <message>
+        <source>Click to place the obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it; Esc cancels it.</source>
+        <translation>Щракнете, за да поставите ъглите на препятствието; Enter, двукратно щракване или щракване върху първия му ъгъл го затваря; Esc го отменя.</translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Shift+Delete deletes the whole obstacle.</source>
+        <translation>Препятствието запазва поне три ъгъла; Shift+Delete изтрива цялото препятствие.</translation>
+    </message>
+    <message>
+        <source>Safety Margin</source>
+        <translation>Предпазен отстъп</translation>
+    </message>
+    <message>
+        <source>Safety margin of %1 [m]:</source>
+        <translation>Предпазен отстъп на %1 [м]:</translation>
+    </message>
+    <message>
+        <source>Rename Obstacle</source>
+        <translation>Преименуване на препятствие</translation>
+    </message>
+    <message>
+        <source>Name of %1:</source>
+        <translation>Име на %1:</translation>
+    </message>
+    <message>
+        <source>Close obstacle</source>
+        <translation>Затваряне на препятствието</translation>
+    </message>
+    <message>
+        <source>Cancel obstacle</source>
+        <translation>Отказ от препятствието</translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation>Изтриване на ъгъл %1 на %2</translation>
+    </message>
+    <message>
+        <source>Safety margin of %1…</source>
+        <translation>Предпазен отстъп на %1…</translation>
+    </message>
+    <message>
+        <source>Rename %1…</source>
+        <translation>Преименуване на %1…</translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation>Изтриване на %1</translation>
+    </message>
+    <message>
+        <source>Leave obstacle mode</source>
+        <translation>Изход от режима на препятствия</translation>
+    </message>
+    <message>
+        <source>Placing an obstacle: click to place its corners; Enter, a double click or a click on its first corner closes it; Backspace removes the last corner, Esc cancels.</source>
+        <translation>Поставяне на препятствие: щракнете, за да поставите ъглите му; Enter, двукратно щракване или щракване върху първия му ъгъл го затваря; Backspace премахва последния ъгъл, Esc отменя.</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldImportDialog</name>
@@ -2572,6 +2903,14 @@ cannot be written, or no plan possible.
     <message>
         <source>Warning: %1</source>
         <translation>Предупреждение: %1</translation>
+    </message>
+    <message>
+        <source>Read &amp;holes as obstacles</source>
+        <translation>&amp;Четене на дупките като препятствия</translation>
+    </message>
+    <message>
+        <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
+        <translation>Дупките в полигона (езерца, сгради) стават препятствия на нивата, в които агрегатът не навлиза; ако не е отметнато, полигон с дупки не се внася.</translation>
     </message>
 </context>
 <context>
@@ -3109,6 +3448,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
         <translation>Най-малката ширина, при която целият агрегат остава в границата, както я намери планирането</translation>
+    </message>
+    <message>
+        <source>&amp;Cells</source>
+        <translation>&amp;Клетки</translation>
+    </message>
+    <message>
+        <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
+        <translation>Очертаване на изпъкналите клетки, на които се планира нива, която не е изпъкнала или съдържа препятствия, с реда на движение по тях</translation>
     </message>
 </context>
 <context>
@@ -4283,6 +4630,50 @@ Warnings: %2</source>
     <message>
         <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
         <translation>Прикачната машина се движи на кинематичната си дължина зад трактора: завоят продължава след ъгъла и се връща на следващата страна преди него толкова далеч, че машината да обработи ъгъла, доколкото нивата позволява.</translation>
+    </message>
+    <message>
+        <source>Within obstacles&apos; safety margins</source>
+        <translation>В предпазните отстъпи на препятствията</translation>
+    </message>
+    <message>
+        <source>Cells not planned</source>
+        <translation>Непланирани клетки</translation>
+    </message>
+    <message>
+        <source>Land within an obstacle&apos;s safety margin, which the whole machine keeps clear of.</source>
+        <translation>Площ в предпазния отстъп на препятствие, в която целият агрегат не навлиза.</translation>
+    </message>
+    <message>
+        <source>A part (cell) of the field too small or too narrow for any plan of this machine.</source>
+        <translation>Част (клетка) от нивата, твърде малка или твърде тясна за какъвто и да е план с този агрегат.</translation>
+    </message>
+    <message>
+        <source>Cells</source>
+        <translation>Клетки</translation>
+    </message>
+    <message>
+        <source>Cells planned</source>
+        <translation>Планирани клетки</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 от %2</translation>
+    </message>
+    <message>
+        <source>The field is not convex or holds obstacles: it is cut into convex cells along the driving direction, each planned on its own and joined to the next by a transit</source>
+        <translation>Нивата не е изпъкнала или съдържа препятствия: тя е разделена на изпъкнали клетки по посоката на движение, всяка се планира отделно и се свързва със следващата чрез преход</translation>
+    </message>
+    <message>
+        <source>Transits between cells</source>
+        <translation>Преходи между клетките</translation>
+    </message>
+    <message>
+        <source>Transit time (with gear shifts)</source>
+        <translation>Време за преходи (с превключванията)</translation>
+    </message>
+    <message>
+        <source>Inside the boundary %1, less the obstacles</source>
+        <translation>В границата %1, без препятствията</translation>
     </message>
 </context>
 <context>

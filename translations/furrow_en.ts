@@ -79,6 +79,25 @@
         <source>machine&apos;s swept envelope</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Obstacle %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>obstacle (not worked)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>obstacle&apos;s safety margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 net, %n obstacle(s)</source>
+        <translation>
+            <numerusform>%1 net, %n obstacle</numerusform>
+            <numerusform>%1 net, %n obstacles</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -278,32 +297,6 @@ Exit status: 0 when every file is valid (warnings allowed), 2 when any file has 
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported. Holes, multipolygons and deeper dents
-are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5)
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 expects a length of 0 m or more, not %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -426,16 +419,24 @@ written) or the CSV or a report cannot be written.
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>--holes expects obstacles or refuse, not “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
 Without a project, the machine and plan come from --preset (default shieh1993).
 
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
                              partfield)
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -493,6 +494,69 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
 cannot be written, or no plan possible.
 </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ObstacleEdits</name>
+    <message>
+        <source>Add obstacle %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Insert corner %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s) of %1</source>
+        <translation>
+            <numerusform>Delete %n corner of %1</numerusform>
+            <numerusform>Delete %n corners of %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Safety margin of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -576,6 +640,62 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>%1, reversing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <comment>a cell not planned</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell not planned
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell %1 of %2 in the driving order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Return plowing, headland %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continuous plowing, band of loops %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <comment>a cell&apos;s passes, turns and loops</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pass(es)</source>
+        <translation>
+            <numerusform>%n pass</numerusform>
+            <numerusform>%n passes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n turn(s)</source>
+        <translation>
+            <numerusform>%n turn</numerusform>
+            <numerusform>%n turns</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop(s)</source>
+        <translation>
+            <numerusform>%n loop</numerusform>
+            <numerusform>%n loops</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Transit from cell %1 to cell %2 in the driving order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moving to cell %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -694,10 +814,6 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>The field has no area to work (%1 m²): its corners lie on one line or too close together.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The field is not convex: the boundary turns the wrong way at corner %1. Only convex fields can be planned for now.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1148,10 +1264,6 @@ cannot be written, or no plan possible.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>set-up time per unworked place</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1264,6 +1376,18 @@ cannot be written, or no plan possible.
             <numerusform>The field has %n obstacle, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through it.</numerusform>
             <numerusform>The field has %n obstacles, and Furrow cannot plan around obstacles yet: the field is not planned rather than planned through them.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The field is not convex: the boundary turns the wrong way at corner %1. It is planned on convex cells joined by transits.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 the hull may span. The boundary is kept as it is and planned on convex cells.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1527,6 +1651,42 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>Boundary margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cells in driving order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transit to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headland</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All cells</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1989,6 +2149,58 @@ cannot be written, or no plan possible.
             <numerusform>Paste %n corners</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Corners &amp;of:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Safety &amp;margin:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s corners or an obstacle&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How far the machine keeps from the obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pond, pylon, tree…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a square obstacle in the middle of the field; type its corners or drag them in obstacle mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the obstacle shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Delete obstacle removes the whole obstacle.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::CornerTableModel</name>
@@ -2018,6 +2230,18 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>Start node: the plan starts at this corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, corner %2, x %3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, corner %2, y %3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit corner %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2287,6 +2511,104 @@ cannot be written, or no plan possible.
         <source>Corners snap to a %1 grid.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Obstacles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the field&apos;s obstacles (ponds, pylons, trees) instead of its boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners, drag an obstacle&apos;s corner, double-click its edge to insert one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it, Esc cancels. Drag an obstacle&apos;s corner to move it, double-click its edge to insert one; Delete removes the selected corner or obstacle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacle mode off: the boundary&apos;s corners can be edited.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>An obstacle needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>An obstacle needs at least three corners; %n placed so far.</numerusform>
+            <numerusform>An obstacle needs at least three corners; %n placed so far.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle added with %n corner(s).</source>
+        <translation>
+            <numerusform>Obstacle added with %n corner.</numerusform>
+            <numerusform>Obstacle added with %n corners.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>New obstacle cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move corner %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click to place the obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it; Esc cancels it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Shift+Delete deletes the whole obstacle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Safety Margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Safety margin of %1 [m]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename Obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name of %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Safety margin of %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave obstacle mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placing an obstacle: click to place its corners; Enter, a double click or a click on its first corner closes it; Backspace removes the last corner, Esc cancels.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldImportDialog</name>
@@ -2359,6 +2681,14 @@ cannot be written, or no plan possible.
     </message>
     <message>
         <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read &amp;holes as obstacles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2895,6 +3225,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4067,6 +4405,50 @@ Warnings: %2</source>
     </message>
     <message>
         <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Within obstacles&apos; safety margins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cells not planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Land within an obstacle&apos;s safety margin, which the whole machine keeps clear of.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A part (cell) of the field too small or too narrow for any plan of this machine.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cells planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field is not convex or holds obstacles: it is cut into convex cells along the driving direction, each planned on its own and joined to the next by a transit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transits between cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transit time (with gear shifts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inside the boundary %1, less the obstacles</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

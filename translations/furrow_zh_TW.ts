@@ -76,6 +76,24 @@
         <source>machine&apos;s swept envelope</source>
         <translation>機具掃掠範圍</translation>
     </message>
+    <message>
+        <source>Obstacle %1</source>
+        <translation>障礙物 %1</translation>
+    </message>
+    <message>
+        <source>obstacle (not worked)</source>
+        <translation>障礙物（不作業）</translation>
+    </message>
+    <message>
+        <source>obstacle&apos;s safety margin</source>
+        <translation>障礙物的安全距離</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 net, %n obstacle(s)</source>
+        <translation>
+            <numerusform>淨面積 %1，%n 個障礙物</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>
@@ -345,51 +363,6 @@ FILE:LINE:COLUMN 的 JSON-PATH: 錯誤|警告: MESSAGE；有效的檔案則在�
         <translation>--reference 需要以度為單位的 LONGITUDE,LATITUDE（經度,緯度），而非「%1」</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported. Holes, multipolygons and deeper dents
-are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5)
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
-KML、GML 或 GeoJSON，可為任何座標參考系統；並以預設的機具與規劃
-（Shieh 1993 預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS
-記錄的邊界會先簡化；若其凹陷都在凸包容許值之內，則規劃其凸包，並回報因此
-增加的面積。孔洞、多重多邊形與更深的凹陷會被拒絕並說明原因。
-
-  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
-  --layer NAME           含有田區的圖層
-  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
-                         （預設：該圖層或檔案中唯一的多邊形）
-  --simplify M           在 M 公尺以內簡化邊界（預設 0.1；0 保留所有節點）
-  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
-                         （預設 0.5）
-  -o, --output FILE      要寫入的專案（以原子操作寫入）
-  --help                 顯示此說明
-
-結束狀態：0 成功，2 檔案、圖徵或選項被拒絕。
-</translation>
-    </message>
-    <message>
         <source>%1 expects a length of 0 m or more, not %2</source>
         <translation>%1 需要 0 公尺以上的長度，而非 %2</translation>
     </message>
@@ -529,16 +502,24 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <translation>--report-pdf 需要以桌面程式庫建置的 furrow-cli（FURROW_BUILD_GUI）</translation>
     </message>
     <message>
+        <source>--holes expects obstacles or refuse, not “%1”</source>
+        <translation>--holes 需要 obstacles 或 refuse，而非「%1」</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
-Plans the tractor&apos;s path over a convex field: headland loops, passes and every
-turn (Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle).
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
 Without a project, the machine and plan come from --preset (default shieh1993).
 
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
                              partfield)
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
   --method continuous|return
   --headland M|auto          return method: headland width; auto = the least k·B
@@ -598,68 +579,157 @@ cannot be written, or no plan possible.
 </source>
         <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
-規劃曳引機在凸多邊形田區上的路徑：頭地繞圈、迴路與每一次轉彎（Shieh 1993；
-Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
-未指定專案時，機具與規劃設定取自 --preset（預設為 shieh1993）。
+規劃曳引機在田區上的路徑：頭地繞圈、迴路與每一次轉彎
+（Shieh 1993；Trendafilov 2018 的拖曳式轉彎依各迴路末端自身的夾角）。
+非凸或含障礙物的田區，會分成多個凸區塊規劃，並以區塊間移動相連。
+未指定專案時，機具與規劃取自 --preset（預設為 shieh1993）。
 
   --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
-                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；含多個時
-                             請用 furrow-cli import），或 ISOXML TASKDATA.XML
-                             （取其第一個田塊）
+                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；多個時請用
+                             furrow-cli import）或 ISOXML TASKDATA.XML（取其第一個
+                             田塊）
+  --holes obstacles|refuse   田區檔案中的孔洞成為其障礙物（預設），或拒絕該檔案
   --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
   --method continuous|return
-  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有所選轉彎的
-                             最小 k·B；連續耕法：環繞中央來回耕區域的繞圈帶
-                             寬度（auto：全部繞圈）
+  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有選定轉彎的最小
+                             k·B；連續耕法：環繞中央來回耕區域的繞圈帶寬度
+                             （auto：只繞圈）
   --zones LIST               每個分區一種耕法：gathering,casting,sequencing
-  --start-node N             迴轉起始的節點（從 1 起算）
+  --start-node N             繞行起始的節點（從 1 起算）
   --continuous-turns any|l|delta|alpha
   --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh 的準則，或可容納的最快轉彎
-  --direction edge|auto|DEG  迴路沿節點 1→2、採最快的方向，或指定角度
-  --cover-remainder yes|no   多作業一條迴路，處理 Shieh 規則 7 留下的條帶
+  --policy paper|fastest     Shieh 的規則，或可容納的最快轉彎
+  --direction edge|auto|DEG  迴路沿節點 1→2、最快的方向，或指定角度
+  --cover-remainder yes|no   以多一條迴路作業 Shieh 規則 7 留下的條帶
                              （預設 yes；shieh1993 預設集：no，同表 1）
   --boundary hard|soft       hard：轉彎時整部機具（曳引機與作業機）都留在田區內
-                             （無法做到之處會發出警告）；soft（預設）：可通行的
-                             邊緣（如農路），只有路徑保持在田區內，轉彎可越過
+                             （無法做到時會以警告指出位置）；soft（預設）：
+                             可通行的邊界（如農路），只有路徑保持在田區內，
+                             轉彎時可越過邊界
   --boundary-margin M        沿邊界保持淨空的條帶寬度，公尺（預設 0）
                              （摘要：boundary、boundary_margin_m，以及
                              boundary_excursion_m，即機具超出邊界的距離）
-  --summary json             以一個 JSON 物件輸出規劃數據
+  --summary json             將規劃數據輸出為一個 JSON 物件
   --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         以 CSV 寫出摘要：名稱欄、--summary json 的各鍵，
-                             轉彎次數為 turns_&lt;name&gt;
-  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角與轉彎
-                             （含長度、時間與原因）（CSV 檔：RFC 4180、CRLF、
+  --summary-csv FILE         將摘要寫成 CSV：一個 name 欄、--summary json 的各鍵，
+                             以及轉彎次數 turns_&lt;name&gt;
+  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角、轉彎
+                             與其長度、時間及原因（CSV 檔案：RFC 4180、CRLF、
                              C 地區設定）
-  --report-pdf FILE          以 PDF 寫出規劃報表：地圖、輸入參數、數據、各迴路
-                             明細表與圖表（--paper a4|letter）
+  --report-pdf FILE          將規劃報表寫成 PDF：地圖、輸入參數、數據、各迴路
+                             表格與圖表（--paper a4|letter）
   --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
-                             終端使用：邊界、頭地、每條迴路一條導引線
-  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成帶樣式的地標，
-                             供 Google Earth 使用（以局部公尺繪製的田區需要
+                             終端使用：邊界、頭地，每條迴路一條導引線
+  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成具樣式的地標，
+                             供 Google Earth 使用（以局部公尺座標繪製的田區需要
                              --reference）
-  --geojson FILE             同上，寫成含屬性（kind、pass、turn、length_m、
-                             time_s）的 GeoJSON FeatureCollection（WGS 84；局部
-                             CRS 的田區則使用其本身的公尺座標）
+  --geojson FILE             同上，寫成含屬性的 GeoJSON FeatureCollection
+                             （kind、pass、turn、length_m、time_s；WGS 84，或在
+                             局部 CRS 下使用田區本身的公尺座標）
   --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
-                             headland、passes、turns、path；或 FILE_boundary.shp 等
+                             headland、passes、turns、path；或 FILE_boundary.shp、...
   --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
-  --reference LON,LAT        以局部公尺繪製的田區在地球上的位置：其 (0,0) 的
-                             WGS 84 度數，供需要經度與緯度的匯出使用（已有地理
-                             參考的田區會略過此選項）
+  --reference LON,LAT        以局部公尺座標繪製的田區在地球上的位置：其 (0,0)
+                             的 WGS 84 度數，供需要經緯度的匯出使用
+                             （具地理參考的田區會忽略此選項）
   機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
     --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
     --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
     --implement-offset M、--hitch mounted|trailed、
     --setup-time S（返回一處未作業區並準備作業的時間，預設 60）
-  自動選擇（--direction auto、自動頭地）會最小化總時間加上事後補作未作業
-  土地的時間：其面積 /（作業機寬度 x 前進速度）+ 每處未作業區的準備時間
-  （摘要：cleanup_time_s、objective_s）。自動頭地會比較可行的最小 k x 寬度
-  及其後兩個值；--direction auto 則比較其搜尋中完整規劃的每個方向。
+  自動選擇（--direction auto、自動頭地）會最小化總時間加上事後補作未作業土地的
+  時間：其面積 / （作業機寬度 x 前進速度）+ 每處未作業區的準備時間（摘要：
+  cleanup_time_s、objective_s）。自動頭地會比較可行的最小 k x 寬度及其後兩個；
+  --direction auto 則完整規劃其搜尋的每個方向。
 
-結束狀態：0 已規劃，2 田區、機具、選項或檔案無效、輸出檔無法寫入，或無法規劃。
+結束狀態：0 已規劃；2 田區、機具、選項或檔案無效，輸出檔案無法寫入，或無法
+進行任何規劃。
 </translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
+KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具與規劃（Shieh 1993
+預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS 記錄的邊界會經過
+簡化；凹陷在凸包容許值以內時，改為規劃其凸包，並回報因此增加的面積；更深的
+凹陷則視為田區本身的形狀而保留（非凸的田區會分成多個凸區塊規劃）。多邊形的
+孔洞即為其障礙物；多重多邊形會被拒絕並說明原因。
+
+  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
+  --layer NAME           含有該田區的圖層
+  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
+                         （預設：該圖層或檔案中唯一的多邊形）
+  --simplify M           在 M 公尺的容許誤差內簡化邊界（預設 0.1；0 保留
+                         所有節點）
+  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
+                         （預設 0.5；0 保留所有凹陷）
+  --holes obstacles|refuse  多邊形的孔洞成為田區的障礙物，規劃時繞過（預設），
+                         或拒絕該圖徵
+  -o, --output FILE      要寫入的專案（以原子方式寫入）
+  --help                 顯示此說明
+
+結束狀態：0 成功；檔案、圖徵或選項被拒絕時為 2。
+</translation>
+    </message>
+</context>
+<context>
+    <name>ObstacleEdits</name>
+    <message>
+        <source>Add obstacle %1</source>
+        <translation>新增障礙物 %1</translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation>刪除 %1</translation>
+    </message>
+    <message>
+        <source>Insert corner %1 of %2</source>
+        <translation>插入 %2 的節點 %1</translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation>刪除 %2 的節點 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n corner(s) of %1</source>
+        <translation>
+            <numerusform>刪除 %1 的 %n 個節點</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Safety margin of %1</source>
+        <translation>%1 的安全距離</translation>
+    </message>
+    <message>
+        <source>Rename %1</source>
+        <translation>重新命名 %1</translation>
     </message>
 </context>
 <context>
@@ -743,6 +813,60 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>%1, reversing</source>
         <translation>%1，倒車中</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <comment>a cell not planned</comment>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Cell not planned
+%1</source>
+        <translation>未規劃的區塊
+%1</translation>
+    </message>
+    <message>
+        <source>Cell %1 of %2 in the driving order</source>
+        <translation>行駛順序中的第 %1 個區塊（共 %2 個）</translation>
+    </message>
+    <message>
+        <source>Return plowing, headland %1</source>
+        <translation>來回耕法，頭地 %1</translation>
+    </message>
+    <message>
+        <source>Continuous plowing, band of loops %1</source>
+        <translation>連續耕法，繞圈帶 %1</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <comment>a cell&apos;s passes, turns and loops</comment>
+        <translation>%1，%2，%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pass(es)</source>
+        <translation>
+            <numerusform>%n 條迴路</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n turn(s)</source>
+        <translation>
+            <numerusform>%n 次轉彎</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop(s)</source>
+        <translation>
+            <numerusform>%n 圈</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Transit from cell %1 to cell %2 in the driving order</source>
+        <translation>依行駛順序從區塊 %1 移往區塊 %2</translation>
+    </message>
+    <message>
+        <source>Moving to cell %1</source>
+        <translation>正在移往區塊 %1</translation>
     </message>
 </context>
 <context>
@@ -860,10 +984,6 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>The field has no area to work (%1 m²): its corners lie on one line or too close together.</source>
         <translation>田區沒有可作業的面積（%1 平方公尺）：節點位於同一直線上或彼此太近。</translation>
-    </message>
-    <message>
-        <source>The field is not convex: the boundary turns the wrong way at corner %1. Only convex fields can be planned for now.</source>
-        <translation>田區不是凸多邊形：邊界在節點 %1 處轉向錯誤。目前只能規劃凸多邊形田區。</translation>
     </message>
     <message>
         <source>The field is %1 km across, more than the %2 km a field can be; are the coordinates in metres?</source>
@@ -1300,10 +1420,6 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <translation>邊界有深達 %1 的凹陷；已改為規劃其凸包，使讀入的 %3 平方公尺增加了 %2 平方公尺。</translation>
     </message>
     <message>
-        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 allowed. Only convex fields can be planned for now.</source>
-        <translation>田區不是凸多邊形：在節點 %1（x %2 公尺，y %3 公尺）處，邊界凹入其凸包 %4，超過容許的 %5。目前只能規劃凸多邊形田區。</translation>
-    </message>
-    <message>
         <source>set-up time per unworked place</source>
         <translation>每處未作業區的準備時間</translation>
     </message>
@@ -1414,6 +1530,18 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <translation>
             <numerusform>田區有 %n 個障礙物，而 Furrow 目前尚無法繞過障礙物規劃：因此不規劃此田區，而不是穿過障礙物規劃。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The field is not convex: the boundary turns the wrong way at corner %1. It is planned on convex cells joined by transits.</source>
+        <translation>田區不是凸多邊形：邊界在節點 %1 處朝反方向轉折。將分成多個凸區塊規劃，並以區塊間移動相連。</translation>
+    </message>
+    <message>
+        <source>The field is not convex: at corner %1 (x %2 m, y %3 m) the boundary dents %4 inside its convex hull, more than the %5 the hull may span. The boundary is kept as it is and planned on convex cells.</source>
+        <translation>田區不是凸多邊形：在節點 %1（x %2 公尺，y %3 公尺）處，邊界凹入其凸包內 %4，超過凸包可涵蓋的 %5。邊界保持原狀，並分成多個凸區塊規劃。</translation>
+    </message>
+    <message>
+        <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
+        <translation>田區的區塊 %1（%2 平方公尺）太小或太窄，此機具無法進行任何規劃；該區塊不作業。</translation>
     </message>
 </context>
 <context>
@@ -1678,6 +1806,42 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>Boundary margin</source>
         <translation>邊界緩衝距離</translation>
+    </message>
+    <message>
+        <source>Cells in driving order</source>
+        <translation>依行駛順序排列的區塊</translation>
+    </message>
+    <message>
+        <source>Transit to it</source>
+        <translation>移往此區塊</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>順序</translation>
+    </message>
+    <message>
+        <source>Cell</source>
+        <translation>區塊</translation>
+    </message>
+    <message>
+        <source>Headland</source>
+        <translation>頭地</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>面積</translation>
+    </message>
+    <message>
+        <source>Turns</source>
+        <translation>轉彎數</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>未規劃</translation>
+    </message>
+    <message>
+        <source>All cells</source>
+        <translation>所有區塊</translation>
     </message>
 </context>
 <context>
@@ -2138,6 +2302,58 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
             <numerusform>貼上 %n 個節點</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Corners &amp;of:</source>
+        <translation>節點所屬(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>Safety &amp;margin:</source>
+        <translation>安全距離(&amp;M)：</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>名稱(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Add obstacle</source>
+        <translation>新增障礙物</translation>
+    </message>
+    <message>
+        <source>Delete obstacle</source>
+        <translation>刪除障礙物</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s corners or an obstacle&apos;s</source>
+        <translation>邊界的節點或某個障礙物的節點</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> 公尺</translation>
+    </message>
+    <message>
+        <source>How far the machine keeps from the obstacle</source>
+        <translation>機具與障礙物保持的距離</translation>
+    </message>
+    <message>
+        <source>pond, pylon, tree…</source>
+        <translation>池塘、電塔、樹木…</translation>
+    </message>
+    <message>
+        <source>Add a square obstacle in the middle of the field; type its corners or drag them in obstacle mode</source>
+        <translation>在田區中央新增一個正方形障礙物；可輸入其節點座標，或在障礙物模式中拖曳節點</translation>
+    </message>
+    <message>
+        <source>Delete the obstacle shown</source>
+        <translation>刪除目前顯示的障礙物</translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation>邊界</translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Delete obstacle removes the whole obstacle.</source>
+        <translation>障礙物至少保留三個節點；「刪除障礙物」會移除整個障礙物。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::CornerTableModel</name>
@@ -2168,6 +2384,18 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>Start node: the plan starts at this corner</source>
         <translation>起始節點：規劃從此節點開始</translation>
+    </message>
+    <message>
+        <source>%1, corner %2, x %3 m</source>
+        <translation>%1，節點 %2，x %3 公尺</translation>
+    </message>
+    <message>
+        <source>%1, corner %2, y %3 m</source>
+        <translation>%1，節點 %2，y %3 公尺</translation>
+    </message>
+    <message>
+        <source>Edit corner %1 of %2</source>
+        <translation>編輯 %2 的節點 %1</translation>
     </message>
 </context>
 <context>
@@ -2434,6 +2662,102 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
         <source>Corners snap to a %1 grid.</source>
         <translation>節點會貼齊 %1 的格線。</translation>
     </message>
+    <message>
+        <source>&amp;Obstacles</source>
+        <translation>障礙物(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Edit the field&apos;s obstacles (ponds, pylons, trees) instead of its boundary</source>
+        <translation>編輯田區的障礙物（池塘、電塔、樹木），而非其邊界</translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners, drag an obstacle&apos;s corner, double-click its edge to insert one</source>
+        <translation>障礙物模式：按一下以放置新障礙物的節點，拖曳障礙物的節點，在其邊上按兩下以插入節點</translation>
+    </message>
+    <message>
+        <source>Obstacle mode: click to place a new obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it, Esc cancels. Drag an obstacle&apos;s corner to move it, double-click its edge to insert one; Delete removes the selected corner or obstacle.</source>
+        <translation>障礙物模式：按一下以放置新障礙物的節點；按 Enter、按兩下或按一下其第一個節點即可封閉障礙物，按 Esc 取消。拖曳障礙物的節點可移動節點，在其邊上按兩下可插入節點；按 Delete 移除選取的節點或障礙物。</translation>
+    </message>
+    <message>
+        <source>Obstacle mode off: the boundary&apos;s corners can be edited.</source>
+        <translation>已關閉障礙物模式：可編輯邊界的節點。</translation>
+    </message>
+    <message numerus="yes">
+        <source>An obstacle needs at least three corners; %n placed so far.</source>
+        <translation>
+            <numerusform>障礙物至少需要三個節點；目前已放置 %n 個。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Obstacle added with %n corner(s).</source>
+        <translation>
+            <numerusform>已新增含 %n 個節點的障礙物。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>New obstacle cancelled.</source>
+        <translation>已取消新增障礙物。</translation>
+    </message>
+    <message>
+        <source>Move corner %1 of %2</source>
+        <translation>移動 %2 的節點 %1</translation>
+    </message>
+    <message>
+        <source>Click to place the obstacle&apos;s corners; Enter, a double click or a click on its first corner closes it; Esc cancels it.</source>
+        <translation>按一下以放置障礙物的節點；按 Enter、按兩下或按一下其第一個節點即可封閉障礙物；按 Esc 取消。</translation>
+    </message>
+    <message>
+        <source>An obstacle keeps at least three corners; Shift+Delete deletes the whole obstacle.</source>
+        <translation>障礙物至少保留三個節點；按 Shift+Delete 刪除整個障礙物。</translation>
+    </message>
+    <message>
+        <source>Safety Margin</source>
+        <translation>安全距離</translation>
+    </message>
+    <message>
+        <source>Safety margin of %1 [m]:</source>
+        <translation>%1 的安全距離（公尺）：</translation>
+    </message>
+    <message>
+        <source>Rename Obstacle</source>
+        <translation>重新命名障礙物</translation>
+    </message>
+    <message>
+        <source>Name of %1:</source>
+        <translation>%1 的名稱：</translation>
+    </message>
+    <message>
+        <source>Close obstacle</source>
+        <translation>封閉障礙物</translation>
+    </message>
+    <message>
+        <source>Cancel obstacle</source>
+        <translation>取消障礙物</translation>
+    </message>
+    <message>
+        <source>Delete corner %1 of %2</source>
+        <translation>刪除 %2 的節點 %1</translation>
+    </message>
+    <message>
+        <source>Safety margin of %1…</source>
+        <translation>%1 的安全距離…</translation>
+    </message>
+    <message>
+        <source>Rename %1…</source>
+        <translation>重新命名 %1…</translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation>刪除 %1</translation>
+    </message>
+    <message>
+        <source>Leave obstacle mode</source>
+        <translation>離開障礙物模式</translation>
+    </message>
+    <message>
+        <source>Placing an obstacle: click to place its corners; Enter, a double click or a click on its first corner closes it; Backspace removes the last corner, Esc cancels.</source>
+        <translation>正在放置障礙物：按一下以放置節點；按 Enter、按兩下或按一下第一個節點即可封閉障礙物；按 Backspace 移除最後一個節點，按 Esc 取消。</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldImportDialog</name>
@@ -2506,6 +2830,14 @@ Trendafilov 2018 的拖曳式轉彎依各迴路端本身的夾角計算）。
     <message>
         <source>Warning: %1</source>
         <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>Read &amp;holes as obstacles</source>
+        <translation>將孔洞讀取為障礙物(&amp;H)</translation>
+    </message>
+    <message>
+        <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
+        <translation>多邊形的孔洞（池塘、建築物）會成為田區的障礙物，機具不會進入；若不勾選，含孔洞的多邊形將不會匯入。</translation>
     </message>
 </context>
 <context>
@@ -3042,6 +3374,14 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>The least width with which the whole machine stays inside the boundary, as the planner found it</source>
         <translation>整部機具留在邊界內所需的最小寬度（由規劃程式求得）</translation>
+    </message>
+    <message>
+        <source>&amp;Cells</source>
+        <translation>區塊(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
+        <translation>描出非凸或含障礙物的田區據以規劃的凸區塊，並標示其行駛順序</translation>
     </message>
 </context>
 <context>
@@ -4214,6 +4554,50 @@ Warnings: %2</source>
     <message>
         <source>A trailed implement runs its kinematic length behind the tractor: the turn drives on past the corner and back onto the next edge before it, far enough for the implement to work the corner, as far as the field allows.</source>
         <translation>拖曳式作業機位於曳引機後方一個運動學長度處：轉彎時先駛過角落，再於角落之前回到下一條邊上，距離足以讓作業機作業到角落，在田區允許的範圍內。</translation>
+    </message>
+    <message>
+        <source>Within obstacles&apos; safety margins</source>
+        <translation>障礙物安全距離內</translation>
+    </message>
+    <message>
+        <source>Cells not planned</source>
+        <translation>未規劃的區塊</translation>
+    </message>
+    <message>
+        <source>Land within an obstacle&apos;s safety margin, which the whole machine keeps clear of.</source>
+        <translation>障礙物安全距離內的土地，整部機具都不會進入。</translation>
+    </message>
+    <message>
+        <source>A part (cell) of the field too small or too narrow for any plan of this machine.</source>
+        <translation>田區中太小或太窄、此機具無法進行任何規劃的部分（區塊）。</translation>
+    </message>
+    <message>
+        <source>Cells</source>
+        <translation>區塊</translation>
+    </message>
+    <message>
+        <source>Cells planned</source>
+        <translation>已規劃的區塊</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>The field is not convex or holds obstacles: it is cut into convex cells along the driving direction, each planned on its own and joined to the next by a transit</source>
+        <translation>田區不是凸多邊形或含有障礙物：沿行駛方向切分為多個凸區塊，各自規劃，並以區塊間移動與下一個區塊相連</translation>
+    </message>
+    <message>
+        <source>Transits between cells</source>
+        <translation>區塊間移動</translation>
+    </message>
+    <message>
+        <source>Transit time (with gear shifts)</source>
+        <translation>移動時間（含換檔）</translation>
+    </message>
+    <message>
+        <source>Inside the boundary %1, less the obstacles</source>
+        <translation>邊界內 %1，扣除障礙物</translation>
     </message>
 </context>
 <context>
