@@ -222,6 +222,18 @@ bool isConvexRing(const std::vector<Vec2> &ring)
     return sense != 0;
 }
 
+bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    bool inside = false;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 &b = ring[(i + 1) % n];
+        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+            inside = !inside;
+    }
+    return inside;
+}
+
 std::vector<Vec2> grownObstacle(const Obstacle &obstacle)
 {
     const Polygon ring = polygonOf(obstacle.ring);

@@ -22,6 +22,10 @@ struct RegionPart {
 /// cell beside it into slivers), and it lies everywhere at least the margin from the obstacle.
 std::vector<Vec2> grownObstacle(const Obstacle &obstacle);
 
+/// Whether p lies inside the ring (implicitly closed, either orientation, any simple ring;
+/// even-odd, so a point on the ring may count either way).
+bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p);
+
 /// The land the machine may work: inside the boundary, outside every grown obstacle
 /// (Boost.Geometry's difference). Several parts where obstacles and their margins cut the
 /// field in two. For a field that validate() accepts.

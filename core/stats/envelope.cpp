@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stats/envelope.h"
 
+#include "geometry/decomposition.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -328,19 +330,6 @@ bool segmentsCross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
     const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
     const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
     return ((d1 > 0.0) != (d2 > 0.0)) && ((d3 > 0.0) != (d4 > 0.0)) && d1 != 0.0 && d2 != 0.0;
-}
-
-// Even-odd: whether p lies inside the ring.
-bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
-{
-    bool inside = false;
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-        const Vec2 &a = ring[i];
-        const Vec2 &b = ring[(i + 1) % n];
-        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-            inside = !inside;
-    }
-    return inside;
 }
 
 } // namespace

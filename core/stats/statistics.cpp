@@ -124,46 +124,21 @@ std::vector<KeptRing> keptRings(const Field &field)
     return rings;
 }
 
-// Whether p lies inside the ring (even-odd; any simple ring).
-bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
-{
-    bool inside = false;
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-        const Vec2 &a = ring[i];
-        const Vec2 &b = ring[(i + 1) % n];
-        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-            inside = !inside;
-    }
-    return inside;
-}
-
 } // namespace
 
 void setBoundaryClearance(Plan &plan, bool trailedTrack)
 {
-    if (!plan.cells.empty()) {
+    const BoundaryClearance nearest = [&] {
         // A field planned on cells need not be convex and has obstacles: against every ring.
-        const BoundaryClearance nearest = ringsClearance(keptRings(plan.field), plan.machine, plan.pieces, trailedTrack);
-        PlanStatistics &stats = plan.statistics;
-        stats.boundaryClearance = nearest.piece >= 0 ? nearest.clearance : 0.0;
-        stats.boundaryExcursion = nearest.excursion();
-        stats.excursionPiece = nearest.piece;
-        stats.excursionAt = nearest.point;
-        stats.excursionByImplement = nearest.part == BoundaryClearance::Part::Implement;
-        stats.excursionTurn = -1;
-        if (nearest.piece >= 0) {
-            const PathPiece &piece = plan.pieces[std::size_t(nearest.piece)];
-            if (piece.kind == PieceKind::Turn && piece.group >= 0)
-                stats.excursionTurn = piece.group;
-        }
-        return;
-    }
-    std::vector<Vec2> boundary = plan.field.boundary;
-    if (plan.field.orientation() == Orientation::Clockwise)
-        std::reverse(boundary.begin(), boundary.end());
-    const ConvexPolygon field = makeConvexPolygon(boundary);
-    const BoundaryClearance nearest = trailedTrack ? boundaryClearance(field, plan.machine, plan.pieces)
-                                                   : rigidBoundaryClearance(field, plan.machine, plan.pieces);
+        if (!plan.cells.empty())
+            return ringsClearance(keptRings(plan.field), plan.machine, plan.pieces, trailedTrack);
+        std::vector<Vec2> boundary = plan.field.boundary;
+        if (plan.field.orientation() == Orientation::Clockwise)
+            std::reverse(boundary.begin(), boundary.end());
+        const ConvexPolygon field = makeConvexPolygon(boundary);
+        return trailedTrack ? boundaryClearance(field, plan.machine, plan.pieces)
+                            : rigidBoundaryClearance(field, plan.machine, plan.pieces);
+    }();
     PlanStatistics &stats = plan.statistics;
     stats.boundaryClearance = nearest.piece >= 0 ? nearest.clearance : 0.0;
     stats.boundaryExcursion = nearest.excursion();
