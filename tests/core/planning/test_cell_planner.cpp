@@ -291,7 +291,7 @@ void TestCellPlanner::randomParcels()
 {
     std::mt19937 random(20261217);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const int count = testing::scaledCount(120, 12);
+    const int count = testing::scaledCount(500, 24);
     int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0;
     double leastCoverage = 1.0, unexplained = 0.0, area = 0.0;
     for (int k = 0; k < count; ++k) {
