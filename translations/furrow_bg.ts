@@ -98,6 +98,10 @@
             <numerusform>%1 нето, %n препятствия</numerusform>
         </translation>
     </message>
+    <message>
+        <source>convex cell (its number: the driving order)</source>
+        <translation>изпъкнала клетка (номерът ѝ: редът на движение)</translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>

@@ -98,6 +98,10 @@
             <numerusform>%1 net, %n obstacles</numerusform>
         </translation>
     </message>
+    <message>
+        <source>convex cell (its number: the driving order)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>

@@ -94,6 +94,10 @@
             <numerusform>淨面積 %1，%n 個障礙物</numerusform>
         </translation>
     </message>
+    <message>
+        <source>convex cell (its number: the driving order)</source>
+        <translation>凸區塊（編號：行駛順序）</translation>
+    </message>
 </context>
 <context>
     <name>FurrowCli</name>

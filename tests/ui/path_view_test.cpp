@@ -574,6 +574,15 @@ void PathViewTest::cellsOutlinedAndNumbered()
     const QString tip = view_->pathOverlay().cellToolTip(first);
     QVERIFY2(tip.contains(locale.toString(plan_->cells[std::size_t(first)].order + 1)), qPrintable(tip));
     QCOMPARE(view_->pathOverlay().cellAt(PathOverlay::cellAnchor(plan_->cells[std::size_t(first)])), first);
+    // The legend names the cells while they are shown.
+    const QString cellEntry = FieldPainter::legendText(FieldPainter::LegendEntry::Cell);
+    QVERIFY(view_->picture().cellsDrawn);
+    QVERIFY(view_->picture().legend.contains(cellEntry));
+    view_->setCellsVisible(false);
+    view_->repaint();
+    QVERIFY(!view_->picture().cellsDrawn);
+    QVERIFY(!view_->picture().legend.contains(cellEntry));
+    view_->setCellsVisible(true);
 }
 
 void PathViewTest::transitsDrawnInTheirColourWithArrows()
@@ -592,9 +601,11 @@ void PathViewTest::transitsDrawnInTheirColourWithArrows()
             // Every two pixels along the piece.
             const int steps = int(piece.length * view.scale() / 2.0);
             for (int k = 1; k < steps; ++k) {
+                const QPointF at = view.toScreen(toQPointF(piece.pointAt(piece.length * k / steps)));
+                if (view_->picture().legendBox.contains(at))
+                    continue; // under the legend
                 ++samples;
-                seen += colourNear(image, view.toScreen(toQPointF(piece.pointAt(piece.length * k / steps))), transit, 1)
-                    ? 1 : 0;
+                seen += colourNear(image, at, transit, 1) ? 1 : 0;
             }
         }
     }
@@ -617,8 +628,9 @@ void PathViewTest::transitsDrawnInTheirColourWithArrows()
                      ? PathOverlay::tr("%1, reversing").arg(moving)
                      : moving);
     }
-    // Dotted, and crossed here and there by the turns drawn over it.
-    QVERIFY2(seen >= samples * 6 / 10, qPrintable(QStringLiteral("%1 of %2").arg(seen).arg(samples)));
+    // Dotted (how many samples meet a dot depends on the scale: 58-65 %), and crossed here
+    // and there by the turns drawn over it; without the transit stroke none would be.
+    QVERIFY2(seen >= samples / 2, qPrintable(QStringLiteral("%1 of %2").arg(seen).arg(samples)));
     // Arrows on the transits, pointing the way each is driven.
     QVERIFY(!picture.transitArrows.isEmpty());
     QCOMPARE(picture.transitArrows.size(), picture.transitArrowPieces.size());

@@ -4,6 +4,7 @@
 #include "geometry/decomposition.h"
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
+#include "widgets/path_overlay.h"
 
 #include <QFontMetricsF>
 #include <QLocale>
@@ -125,6 +126,7 @@ FieldPicture FieldPainter::paint(QPainter &painter, const Field &field, const Pl
         paintEnvelope(painter, *envelope, outOfDate, view, viewport, picture);
     if (plan)
         paintPlan(painter, *plan, outOfDate, view, viewport, picture);
+    picture.cellsDrawn = plan && cellsShown_ && plan->cellCount() > 0;
     paintNodes(painter, field, view, viewport, picture);
     paintAnnotations(painter, field, view, viewport, picture);
     return picture;
@@ -629,6 +631,9 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
     if (anyMargin)
         entries.push_back({legendText(LegendEntry::ObstacleMargin), QPen(style_.obstacleMargin, 1.2, Qt::DashLine),
                            Sample::Line});
+    if (picture.cellsDrawn)
+        entries.push_back({legendText(LegendEntry::Cell), QPen(PathOverlay::cellColour(), 1.2, Qt::DashDotLine),
+                           Sample::Line});
     if (!entries.isEmpty()) {
         const double sample = kLegendSample;
         const double gap = kLegendGap;
@@ -642,7 +647,8 @@ void FieldPainter::paintAnnotations(QPainter &painter, const Field &field, const
                          width + 4 * kLabelPadding, height);
         painter.setPen(Qt::NoPen);
         painter.setBrush(back);
-        painter.drawRoundedRect(box.adjusted(0, -kLabelPadding, 0, kLabelPadding), 4.0, 4.0);
+        picture.legendBox = box.adjusted(0, -kLabelPadding, 0, kLabelPadding);
+        painter.drawRoundedRect(picture.legendBox, 4.0, 4.0);
         const double x0 = box.left() + 2 * kLabelPadding + style_.guidingEdgeWidth / 2.0;
         for (qsizetype i = 0; i < entries.size(); ++i) {
             const Entry &entry = entries[i];
@@ -704,6 +710,8 @@ QString FieldPainter::legendText(LegendEntry entry)
         return tr("obstacle (not worked)");
     case LegendEntry::ObstacleMargin:
         return tr("obstacle's safety margin");
+    case LegendEntry::Cell:
+        return tr("convex cell (its number: the driving order)");
     }
     return {};
 }

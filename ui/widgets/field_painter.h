@@ -70,8 +70,10 @@ struct FieldPicture {
     QRectF pathBounds;             ///< box of the drawn path; null when none was drawn
     bool unworkedDrawn {false};
     bool envelopeDrawn {false};    ///< the machine's swept envelope was drawn
+    bool cellsDrawn {false};       ///< a plan on convex cells, its cells shown (named in the legend)
     bool planOutOfDate {false};    ///< the path drawn is of older inputs (faded)
     QStringList legend;            ///< the legend's entries, top to bottom
+    QRectF legendBox;              ///< where the legend covers the picture; null without one
     bool fieldInvalid {false};     ///< the boundary was drawn red: it cannot be planned
     QList<int> problemCorners;     ///< corners (0-based) marked as where a problem is
     QList<int> problemEdges;       ///< edges (from corner i to i + 1) marked
@@ -95,6 +97,9 @@ public:
     explicit FieldPainter(FieldStyle style = {});
 
     const FieldStyle &style() const { return style_; }
+    /// Whether the path's overlay shows a plan's cells (PathOverlay::setCellsVisible): the
+    /// legend names them then.
+    void setCellsShown(bool shown) { cellsShown_ = shown; }
 
     /// Every layer in order; `viewport` is the whole picture in pixels.
     FieldPicture paint(QPainter &painter, const Field &field, const ViewTransform &view, const QRectF &viewport) const;
@@ -138,8 +143,8 @@ public:
     QRectF paintMessage(QPainter &painter, const QString &text, const QColor &accent, const QRectF &viewport) const;
 
     /// The legend's entries, top to bottom (only those drawn are shown).
-    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked, Envelope, Obstacle, ObstacleMargin };
-    static constexpr int kLegendEntryCount = 9;
+    enum class LegendEntry { GuidingEdge, Work, Turn, Reversing, Transit, Unworked, Envelope, Obstacle, ObstacleMargin, Cell };
+    static constexpr int kLegendEntryCount = 10;
     static QString legendText(LegendEntry entry);
     /// How wide the legend is with every entry. [px]
     double legendWidth(const QFont &font) const;
@@ -171,6 +176,7 @@ public:
 
 private:
     FieldStyle style_;
+    bool cellsShown_ {true};
 };
 
 } // namespace furrow

@@ -360,6 +360,7 @@ void FieldView::setPassNumbersVisible(bool visible)
 void FieldView::setCellsVisible(bool visible)
 {
     overlay_.setCellsVisible(visible);
+    painter_.setCellsShown(visible);
     update();
 }
 
