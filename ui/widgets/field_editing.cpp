@@ -616,17 +616,7 @@ bool FieldEditing::mousePress(const QMouseEvent &event, const ViewTransform &vie
     if (obstacleMode_)
         return obstacleMousePress(event, view);
     if (drawing_) {
-        if (drawn_.size() >= 3
-            && pixelDistance(view.toScreen(toQPointF(drawn_.front())), event.position()) <= kCornerHitRadius) {
-            finishDrawing();
-            return true;
-        }
-        const Vec2 corner = worldPoint(event.position(), view);
-        // A second click on the same place (snapped) adds no repeated corner.
-        if (drawn_.empty() || (corner - drawn_.back()).norm() >= kVertexTolerance)
-            drawn_.push_back(corner);
-        hover_ = corner;
-        emit changed();
+        placeCorner(event, view, 3, &FieldEditing::finishDrawing);
         return true;
     }
     const Field &field = document_->field();
@@ -820,19 +810,26 @@ bool FieldEditing::populateContextMenu(QMenu &menu, QPointF pixel, const ViewTra
     return true;
 }
 
+void FieldEditing::placeCorner(const QMouseEvent &event, const ViewTransform &view, std::size_t leastToClose,
+                               bool (FieldEditing::*finish)())
+{
+    if (drawn_.size() >= leastToClose
+        && pixelDistance(view.toScreen(toQPointF(drawn_.front())), event.position()) <= kCornerHitRadius) {
+        (this->*finish)();
+        return;
+    }
+    const Vec2 corner = worldPoint(event.position(), view);
+    // A second click on the same place (snapped) adds no repeated corner.
+    if (drawn_.empty() || (corner - drawn_.back()).norm() >= kVertexTolerance)
+        drawn_.push_back(corner);
+    hover_ = corner;
+    emit changed();
+}
+
 bool FieldEditing::obstacleMousePress(const QMouseEvent &event, const ViewTransform &view)
 {
     if (placingObstacle_) {
-        if (drawn_.size() >= std::size_t(ObstacleEdits::kMinimumCorners)
-            && pixelDistance(view.toScreen(toQPointF(drawn_.front())), event.position()) <= kCornerHitRadius) {
-            finishObstacle();
-            return true;
-        }
-        const Vec2 corner = worldPoint(event.position(), view);
-        if (drawn_.empty() || (corner - drawn_.back()).norm() >= kVertexTolerance)
-            drawn_.push_back(corner);
-        hover_ = corner;
-        emit changed();
+        placeCorner(event, view, std::size_t(ObstacleEdits::kMinimumCorners), &FieldEditing::finishObstacle);
         return true;
     }
     const Field &field = document_->field();

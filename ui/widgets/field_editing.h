@@ -231,6 +231,10 @@ signals:
 private:
     void onFieldChanged();
     void removeLastDrawnCorner();
+    /// A click while a ring is drawn (the boundary, or an obstacle being placed): on the first
+    /// corner with at least `leastToClose` placed, `finish`; elsewhere the next corner.
+    void placeCorner(const QMouseEvent &event, const ViewTransform &view, std::size_t leastToClose,
+                     bool (FieldEditing::*finish)());
     bool obstacleMousePress(const QMouseEvent &event, const ViewTransform &view);
     bool obstacleDoubleClick(const QMouseEvent &event, const ViewTransform &view);
     bool obstacleKeyPress(const QKeyEvent &event);

@@ -138,7 +138,9 @@ void TestImportCommand::holesBecomeObstacles()
     const QJsonObject summary = QJsonDocument::fromJson(planned.out.toUtf8()).object();
     QCOMPARE(summary.value(QStringLiteral("cells")).toInt(), int(plan.value().cells.size()));
     QVERIFY(summary.value(QStringLiteral("cells_planned")).toInt() >= 2);
-    QVERIFY(summary.value(QStringLiteral("cell_transit_length_m")).toDouble() > 0.0);
+    const double transit = plan.value().statistics.cellTransitLength;
+    QVERIFY(transit > 0.0);
+    QVERIFY(std::abs(summary.value(QStringLiteral("cell_transit_length_m")).toDouble() - transit) <= 1e-9 * transit);
     QVERIFY(std::abs(summary.value(QStringLiteral("field_area_m2")).toDouble() - project.value->field.netArea()) < 1e-6);
 }
 

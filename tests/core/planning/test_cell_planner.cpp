@@ -4,6 +4,7 @@
 // comb parcels with obstacles, and convex fields planned as before.
 #include "planning/cell_planner.h"
 
+#include "cell_fields.h"
 #include "core/random_parcels.h"
 #include "io/field_import.h"
 #include "model/presets.h"
@@ -98,21 +99,6 @@ Field loadFixture(const char *name)
     if (!loaded.ok())
         return {};
     return *loaded.value;
-}
-
-// A mounted machine of the farm: 6 m implement, 5 m turning radius.
-Machine farmMachine()
-{
-    Machine m = shiehPreset().machine;
-    m.implementWidth = 6.0;
-    m.passSpacing = 6.0;
-    m.turningRadius = 5.0;
-    m.tractorWidth = 2.5;
-    m.tractorLength = 4.5;
-    m.forwardSpeed = fromKmh(8.0);
-    m.turningSpeed = fromKmh(5.0);
-    m.reverseSpeed = fromKmh(4.0);
-    return m;
 }
 
 PlanSettings returnSettings(double direction)
@@ -219,7 +205,7 @@ void TestCellPlanner::fields2coverParcels()
         settings.direction.mode = DrivingDirection::Mode::GuidingEdge;
     else if (direction == -2.0)
         settings.direction.mode = DrivingDirection::Mode::Auto;
-    const auto plan = planField(field, farmMachine(), settings);
+    const auto plan = planField(field, test::cellMachine(), settings);
     QVERIFY2(plan.ok(), plan.ok() ? "" : qPrintable(QString::number(int(plan.error().front().code))));
     const Plan &p = plan.value();
     const bool convex = std::none_of(problems.begin(), problems.end(), [](const Problem &q) { return q.code == ProblemCode::FieldNotConvex; });
@@ -242,11 +228,8 @@ void TestCellPlanner::pondPlannedAround()
 {
     // A pond in a 300 x 200 m field with a 3 m margin: planned around, every cell in the order
     // and its ranges, the statistics over the whole field less the pond.
-    Field field;
-    field.name = "pond";
-    field.boundary = {{0, 0}, {300, 0}, {300, 200}, {0, 200}};
-    field.obstacles.push_back(Obstacle {"pond", {{120, 80}, {170, 80}, {170, 120}, {120, 120}}, 3.0});
-    const auto plan = planField(field, farmMachine(), returnSettings(0.0));
+    const Field field = test::pondField();
+    const auto plan = planField(field, test::cellMachine(), returnSettings(0.0));
     QVERIFY(plan.ok());
     const Plan &p = plan.value();
     QCOMPARE(p.cells.size(), std::size_t(4));
@@ -297,7 +280,7 @@ void TestCellPlanner::randomParcels()
     for (int k = 0; k < count; ++k) {
         const auto shape = testing::ParcelShape(k % 4);
         const Field field = testing::randomParcel(shape, random, 150.0 + 250.0 * unit(random), 40.0, 3);
-        Machine machine = farmMachine();
+        Machine machine = test::cellMachine();
         machine.implementWidth = machine.passSpacing = 3.0 + 3.0 * unit(random);
         machine.turningRadius = 3.0 + 3.0 * unit(random);
         PlanSettings settings = returnSettings(unit(random) * kPi);
