@@ -37,6 +37,14 @@ enum class BoundaryKind {
     Soft, ///< a passable edge such as a farm road: turns may swing the machine over it
 };
 
+/// On a field planned on convex cells (issue 11): one driving direction for the whole field,
+/// as farmers prefer, or each cell its own, chosen as the convex planner's `auto` chooses it
+/// (the cells are still cut along the field's direction).
+enum class CellDirections {
+    Field,   ///< every cell's passes run in the plan's direction
+    PerCell, ///< each cell's passes in the direction that plans it best
+};
+
 /// Largest boundary margin: beyond it the margin is a unit mistake, not a strip kept clear. [m]
 inline constexpr double kMaximumBoundaryMargin = 100.0;
 
@@ -62,6 +70,7 @@ struct PlanSettings {
     ReturnTurns returnTurns {ReturnTurns::Any};
     TurnPolicy policy {TurnPolicy::Paper};
     DrivingDirection direction;
+    CellDirections cellDirections {CellDirections::Field};
     /// Shieh's rule 7 ends the passes up to one spacing short of the farthest node. With
     /// this set, one more, overlapping pass works that strip; without, it is left and
     /// reported (as the paper's Table 1 counts its passes).

@@ -357,13 +357,18 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     PlanSettings cellSettings = settings;
     cellSettings.direction.mode = DrivingDirection::Mode::Angle;
     cellSettings.direction.angle = direction;
+    // One direction per cell: each cell's own best, the convex planner's `auto` there.
+    if (settings.cellDirections == CellDirections::PerCell)
+        cellSettings.direction.mode = DrivingDirection::Mode::Auto;
     cellSettings.startNode = 1;
     PlanOptions cellOptions;
     cellOptions.coverage = false;
     cellOptions.clearance = false;
     cellOptions.explain = options.explain;
     cellOptions.keepExpectedUnworked = true;
-    cellOptions.weighUnworkedLand = false;
+    // A cell's own direction is weighed as `auto` weighs it on a convex field: with the land
+    // it leaves.
+    cellOptions.weighUnworkedLand = settings.cellDirections == CellDirections::PerCell;
 
     std::vector<std::vector<Vec2>> grown;
     for (const Obstacle &obstacle : field.obstacles)
@@ -481,6 +486,7 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
         PlanCell &record = out.cells[std::size_t(c)];
         record.order = int(k);
         record.headlandWidth = plan.headlandWidth;
+        record.direction = plan.direction;
         record.method = plan.settings.method;
         out.headlandWidth = std::max(out.headlandWidth, plan.headlandWidth);
         if (k > 0) {

@@ -143,6 +143,7 @@ struct PlanCell {
     Method method {Method::Return}; ///< the cell's method: the plan's, or continuous loops where a
                                     ///< return-plowed strip is too narrow for its pass-end turns
     double headlandWidth {0.0}; // [m] the cell's own headland (return) or band (continuous)
+    double direction {0.0};     // [rad, in [0, pi)] of the cell's passes (the plan's unless CellDirections::PerCell)
     int firstPiece {0};         ///< the cell's own pieces in Plan::pieces (the transit to it excluded)
     int pieceCount {0};
     int transitFirstPiece {0};  ///< the transit from the previous cell (Transit pieces), none for the first
