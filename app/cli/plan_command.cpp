@@ -57,6 +57,12 @@ void printHelp()
         "  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight\n"
         "  --policy paper|fastest     Shieh's rules, or the quickest turn that fits\n"
         "  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle\n"
+        "  --cell-directions field|per_cell\n"
+        "                             on a field planned on convex cells (not convex, or with\n"
+        "                             obstacles): every cell's passes in the plan's direction\n"
+        "                             (default), or each cell's in the direction that plans it\n"
+        "                             best; no effect on a convex field without obstacles\n"
+        "                             (summary: cell_directions)\n"
         "  --cover-remainder yes|no   work the strip Shieh's rule 7 leaves with one more pass\n"
         "                             (default yes; the shieh1993 preset: no, as Table 1)\n"
         "  --boundary hard|soft       hard: the turns keep the whole machine, tractor and\n"
@@ -157,7 +163,8 @@ int runPlan(const std::vector<std::string> &argv)
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
                           "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
-                          "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin", "--holes"})
+                          "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin", "--holes",
+                          "--cell-directions"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -242,6 +249,8 @@ int runPlan(const std::vector<std::string> &argv)
         s.boundary = parseChoice<BoundaryKind>("--boundary", *v, parseBoundaryKind, allowedBoundaryKinds());
     if (const auto margin = args.number("--boundary-margin"))
         s.boundaryMargin = *margin;
+    if (const auto v = args.value("--cell-directions"))
+        s.cellDirections = parseChoice<CellDirections>("--cell-directions", *v, parseCellDirections, allowedCellDirections());
     const std::optional<Vec2> reference = referenceOption(args);
     if (const auto v = args.value("--summary"); v && *v != "json")
         throw UsageError {utf8(FurrowCli::tr("--summary expects json, not “%1”").arg(QString::fromStdString(*v)))};

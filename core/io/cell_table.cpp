@@ -50,6 +50,7 @@ std::vector<CellRow> cellTable(const Plan &plan)
         row.order = cell.order;
         row.method = cell.method;
         row.headlandWidth = cell.headlandWidth;
+        row.direction = cell.direction;
         Field polygon; // the area as core measures a ring
         polygon.boundary = cell.polygon;
         row.area = polygon.area();

@@ -17,6 +17,7 @@ struct CellRow {
     int order {-1};            ///< 0-based position in the driving order, -1 if not planned
     Method method {Method::Return};
     double headlandWidth {0.0}; // [m] the cell's headland (return) or band (continuous)
+    double direction {0.0};    // [rad, in [0, pi)] of the cell's passes (PlanCell::direction)
     double area {0.0};         // [m2] of the cell's polygon
     int passes {0};
     int turns {0};

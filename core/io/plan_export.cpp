@@ -39,6 +39,7 @@ PlanFigures planFigures(const Plan &plan)
                          plan.settings.boundaryMargin};
     figures.cells = int(plan.cells.size());
     figures.cellsPlanned = int(std::count_if(plan.cells.begin(), plan.cells.end(), [](const PlanCell &c) { return c.order >= 0; }));
+    figures.cellDirections = plan.settings.cellDirections;
     return figures;
 }
 
@@ -76,6 +77,7 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures)
         {"cells_planned", figures.cellsPlanned},
         {"cell_transit_length_m", s.cellTransitLength},
         {"cell_transit_time_s", s.cellTransitTime},
+        {"cell_directions", std::string(name(figures.cellDirections))},
     };
 }
 

@@ -24,12 +24,15 @@ struct PlanFigures {
     /// 0 for a convex field planned whole.
     int cells {0};
     int cellsPlanned {0};
+    /// The setting the cells were planned under (PlanSettings::cellDirections).
+    CellDirections cellDirections {CellDirections::Field};
 };
 
 PlanFigures planFigures(const Plan &plan);
 
 /// One key of the summary and its value: a count, a number in SI units, the turn counts
-/// (turn name -> count) under "turns", or a setting's name (boundary: hard|soft).
+/// (turn name -> count) under "turns", or a setting's name (boundary: hard|soft,
+/// cell_directions: field|per_cell).
 struct SummaryEntry {
     std::string key;
     std::variant<int, double, std::map<std::string, int>, std::string> value;
@@ -45,7 +48,9 @@ std::vector<SummaryEntry> summaryEntries(const PlanFigures &figures);
 /// worked_area_m2, coverage_ratio, double_worked_area_m2, efficiency, direction_deg,
 /// headland_m, unworked_area_m2, unworked_explained_m2, unworked_places, cleanup_time_s,
 /// objective_s (summaryEntries(); the last two: stats/objective.h), boundary (hard|soft),
-/// boundary_margin_m, boundary_excursion_m (stats/envelope.h; 0: the machine stays inside).
+/// boundary_margin_m, boundary_excursion_m (stats/envelope.h; 0: the machine stays inside),
+/// cells, cells_planned, cell_transit_length_m, cell_transit_time_s (0 for a field planned
+/// whole), cell_directions (field|per_cell, PlanSettings::cellDirections).
 std::string planSummaryJson(const Plan &plan);
 
 /// Largest distance between two points of the path CSV along the path. [m]

@@ -195,6 +195,7 @@ json::Value settingsToJson(const PlanSettings &settings)
     out.insert("cover_remainder", json::Value(settings.coverRemainder));
     out.insert("boundary", json::Value(name(settings.boundary)));
     out.insert("boundary_margin_m", json::Value(settings.boundaryMargin));
+    out.insert("cell_directions", json::Value(name(settings.cellDirections)));
     switch (settings.direction.mode) {
     case DrivingDirection::Mode::GuidingEdge: out.insert("direction", json::Value(kGuidingEdge)); break;
     case DrivingDirection::Mode::Auto: out.insert("direction", json::Value(kAuto)); break;
@@ -625,7 +626,7 @@ private:
             return;
         unknownKeys(value, path, {"method", "headland_width_m", "band_width_m", "zones", "start_node", "continuous_turns",
                                   "return_turns", "policy", "direction", "cover_remainder", "boundary",
-                                  "boundary_margin_m"});
+                                  "boundary_margin_m", "cell_directions"});
         for (const json::Member &m : value.members())
             planPlaces_[m.key] = Place {json::pointer(path, m.key), m.value.position()};
 
@@ -663,6 +664,9 @@ private:
         // Files from before the boundary setting have neither: soft (as they were planned), no margin.
         readName(value, path, "boundary", &parseBoundaryKind, &allowedBoundaryKinds, settings.boundary, false);
         readNumber(value, path, "boundary_margin_m", settings.boundaryMargin, false);
+        // Files from before issue 11 have none: one direction for the whole field, as they were planned.
+        readName(value, path, "cell_directions", &parseCellDirections, &allowedCellDirections, settings.cellDirections,
+                 false);
         if (const json::Value *cover = value.find("cover_remainder")) {
             if (cover->isBoolean())
                 settings.coverRemainder = cover->boolean();

@@ -179,7 +179,9 @@ const std::vector<std::string> &cellTableColumns()
 {
     static const std::vector<std::string> columns {"cell", "order", "method", "headland_m", "area_m2",
                                                    "passes", "turns", "loops", "length_m", "time_s",
-                                                   "transit_length_m", "transit_time_s"};
+                                                   "transit_length_m", "transit_time_s",
+                                                   // Last, so that the columns before keep their places.
+                                                   "direction_deg"};
     return columns;
 }
 
@@ -190,7 +192,8 @@ std::string cellTableCsv(const Plan &plan)
         out += csvRecord({countText(row.cell + 1), row.order >= 0 ? countText(row.order + 1) : std::string(),
                           name(row.method), csvNumber(row.headlandWidth), csvNumber(row.area),
                           countText(row.passes), countText(row.turns), countText(row.loops), csvNumber(row.length),
-                          csvNumber(row.time), csvNumber(row.transitLength), csvNumber(row.transitTime)});
+                          csvNumber(row.time), csvNumber(row.transitLength), csvNumber(row.transitTime),
+                          csvNumber(degrees(row.direction))});
     return out;
 }
 

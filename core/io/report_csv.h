@@ -64,7 +64,8 @@ const std::vector<std::string> &cellTableColumns();
 /// planned ones in driving order: cell (1-based into Plan::cells), order (1-based, empty for a
 /// cell not planned), method, headland_m, area_m2, passes, turns, loops, length_m, time_s
 /// (the cell's own pieces with their gear shifts), transit_length_m, transit_time_s (from the
-/// previous cell; 0 for the first). Only the header for a plan without cells.
+/// previous cell; 0 for the first), direction_deg (of the cell's passes, in [0, 180)). Only
+/// the header for a plan without cells.
 std::string cellTableCsv(const Plan &plan);
 
 } // namespace furrow

@@ -30,6 +30,8 @@ constexpr Table<ReturnTurns, 8> kReturnTurns {{{ReturnTurns::Any, "any"},
 constexpr Table<TurnPolicy, 2> kPolicies {{{TurnPolicy::Paper, "paper"}, {TurnPolicy::Fastest, "fastest"}}};
 constexpr Table<Hitch, 2> kHitches {{{Hitch::Mounted, "mounted"}, {Hitch::Trailed, "trailed"}}};
 constexpr Table<BoundaryKind, 2> kBoundaryKinds {{{BoundaryKind::Hard, "hard"}, {BoundaryKind::Soft, "soft"}}};
+constexpr Table<CellDirections, 2> kCellDirections {{{CellDirections::Field, "field"},
+                                                   {CellDirections::PerCell, "per_cell"}}};
 
 template <typename E, std::size_t N>
 const char *lookup(const Table<E, N> &table, E value)
@@ -69,6 +71,7 @@ const char *name(ContinuousTurns value) { return lookup(kContinuousTurns, value)
 const char *name(ReturnTurns value) { return lookup(kReturnTurns, value); }
 const char *name(TurnPolicy value) { return lookup(kPolicies, value); }
 const char *name(BoundaryKind value) { return lookup(kBoundaryKinds, value); }
+const char *name(CellDirections value) { return lookup(kCellDirections, value); }
 const char *name(Hitch value) { return lookup(kHitches, value); }
 
 std::optional<Method> parseMethod(std::string_view text) { return parse(kMethods, text); }
@@ -77,6 +80,7 @@ std::optional<ContinuousTurns> parseContinuousTurns(std::string_view text) { ret
 std::optional<ReturnTurns> parseReturnTurns(std::string_view text) { return parse(kReturnTurns, text); }
 std::optional<TurnPolicy> parseTurnPolicy(std::string_view text) { return parse(kPolicies, text); }
 std::optional<BoundaryKind> parseBoundaryKind(std::string_view text) { return parse(kBoundaryKinds, text); }
+std::optional<CellDirections> parseCellDirections(std::string_view text) { return parse(kCellDirections, text); }
 std::optional<Hitch> parseHitch(std::string_view text) { return parse(kHitches, text); }
 
 std::string allowedMethods() { return allowed(kMethods); }
@@ -85,6 +89,7 @@ std::string allowedContinuousTurns() { return allowed(kContinuousTurns); }
 std::string allowedReturnTurns() { return allowed(kReturnTurns); }
 std::string allowedTurnPolicies() { return allowed(kPolicies); }
 std::string allowedBoundaryKinds() { return allowed(kBoundaryKinds); }
+std::string allowedCellDirections() { return allowed(kCellDirections); }
 std::string allowedHitches() { return allowed(kHitches); }
 
 } // namespace furrow

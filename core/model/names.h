@@ -18,6 +18,7 @@ const char *name(ReturnTurns value);
 const char *name(TurnPolicy value);
 const char *name(Hitch value);
 const char *name(BoundaryKind value);
+const char *name(CellDirections value);
 
 std::optional<Method> parseMethod(std::string_view text);
 std::optional<ZoneMethod> parseZoneMethod(std::string_view text);
@@ -26,6 +27,7 @@ std::optional<ReturnTurns> parseReturnTurns(std::string_view text);
 std::optional<TurnPolicy> parseTurnPolicy(std::string_view text);
 std::optional<Hitch> parseHitch(std::string_view text);
 std::optional<BoundaryKind> parseBoundaryKind(std::string_view text);
+std::optional<CellDirections> parseCellDirections(std::string_view text);
 
 /// The allowed names of an enumeration, comma-separated, for messages.
 std::string allowedMethods();
@@ -35,5 +37,6 @@ std::string allowedReturnTurns();
 std::string allowedTurnPolicies();
 std::string allowedHitches();
 std::string allowedBoundaryKinds();
+std::string allowedCellDirections();
 
 } // namespace furrow

@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <filesystem>
@@ -77,6 +78,7 @@ void compareProjects(const Project &a, const Project &b)
     QCOMPARE(s.coverRemainder, t.coverRemainder);
     QCOMPARE(s.boundary, t.boundary);
     COMPARE_BITS(s.boundaryMargin, t.boundaryMargin);
+    QCOMPARE(s.cellDirections, t.cellDirections);
     QCOMPARE(s.direction.mode, t.direction.mode);
     if (s.direction.mode == DrivingDirection::Mode::Angle)
         COMPARE_BITS(s.direction.angle, t.direction.angle);
@@ -165,6 +167,7 @@ private slots:
     void missingOptionalKeysTakeTheDefaults();
     void everyProblemIsFound();
     void boundarySettingsAreChecked();
+    void cellDirectionsAreChecked();
     void saveAndLoadAFile();
     void saveIntoMissingDirectoryFails();
     void saveOverADirectoryFailsAndLeavesNoTemporaryFile();
@@ -210,6 +213,7 @@ void TestProjectFile::roundTripIsExact_data()
         p.machine.kinematicLength = k % 2 ? 2.75 : 0.0;
         p.settings.boundary = (k / 2) % 2 ? BoundaryKind::Soft : BoundaryKind::Hard;
         p.settings.boundaryMargin = 0.1 * double(k);
+        p.settings.cellDirections = (k / 4) % 2 ? CellDirections::PerCell : CellDirections::Field;
         QTest::addRow("enumerations %zu", k) << p;
     }
 
@@ -371,6 +375,57 @@ void TestProjectFile::boundarySettingsAreChecked()
     QCOMPARE(validate(negative).at(0).code, ProblemCode::ParameterTooLarge);
     negative.boundaryMargin = std::numeric_limits<double>::quiet_NaN();
     QCOMPARE(validate(negative).at(0).code, ProblemCode::ParameterNotFinite);
+}
+
+void TestProjectFile::cellDirectionsAreChecked()
+{
+    // Written always, as a word; a file from before it reads as one direction for the whole
+    // field, as it was planned.
+    QCOMPARE(PlanSettings {}.cellDirections, CellDirections::Field);
+    Project project = shiehProject();
+    QVERIFY(projectToJson(project).find("\"cell_directions\": \"field\"") != std::string::npos);
+    project.settings.cellDirections = CellDirections::PerCell;
+    std::string text = projectToJson(project);
+    const std::string written = "\"cell_directions\": \"per_cell\"";
+    const std::size_t at = text.find(written);
+    QVERIFY(at != std::string::npos);
+    QCOMPARE(roundTripped(project).settings.cellDirections, CellDirections::PerCell);
+
+    // Its line removed whole (a member followed by others: it ends in a comma).
+    std::string old = text;
+    const std::size_t lineStart = old.rfind('\n', at) + 1;
+    const std::size_t lineEnd = old.find('\n', at);
+    QCOMPARE(old.substr(at + written.size(), lineEnd - at - written.size()), std::string(","));
+    old.erase(lineStart, lineEnd + 1 - lineStart);
+    QVERIFY(old.find("cell_directions") == std::string::npos);
+    const Loaded<Project> withoutIt = projectFromJson(old, "old.furrow");
+    QVERIFY2(withoutIt.ok() && withoutIt.problems.empty(), old.c_str());
+    QCOMPARE(withoutIt.value->settings.cellDirections, CellDirections::Field);
+
+    // A wrong word and a wrong type, each found where it is: file, line, column, JSON path.
+    const int line = int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n')) + 1;
+    const int column = int(at - text.rfind('\n', at)) + int(std::string("\"cell_directions\": ").size());
+    std::string bad = text;
+    bad.replace(at, written.size(), "\"cell_directions\": \"each\"");
+    const Loaded<Project> badWord = projectFromJson(bad, "cells.furrow");
+    QVERIFY(!badWord.ok());
+    QCOMPARE(badWord.problems.size(), std::size_t(1));
+    QCOMPARE(badWord.problems[0].code, ProblemCode::JsonUnknownValue);
+    QCOMPARE(badWord.problems[0].file, std::string("cells.furrow"));
+    QCOMPARE(badWord.problems[0].line, line);
+    QCOMPARE(badWord.problems[0].column, column);
+    QCOMPARE(badWord.problems[0].jsonPath, std::string("/plan/cell_directions"));
+    QCOMPARE(badWord.problems[0].detail, std::string("each"));
+    QCOMPARE(badWord.problems[0].subject, std::string("field, per_cell"));
+    bad = text;
+    bad.replace(at, written.size(), "\"cell_directions\": 2");
+    const Loaded<Project> badType = projectFromJson(bad, "cells.furrow");
+    QVERIFY(!badType.ok());
+    QCOMPARE(badType.problems.size(), std::size_t(1));
+    QCOMPARE(badType.problems[0].code, ProblemCode::JsonWrongType);
+    QCOMPARE(badType.problems[0].line, line);
+    QCOMPARE(badType.problems[0].column, column);
+    QCOMPARE(badType.problems[0].jsonPath, std::string("/plan/cell_directions"));
 }
 
 void TestProjectFile::saveAndLoadAFile()

@@ -181,6 +181,8 @@ void TestReportCsv::summaryColumnsAreThePlansFigures()
         if (key == text("gear_shifts"))
             expectedHeader << turnColumns;
     }
+    // The cells' setting (a word) after the cells' figures, last.
+    expectedHeader << text("cell_directions");
     QCOMPARE(header, expectedHeader);
 
     for (std::size_t row = 0; row < plans.size(); ++row) {
@@ -194,6 +196,7 @@ void TestReportCsv::summaryColumnsAreThePlansFigures()
         }
         QCOMPARE(record.at(header.indexOf(text("passes"))).toInt(), int(plan.passes.size()));
         QCOMPARE(record.at(header.indexOf(text("boundary"))), text(row == 2 ? "hard" : "soft"));
+        QCOMPARE(record.at(header.indexOf(text("cell_directions"))), text("field"));
         for (const QString &column : turnColumns) {
             const std::string turnName = column.mid(6).toStdString();
             const auto it = plan.statistics.turns.find(turnName);
@@ -394,18 +397,36 @@ void TestReportCsv::fieldQuoting()
 void TestReportCsv::cellPlansListTheirCells_data()
 {
     QTest::addColumn<bool>("pond");
-    QTest::newRow("L") << false;
-    QTest::newRow("pond") << true;
+    QTest::addColumn<bool>("perCell");
+    QTest::addColumn<double>("angle"); // [deg] the plan's driving direction
+    QTest::newRow("L") << false << false << 0.0;
+    QTest::newRow("pond") << true << false << 0.0;
+    // Away from the cells' long sides, so that their own best directions differ from it.
+    QTest::newRow("L at 30 degrees") << false << false << 30.0;
+    QTest::newRow("L at 30 degrees, per cell") << false << true << 30.0;
+    QTest::newRow("pond at 120 degrees, per cell") << true << true << 120.0;
 }
 
 void TestReportCsv::cellPlansListTheirCells()
 {
     QFETCH(bool, pond);
+    QFETCH(bool, perCell);
+    const CellDirections directions = perCell ? CellDirections::PerCell : CellDirections::Field;
+    QFETCH(double, angle);
     const Field field = pond ? test::pondField() : test::lShapedField();
-    const auto planned = planField(field, test::cellMachine(), test::cellSettings());
+    PlanSettings settings = test::cellSettings();
+    settings.cellDirections = directions;
+    settings.direction.angle = radians(angle);
+    const auto planned = planField(field, test::cellMachine(), settings);
     QVERIFY(planned.ok());
     const Plan &plan = planned.value();
     QVERIFY(plan.cells.size() >= 2);
+
+    // The summary names the setting the cells were planned under.
+    const auto summary = test::readCsv(QString::fromStdString(summaryCsv({{"cells", planFigures(plan), {}}})));
+    QVERIFY(summary);
+    QCOMPARE(summary->front().last(), text("cell_directions"));
+    QCOMPARE(summary->at(1).last(), text(directions == CellDirections::PerCell ? "per_cell" : "field"));
 
     // The cells' table read back: one row per cell, the planned ones in driving order, each
     // with its own ranges' counts, and the transits adding up to the plan's statistics.
@@ -425,6 +446,7 @@ void TestReportCsv::cellPlansListTheirCells()
     double area = 0.0;
     int expectedOrder = 1;
     std::set<int> listed;
+    std::set<double> directionsSeen; // [deg]
     for (qsizetype r = 1; r < cells->size(); ++r) {
         const QStringList &record = cells->at(r);
         QCOMPARE(record.size(), header.size());
@@ -449,11 +471,22 @@ void TestReportCsv::cellPlansListTheirCells()
             length += plan.pieces[std::size_t(i)].length;
         QVERIFY(qAbs(number(record.at(column("length_m"))) - length) < 1e-6);
         QVERIFY(number(record.at(column("time_s"))) > 0.0 || cell.pieceCount == 0);
+        // Each cell's own direction, in degrees, as the last column.
+        QCOMPARE(column("direction_deg"), header.size() - 1);
+        const double direction = number(record.at(column("direction_deg")));
+        QCOMPARE(direction, degrees(cell.direction));
+        QVERIFY(direction >= 0.0 && direction < 180.0);
+        directionsSeen.insert(direction);
         transitLength += number(record.at(column("transit_length_m")));
         transitTime += number(record.at(column("transit_time_s")));
         area += number(record.at(column("area_m2")));
     }
     QCOMPARE(int(listed.size()), int(plan.cells.size()));
+    // One direction for the whole field: the plan's, in [0, 180).
+    if (directions == CellDirections::Field) {
+        QCOMPARE(directionsSeen.size(), std::size_t(1));
+        QVERIFY(qAbs(*directionsSeen.begin() - std::fmod(angle, 180.0)) < 1e-9);
+    }
     QVERIFY(plan.statistics.cellTransitLength > 0.0);
     QVERIFY(qAbs(transitLength - plan.statistics.cellTransitLength) < 1e-6);
     QVERIFY(qAbs(transitTime - plan.statistics.cellTransitTime) < 1e-6);
