@@ -587,6 +587,17 @@ void SetupPanel::buildDirection(QGroupBox *box)
         settings_.direction.angle = radians(value);
         commitSettings(tr("Change driving direction"), QStringLiteral("settings/direction_deg"));
     });
+
+    // Issue 11: on a field planned on convex cells, one direction for all of them or each its own.
+    // Left enabled on a convex field too: the field may change, and the choice is kept with it.
+    cellDirections_ = addSettingsChoice<CellDirections>(
+        form, "cell_directions", QStringLiteral("cellDirections"), tr("Cell directions"),
+        {{tr("One for the whole field"), CellDirections::Field}, {tr("One per cell"), CellDirections::PerCell}},
+        &PlanSettings::cellDirections, tr("Change cell directions"));
+    cellDirections_->setToolTip(tr("Fields that are not convex or hold obstacles are planned on convex cells: their "
+                                   "passes all run in the plan's direction, or each cell's in the direction that "
+                                   "plans it best. A convex field without obstacles is planned whole, and this "
+                                   "changes nothing."));
 }
 
 void SetupPanel::buildPresets(QGroupBox *box)
@@ -740,6 +751,7 @@ void SetupPanel::readSettings()
                                 std::pair {returnTurns_, int(settings_.returnTurns)},
                                 std::pair {policy_, int(settings_.policy)},
                                 std::pair {boundary_, int(settings_.boundary)},
+                                std::pair {cellDirections_, int(settings_.cellDirections)},
                                 std::pair {directionMode_, int(settings_.direction.mode)}}) {
         const QSignalBlocker blocker(combo);
         selectData(combo, value);

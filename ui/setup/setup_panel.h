@@ -57,7 +57,7 @@ public:
     /// The control of a parameter named as in project files: "turning_radius_m", "hitch",
     /// "curve_speed_mps", "method", "headland_width_m", "band_width_m", "zones" (their
     /// number), "start_node", "continuous_turns", "return_turns", "policy",
-    /// "cover_remainder", "direction", "direction_deg"; null for other names.
+    /// "cover_remainder", "direction", "direction_deg", "cell_directions"; null for other names.
     QWidget *control(const QString &parameter) const;
     /// The combo box of zone `zone` (1-based), or null.
     QComboBox *zoneControl(int zone) const;
@@ -177,6 +177,7 @@ private:
     QDoubleSpinBox *boundaryMargin_ {nullptr};
     QComboBox *directionMode_ {nullptr};
     QDoubleSpinBox *directionAngle_ {nullptr};
+    QComboBox *cellDirections_ {nullptr};
     QComboBox *preset_ {nullptr};
     QPushButton *applyPreset_ {nullptr};
     QPushButton *savePreset_ {nullptr};

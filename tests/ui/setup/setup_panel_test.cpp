@@ -171,6 +171,7 @@ private slots:
     void fieldWithFewerCornersFlagsStartNode();
     void everyControlIsNamedByItsLabel();
     void boundaryControlsWriteAndShowTheSettings();
+    void cellDirectionsAreChosenAndUndone();
     void tabWalksDownThePanel();
     void builtInPresetAppliesInOneStep();
     void presetsAreSavedRenamedAndDeleted();
@@ -657,6 +658,51 @@ void SetupPanelTest::boundaryControlsWriteAndShowTheSettings()
     f.document.setProject(project, QString());
     QCOMPARE(boundary->currentData().toInt(), int(BoundaryKind::Hard));
     QVERIFY(shows(margin, 0.75));
+    QCOMPARE(f.steps(), 0);
+    QVERIFY(f.document.settings() == project.settings);
+}
+
+void SetupPanelTest::cellDirectionsAreChosenAndUndone()
+{
+    Fixture f;
+    auto *directions = f.find<QComboBox>(QStringLiteral("cellDirections"));
+    QVERIFY(directions);
+    QCOMPARE(f.panel->control("cell_directions"), directions);
+    QCOMPARE(directions->accessibleName(), QStringLiteral("Cell directions"));
+    QCOMPARE(directions->count(), 2);
+    QCOMPARE(directions->itemText(0), QStringLiteral("One for the whole field"));
+    QCOMPARE(directions->itemText(1), QStringLiteral("One per cell"));
+    QVERIFY(directions->toolTip().contains(QLatin1String("convex cells")));
+    // Beside the driving direction, in its group.
+    QCOMPARE(directions->parentWidget(), f.find<QWidget>(QStringLiteral("directionGroup")));
+    // The example is convex: the choice does nothing to it, and is offered all the same.
+    QVERIFY(directions->isEnabled());
+    QCOMPARE(directions->currentData().toInt(), int(CellDirections::Field));
+
+    // Chosen with the keyboard, as a user does: one undo step, undone and redone.
+    f.panel->show();
+    QVERIFY(QTest::qWaitForWindowExposed(f.panel.get()));
+    directions->setFocus(Qt::TabFocusReason);
+    QTest::keyClick(directions, Qt::Key_Down);
+    QCOMPARE(directions->currentData().toInt(), int(CellDirections::PerCell));
+    QCOMPARE(f.document.settings().cellDirections, CellDirections::PerCell);
+    QCOMPARE(f.steps(), 1);
+    QCOMPARE(f.document.undoStack()->undoText(), QStringLiteral("Change cell directions"));
+    f.document.undoStack()->undo();
+    QCOMPARE(f.document.settings().cellDirections, CellDirections::Field);
+    QCOMPARE(directions->currentData().toInt(), int(CellDirections::Field));
+    f.document.undoStack()->redo();
+    QCOMPARE(f.document.settings().cellDirections, CellDirections::PerCell);
+    QCOMPARE(directions->currentData().toInt(), int(CellDirections::PerCell));
+    // Choosing what is already set pushes nothing.
+    choose(directions, int(CellDirections::PerCell));
+    QCOMPARE(f.steps(), 1);
+
+    // A project's setting is shown, and showing it is no edit.
+    Project project = exampleProject();
+    project.settings.cellDirections = CellDirections::PerCell;
+    f.document.setProject(project, QString());
+    QCOMPARE(directions->currentData().toInt(), int(CellDirections::PerCell));
     QCOMPARE(f.steps(), 0);
     QVERIFY(f.document.settings() == project.settings);
 }
