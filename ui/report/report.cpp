@@ -210,9 +210,14 @@ struct ReportPainter::Layout {
         std::vector<double> needed(count, 0.0);
         const QFontMetricsF metrics(font, device);
         const QFontMetricsF boldMetrics(bold, device);
-        for (const QStringList &row : table.rows)
+        for (std::size_t r = 0; r < table.rows.size(); ++r) {
+            // An emphasised row (a total) is drawn bold: measured so, it does not wrap.
+            const bool strong = r < table.emphasised.size() && table.emphasised[r];
+            const QStringList &row = table.rows[r];
             for (std::size_t c = 0; c < count && c < std::size_t(row.size()); ++c)
-                needed[c] = std::max(needed[c], metrics.horizontalAdvance(row[int(c)]) + 2 * kCellPadding + 1.0);
+                needed[c] = std::max(needed[c], (strong ? boldMetrics : metrics).horizontalAdvance(row[int(c)])
+                                                    + 2 * kCellPadding + 1.0);
+        }
         for (const std::vector<Cell> &row : table.header) {
             std::size_t column = 0;
             for (const Cell &cell : row) {
@@ -595,6 +600,10 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
                                                     ? tr("hard: the whole machine stays inside")
                                                     : tr("soft: passable, turns may cross it"));
         rows.emplace_back(tr("Boundary margin"), metresText(s.boundaryMargin, locale));
+        // As the setup panel words it; it matters only on a field planned on cells.
+        rows.emplace_back(tr("Cell directions"), s.cellDirections == CellDirections::PerCell
+                                                     ? tr("one per cell")
+                                                     : tr("one for the whole field"));
         layout.table(keyValueTable(rows));
     }
 
@@ -641,12 +650,13 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
     if (!plan.cells.empty()) {
         layout.heading(tr("Cells in driving order"));
         Table table;
-        table.weights = {0.5, 0.5, 1.4, 0.8, 0.9, 0.6, 0.6, 1.1, 0.9, 1.1};
-        table.alignments = {Qt::AlignRight, Qt::AlignRight, Qt::AlignLeft, Qt::AlignRight, Qt::AlignRight,
-                            Qt::AlignRight, Qt::AlignRight, Qt::AlignRight, Qt::AlignRight, Qt::AlignRight};
-        table.header = {{{QString(), 8}, {tr("Transit to it"), 2}},
-                         {{tr("Order")}, {tr("Cell")}, {tr("Method")}, {tr("Headland")}, {tr("Area")}, {tr("Passes")},
-                          {tr("Turns")}, {tr("Time")}, {tr("Length")}, {tr("Time")}}};
+        table.weights = {0.5, 0.5, 1.4, 0.8, 0.8, 0.9, 0.6, 0.6, 1.1, 0.9, 1.1};
+        table.alignments = {Qt::AlignRight, Qt::AlignRight, Qt::AlignLeft,  Qt::AlignRight,
+                            Qt::AlignRight, Qt::AlignRight, Qt::AlignRight, Qt::AlignRight,
+                            Qt::AlignRight, Qt::AlignRight, Qt::AlignRight};
+        table.header = {{{QString(), 9}, {tr("Transit to it"), 2}},
+                         {{tr("Order")}, {tr("Cell")}, {tr("Method")}, {tr("Headland")}, {tr("Direction")}, {tr("Area")},
+                          {tr("Passes")}, {tr("Turns")}, {tr("Time")}, {tr("Length")}, {tr("Time")}}};
         const std::vector<CellRow> rows = cellTable(plan);
         for (const CellRow &row : rows) {
             const bool planned = row.order >= 0;
@@ -655,7 +665,8 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
                 {planned ? locale.toString(row.order + 1) : tr("–"), locale.toString(row.cell + 1),
                  planned ? ScenarioText::methodName(row.method) : tr("not planned"),
                  planned ? metresText(row.headlandWidth, locale) : QString(),
-                 FieldPainter::areaText(row.area, locale), locale.toString(row.passes), locale.toString(row.turns),
+                 planned ? angleText(row.direction, locale) : QString(), FieldPainter::areaText(row.area, locale),
+                 locale.toString(row.passes), locale.toString(row.turns),
                  planned ? turnTimeText(row.time, locale) : QString(),
                  planned && !first ? passLengthText(row.transitLength, locale) : tr("–"),
                  planned && !first ? turnTimeText(row.transitTime, locale) : tr("–")});
@@ -671,8 +682,8 @@ int ReportPainter::run(QPainter *painter, QPagedPaintDevice &device)
             passes += row.passes;
             turns += row.turns;
         }
-        table.rows.push_back({QString(), QString(), tr("All cells"), QString(), FieldPainter::areaText(area, locale),
-                              locale.toString(passes), locale.toString(turns),
+        table.rows.push_back({QString(), QString(), tr("All cells"), QString(), QString(),
+                              FieldPainter::areaText(area, locale), locale.toString(passes), locale.toString(turns),
                               turnTimeText(time, locale), passLengthText(plan.statistics.cellTransitLength, locale),
                               turnTimeText(plan.statistics.cellTransitTime, locale)});
         table.emphasised.assign(table.rows.size(), false);

@@ -234,11 +234,13 @@ QByteArray ScenarioTableModel::toCsv(const std::vector<int> &rows) const
         const ScenarioResult &result = results_.at(std::size_t(row));
         SummaryRow line;
         line.name = ScenarioText::scenarioName(result.scenario, locale).toStdString();
-        if (planned(result))
+        if (planned(result)) {
             line.figures = PlanFigures {*result.statistics, result.direction, result.headlandWidth,
                                        result.scenario.settings.boundary, result.scenario.settings.boundaryMargin};
-        else
+            line.figures->cellDirections = result.scenario.settings.cellDirections;
+        } else {
             line.problem = problemsText(result.problems).toStdString();
+        }
         summary.push_back(std::move(line));
     }
     SummaryCsvOptions options;

@@ -507,21 +507,29 @@ QString reportText(const QString &pdf)
 void ReportTest::listsTheCellsInDrivingOrder_data()
 {
     QTest::addColumn<bool>("pond");
-    QTest::newRow("L") << false;
-    QTest::newRow("pond") << true;
+    QTest::addColumn<bool>("perCell"); // each cell in its own direction, from a field's 30°
+    QTest::newRow("L") << false << false;
+    QTest::newRow("pond") << true << false;
+    QTest::newRow("L, one direction per cell") << false << true;
 }
 
 void ReportTest::listsTheCellsInDrivingOrder()
 {
     QFETCH(bool, pond);
+    QFETCH(bool, perCell);
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
     Project project;
     project.name = "Cells";
     project.field = pond ? test::pondField() : test::lShapedField();
     project.machine = test::cellMachine();
     project.settings = test::cellSettings();
+    if (perCell) {
+        project.settings.direction.angle = radians(30.0);
+        project.settings.cellDirections = CellDirections::PerCell;
+    }
     ProjectDocument document;
-    const QString pdf = writeReportOf(document, project, QStringLiteral("cells-%1.pdf").arg(pond ? "pond" : "L"));
+    const QString pdf = writeReportOf(document, project,
+                                      QStringLiteral("cells-%1%2.pdf").arg(pond ? "pond" : "L", perCell ? "-per-cell" : ""));
     QVERIFY(!pdf.isEmpty());
     const auto planned = planField(project.field, project.machine, project.settings);
     QVERIFY(planned.ok());
@@ -547,6 +555,9 @@ void ReportTest::listsTheCellsInDrivingOrder()
                    StatisticsPanel::lengthText(plan.statistics.cellTransitLength, locale)));
     QVERIFY(figure(QStringLiteral("Transit time (with gear shifts)"),
                    StatisticsPanel::durationText(plan.statistics.cellTransitTime, locale)));
+    // Among the inputs, the setting the cells' directions were chosen under.
+    QVERIFY(figure(ReportPainter::tr("Cell directions"),
+                   perCell ? ReportPainter::tr("one per cell") : ReportPainter::tr("one for the whole field")));
 
     // The cells' table: every cell in driving order, its numbers from the plan's own ranges.
     const qsizetype table = all.indexOf(normalised(ReportPainter::tr("Cells in driving order")));
@@ -574,6 +585,7 @@ void ReportTest::listsTheCellsInDrivingOrder()
         QString pattern = QStringLiteral("^\\s*") + e(locale.toString(int(order) + 1)) + QStringLiteral("\\s+")
             + e(locale.toString(byOrder[order] + 1)) + QStringLiteral("\\s+") + e(ScenarioText::methodName(cell.method))
             + QStringLiteral("\\s+") + e(ReportPainter::tr("%1 m").arg(locale.toString(cell.headlandWidth, 'g', 6)))
+            + QStringLiteral("\\s+") + e(ReportPainter::angleText(cell.direction, locale))
             + QStringLiteral("\\s+") + e(FieldPainter::areaText(polygon.area(), locale)) + QStringLiteral("\\s+")
             + e(locale.toString(cell.passCount)) + QStringLiteral("\\s+") + e(locale.toString(cell.turnCount))
             + QStringLiteral("\\s+") + e(ReportPainter::turnTimeText(time, locale)) + QStringLiteral("\\s+");

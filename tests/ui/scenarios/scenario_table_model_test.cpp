@@ -23,9 +23,10 @@ namespace {
 std::vector<ScenarioResult> results()
 {
     PlanSettings base = shiehTable2Settings(shiehTable2().back());
-    // Not the defaults, so the CSV's boundary columns must come from each scenario.
+    // Not the defaults, so the CSV's boundary and cell columns must come from each scenario.
     base.boundary = BoundaryKind::Hard;
     base.boundaryMargin = 0.25; // [m]
+    base.cellDirections = CellDirections::PerCell;
     const std::vector<ZoneMethod> three {ZoneMethod::Casting, ZoneMethod::Gathering, ZoneMethod::Casting};
     const auto made = scenarios(shiehPreset().machine, base,
                                 {ScenarioParameter::Zones, {std::vector<ZoneMethod> {ZoneMethod::Gathering}, three}},
@@ -172,6 +173,8 @@ void ScenarioTableModelTest::csvReadsBack()
             QCOMPARE(record.at(header.indexOf(QLatin1String("boundary_margin_m"))).toDouble(), settings.boundaryMargin);
             QCOMPARE(record.at(header.indexOf(QLatin1String("boundary_excursion_m"))).toDouble(),
                      result.statistics->boundaryExcursion);
+            QVERIFY(settings.cellDirections == CellDirections::PerCell);
+            QCOMPARE(record.at(header.indexOf(QLatin1String("cell_directions"))), QLatin1String("per_cell"));
         }
     }
     // The zone plans' names hold commas: quoted, and read back whole.
