@@ -189,6 +189,10 @@ std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
     if (hard && settings.direction.mode != DrivingDirection::Mode::Auto)
         settings.boundary = BoundaryKind::Hard;
     settings.boundaryMargin = reader.sometimesBad(reader.inRange(0.0, 3.0));
+    // Then the cells' directions (issue 11), after the boundary for the same reason. One per
+    // cell is the convex planner's auto in every cell, so not with a hard boundary either.
+    if (reader.flag() && settings.boundary != BoundaryKind::Hard)
+        settings.cellDirections = CellDirections::PerCell;
     // As the application does: plan only what validates.
     if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
         return {};
