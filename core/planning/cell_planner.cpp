@@ -49,6 +49,9 @@ constexpr double kSightInset = 0.25; // [implement widths]
 constexpr std::size_t kDirectionsWeighed = 6;
 // Directions closer than this are one. [rad]
 constexpr double kSameDirection = kPi / 180.0;
+// A transit that keeps the machine's outline clear is searched first; else one that gets it
+// at most this much further past (warned). [m]
+constexpr double kTransitSlack[] = {0.25, 0.5, 1.0, 2.0};
 // 2-opt stops after this many sweeps (each O(n^3)) on many cells.
 constexpr int kMostTwoOptSweeps = 50;
 
@@ -83,15 +86,15 @@ MultiPolygon shrunk(const MultiPolygon &region, double distance)
 
 // The shortest ways between points of the field that keep clear of its edge and of the
 // obstacles: a visibility graph over the corners where such a way can bend (the region's
-// reflex corners, moved in by the machine's half width).
+// reflex corners, moved in by `inset`: the machine's reach, so that it turns there clear of
+// the corner, or where that closes a passage its half width).
 class TransitGraph {
 public:
-    TransitGraph(const std::vector<RegionPart> &region, const Machine &machine)
+    TransitGraph(const std::vector<RegionPart> &region, const Machine &machine, double inset)
         : region_(multiPolygonOf(region))
     {
-        const double halfWidth = 0.5 * std::max(machine.implementWidth, machine.tractorWidth);
         sight_ = shrunk(region_, kSightInset * machine.implementWidth);
-        const MultiPolygon corners = shrunk(region_, halfWidth);
+        const MultiPolygon corners = shrunk(region_, inset);
         // A way bends only at a corner that juts into the free space: reflex seen from inside.
         const auto addReflex = [&](const auto &ring) {
             const std::size_t n = ring.size() > 0 ? ring.size() - 1 : 0; // closed
@@ -207,25 +210,73 @@ private:
     std::vector<std::vector<int>> next_;
 };
 
+// What a transit must keep: its reference point in the field and clear of the grown obstacles
+// (the graph's region), and the machine's whole outline inside the field and outside every
+// obstacle's margin, each at least as well as the poses it joins already keep it (a cell's
+// path on a soft boundary may end with the tractor's nose over the edge). With `fieldSoft`
+// the outline may cross the field's boundary, never an obstacle's margin.
+struct TransitRule {
+    const TransitGraph &graph;
+    const RingsClearance &fieldRing; ///< the field's boundary
+    const RingsClearance &obstacles; ///< the obstacles' rings with their margins (none: empty)
+    const Machine &machine;
+    bool fieldSoft {false};
+    double slack {0.0}; // [m] how far the outline may get past what it must keep (a last resort, warned)
+
+    // The least clearance of the machine at rest at a pose. [m]
+    static double poseClearance(const RingsClearance &rings, const Vec2 &at, double heading)
+    {
+        PathPiece rest;
+        rest.start = at;
+        rest.heading = heading;
+        rest.kind = PieceKind::Transit;
+        const BoundaryClearance c = rings({rest}, true);
+        return c.piece >= 0 ? c.clearance : kInfinity;
+    }
+
+    // What the outline must keep from these rings over a transit between two poses. [m]
+    double least(const RingsClearance &rings, const Vec2 &from, double fromHeading, const Vec2 &to, double toHeading) const
+    {
+        constexpr double kClearanceTolerance = 1e-3; // [m]
+        return std::min({0.0, poseClearance(rings, from, fromHeading), poseClearance(rings, to, toHeading)})
+            - kClearanceTolerance - slack;
+    }
+};
+
 // A transit along the way's corners: the shortest forward Dubins path from each corner to the
-// next whose points stay inside the region, the heading at a corner the incoming line's (the
-// turn then swings out past the corner, away from what the way bends round), else the
-// bisector's or the outgoing line's. A cell's path may end driven into a corner and the next
-// start backed into one (Shieh's loops start so): the transit may first back out straight and
-// may arrive ahead of the start and back onto it, by up to two turning radii. The path's
-// points are kept in the field and clear of the grown obstacles; the machine's outline around
-// them is not (the plan's clearance measures it). Nothing when no such transit is found.
-std::optional<std::vector<PathPiece>> driveWay(const TransitGraph &graph, const std::vector<Vec2> &way, double fromHeading,
-                                               double toHeading, double radius)
+// next that keeps to the rule, the heading at a corner the incoming line's (the turn then
+// swings out past the corner, away from what the way bends round), else the bisector's or the
+// outgoing line's. A cell's path may end driven into a corner and the next start backed into
+// one (Shieh's loops start so): the transit may first back out straight and may arrive ahead
+// of the start and back onto it, by up to two turning radii. Nothing when no such transit is
+// found.
+std::optional<std::vector<PathPiece>> driveWay(const TransitRule &rule, const std::vector<Vec2> &way, double fromHeading,
+                                               double toHeading)
 {
+    const TransitGraph &graph = rule.graph;
+    const double radius = rule.machine.turningRadius;
+    const double leastFromField = rule.least(rule.fieldRing, way.front(), fromHeading, way.back(), toHeading);
+    const double leastFromObstacles = rule.least(rule.obstacles, way.front(), fromHeading, way.back(), toHeading);
+    // The reference points first (cheap), then the outline over the pieces so far: a step is
+    // weighed with the pieces before it, where a trailed implement still swings in.
+    std::vector<PathPiece> before;
     const auto keepsInside = [&](const std::vector<PathPiece> &pieces) {
         for (const PathPiece &piece : pieces) {
             const int steps = std::max(1, int(std::ceil(piece.length / kTransitCheckStep)));
             for (int k = 0; k <= steps; ++k)
-                if (!graph.inside(piece.pointAt(piece.length * k / steps)))
+                if (!graph.inside(piece.pointAt(piece.length * k / steps))) {
                     return false;
+                }
         }
-        return true;
+        std::vector<PathPiece> all = before;
+        all.insert(all.end(), pieces.begin(), pieces.end());
+        const BoundaryClearance nearObstacle = rule.obstacles(all, true);
+        if (nearObstacle.piece >= 0 && nearObstacle.clearance < leastFromObstacles)
+            return false;
+        if (rule.fieldSoft)
+            return true;
+        const BoundaryClearance nearEdge = rule.fieldRing(all, true);
+        return nearEdge.piece < 0 || nearEdge.clearance >= leastFromField;
     };
     const auto reverseStraight = [](const Vec2 &from, double heading, double length) {
         PathPiece piece;
@@ -237,9 +288,10 @@ std::optional<std::vector<PathPiece>> driveWay(const TransitGraph &graph, const 
         piece.speed = SpeedClass::Reverse;
         return piece;
     };
-    for (double back : {0.0, radius, 2.0 * radius}) {
-        for (double ahead : {0.0, radius, 2.0 * radius}) {
+    for (double back : {0.0, radius, 2.0 * radius, 3.0 * radius, 4.0 * radius}) {
+        for (double ahead : {0.0, radius, 2.0 * radius, 3.0 * radius, 4.0 * radius}) {
             std::vector<PathPiece> out;
+            before.clear();
             Vec2 at = way.front();
             double heading = fromHeading;
             if (back > 0.0) {
@@ -247,6 +299,7 @@ std::optional<std::vector<PathPiece>> driveWay(const TransitGraph &graph, const 
                 if (!keepsInside(out))
                     break; // backing further leaves the field too
                 at = out.back().end();
+                before = out;
             }
             // The last corner: the start itself, or the point ahead of it to back from.
             std::vector<Vec2> corners(way.begin() + 1, way.end());
@@ -278,6 +331,7 @@ std::optional<std::vector<PathPiece>> driveWay(const TransitGraph &graph, const 
                     break;
                 }
                 out.insert(out.end(), step->begin(), step->end());
+                before = out;
                 at = corners[k];
             }
             if (!driven)
@@ -449,7 +503,12 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     }
 
     // The cells' order: the least transit between one cell's end and the next's start.
-    const TransitGraph graph(region, machine);
+    const TransitGraph graph(region, machine, machineShape(machine).reach());
+    const TransitGraph narrowGraph(region, machine, 0.5 * std::max(machine.implementWidth, machine.tractorWidth));
+    std::vector<KeptRing> kept = keptRings(field);
+    const RingsClearance fieldRing({kept.front()}, machine);
+    kept.erase(kept.begin());
+    const RingsClearance obstacleRings(std::move(kept), machine);
     const std::size_t n = planned.size();
     std::vector<Vec2> starts(n), ends(n);
     std::vector<std::vector<std::pair<int, double>>> startSight(n), endSight(n);
@@ -494,16 +553,37 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
             const Vec2 from = last.end();
             const double fromHeading = last.endHeading();
             const PathPiece &first = plan.pieces.front();
-            std::optional<std::vector<PathPiece>> move;
-            if (const auto way = graph.way(from, first.start))
-                move = driveWay(graph, *way, fromHeading, first.heading, machine.turningRadius);
-            if (!move) {
+            // Along the way that bends at the corners kept the machine's reach clear, else
+            // along the one that bends nearer (through a narrow passage); the whole machine
+            // kept clear, else over a soft boundary (a passable edge); last, the transit that
+            // gets the outline least far past what it must keep, its reference point still
+            // inside (warned; the plan's clearance says how far).
+            const bool soft = settings.boundary == BoundaryKind::Soft;
+            const auto drive = [&](bool fieldSoft, double slack) -> std::optional<std::vector<PathPiece>> {
+                for (const TransitGraph *g : {&graph, &narrowGraph})
+                    if (const auto way = g->way(from, first.start))
+                        if (auto found = driveWay(TransitRule {*g, fieldRing, obstacleRings, machine, fieldSoft, slack}, *way,
+                                                  fromHeading, first.heading))
+                            return found;
+                return std::nullopt;
+            };
+            std::optional<std::vector<PathPiece>> move = drive(false, 0.0);
+            if (!move && soft)
+                move = drive(true, 0.0);
+            const bool keptClear = move.has_value();
+            for (double slack : kTransitSlack) {
+                if (move)
+                    break;
+                move = drive(soft, slack);
+            }
+            if (!move || !keptClear) {
                 Problem p {ProblemCode::PlanTransitionLeavesField, Severity::Warning};
                 p.index = int(k);
                 p.subject = "cells";
                 out.warnings.push_back(p);
-                move = directMove(from, fromHeading, first.start, first.heading, machine.turningRadius);
             }
+            if (!move)
+                move = directMove(from, fromHeading, first.start, first.heading, machine.turningRadius);
             record.transitFirstPiece = int(out.pieces.size());
             record.transitPieceCount = int(move->size());
             for (PathPiece piece : *move) {

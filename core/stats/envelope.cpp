@@ -334,16 +334,18 @@ bool segmentsCross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
 
 } // namespace
 
-BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machine &machine,
-                                 const std::vector<PathPiece> &pieces, bool trailedTrack)
+// The rings' edges in an R-tree, built once per RingsClearance.
+struct RingsClearance::Index {
+    bgi::rtree<RingEdge, bgi::rstar<16>> tree;
+};
+
+RingsClearance::RingsClearance(std::vector<KeptRing> rings, const Machine &machine)
+    : rings_(std::move(rings)), machine_(machine), shape_(machineShape(machine)), index_(std::make_unique<Index>())
 {
-    BoundaryClearance best;
-    const MachineShape shape = machineShape(machine);
     std::vector<RingEdge> edges;
-    double widestMargin = 0.0;
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-        const std::vector<Vec2> &ring = rings[r].ring;
-        widestMargin = std::max(widestMargin, rings[r].margin);
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+        const std::vector<Vec2> &ring = rings_[r].ring;
+        widestMargin_ = std::max(widestMargin_, rings_[r].margin);
         for (std::size_t i = 0; i < ring.size(); ++i) {
             const Vec2 &a = ring[i];
             const Vec2 &b = ring[(i + 1) % ring.size()];
@@ -352,12 +354,21 @@ BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machi
                                std::pair {r, i});
         }
     }
-    if (edges.empty() || pieces.empty())
+    index_->tree = bgi::rtree<RingEdge, bgi::rstar<16>>(edges.begin(), edges.end());
+}
+
+RingsClearance::~RingsClearance() = default;
+
+BoundaryClearance RingsClearance::operator()(const std::vector<PathPiece> &pieces, bool trailedTrack) const
+{
+    BoundaryClearance best;
+    if (index_->tree.empty() || pieces.empty())
         return best;
-    const bgi::rtree<RingEdge, bgi::rstar<16>> tree(edges.begin(), edges.end());
+    const MachineShape &shape = shape_;
+    const std::vector<KeptRing> &rings = rings_;
     // The reach of concern: the outline nearer a ring than this is measured. It is wide enough
     // to hold the machine's own reach past its path and every margin.
-    const double concern = shape.reach() + widestMargin + 1.0; // [m]
+    const double concern = shape.reach() + widestMargin_ + 1.0; // [m]
     // The edges near the piece being measured (queried once per piece), and per ring the
     // least distance of a chord from them and whether it crosses one.
     std::vector<RingEdge> near;
@@ -398,9 +409,9 @@ BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machi
     };
     const auto queryNear = [&](const Vec2 &low, const Vec2 &high) {
         near.clear();
-        tree.query(bgi::intersects(RingBox {RingPoint {low.x() - concern, low.y() - concern},
-                                            RingPoint {high.x() + concern, high.y() + concern}}),
-                   std::back_inserter(near));
+        index_->tree.query(bgi::intersects(RingBox {RingPoint {low.x() - concern, low.y() - concern},
+                                                    RingPoint {high.x() + concern, high.y() + concern}}),
+                           std::back_inserter(near));
     };
     const double reach = shape.reach();
     for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -427,13 +438,19 @@ BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machi
                     measure(from, to, int(i), BoundaryClearance::Part::Implement);
     }
     if (shape.trailed && trailedTrack) {
-        for (const ImplementPose &sample : trailedImplementTrack(machine, pieces))
+        for (const ImplementPose &sample : trailedImplementTrack(machine_, pieces))
             for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading)) {
                 queryNear(corner, corner);
                 measure(corner, corner, sample.piece, BoundaryClearance::Part::Implement);
             }
     }
     return best;
+}
+
+BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machine &machine,
+                                 const std::vector<PathPiece> &pieces, bool trailedTrack)
+{
+    return RingsClearance(rings, machine)(pieces, trailedTrack);
 }
 
 SweptEnvelope sweptEnvelope(const Machine &machine, const std::vector<PathPiece> &pieces)

@@ -9,6 +9,7 @@
 #include "model/machine.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace furrow {
@@ -122,6 +123,26 @@ struct KeptRing {
 /// found there.
 BoundaryClearance ringsClearance(const std::vector<KeptRing> &rings, const Machine &machine,
                                  const std::vector<PathPiece> &pieces, bool trailedTrack);
+
+/// ringsClearance with the rings' index built once, for the many paths a search weighs (the
+/// transits between cells, planning/cell_planner.cpp).
+class RingsClearance {
+public:
+    RingsClearance(std::vector<KeptRing> rings, const Machine &machine);
+    ~RingsClearance();
+    RingsClearance(const RingsClearance &) = delete;
+    RingsClearance &operator=(const RingsClearance &) = delete;
+
+    BoundaryClearance operator()(const std::vector<PathPiece> &pieces, bool trailedTrack) const;
+
+private:
+    struct Index;
+    std::vector<KeptRing> rings_;
+    Machine machine_;
+    MachineShape shape_;
+    double widestMargin_ {0.0}; // [m]
+    std::unique_ptr<Index> index_;
+};
 
 /// The swept envelope for drawing: convex polygons (counter-clockwise) whose union is the
 /// area the outline covers, each the hull of the outline at two neighbouring samples.

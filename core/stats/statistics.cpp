@@ -115,7 +115,8 @@ bool besideOffTrack(const Coverage &coverage, const Gap &gap)
     return 2 * corners > gap.polygon.size();
 }
 
-// The field's rings for ringsClearance: the boundary kept inside, each obstacle outside by its margin.
+} // namespace
+
 std::vector<KeptRing> keptRings(const Field &field)
 {
     std::vector<KeptRing> rings {KeptRing {field.boundary, true, 0.0}};
@@ -123,8 +124,6 @@ std::vector<KeptRing> keptRings(const Field &field)
         rings.push_back(KeptRing {obstacle.ring, false, obstacle.margin});
     return rings;
 }
-
-} // namespace
 
 void setBoundaryClearance(Plan &plan, bool trailedTrack)
 {

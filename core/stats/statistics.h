@@ -2,6 +2,7 @@
 #pragma once
 
 #include "planning/plan.h"
+#include "stats/envelope.h"
 
 namespace furrow {
 
@@ -16,6 +17,10 @@ PlanStatistics computeStatistics(const Plan &plan, bool coverage);
 /// the plan's path against the field's boundary (stats/envelope.h); a trailed implement
 /// from its track with `trailedTrack`, else the tractor alone.
 void setBoundaryClearance(Plan &plan, bool trailedTrack = true);
+
+/// The field's rings for ringsClearance: the boundary kept inside, each obstacle outside by
+/// its margin.
+std::vector<KeptRing> keptRings(const Field &field);
 
 /// Sets the plan's statistics and, with `coverage`, its unworked areas: every gap in the
 /// union of the footprints with the reason for it. Without `clearance` a soft boundary's

@@ -9,6 +9,7 @@
 #include "io/field_import.h"
 #include "model/presets.h"
 #include "planning/planner.h"
+#include "stats/statistics.h"
 #include "test_scale.h"
 
 #include <QTest>
@@ -91,6 +92,40 @@ int pointsOutside(const Plan &plan, const Field &field, bool transits = false)
         }
     }
     return outside;
+}
+
+// How far each transit keeps the whole machine (tractor and implement outlines, a trailed
+// implement on its own track) from the obstacles' margins and, on a hard boundary, the field's
+// edge (a soft one is a passable edge the machine may cross), less what the poses it joins
+// already keep (a cell's path may end with the machine over a soft edge): below zero, the
+// transit gets the machine further past than its ends do. [m]
+std::vector<double> transitClearances(const Plan &plan)
+{
+    std::vector<KeptRing> kept = keptRings(plan.field);
+    if (plan.settings.boundary == BoundaryKind::Soft)
+        kept.erase(kept.begin());
+    if (kept.empty())
+        return {};
+    const RingsClearance rings(kept, plan.machine);
+    const auto atRest = [&](const Vec2 &at, double heading) {
+        PathPiece rest;
+        rest.start = at;
+        rest.heading = heading;
+        const BoundaryClearance c = rings({rest}, true);
+        return c.piece >= 0 ? c.clearance : std::numeric_limits<double>::infinity();
+    };
+    std::vector<double> out;
+    for (const PlanCell &cell : plan.cells) {
+        if (cell.transitPieceCount == 0)
+            continue;
+        const auto first = plan.pieces.begin() + cell.transitFirstPiece;
+        const std::vector<PathPiece> transit(first, first + cell.transitPieceCount);
+        const BoundaryClearance c = rings(transit, true);
+        const double ends = std::min({0.0, atRest(transit.front().start, transit.front().heading),
+                                      atRest(transit.back().end(), transit.back().endHeading())});
+        out.push_back(c.piece >= 0 ? c.clearance - ends : std::numeric_limits<double>::infinity());
+    }
+    return out;
 }
 
 Field loadFixture(const char *name)
@@ -259,13 +294,22 @@ void TestCellPlanner::pondPlannedAround()
     // 0.964 on 17 December: each cell's own headland and a hard edge at the pond (issue 11's
     // first design; 0.97 is the goal).
     QVERIFY2(p.statistics.coverageRatio > 0.95, qPrintable(QString::number(p.statistics.coverageRatio)));
-    // The whole machine keeps the field and the pond's margin in every cell (planned with a hard
-    // edge beside an obstacle); where it does not, it is on a transit, whose path alone keeps
-    // clear (issue 11's first design).
-    if (p.statistics.boundaryClearance < -1e-6) {
-        const PathPiece &nearest = p.pieces[std::size_t(p.statistics.excursionPiece)];
-        QVERIFY2(nearest.kind == PieceKind::Transit && nearest.group < 0, qPrintable(QString::number(p.statistics.boundaryClearance)));
-    }
+    // The whole machine keeps the field and the pond's margin on every transit, and no transit
+    // is warned of.
+    for (double clearance : transitClearances(p))
+        QVERIFY2(clearance >= -1e-3, qPrintable(QString::number(clearance)));
+    QVERIFY(!warnsOfTransit(p));
+    // With a hard field boundary, the whole machine keeps inside the field and clear of the
+    // pond's margin over the whole plan, transits included.
+    PlanSettings hard = returnSettings(0.0);
+    hard.boundary = BoundaryKind::Hard;
+    const auto fenced = planField(field, test::cellMachine(), hard);
+    QVERIFY(fenced.ok());
+    for (double clearance : transitClearances(fenced.value()))
+        QVERIFY2(clearance >= -1e-3, qPrintable(QString::number(clearance)));
+    QVERIFY(!warnsOfTransit(fenced.value()));
+    QVERIFY2(fenced.value().statistics.boundaryClearance >= -1e-3, qPrintable(QString::number(fenced.value().statistics.boundaryClearance)));
+    QVERIFY2(fenced.value().statistics.coverageRatio > 0.95, qPrintable(QString::number(fenced.value().statistics.coverageRatio)));
     for (const UnworkedArea &area : p.unworked)
         QVERIFY2(area.reason != UnworkedArea::Reason::Unexplained || area.area < 1.0, qPrintable(QString::number(area.area)));
 }
@@ -275,8 +319,8 @@ void TestCellPlanner::randomParcels()
     std::mt19937 random(20261217);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int count = testing::scaledCount(500, 24);
-    int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0;
-    double leastCoverage = 1.0, unexplained = 0.0, area = 0.0;
+    int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0, transits = 0, outlinePast = 0;
+    double leastCoverage = 1.0, unexplained = 0.0, area = 0.0, worstOutline = 0.0;
     for (int k = 0; k < count; ++k) {
         const auto shape = testing::ParcelShape(k % 4);
         const Field field = testing::randomParcel(shape, random, 150.0 + 250.0 * unit(random), 40.0, 3);
@@ -296,10 +340,19 @@ void TestCellPlanner::randomParcels()
         const Plan &p = plan.value();
         QVERIFY2(!p.cells.empty(), qPrintable(label));
         QVERIFY2(pointsOutside(p, field) == 0, qPrintable(label + QStringLiteral(": %1 path points outside").arg(pointsOutside(p, field))));
-        // A transit that leaves the field is warned of.
+        // A transit whose path leaves the field, or that takes the machine's outline further
+        // past the field's edge or an obstacle's margin than its ends already are, is warned of.
         if (pointsOutside(p, field, true) > 0) {
             ++leavingTransits;
             QVERIFY2(warnsOfTransit(p), qPrintable(label));
+        }
+        for (double clearance : transitClearances(p)) {
+            ++transits;
+            if (clearance < -1e-3) {
+                ++outlinePast;
+                worstOutline = std::min(worstOutline, clearance);
+                QVERIFY2(warnsOfTransit(p), qPrintable(label + QStringLiteral(": transit %1 m").arg(clearance)));
+            }
         }
         for (const UnworkedArea &gap : p.unworked)
             unexplainedPlaces += gap.reason == UnworkedArea::Reason::Unexplained && gap.area >= 1.0 ? 1 : 0;
@@ -309,8 +362,9 @@ void TestCellPlanner::randomParcels()
         area += p.statistics.fieldArea;
     }
     qInfo("%d parcels: %d planned, %d refused; least coverage %.4f; unexplained %.3f%% of the land (%d places of 1 m2 "
-          "or more); %d plans with a transit leaving the field (warned)", count, planned, refused, leastCoverage,
-          100.0 * unexplained / std::max(area, 1.0), unexplainedPlaces, leavingTransits);
+          "or more); %d plans with a transit leaving the field (warned); %d of %d transits take the machine's outline "
+          "past an edge or margin (warned, at worst %.2f m)", count, planned, refused, leastCoverage,
+          100.0 * unexplained / std::max(area, 1.0), unexplainedPlaces, leavingTransits, outlinePast, transits, -worstOutline);
     QCOMPARE(refused, 0);
 }
 
