@@ -371,6 +371,32 @@ double edgeDirection(const std::vector<Vec2> &ring, std::size_t i)
     return angle < 0.0 ? angle + kPi : angle;
 }
 
+// Whether two directions [rad] are one, taken modulo pi.
+bool sameDirection(double a, double b)
+{
+    const double apart = std::abs(std::fmod(a - b, kPi));
+    return std::min(apart, kPi - apart) < kSameDirection;
+}
+
+// The directions of a ring's longest edges, kDirectionsWeighed at most, none twice.
+std::vector<double> longestEdgeDirections(const std::vector<Vec2> &ring)
+{
+    std::vector<std::size_t> edges(ring.size());
+    std::iota(edges.begin(), edges.end(), std::size_t(0));
+    std::sort(edges.begin(), edges.end(), [&](std::size_t a, std::size_t b) {
+        return (ring[(a + 1) % ring.size()] - ring[a]).norm() > (ring[(b + 1) % ring.size()] - ring[b]).norm();
+    });
+    std::vector<double> directions;
+    for (std::size_t edge : edges) {
+        const double d = edgeDirection(ring, edge);
+        if (std::none_of(directions.begin(), directions.end(), [d](double o) { return sameDirection(d, o); }))
+            directions.push_back(d);
+        if (directions.size() == kDirectionsWeighed)
+            break;
+    }
+    return directions;
+}
+
 // Whether a work piece of a cell's plan is one of its passes (else a loop's edge): the pass of
 // its group runs along it.
 bool onPass(const PathPiece &piece, const Plan &plan)
@@ -411,9 +437,6 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     PlanSettings cellSettings = settings;
     cellSettings.direction.mode = DrivingDirection::Mode::Angle;
     cellSettings.direction.angle = direction;
-    // One direction per cell: each cell's own best, the convex planner's `auto` there.
-    if (settings.cellDirections == CellDirections::PerCell)
-        cellSettings.direction.mode = DrivingDirection::Mode::Auto;
     cellSettings.startNode = 1;
     PlanOptions cellOptions;
     cellOptions.coverage = false;
@@ -422,7 +445,7 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     cellOptions.keepExpectedUnworked = true;
     // A cell's own direction is weighed as `auto` weighs it on a convex field: with the land
     // it leaves.
-    cellOptions.weighUnworkedLand = settings.cellDirections == CellDirections::PerCell;
+    cellOptions.weighUnworkedLand = false;
 
     std::vector<std::vector<Vec2>> grown;
     for (const Obstacle &obstacle : field.obstacles)
@@ -430,6 +453,41 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     std::vector<CellPlan> cells;
     Problems firstRefusal;
     const double smallest = kSmallestCellInWidths * machine.implementWidth * machine.implementWidth; // [m2]
+    // A cell planned at a direction: beside an obstacle with a hard edge (an obstacle is no
+    // passable edge, so the margin holds) where it plans so, else as the user chose; a fixed
+    // headland or band too wide for the cell its automatic one (PlanCell::headlandWidth); a
+    // return-plowed strip too narrow for its pass-end turns the continuous method's loops all
+    // the way in (rule 6), which need no room for pass-end turns (PlanCell::method).
+    const auto planCell = [&](const Field &cellField, bool nearObstacle, double at, const PlanOptions &with) {
+        PlanSettings base = cellSettings;
+        base.direction.angle = at;
+        PlanSettings ownSettings = base;
+        if (nearObstacle)
+            ownSettings.boundary = BoundaryKind::Hard;
+        auto planned = planField(cellField, machine, ownSettings, with);
+        if (!planned.ok() && ownSettings.boundary != settings.boundary)
+            planned = planField(cellField, machine, base, with);
+        const bool fixedWidth = settings.method == Method::Return ? settings.headlandWidth.has_value()
+                                                                   : settings.bandWidth.has_value();
+        if (!planned.ok() && fixedWidth) {
+            PlanSettings automatic = base;
+            automatic.headlandWidth.reset();
+            automatic.bandWidth.reset();
+            auto retried = planField(cellField, machine, automatic, with);
+            if (retried.ok())
+                planned = std::move(retried);
+        }
+        if (!planned.ok() && settings.method == Method::Return) {
+            PlanSettings loops = base;
+            loops.method = Method::Continuous;
+            loops.bandWidth.reset();
+            loops.headlandWidth.reset();
+            auto retried = planField(cellField, machine, loops, with);
+            if (retried.ok())
+                planned = std::move(retried);
+        }
+        return planned;
+    };
     for (std::size_t c = 0; c < polygons.size(); ++c) {
         CellPlan cell;
         cell.polygon = polygons[c];
@@ -446,38 +504,39 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
         const Problems shape = validate(cellField);
         const bool convex = std::none_of(shape.begin(), shape.end(), [](const Problem &p) { return p.code == ProblemCode::FieldNotConvex; });
         if (!hasErrors(shape) && convex && cellField.area() >= smallest) {
-            // An obstacle is no passable edge: beside one, the whole machine keeps to the cell
-            // (a hard boundary, so the margin holds), where a cell plans so; else as the user chose.
-            PlanSettings ownSettings = cellSettings;
-            if (besideObstacle(cellField.boundary, grown))
-                ownSettings.boundary = BoundaryKind::Hard;
-            auto planned = planField(cellField, machine, ownSettings, cellOptions);
-            if (!planned.ok() && ownSettings.boundary != settings.boundary)
-                planned = planField(cellField, machine, cellSettings, cellOptions);
-            // A headland or band fixed for the whole field may not fit a small cell: the
-            // automatic one there (the cell's own, PlanCell::headlandWidth).
-            const bool fixedWidth = settings.method == Method::Return ? settings.headlandWidth.has_value()
-                                                                       : settings.bandWidth.has_value();
-            if (!planned.ok() && fixedWidth) {
-                PlanSettings automatic = cellSettings;
-                automatic.headlandWidth.reset();
-                automatic.bandWidth.reset();
-                auto retried = planField(cellField, machine, automatic, cellOptions);
-                if (retried.ok())
-                    planned = std::move(retried);
+            // One direction per cell: the directions of the cell's longest edges and the
+            // field's, each planned without explanations; the least time and time to work
+            // what it expects to leave wins (an `auto` of its own would search each cell as a
+            // whole field is searched, and a cell with a hard edge exhaustively).
+            std::vector<double> directions {direction};
+            if (settings.cellDirections == CellDirections::PerCell)
+                for (double d : longestEdgeDirections(cellField.boundary))
+                    if (!sameDirection(d, direction))
+                        directions.push_back(d);
+            const bool nearObstacle = besideObstacle(cellField.boundary, grown);
+            PlanOptions quick = cellOptions;
+            quick.explain = false;
+            std::optional<Expected<Plan, Problems>> best;
+            double bestObjective = kInfinity;
+            for (double d : directions) {
+                auto tried = planCell(cellField, nearObstacle, d, directions.size() > 1 ? quick : cellOptions);
+                if (!tried.ok()) {
+                    if (!best)
+                        best = std::move(tried);
+                    continue;
+                }
+                double left = 0.0;
+                for (const UnworkedArea &area : tried.value().unworked)
+                    left += area.area;
+                const double objective = tried.value().statistics.totalTime + cleanupTime(left, int(tried.value().unworked.size()), machine);
+                if (objective < bestObjective) {
+                    bestObjective = objective;
+                    best = std::move(tried);
+                }
             }
-            // A strip too narrow for a headland at both ends and passes between: worked by the
-            // continuous method's loops all the way in (rule 6), which need no room for pass-end
-            // turns (the cell says so: PlanCell::method).
-            if (!planned.ok() && settings.method == Method::Return) {
-                PlanSettings loops = cellSettings;
-                loops.method = Method::Continuous;
-                loops.bandWidth.reset();
-                loops.headlandWidth.reset();
-                auto retried = planField(cellField, machine, loops, cellOptions);
-                if (retried.ok())
-                    planned = std::move(retried);
-            }
+            Expected<Plan, Problems> planned = std::move(*best);
+            if (directions.size() > 1 && planned.ok() && cellOptions.explain)
+                planned = planCell(cellField, nearObstacle, planned.value().direction, cellOptions);
             if (planned.ok() && !planned.value().pieces.empty())
                 cell.plan = std::move(planned).value();
             else if (!planned.ok())
@@ -760,23 +819,7 @@ Expected<Plan, Problems> planOnCells(const Field &field, const Machine &machine,
     }
     // `auto`: the directions of the longest edges, each planned without coverage; the least
     // total time and time to work the cells left unplanned afterwards wins.
-    std::vector<std::size_t> edges(ring.size());
-    std::iota(edges.begin(), edges.end(), std::size_t(0));
-    std::sort(edges.begin(), edges.end(), [&](std::size_t a, std::size_t b) {
-        return (ring[(a + 1) % ring.size()] - ring[a]).norm() > (ring[(b + 1) % ring.size()] - ring[b]).norm();
-    });
-    std::vector<double> directions;
-    for (std::size_t edge : edges) {
-        const double d = edgeDirection(ring, edge);
-        const bool known = std::any_of(directions.begin(), directions.end(), [d](double o) {
-            const double apart = std::abs(d - o);
-            return std::min(apart, kPi - apart) < kSameDirection;
-        });
-        if (!known)
-            directions.push_back(d);
-        if (directions.size() == kDirectionsWeighed)
-            break;
-    }
+    const std::vector<double> directions = longestEdgeDirections(ring);
     PlanOptions quick;
     quick.coverage = false;
     quick.explain = false;

@@ -201,7 +201,7 @@ BENCHMARK(BM_PlanBySize)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::
 // Issue 11: the pentagon with three obstacles (a pond, a pylon's foot, a copse, each with its
 // margin), at a fixed direction: decomposed into convex cells, each planned, joined by
 // transits. The goal: under 50 ms.
-void BM_PentagonWithObstacles(benchmark::State &state)
+Field pentagonWithObstacles()
 {
     Field field = pentagon();
     field.obstacles = {
@@ -209,6 +209,35 @@ void BM_PentagonWithObstacles(benchmark::State &state)
         Obstacle {"pylon", {{700, 500}, {710, 500}, {710, 510}, {700, 510}}, 2.0},
         Obstacle {"copse", {{450, 700}, {520, 680}, {560, 740}, {500, 790}, {440, 760}}, 4.0},
     };
+    return field;
+}
+
+// The same field with the driving direction searched (`auto`, range(0) 0), or one fixed
+// direction with each cell in its own (CellDirections::PerCell, range(0) 1): within 20 plans
+// of BM_PentagonWithObstacles, compared in one run.
+void BM_PentagonWithObstaclesSearched(benchmark::State &state)
+{
+    const Field field = pentagonWithObstacles();
+    const bool perCell = state.range(0) == 1;
+    PlanSettings s = bench::pentagonSettings(perCell ? DrivingDirection::Mode::Angle : DrivingDirection::Mode::Auto);
+    s.direction.angle = 0.3;
+    if (perCell)
+        s.cellDirections = CellDirections::PerCell;
+    const Machine m = bench::pentagonMachine();
+    for (auto _ : state) {
+        auto plan = planField(field, m, s, PlanOptions {false});
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        benchmark::DoNotOptimize(plan);
+    }
+}
+BENCHMARK(BM_PentagonWithObstaclesSearched)->ArgName("per_cell")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_PentagonWithObstacles(benchmark::State &state)
+{
+    const Field field = pentagonWithObstacles();
     PlanSettings s = bench::pentagonSettings(DrivingDirection::Mode::Angle);
     s.direction.angle = 0.3;
     std::size_t cells = 0;

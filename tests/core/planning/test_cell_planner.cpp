@@ -9,6 +9,7 @@
 #include "io/field_import.h"
 #include "model/presets.h"
 #include "planning/planner.h"
+#include "stats/objective.h"
 #include "stats/statistics.h"
 #include "test_scale.h"
 
@@ -157,6 +158,7 @@ private slots:
     void fields2coverParcels_data();
     void fields2coverParcels();
     void pondPlannedAround();
+    void oneDirectionPerCell();
     void randomParcels();
 };
 
@@ -312,6 +314,56 @@ void TestCellPlanner::pondPlannedAround()
     QVERIFY2(fenced.value().statistics.coverageRatio > 0.95, qPrintable(QString::number(fenced.value().statistics.coverageRatio)));
     for (const UnworkedArea &area : p.unworked)
         QVERIFY2(area.reason != UnworkedArea::Reason::Unexplained || area.area < 1.0, qPrintable(QString::number(area.area)));
+}
+
+void TestCellPlanner::oneDirectionPerCell()
+{
+    // The L field cut at 30 degrees: with one direction per cell each cell keeps the direction
+    // that plans it best by the objective (its time and the time to work what it leaves), the
+    // field's own among those weighed; with one for the field every cell runs in the plan's.
+    const Field field = test::lShapedField();
+    const Machine machine = test::cellMachine();
+    PlanSettings settings = returnSettings(30.0 * kPi / 180.0);
+    settings.cellDirections = CellDirections::PerCell;
+    const auto plan = planField(field, machine, settings);
+    QVERIFY(plan.ok());
+    settings.cellDirections = CellDirections::Field;
+    const auto together = planField(field, machine, settings);
+    QVERIFY(together.ok());
+    for (const PlanCell &cell : together.value().cells)
+        QVERIFY(std::abs(cell.direction - together.value().direction) < 1e-9);
+    const Plan &p = plan.value();
+    PlanOptions expected;
+    expected.coverage = false;
+    expected.keepExpectedUnworked = true;
+    const auto objective = [&](const std::vector<Vec2> &polygon, double direction) {
+        Field cellField;
+        cellField.boundary = polygon;
+        const auto cellPlan = planField(cellField, machine, returnSettings(direction), expected);
+        if (!cellPlan.ok())
+            return std::numeric_limits<double>::infinity();
+        double left = 0.0;
+        for (const UnworkedArea &area : cellPlan.value().unworked)
+            left += area.area;
+        return cellPlan.value().statistics.totalTime + cleanupTime(left, int(cellPlan.value().unworked.size()), machine);
+    };
+    int turned = 0;
+    for (const PlanCell &cell : p.cells) {
+        QVERIFY(cell.order >= 0);
+        QVERIFY(cell.direction >= 0.0 && cell.direction < kPi);
+        const double own = objective(cell.polygon, cell.direction);
+        const double field = objective(cell.polygon, p.direction);
+        QVERIFY2(own <= field + 1e-6, qPrintable(QStringLiteral("%1 > %2").arg(own).arg(field)));
+        turned += std::abs(cell.direction - p.direction) > 1e-6 ? 1 : 0;
+        // The cell's passes run in its direction.
+        for (int i = cell.firstPass; i < cell.firstPass + cell.passCount; ++i) {
+            const Vec2 along = p.passes[std::size_t(i)].end - p.passes[std::size_t(i)].start;
+            QVERIFY(std::abs(cross(along.normalized(), unitVector(cell.direction))) < 1e-6);
+        }
+    }
+    QVERIFY(turned > 0);
+    QVERIFY(continuity(p.pieces).maxPositionGap < 1e-6);
+    QCOMPARE(pointsOutside(p, field), 0);
 }
 
 void TestCellPlanner::randomParcels()
