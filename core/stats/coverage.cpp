@@ -64,14 +64,31 @@ constexpr double kOffTrack = 0.01;
 // Off-track outlines follow the track in hulls of this many samples (a tenth of l_a apart).
 constexpr std::size_t kOffTrackHullSamples = 10;
 
-std::vector<Vec2> outlineOf(const Polygon &polygon)
+template <typename Ring>
+std::vector<Vec2> ringOf(const Ring &ring)
 {
     std::vector<Vec2> outline;
-    for (const Point &p : polygon.outer())
+    for (const Point &p : ring)
         outline.emplace_back(p.x(), p.y());
     if (outline.size() > 1)
         outline.pop_back(); // Boost's rings are closed
     return outline;
+}
+
+std::vector<Vec2> outlineOf(const Polygon &polygon)
+{
+    return ringOf(polygon.outer());
+}
+
+// A gap of the overlay: its outline, area, centroid and the worked islands inside it.
+Gap gapOf(const Polygon &polygon, double area)
+{
+    Point centroid;
+    bg::centroid(polygon, centroid);
+    Gap gap {outlineOf(polygon), area, Vec2(centroid.x(), centroid.y())};
+    for (const auto &inner : polygon.inners())
+        gap.islands.push_back(ringOf(inner));
+    return gap;
 }
 
 // The convex outlines of Coverage::offTrack over the working samples of `track`.
@@ -301,9 +318,7 @@ Coverage coverageOf(const std::vector<Vec2> &fieldBoundary, const std::vector<Im
         const double area = std::abs(bg::area(gap));
         if (area < kSmallestGap)
             continue;
-        Point centroid;
-        bg::centroid(gap, centroid);
-        result.gaps.push_back({outlineOf(gap), area, Vec2(centroid.x(), centroid.y())});
+        result.gaps.push_back(gapOf(gap, area));
     }
     return result;
 }
@@ -422,6 +437,46 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
 {
     const std::vector<ImplementPose> track = footprintTrack(pieces, machine);
     return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true, holes);
+}
+
+std::vector<GapPart> splitGap(const Gap &gap, const std::vector<std::vector<Vec2>> &parts)
+{
+    std::vector<GapPart> out;
+    if (gap.polygon.size() < 3)
+        return out;
+    const auto keep = [&](const MultiPolygon &pieces, int label) {
+        for (const Polygon &piece : pieces) {
+            const double area = std::abs(bg::area(piece));
+            if (area < kSmallestGap)
+                continue;
+            out.push_back({label, gapOf(piece, area)});
+        }
+    };
+    Polygon whole = toPolygon(gap.polygon);
+    for (const std::vector<Vec2> &island : gap.islands) {
+        if (island.size() < 3)
+            continue;
+        whole.inners().emplace_back();
+        for (const Vec2 &p : island)
+            bg::append(whole.inners().back(), Point(p.x(), p.y()));
+        bg::append(whole.inners().back(), Point(island.front().x(), island.front().y()));
+    }
+    bg::correct(whole);
+    MultiPolygon left {whole};
+    for (std::size_t i = 0; i < parts.size() && !left.empty(); ++i) {
+        if (parts[i].size() < 3)
+            continue;
+        const Polygon part = toPolygon(parts[i]);
+        MultiPolygon shared, rest;
+        bg::intersection(left, part, shared);
+        if (shared.empty())
+            continue;
+        keep(shared, int(i));
+        bg::difference(left, part, rest);
+        left = std::move(rest);
+    }
+    keep(left, -1);
+    return out;
 }
 
 double sharedArea(const std::vector<Vec2> &a, const std::vector<Vec2> &b)

@@ -32,6 +32,7 @@ struct Gap {
     std::vector<Vec2> polygon;   // [m]
     double area {0.0};           // [m2]
     Vec2 centroid {0.0, 0.0};    // [m] of its area (a long sliver's vertices crowd at its thin end)
+    std::vector<std::vector<Vec2>> islands; ///< worked land inside the gap's outline [m] (area excludes it)
 };
 
 struct Coverage {
@@ -59,6 +60,19 @@ Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<std::
 
 /// The area two simple polygons share (Boost.Geometry's intersection; either orientation). [m2]
 double sharedArea(const std::vector<Vec2> &a, const std::vector<Vec2> &b);
+
+/// A share of a gap: in parts[label], or outside every part (label -1).
+struct GapPart {
+    int label {-1};
+    Gap gap;
+};
+
+/// A gap cut along the parts (each a simple ring): its share in each part, in their order (a
+/// part's share less the earlier parts'), and what is left outside them, each piece a gap of
+/// its own (none smaller than the gaps computeCoverage finds). A gap of a plan on cells may
+/// join a cell left unplanned, an obstacle's margin and a cell's own strip past its last pass,
+/// whose reasons differ.
+std::vector<GapPart> splitGap(const Gap &gap, const std::vector<std::vector<Vec2>> &parts);
 
 /// computeCoverage without Coverage::offTrack (the same figures and gaps, not what explains
 /// them): what the objective weighs.

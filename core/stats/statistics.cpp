@@ -77,6 +77,27 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
     }
 }
 
+// Whether a gap reaches a corner of one of the plan's cells (holds it, or passes within a
+// few centimetres).
+bool atCellCorner(const Plan &plan, const Gap &gap)
+{
+    constexpr double kAtCorner = 0.05; // [m]
+    const std::vector<Vec2> &ring = gap.polygon;
+    for (const PlanCell &cell : plan.cells)
+        for (const Vec2 &corner : cell.polygon) {
+            if (insideRing(ring, corner))
+                return true;
+            for (std::size_t i = 0; i < ring.size(); ++i) {
+                const Vec2 &a = ring[i];
+                const Vec2 ab = ring[(i + 1) % ring.size()] - a;
+                const double t = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+                if ((corner - (a + t * ab)).norm() < kAtCorner)
+                    return true;
+            }
+        }
+    return false;
+}
+
 // Whether a gap lies where a trailed implement worked off the tractor's line: its centroid,
 // or most of its corners (a sliver's tail runs on past where the offset drops to 1 cm).
 bool besideOffTrack(const Coverage &coverage, const Gap &gap)
@@ -180,41 +201,63 @@ void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
     stats.doubleWorkedArea = c.doubleWorkedArea;
     stats.coverageRatio = stats.fieldArea > 0.0 ? c.workedArea / stats.fieldArea : 0.0;
     stats.unworkedArea = c.unworkedArea;
-    for (const Gap &gap : c.gaps) {
-        UnworkedArea area;
-        area.reason = reasonFor(plan, expected, gap);
+    // The reason of a gap by where it lies: in an expected part, an obstacle's margin, by
+    // the turns near it, or beside a trailed implement working off the tractor's line.
+    const auto reasonOf = [&](const Gap &gap) {
+        UnworkedArea::Reason reason = reasonFor(plan, expected, gap);
         // Land within an obstacle's margin is kept clear of the machine (issue 11).
-        if (area.reason == UnworkedArea::Reason::Unexplained
+        if (reason == UnworkedArea::Reason::Unexplained
             && std::any_of(margins.begin(), margins.end(), [&](const std::vector<Vec2> &ring) { return insideRing(ring, gap.centroid); }))
-            area.reason = UnworkedArea::Reason::ObstacleMargin;
-        // A plan on cells: a gap may join several parts (a cell left unplanned, an obstacle's
-        // margin, a cell's strip past its last pass) whose corners' mean lies in none of them;
-        // the reason of the part that holds most of it, if one holds at least half.
-        if (area.reason == UnworkedArea::Reason::Unexplained && !plan.cells.empty()) {
-            double most = 0.0;
-            UnworkedArea::Reason reason = UnworkedArea::Reason::Unexplained;
-            for (const UnworkedArea &part : expected)
-                if (const double shared = sharedArea(gap.polygon, part.polygon); shared > most) {
-                    most = shared;
-                    reason = part.reason;
-                }
-            for (const std::vector<Vec2> &ring : margins)
-                if (const double shared = sharedArea(gap.polygon, ring); shared > most) {
-                    most = shared;
-                    reason = UnworkedArea::Reason::ObstacleMargin;
-                }
-            if (most >= 0.5 * gap.area)
-                area.reason = reason;
-        }
-        if (area.reason == UnworkedArea::Reason::Unexplained && besideOffTrack(c, gap))
-            area.reason = UnworkedArea::Reason::ImplementOffTrack;
+            reason = UnworkedArea::Reason::ObstacleMargin;
+        if (reason == UnworkedArea::Reason::Unexplained && besideOffTrack(c, gap))
+            reason = UnworkedArea::Reason::ImplementOffTrack;
+        return reason;
+    };
+    const auto book = [&](const Gap &gap, UnworkedArea::Reason reason) {
+        UnworkedArea area;
+        area.reason = reason;
         area.polygon = gap.polygon;
         area.area = gap.area;
         if (area.reason != UnworkedArea::Reason::Unexplained)
             stats.unworkedExplained += area.area;
         plan.unworked.push_back(std::move(area));
+    };
+    // A plan on cells: a gap may join several parts (a cell left unplanned, an obstacle's
+    // margin, a cell's strip past its last pass); each share is booked with its part's
+    // reason, the rest by where it lies. It stays one place to come back to.
+    std::vector<std::vector<Vec2>> parts;
+    std::vector<UnworkedArea::Reason> partReasons;
+    if (!plan.cells.empty()) {
+        for (const UnworkedArea &part : expected) {
+            parts.push_back(part.polygon);
+            partReasons.push_back(part.reason);
+        }
+        for (const std::vector<Vec2> &ring : margins) {
+            parts.push_back(ring);
+            partReasons.push_back(UnworkedArea::Reason::ObstacleMargin);
+        }
     }
-    stats.unworkedPlaces = int(plan.unworked.size());
+    for (const Gap &gap : c.gaps) {
+        const UnworkedArea::Reason whole = reasonOf(gap);
+        if (parts.empty() || whole != UnworkedArea::Reason::Unexplained) {
+            book(gap, whole);
+            continue;
+        }
+        const std::vector<GapPart> shares = splitGap(gap, parts);
+        if (shares.empty()) {
+            book(gap, whole);
+            continue;
+        }
+        for (const GapPart &share : shares) {
+            UnworkedArea::Reason reason = share.label >= 0 ? partReasons[std::size_t(share.label)] : reasonOf(share.gap);
+            // At a cell's corner: its tip, which the cell's loops do not reach (a cut meets
+            // the field's edge at any angle, so a cell's corners may be sharp).
+            if (reason == UnworkedArea::Reason::Unexplained && atCellCorner(plan, share.gap))
+                reason = UnworkedArea::Reason::CornerTip;
+            book(share.gap, reason);
+        }
+    }
+    stats.unworkedPlaces = int(c.gaps.size());
     stats.cleanupTime = cleanupTime(stats.unworkedArea, stats.unworkedPlaces, m);
     stats.objective = stats.totalTime + stats.cleanupTime;
 }

@@ -7,6 +7,7 @@
 #include "cell_fields.h"
 #include "core/random_parcels.h"
 #include "io/field_import.h"
+#include "io/project_file.h"
 #include "model/presets.h"
 #include "planning/planner.h"
 #include "stats/objective.h"
@@ -383,6 +384,9 @@ void TestCellPlanner::randomParcels()
         if (k % 3 == 0)
             settings.method = Method::Continuous;
         const QString label = QStringLiteral("parcel %1 (%2, %3 obstacles)").arg(k).arg(testing::shapeName(shape)).arg(field.obstacles.size());
+        // FURROW_DUMP_PARCEL=k writes parcel k as a project to look at (furrow /tmp/parcel.furrow).
+        if (qEnvironmentVariableIsSet("FURROW_DUMP_PARCEL") && qEnvironmentVariableIntValue("FURROW_DUMP_PARCEL") == k)
+            saveProject(Project {"parcel", field, machine, settings}, "/tmp/parcel.furrow");
         const auto plan = planField(field, machine, settings);
         if (!plan.ok()) {
             ++refused;
@@ -406,8 +410,21 @@ void TestCellPlanner::randomParcels()
                 QVERIFY2(warnsOfTransit(p), qPrintable(label + QStringLiteral(": transit %1 m").arg(clearance)));
             }
         }
-        for (const UnworkedArea &gap : p.unworked)
+        for (const UnworkedArea &gap : p.unworked) {
             unexplainedPlaces += gap.reason == UnworkedArea::Reason::Unexplained && gap.area >= 1.0 ? 1 : 0;
+            // FURROW_DEBUG_GAPS lists the unexplained places with the cell they lie in.
+            if (gap.reason == UnworkedArea::Reason::Unexplained && gap.area >= 1.0 && qEnvironmentVariableIsSet("FURROW_DEBUG_GAPS")) {
+                Vec2 c(0, 0);
+                for (const Vec2 &q : gap.polygon)
+                    c += q / double(gap.polygon.size());
+                int cellAt = -1;
+                for (std::size_t ci = 0; ci < p.cells.size(); ++ci)
+                    if (insideRing(p.cells[ci].polygon, c))
+                        cellAt = int(ci);
+                qInfo("%s: gap %.1f m2 at (%.1f, %.1f), cell %d method %d planned %d, corners %zu, k %d", qPrintable(label), gap.area, c.x(), c.y(), cellAt,
+                      cellAt >= 0 ? int(p.cells[std::size_t(cellAt)].method) : -1, cellAt >= 0 ? p.cells[std::size_t(cellAt)].order : -9, gap.polygon.size(), k);
+            }
+        }
         QVERIFY2(continuity(p.pieces).maxPositionGap < 1e-6, qPrintable(label));
         leastCoverage = std::min(leastCoverage, p.statistics.coverageRatio);
         unexplained += p.statistics.unworkedArea - p.statistics.unworkedExplained;
@@ -418,6 +435,10 @@ void TestCellPlanner::randomParcels()
           "past an edge or margin (warned, at worst %.2f m)", count, planned, refused, leastCoverage,
           100.0 * unexplained / std::max(area, 1.0), unexplainedPlaces, leavingTransits, outlinePast, transits, -worstOutline);
     QCOMPARE(refused, 0);
+    // Every unworked place has its reason but a few strips beside a pass running nearly along
+    // a cell's side (17 December: 3 places of 1 m2 or more in 500 parcels, 0.004 % of the land).
+    QVERIFY2(unexplained < 1e-4 * area, qPrintable(QString::number(unexplained / area)));
+    QVERIFY2(unexplainedPlaces <= count / 100, qPrintable(QString::number(unexplainedPlaces)));
 }
 
 QTEST_APPLESS_MAIN(TestCellPlanner)
