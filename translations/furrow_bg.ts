@@ -532,6 +532,65 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <translation>--holes очаква obstacles или refuse, а не „%1“</translation>
     </message>
     <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
+
+Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
+записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
+който не посочва координатната си референтна система, не се приема. Граница,
+записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
+изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ;
+по-дълбоките вдлъбнатини са част от самата нива и се запазват (нива, която не е
+изпъкнала, се планира на изпъкнали клетки). Дупките в полигона стават
+препятствия на нивата; мултиполигони не се приемат, като се посочва причината.
+
+  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
+                         се записва
+  --layer ИМЕ            слоят, който съдържа нивата
+  --feature N            обектът в този слой, номериран от 1, както го показва
+                         --list (по подразбиране: единственият полигон в слоя или
+                         във файла)
+  --simplify M           опростяване на границата с допуск M метра (по
+                         подразбиране 0.1; 0 запазва всички ъгли)
+  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
+                         дълбочина до M метра (по подразбиране 0.5; 0 запазва
+                         всички вдлъбнатини)
+  --holes obstacles|refuse  дупките в полигона стават препятствия на нивата, които
+                         планът заобикаля (по подразбиране), или обектът не се
+                         приема
+  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
+  --help                 показване на тази помощ
+
+Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
+</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a field: headland loops, passes and every turn
@@ -557,6 +616,12 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
   --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
   --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
   --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
                              (default yes; the shieh1993 preset: no, as Table 1)
   --boundary hard|soft       hard: the turns keep the whole machine, tractor and
@@ -631,6 +696,12 @@ cannot be written, or no plan possible.
   --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
   --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
                              ъгъл
+  --cell-directions field|per_cell
+                             на нива, планирана на изпъкнали клетки (неизпъкнала или
+                             с препятствия): ходовете на всяка клетка в посоката на
+                             плана (по подразбиране) или във всяка клетка в посоката,
+                             която я планира най-добре; без ефект върху изпъкнала нива
+                             без препятствия (обобщение: cell_directions)
   --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
                              Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
                              както в таблица 1)
@@ -688,65 +759,6 @@ cannot be written, or no plan possible.
 
 Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
 изходен файл, който не може да бъде записан, или когато план не е възможен.
-</translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
-
-Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
-записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
-който не посочва координатната си референтна система, не се приема. Граница,
-записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
-изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ;
-по-дълбоките вдлъбнатини са част от самата нива и се запазват (нива, която не е
-изпъкнала, се планира на изпъкнали клетки). Дупките в полигона стават
-препятствия на нивата; мултиполигони не се приемат, като се посочва причината.
-
-  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
-                         се записва
-  --layer ИМЕ            слоят, който съдържа нивата
-  --feature N            обектът в този слой, номериран от 1, както го показва
-                         --list (по подразбиране: единственият полигон в слоя или
-                         във файла)
-  --simplify M           опростяване на границата с допуск M метра (по
-                         подразбиране 0.1; 0 запазва всички ъгли)
-  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
-                         дълбочина до M метра (по подразбиране 0.5; 0 запазва
-                         всички вдлъбнатини)
-  --holes obstacles|refuse  дупките в полигона стават препятствия на нивата, които
-                         планът заобикаля (по подразбиране), или обектът не се
-                         приема
-  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
-  --help                 показване на тази помощ
-
-Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
 </translation>
     </message>
 </context>
@@ -1913,6 +1925,22 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     <message>
         <source>All cells</source>
         <translation>Всички клетки</translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation>Посоки в клетките</translation>
+    </message>
+    <message>
+        <source>one per cell</source>
+        <translation>своя за всяка клетка</translation>
+    </message>
+    <message>
+        <source>one for the whole field</source>
+        <translation>една за цялата нива</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Посока</translation>
     </message>
 </context>
 <context>
@@ -4301,6 +4329,26 @@ Warnings: %2</source>
     <message>
         <source>Change boundary margin</source>
         <translation>Промяна на отстъпа от границата</translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation>Посоки в клетките</translation>
+    </message>
+    <message>
+        <source>One for the whole field</source>
+        <translation>Една за цялата нива</translation>
+    </message>
+    <message>
+        <source>One per cell</source>
+        <translation>Своя за всяка клетка</translation>
+    </message>
+    <message>
+        <source>Change cell directions</source>
+        <translation>Промяна на посоките в клетките</translation>
+    </message>
+    <message>
+        <source>Fields that are not convex or hold obstacles are planned on convex cells: their passes all run in the plan&apos;s direction, or each cell&apos;s in the direction that plans it best. A convex field without obstacles is planned whole, and this changes nothing.</source>
+        <translation>Ниви, които не са изпъкнали или имат препятствия, се планират на изпъкнали клетки: ходовете им вървят всички в посоката на плана или тези на всяка клетка в посоката, която я планира най-добре. Изпъкнала нива без препятствия се планира цяла и това не променя нищо.</translation>
     </message>
 </context>
 <context>

@@ -427,6 +427,35 @@ written) or the CSV or a report cannot be written.
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a field: headland loops, passes and every turn
@@ -452,6 +481,12 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
   --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
   --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
   --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
                              (default yes; the shieh1993 preset: no, as Table 1)
   --boundary hard|soft       hard: the turns keep the whole machine, tractor and
@@ -497,35 +532,6 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 
 Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
 cannot be written, or no plan possible.
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
 </source>
         <translation type="unfinished"></translation>
     </message>
@@ -1691,6 +1697,22 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     </message>
     <message>
         <source>All cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>one per cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>one for the whole field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4076,6 +4098,26 @@ Warnings: %2</source>
     </message>
     <message>
         <source>Change boundary margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One for the whole field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One per cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change cell directions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fields that are not convex or hold obstacles are planned on convex cells: their passes all run in the plan&apos;s direction, or each cell&apos;s in the direction that plans it best. A convex field without obstacles is planned whole, and this changes nothing.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

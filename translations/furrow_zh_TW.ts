@@ -510,6 +510,58 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <translation>--holes 需要 obstacles 或 refuse，而非「%1」</translation>
     </message>
     <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles; multipolygons are refused with the reason.
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
+KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具與規劃（Shieh 1993
+預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS 記錄的邊界會經過
+簡化；凹陷在凸包容許值以內時，改為規劃其凸包，並回報因此增加的面積；更深的
+凹陷則視為田區本身的形狀而保留（非凸的田區會分成多個凸區塊規劃）。多邊形的
+孔洞即為其障礙物；多重多邊形會被拒絕並說明原因。
+
+  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
+  --layer NAME           含有該田區的圖層
+  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
+                         （預設：該圖層或檔案中唯一的多邊形）
+  --simplify M           在 M 公尺的容許誤差內簡化邊界（預設 0.1；0 保留
+                         所有節點）
+  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
+                         （預設 0.5；0 保留所有凹陷）
+  --holes obstacles|refuse  多邊形的孔洞成為田區的障礙物，規劃時繞過（預設），
+                         或拒絕該圖徵
+  -o, --output FILE      要寫入的專案（以原子方式寫入）
+  --help                 顯示此說明
+
+結束狀態：0 成功；檔案、圖徵或選項被拒絕時為 2。
+</translation>
+    </message>
+    <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
 
 Plans the tractor&apos;s path over a field: headland loops, passes and every turn
@@ -535,6 +587,12 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
   --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
   --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
   --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
                              (default yes; the shieh1993 preset: no, as Table 1)
   --boundary hard|soft       hard: the turns keep the whole machine, tractor and
@@ -598,12 +656,17 @@ cannot be written, or no plan possible.
   --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有選定轉彎的最小
                              k·B；連續耕法：環繞中央來回耕區域的繞圈帶寬度
                              （auto：只繞圈）
-  --zones LIST               每個分區一種耕法：gathering,casting,sequencing
+  --zones LIST               每個區塊一種耕法：gathering,casting,sequencing
   --start-node N             繞行起始的節點（從 1 起算）
   --continuous-turns any|l|delta|alpha
   --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
   --policy paper|fastest     Shieh 的規則，或可容納的最快轉彎
   --direction edge|auto|DEG  迴路沿節點 1→2、最快的方向，或指定角度
+  --cell-directions field|per_cell
+                             在切成凸區塊規劃的田區（非凸或有障礙物）：每個區塊的
+                             作業行程都沿計畫的方向（預設），或各區塊沿最適合它的
+                             方向；對沒有障礙物的凸田區沒有影響
+                             （摘要：cell_directions）
   --cover-remainder yes|no   以多一條迴路作業 Shieh 規則 7 留下的條帶
                              （預設 yes；shieh1993 預設集：no，同表 1）
   --boundary hard|soft       hard：轉彎時整部機具（曳引機與作業機）都留在田區內
@@ -648,58 +711,6 @@ cannot be written, or no plan possible.
 
 結束狀態：0 已規劃；2 田區、機具、選項或檔案無效，輸出檔案無法寫入，或無法
 進行任何規劃。
-</translation>
-    </message>
-    <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
-KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具與規劃（Shieh 1993
-預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS 記錄的邊界會經過
-簡化；凹陷在凸包容許值以內時，改為規劃其凸包，並回報因此增加的面積；更深的
-凹陷則視為田區本身的形狀而保留（非凸的田區會分成多個凸區塊規劃）。多邊形的
-孔洞即為其障礙物；多重多邊形會被拒絕並說明原因。
-
-  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
-  --layer NAME           含有該田區的圖層
-  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
-                         （預設：該圖層或檔案中唯一的多邊形）
-  --simplify M           在 M 公尺的容許誤差內簡化邊界（預設 0.1；0 保留
-                         所有節點）
-  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
-                         （預設 0.5；0 保留所有凹陷）
-  --holes obstacles|refuse  多邊形的孔洞成為田區的障礙物，規劃時繞過（預設），
-                         或拒絕該圖徵
-  -o, --output FILE      要寫入的專案（以原子方式寫入）
-  --help                 顯示此說明
-
-結束狀態：0 成功；檔案、圖徵或選項被拒絕時為 2。
 </translation>
     </message>
 </context>
@@ -1846,6 +1857,22 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
     <message>
         <source>All cells</source>
         <translation>所有區塊</translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation>區塊方向</translation>
+    </message>
+    <message>
+        <source>one per cell</source>
+        <translation>每個區塊各自一個</translation>
+    </message>
+    <message>
+        <source>one for the whole field</source>
+        <translation>整個田區同一個</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>行駛方向</translation>
     </message>
 </context>
 <context>
@@ -4227,6 +4254,26 @@ Warnings: %2</source>
     <message>
         <source>Change boundary margin</source>
         <translation>變更邊界緩衝距離</translation>
+    </message>
+    <message>
+        <source>Cell directions</source>
+        <translation>區塊方向</translation>
+    </message>
+    <message>
+        <source>One for the whole field</source>
+        <translation>整個田區同一個</translation>
+    </message>
+    <message>
+        <source>One per cell</source>
+        <translation>每個區塊各自一個</translation>
+    </message>
+    <message>
+        <source>Change cell directions</source>
+        <translation>變更區塊方向</translation>
+    </message>
+    <message>
+        <source>Fields that are not convex or hold obstacles are planned on convex cells: their passes all run in the plan&apos;s direction, or each cell&apos;s in the direction that plans it best. A convex field without obstacles is planned whole, and this changes nothing.</source>
+        <translation>非凸或有障礙物的田區會切成凸區塊規劃：所有作業行程都沿計畫的方向，或每個區塊沿最適合它的方向。沒有障礙物的凸田區整塊規劃，此設定不影響它。</translation>
     </message>
 </context>
 <context>

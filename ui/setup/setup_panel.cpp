@@ -8,6 +8,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -148,6 +149,14 @@ SetupPanel::SetupPanel(ProjectDocument *document, QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(scroll);
+    // The wheel scrolls the panel; it changes a spin box or a list only once the user has
+    // clicked or tabbed into it (else scrolling past a control changed the machine).
+    for (QWidget *control : content->findChildren<QWidget *>()) {
+        if (!qobject_cast<QAbstractSpinBox *>(control) && !qobject_cast<QComboBox *>(control))
+            continue;
+        control->setFocusPolicy(Qt::StrongFocus);
+        control->installEventFilter(this);
+    }
 
     connect(document_, &ProjectDocument::machineChanged, this, &SetupPanel::readMachine);
     connect(document_, &ProjectDocument::settingsChanged, this, &SetupPanel::readSettings);
@@ -170,6 +179,17 @@ SetupPanel::SetupPanel(ProjectDocument *document, QWidget *parent)
 }
 
 SetupPanel::~SetupPanel() = default;
+
+bool SetupPanel::eventFilter(QObject *watched, QEvent *event)
+{
+    auto *control = qobject_cast<QWidget *>(watched);
+    if (event->type() == QEvent::Wheel && control && !control->hasFocus()) {
+        if (auto *scroll = findChild<QScrollArea *>(QStringLiteral("setupScrollArea")))
+            QCoreApplication::sendEvent(scroll->verticalScrollBar(), event);
+        return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
 
 // --- Building the form ----------------------------------------------------------------
 
@@ -249,9 +269,10 @@ SetupPanel::Row &SetupPanel::addRow(QFormLayout *form, const std::string &parame
         row.label->setObjectName(control->objectName() + QStringLiteral("Label"));
         row.label->setBuddy(control);
         control->setAccessibleName(labelText);
-        // Long labels (Bulgarian) wrap, and a row too wide for the dock puts its field
-        // under the label, rather than the panel growing a horizontal scroll bar.
-        row.label->setWordWrap(true);
+        // A row too wide for the dock (long Bulgarian labels) puts its field under the
+        // label, rather than the panel growing a horizontal scroll bar. The label does not
+        // wrap: QFormLayout sizes a row by its label's one-line height and clipped the
+        // wrapped lines.
         form->setRowWrapPolicy(QFormLayout::WrapLongRows);
         form->addRow(row.label, fieldColumn);
     }

@@ -72,6 +72,9 @@ public:
     void setNamePrompt(NamePrompt prompt) { namePrompt_ = std::move(prompt); }
     void setConfirmation(Confirmation confirmation) { confirmation_ = std::move(confirmation); }
 
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
 private:
     // A row of the form: its label, the control and the reason under it.
     struct Row {

@@ -24,6 +24,9 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QWheelEvent>
 #include <QTest>
 #include <QUndoStack>
 
@@ -173,6 +176,7 @@ private slots:
     void boundaryControlsWriteAndShowTheSettings();
     void cellDirectionsAreChosenAndUndone();
     void tabWalksDownThePanel();
+    void wheelScrollsPastControls();
     void builtInPresetAppliesInOneStep();
     void presetsAreSavedRenamedAndDeleted();
     void badPresetNamesAreRefused();
@@ -752,6 +756,41 @@ void SetupPanelTest::tabWalksDownThePanel()
     for (QWidget *widget : expected)
         expectedNames.append(widget->objectName());
     QCOMPARE(visitedNames, expectedNames);
+}
+
+void SetupPanelTest::wheelScrollsPastControls()
+{
+    // Scrolling the panel with the wheel over a spin box or a list it has not been clicked
+    // into scrolls the panel and changes nothing; once it has focus the wheel steps it.
+    Fixture f;
+    f.panel->resize(400, 300);
+    f.panel->show();
+    QVERIFY(QTest::qWaitForWindowExposed(f.panel.get()));
+    auto *scroll = f.find<QScrollArea>(QStringLiteral("setupScrollArea"));
+    auto *width = f.find<QDoubleSpinBox>(QStringLiteral("implementWidth"));
+    auto *hitch = f.find<QComboBox>(QStringLiteral("hitch"));
+    QVERIFY(scroll && width && hitch);
+    QCOMPARE(width->focusPolicy(), Qt::StrongFocus);
+    const auto wheel = [](QWidget *widget, int notches = -1) {
+        const QPointF at(widget->width() / 2.0, widget->height() / 2.0);
+        QWheelEvent event(at, widget->mapToGlobal(at), QPoint(), QPoint(0, 120 * notches), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(widget, &event);
+    };
+    const Machine before = f.document.machine();
+    const int top = scroll->verticalScrollBar()->value();
+    wheel(width);
+    wheel(hitch);
+    QVERIFY(f.document.machine() == before);
+    QCOMPARE(f.steps(), 0);
+    QVERIFY(scroll->verticalScrollBar()->value() > top);
+    width->setFocus();
+    QTRY_VERIFY(width->hasFocus());
+    const double shown = width->value();
+    wheel(width, 1);
+    QCOMPARE(width->value(), shown + width->singleStep());
+    QTRY_VERIFY(f.document.machine().implementWidth > before.implementWidth);
+    QCOMPARE(f.steps(), 1);
 }
 
 void SetupPanelTest::builtInPresetAppliesInOneStep()
