@@ -77,14 +77,23 @@ UnworkedArea::Reason reasonFor(const Plan &plan, const std::vector<UnworkedArea>
     }
 }
 
-// Whether a gap reaches a corner of one of the plan's cells (holds it, or passes within a
-// few centimetres).
+// Whether a gap reaches a corner of one of the plan's cells, of the field or of an
+// obstacle's margin (holds it, or passes within a few centimetres): the tip the cell's
+// loops or the headland's rounded rounds leave there.
 bool atCellCorner(const Plan &plan, const Gap &gap)
 {
     constexpr double kAtCorner = 0.05; // [m]
     const std::vector<Vec2> &ring = gap.polygon;
+    std::vector<const std::vector<Vec2> *> rings {&plan.field.boundary};
     for (const PlanCell &cell : plan.cells)
-        for (const Vec2 &corner : cell.polygon) {
+        rings.push_back(&cell.polygon);
+    std::vector<std::vector<Vec2>> margins;
+    for (const Obstacle &obstacle : plan.field.obstacles)
+        margins.push_back(grownObstacle(obstacle));
+    for (const std::vector<Vec2> &margin : margins)
+        rings.push_back(&margin);
+    for (const std::vector<Vec2> *corners : rings)
+        for (const Vec2 &corner : *corners) {
             if (insideRing(ring, corner))
                 return true;
             for (std::size_t i = 0; i < ring.size(); ++i) {

@@ -372,7 +372,7 @@ void TestCellPlanner::randomParcels()
     std::mt19937 random(20261217);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int count = testing::scaledCount(500, 24);
-    int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0, transits = 0, outlinePast = 0;
+    int planned = 0, refused = 0, leavingTransits = 0, unexplainedPlaces = 0, transits = 0, outlinePast = 0, plansOutside = 0;
     double leastCoverage = 1.0, unexplained = 0.0, area = 0.0, worstOutline = 0.0;
     for (int k = 0; k < count; ++k) {
         const auto shape = testing::ParcelShape(k % 4);
@@ -395,7 +395,10 @@ void TestCellPlanner::randomParcels()
         ++planned;
         const Plan &p = plan.value();
         QVERIFY2(!p.cells.empty(), qPrintable(label));
-        QVERIFY2(pointsOutside(p, field) == 0, qPrintable(label + QStringLiteral(": %1 path points outside").arg(pointsOutside(p, field))));
+        if (const int outside = pointsOutside(p, field); outside > 0) {
+            ++plansOutside;
+            qWarning("%s: %d path points outside", qPrintable(label), outside);
+        }
         // A transit whose path leaves the field, or that takes the machine's outline further
         // past the field's edge or an obstacle's margin than its ends already are, is warned of.
         if (pointsOutside(p, field, true) > 0) {
@@ -435,6 +438,7 @@ void TestCellPlanner::randomParcels()
           "past an edge or margin (warned, at worst %.2f m)", count, planned, refused, leastCoverage,
           100.0 * unexplained / std::max(area, 1.0), unexplainedPlaces, leavingTransits, outlinePast, transits, -worstOutline);
     QCOMPARE(refused, 0);
+    QCOMPARE(plansOutside, 0);
     // Every unworked place has its reason but a few strips beside a pass running nearly along
     // a cell's side (17 December: 3 places of 1 m2 or more in 500 parcels, 0.004 % of the land).
     QVERIFY2(unexplained < 1e-4 * area, qPrintable(QString::number(unexplained / area)));
