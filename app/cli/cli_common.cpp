@@ -163,6 +163,39 @@ Machine machineFromArguments(const Arguments &args, const std::string &fallbackP
     return m;
 }
 
+std::optional<int> partOption(const Arguments &args)
+{
+    const std::optional<int> part = args.integer("--part");
+    if (!part)
+        return std::nullopt;
+    if (*part < 1)
+        throw UsageError {utf8(FurrowCli::tr("--part counts from 1, not %1").arg(*part))};
+    return *part - 1;
+}
+
+void printPartHint(const Problems &problems)
+{
+    for (const Problem &p : problems) {
+        if (p.code == ProblemCode::IsoxmlPartfieldNotFound) {
+            const int partfields = p.values.size() > 1 ? int(p.values[1]) : 0;
+            const QString hint = FurrowCli::tr("furrow-cli: --partfield expects a position from 1 to %1 or a "
+                                               "partfield's designator")
+                                     .arg(partfields);
+            std::fprintf(stderr, "%s\n", hint.toUtf8().constData());
+            return;
+        }
+        const bool several = p.code == ProblemCode::GisMultiPolygon || p.code == ProblemCode::GeoJsonMultiPolygon;
+        if (!several && p.code != ProblemCode::MultiPolygonPartNotFound)
+            continue;
+        const int parts = p.values.empty() ? 0 : int(p.values.front());
+        const QString hint = several
+            ? FurrowCli::tr("furrow-cli: choose the part to plan with --part N, from 1 to %1").arg(parts)
+            : FurrowCli::tr("furrow-cli: --part expects a part from 1 to %1").arg(parts);
+        std::fprintf(stderr, "%s\n", hint.toUtf8().constData());
+        return;
+    }
+}
+
 bool printProblems(const Problems &problems, const std::string &file)
 {
     bool error = false;

@@ -62,8 +62,17 @@ Machine machineFromArguments(const Arguments &args, const std::string &fallbackP
 /// Throws UsageError for another word.
 bool holesAsObstacles(const Arguments &args);
 
+/// `--part N`: the part of a multipolygon, counted from 1 on the command line; 0-based here.
+/// Throws UsageError naming the option for a value below 1 or not a whole number.
+std::optional<int> partOption(const Arguments &args);
+
 /// Prints problems to stderr, one line each; returns whether any is an error.
 bool printProblems(const Problems &problems, const std::string &file = std::string());
+
+/// After the problems of a field file: how to choose a part of a multipolygon with --part
+/// when the file's was refused for having several, or for lacking the one asked; and an
+/// ISOXML partfield with --partfield when the one asked is not there.
+void printPartHint(const Problems &problems);
 
 // Subcommands.
 int runValidate(const std::vector<std::string> &args);

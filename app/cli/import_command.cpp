@@ -33,12 +33,15 @@ void printImportHelp()
         "is simplified; when its dents are within the convex tolerance, its convex hull is\n"
         "planned and the area that adds is reported; deeper dents are the field's own and\n"
         "kept (a field that is not convex is planned on convex cells). A polygon's holes\n"
-        "are its obstacles; multipolygons are refused with the reason.\n"
+        "are its obstacles. Each part of a multipolygon is a field of its own: choose one\n"
+        "with --part (without it, a multipolygon of several parts is refused).\n"
         "\n"
         "  --list                 print the layers and their polygon features; write nothing\n"
         "  --layer NAME           the layer holding the field\n"
         "  --feature N            the feature in that layer, counted from 1 as --list shows\n"
         "                         (default: the only polygon of the layer or the file)\n"
+        "  --part N               the part of a multipolygon feature, counted from 1 as\n"
+        "                         --list shows\n"
         "  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps\n"
         "                         every corner)\n"
         "  --convex-tolerance M   plan the convex hull over dents up to M metres deep\n"
@@ -87,6 +90,17 @@ void printListing(const GisContents &contents)
                                      .arg(f.corners)
                                      .arg(area);
             std::printf("%s\n", line.toUtf8().constData());
+            for (const GisPart &part : f.partList) {
+                const QString partArea = part.area
+                    ? FurrowCli::tr("%1 ha").arg(locale.toString(*part.area / kSquareMetresPerHectare, 'f', 2))
+                    : FurrowCli::tr("area unknown");
+                const QString partLine = FurrowCli::tr("    part %1 of %2: %3 corners, %4")
+                                             .arg(part.partIndex + 1)
+                                             .arg(f.parts)
+                                             .arg(part.corners)
+                                             .arg(partArea);
+                std::printf("%s\n", partLine.toUtf8().constData());
+            }
         }
     }
     if (contents.truncated) {
@@ -104,7 +118,7 @@ int runImport(const std::vector<std::string> &args)
     for (std::string &arg : expanded)
         if (arg == "-o")
             arg = "--output";
-    const Arguments arguments(expanded, {"--layer", "--feature", "--simplify", "--convex-tolerance", "--output", "--holes"},
+    const Arguments arguments(expanded, {"--layer", "--feature", "--part", "--simplify", "--convex-tolerance", "--output", "--holes"},
                               {"--help", "--list"});
     if (arguments.flag("--help")) {
         printImportHelp();
@@ -133,6 +147,7 @@ int runImport(const std::vector<std::string> &args)
             throw UsageError {utf8(FurrowCli::tr("--feature counts from 1, not %1").arg(*feature))};
         choice.featureIndex = *feature - 1;
     }
+    choice.part = partOption(arguments);
     choice.holesAsObstacles = holesAsObstacles(arguments);
     choice.cleanup.simplifyTolerance = tolerance(arguments, "--simplify", kDefaultSimplifyTolerance);
     choice.cleanup.convexTolerance = tolerance(arguments, "--convex-tolerance", kDefaultConvexTolerance);
@@ -140,6 +155,7 @@ int runImport(const std::vector<std::string> &args)
     const GisImport imported = importGisField(file, choice);
     const bool refused = printProblems(imported.problems, file) || !imported.ok();
     if (refused) {
+        printPartHint(imported.problems);
         QString what = QString::fromStdString(file);
         if (imported.feature)
             what = FurrowCli::tr("%1, layer “%2”, feature %3 (%4)")
@@ -161,13 +177,22 @@ int runImport(const std::vector<std::string> &args)
         return kExitBadInput;
 
     const QLocale locale;
-    const QString done = FurrowCli::tr("%1: layer “%2”, feature %3 (%4): %5 corners, %6 ha written to %7")
-                             .arg(QString::fromStdString(file), QString::fromStdString(imported.feature->layer))
-                             .arg(imported.feature->featureIndex + 1)
-                             .arg(displayName(imported.feature->name))
-                             .arg(project.field.boundary.size())
-                             .arg(locale.toString(project.field.area() / kSquareMetresPerHectare, 'f', 2),
-                                  QString::fromStdString(*output));
+    const QString area = locale.toString(project.field.area() / kSquareMetresPerHectare, 'f', 2);
+    const QString done = imported.part
+        ? FurrowCli::tr("%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9")
+              .arg(QString::fromStdString(file), QString::fromStdString(imported.feature->layer))
+              .arg(imported.feature->featureIndex + 1)
+              .arg(*imported.part + 1)
+              .arg(imported.feature->parts)
+              .arg(displayName(imported.feature->name))
+              .arg(project.field.boundary.size())
+              .arg(area, QString::fromStdString(*output))
+        : FurrowCli::tr("%1: layer “%2”, feature %3 (%4): %5 corners, %6 ha written to %7")
+              .arg(QString::fromStdString(file), QString::fromStdString(imported.feature->layer))
+              .arg(imported.feature->featureIndex + 1)
+              .arg(displayName(imported.feature->name))
+              .arg(project.field.boundary.size())
+              .arg(area, QString::fromStdString(*output));
     std::printf("%s\n", done.toUtf8().constData());
     std::fflush(stdout);
     return kExitOk;

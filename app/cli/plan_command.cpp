@@ -19,6 +19,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -43,7 +44,11 @@ void printHelp()
         "  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file\n"
         "                             with one polygon (.shp .gpkg .kml .gml; several: use\n"
         "                             furrow-cli import) or an ISOXML TASKDATA.XML (its first\n"
-        "                             partfield)\n"
+        "                             partfield, or the one --partfield names)\n"
+        "  --part N                   the part of a multipolygon in the field file, from 1:\n"
+        "                             each part is a field of its own, planned alone\n"
+        "  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,\n"
+        "                             from 1, or its designator\n"
         "  --holes obstacles|refuse   the field file's holes become its obstacles (default)\n"
         "                             or refuse the file\n"
         "  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings\n"
@@ -149,6 +154,30 @@ std::optional<Vec2> referenceOption(const Arguments &args)
                                .arg(QString::fromStdString(*text)))};
 }
 
+// How the --field file is read: its holes, the part of a multipolygon, the ISOXML partfield
+// (--partfield N from 1, or the designator of one).
+FieldFileChoice fieldFileChoice(const Arguments &args)
+{
+    FieldFileChoice choice;
+    choice.holesAsObstacles = holesAsObstacles(args);
+    choice.part = partOption(args);
+    if (const auto partfield = args.value("--partfield")) {
+        const bool position = !partfield->empty()
+            && std::all_of(partfield->begin(), partfield->end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (partfield->empty())
+            throw UsageError {utf8(FurrowCli::tr("--partfield expects a position from 1 or a partfield's designator"))};
+        if (position) {
+            const std::optional<int> n = args.integer("--partfield");
+            if (*n < 1)
+                throw UsageError {utf8(FurrowCli::tr("--partfield counts from 1, not %1").arg(*n))};
+            choice.partfieldIndex = std::size_t(*n - 1);
+        } else {
+            choice.partfieldName = *partfield;
+        }
+    }
+    return choice;
+}
+
 // Each file replaced whole or not at all; a path that cannot be written is the input's fault.
 bool writeOutput(const std::string &path, const std::string &text)
 {
@@ -164,7 +193,7 @@ int runPlan(const std::vector<std::string> &argv)
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
                           "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
                           "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin", "--holes",
-                          "--cell-directions"})
+                          "--cell-directions", "--part", "--partfield"})
         options.insert(o);
     const Arguments args(argv, options, {"--help"});
     if (args.flag("--help")) {
@@ -192,10 +221,17 @@ int runPlan(const std::vector<std::string> &argv)
             project.settings = fallback.settings;
         }
     }
-    if (const auto fieldFile = args.value("--field")) {
-        Loaded<Field> loaded = loadField(*fieldFile, FieldFileChoice {holesAsObstacles(args)});
-        if (printProblems(loaded.problems, *fieldFile) || !loaded.ok())
+    const std::optional<std::string> fieldFile = args.value("--field");
+    for (const char *option : {"--part", "--partfield"})
+        if (!fieldFile && args.value(option))
+            throw UsageError {utf8(FurrowCli::tr("%1 chooses within the --field file; give --field FILE")
+                                       .arg(QString::fromLatin1(option)))};
+    if (fieldFile) {
+        const Loaded<Field> loaded = loadField(*fieldFile, fieldFileChoice(args));
+        if (printProblems(loaded.problems, *fieldFile) || !loaded.ok()) {
+            printPartHint(loaded.problems);
             return kExitBadInput;
+        }
         project.field = *loaded.value;
         haveField = true;
     }

@@ -148,8 +148,8 @@ struct FoundPolygon {
 
 class GeoJsonReader {
 public:
-    GeoJsonReader(ProblemList &problems, bool holesAsObstacles)
-        : problems_(problems), holesAsObstacles_(holesAsObstacles)
+    GeoJsonReader(ProblemList &problems, bool holesAsObstacles, std::optional<int> part)
+        : problems_(problems), holesAsObstacles_(holesAsObstacles), part_(part)
     {
     }
 
@@ -206,8 +206,14 @@ public:
             for (std::size_t i = 0; i < geometries->items().size(); ++i)
                 visit(geometries->items()[i], json::pointer(json::pointer(path, "geometries"), i), name, false);
         } else if (kind == "Polygon") {
-            if (const json::Value *coordinates = required(value, path, "coordinates"))
-                polygons.push_back(FoundPolygon {coordinates, json::pointer(path, "coordinates"), name});
+            const json::Value *coordinates = required(value, path, "coordinates");
+            if (!coordinates)
+                return;
+            if (part_ && *part_ != 0) { // a polygon is its own only part
+                partNotFound(*coordinates, json::pointer(path, "coordinates"), 1);
+                return;
+            }
+            polygons.push_back(FoundPolygon {coordinates, json::pointer(path, "coordinates"), name});
         } else if (kind == "MultiPolygon") {
             const json::Value *coordinates = required(value, path, "coordinates");
             if (!coordinates)
@@ -215,6 +221,16 @@ public:
             const std::string at = json::pointer(path, "coordinates");
             if (!coordinates->isArray()) {
                 wrongType(*coordinates, at, "an array of polygons");
+                return;
+            }
+            if (part_) {
+                // The part chosen is the field; the others are fields of their own.
+                if (*part_ < 0 || std::size_t(*part_) >= coordinates->items().size()) {
+                    partNotFound(*coordinates, at, coordinates->items().size());
+                    return;
+                }
+                const std::size_t k = std::size_t(*part_);
+                polygons.push_back(FoundPolygon {&coordinates->items()[k], json::pointer(at, k), name});
                 return;
             }
             if (coordinates->items().size() > 1) {
@@ -302,6 +318,14 @@ private:
         return value;
     }
 
+    void partNotFound(const json::Value &coordinates, const std::string &path, std::size_t parts)
+    {
+        Problem p = problemAt(ProblemCode::MultiPolygonPartNotFound, coordinates, path);
+        p.index = *part_;
+        p.values = {double(parts)};
+        problems_.add(std::move(p));
+    }
+
     void wrongType(const json::Value &value, const std::string &path, const char *expected)
     {
         Problem p = problemAt(ProblemCode::JsonWrongType, value, path);
@@ -311,6 +335,7 @@ private:
 
     ProblemList &problems_;
     bool holesAsObstacles_;
+    std::optional<int> part_;
 };
 
 bool isFieldExtension(const std::string &extension)
@@ -444,7 +469,7 @@ Loaded<Field> fieldFromGeoJson(std::string_view text, const std::string &fileNam
         problems.add(root.error());
         return finish(problems, std::nullopt);
     }
-    GeoJsonReader reader(problems, choice.holesAsObstacles);
+    GeoJsonReader reader(problems, choice.holesAsObstacles, choice.part);
     reader.visit(root.value(), "", fileStem(fileName), true);
     if (problems.hasErrors())
         return finish(problems, std::nullopt);
@@ -576,6 +601,7 @@ Loaded<Field> loadField(const std::string &path, const FieldFileChoice &choice)
     if (isGisExtension(extension)) { // through GDAL/OGR: the file's only polygon
         GisChoice gisChoice;
         gisChoice.holesAsObstacles = choice.holesAsObstacles;
+        gisChoice.part = choice.part;
         GisImport gis = importGisField(path, gisChoice);
         return Loaded<Field> {std::move(gis.field), std::move(gis.problems)};
     }
@@ -587,6 +613,8 @@ Loaded<Field> loadField(const std::string &path, const FieldFileChoice &choice)
     if (extension == ".xml") { // ISOXML TASKDATA.XML; another root is refused by name
         IsoxmlChoice isoxml;
         isoxml.obstacles = choice.holesAsObstacles;
+        isoxml.index = choice.partfieldIndex;
+        isoxml.name = choice.partfieldName;
         return fieldFromIsoxml(text.value(), path, isoxml);
     }
     return fieldFromGeoJson(text.value(), path, choice);

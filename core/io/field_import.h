@@ -5,6 +5,8 @@
 #include "model/field.h"
 #include "model/project.h"
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,6 +18,14 @@ struct FieldFileChoice {
     /// 6) become the field's obstacles, margin 0; otherwise a polygon with holes is refused
     /// (GeoJsonHoles, GisPolygonHoles, IsoxmlHoles). Off by default (issue 11).
     bool holesAsObstacles {false};
+    /// GeoJSON and GIS files: the part (0-based) of a multipolygon to read as the field; a
+    /// polygon is its own part 0. None: a multipolygon of several parts is refused with the
+    /// count (GeoJsonMultiPolygon, GisMultiPolygon); a part it lacks: MultiPolygonPartNotFound.
+    std::optional<int> part;
+    /// ISOXML: the partfield by its position in the file (0-based) or by its designator (PFD
+    /// C); none: the first (IsoxmlChoice).
+    std::optional<std::size_t> partfieldIndex;
+    std::optional<std::string> partfieldName;
 };
 
 /// CSV: one vertex per line, x,y in metres; an optional header line; comma or semicolon.

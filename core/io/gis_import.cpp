@@ -530,7 +530,7 @@ void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature
                    const GisChoice &choice, GisImport &result)
 {
     std::unique_ptr<OGRGeometry> linear;
-    const std::vector<const OGRPolygon *> polygons = polygonsOf(feature.GetGeometryRef(), linear);
+    std::vector<const OGRPolygon *> polygons = polygonsOf(feature.GetGeometryRef(), linear);
     result.feature = describe(layer, feature, index, polygons);
     const GisFeature &described = *result.feature;
     auto refuse = [&](Problem p) {
@@ -544,20 +544,31 @@ void importFeature(const std::string &path, OGRLayer &layer, OGRFeature &feature
         p.detail = described.geometryType.empty() ? std::string("none") : described.geometryType;
         return refuse(p);
     }
-    if (polygons.size() > 1) {
+    if (choice.part) {
+        // Parts apart are fields apart: the chosen one is the field, the others are not read.
+        if (*choice.part < 0 || std::size_t(*choice.part) >= polygons.size()) {
+            Problem p {ProblemCode::MultiPolygonPartNotFound};
+            p.index = *choice.part;
+            p.values = {double(polygons.size())};
+            return refuse(p);
+        }
+        result.part = *choice.part;
+        polygons = {polygons[std::size_t(*choice.part)]};
+    } else if (polygons.size() > 1) {
         Problem p {ProblemCode::GisMultiPolygon};
         p.values = {double(polygons.size())};
         return refuse(p);
     }
-    if (described.holes > 0 && !choice.holesAsObstacles) {
+    const int holes = polygons.front()->getNumInteriorRings(); // of the part read
+    if (holes > 0 && !choice.holesAsObstacles) {
         Problem p {ProblemCode::GisPolygonHoles};
-        p.values = {double(described.holes)};
+        p.values = {double(holes)};
         return refuse(p);
     }
-    if (std::size_t(described.holes) > kMaximumObstacles) {
+    if (std::size_t(holes) > kMaximumObstacles) {
         Problem p {ProblemCode::TooManyObstacles};
         p.subject = "obstacles";
-        p.values = {double(described.holes), double(kMaximumObstacles)};
+        p.values = {double(holes), double(kMaximumObstacles)};
         return refuse(p);
     }
     const ToWgs84 toWgs84(layer);
@@ -668,6 +679,16 @@ Loaded<GisContents> listGisFile(const std::string &path)
                     GisFeature polygon = describe(*layer, *feature, index, polygons);
                     if (toWgs84.hasReference())
                         polygon.area = areaOf(polygons);
+                    // Each part of a multipolygon is a field to choose, with its own size.
+                    for (std::size_t k = 0; polygons.size() > 1 && k < polygons.size(); ++k) {
+                        GisPart part;
+                        part.partIndex = int(k);
+                        part.holes = polygons[k]->getNumInteriorRings();
+                        part.corners = ringPoints(polygons[k]->getExteriorRing()).size();
+                        if (toWgs84.hasReference())
+                            part.area = areaOf({polygons[k]});
+                        polygon.partList.push_back(std::move(part));
+                    }
                     described.polygons.push_back(std::move(polygon));
                     ++listed;
                 }

@@ -60,6 +60,14 @@ struct CleanedBoundary {
 /// corners as read.
 Loaded<CleanedBoundary> cleanRecordedBoundary(const std::vector<Vec2> &ring, const BoundaryCleanup &cleanup = {});
 
+/// One part (polygon) of a multipolygon feature, as listed so that people can choose it.
+struct GisPart {
+    int partIndex {0};                ///< 0-based among the feature's parts (people see it from 1)
+    int holes {0};                    ///< its interior rings
+    std::size_t corners {0};          ///< corners of its outer ring, the closing one not counted
+    std::optional<double> area;       // [m2] less its holes, on the Earth (equal-area); none without a CRS
+};
+
 /// One feature of a layer that holds a polygon.
 struct GisFeature {
     std::string layer;
@@ -71,6 +79,9 @@ struct GisFeature {
     int holes {0};                    ///< interior rings over all parts
     std::size_t corners {0};          ///< corners of the outer rings, closing ones not counted
     std::optional<double> area;       // [m2] parts less holes, on the Earth (equal-area); none without a CRS
+    /// Each part of a multipolygon of several parts, in the geometry's order (listGisFile
+    /// only): each is a field of its own, chosen by GisChoice::part. Empty for one polygon.
+    std::vector<GisPart> partList;
 };
 
 struct GisLayer {
@@ -100,19 +111,26 @@ struct GisChoice {
     /// otherwise a polygon with holes is refused (GisPolygonHoles). Off until the window shows
     /// obstacles and the planner plans around them (issue 11).
     bool holesAsObstacles {false};
+    /// 0-based part of a multipolygon feature, imported as the field (a plan covers one part:
+    /// parts apart cannot be driven as one). None: a multipolygon of several parts is refused
+    /// (GisMultiPolygon); a part the feature lacks is refused (MultiPolygonPartNotFound). A
+    /// polygon is its own part 0.
+    std::optional<int> part;
 };
 
 struct GisImport {
     std::optional<Field> field;        ///< the field to plan, when it can be planned
     Problems problems;                 ///< all naming the file
     std::optional<GisFeature> feature; ///< the feature read, also when it was refused
+    std::optional<int> part;           ///< the part read (0-based), when one was chosen
     std::optional<CleanedBoundary> cleaned;
     bool ok() const { return field.has_value(); }
 };
 
 /// Imports one polygon feature as a field on the local plane, keeping the GeoReference.
 /// Without a feature chosen, the file's only polygon is taken; several are refused
-/// (GisSeveralPolygons) so that people choose. A multipolygon of several parts, a polygon
+/// (GisSeveralPolygons) so that people choose. A multipolygon of several parts without a
+/// part chosen (choice.part), a polygon
 /// with holes (unless choice.holesAsObstacles), a layer without a CRS and a boundary not
 /// convex within the tolerance are refused with the reason; obstacles read from holes are
 /// checked by validate() (their problems name the file). The field is named after the feature's name attribute, or the

@@ -78,6 +78,7 @@ enum class ProblemCode {
     GisFeatureNotFound,       ///< subject: the layer; index: the feature asked for (0-based); values[0]: features in the layer
     GisFeatureNotPolygon,     ///< subject: the layer; index: the feature (0-based); detail: its geometry type
     GisMultiPolygon,          ///< values[0]: the polygons (parts) of the feature
+    MultiPolygonPartNotFound, ///< GIS or GeoJSON: index: the part asked for (0-based); values[0]: the feature's parts
     GisPolygonHoles,          ///< values[0]: the holes (interior rings)
     GisNoReference,           ///< the layer says nothing of its CRS; subject: the layer
     // Boundaries recorded by GPS (io/gis_import.h cleanRecordedBoundary)

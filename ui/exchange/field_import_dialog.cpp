@@ -163,9 +163,11 @@ FieldImportDialog::~FieldImportDialog() = default;
 GisChoice FieldImportDialog::choice() const
 {
     GisChoice chosen;
-    if (const GisFeature *feature = model_->feature(table_->currentIndex().row())) {
+    const int row = table_->currentIndex().row();
+    if (const GisFeature *feature = model_->feature(row)) {
         chosen.layer = feature->layer;
         chosen.featureIndex = feature->featureIndex;
+        chosen.part = model_->part(row);
     }
     chosen.cleanup.simplifyTolerance = simplify_->value();
     chosen.cleanup.convexTolerance = convexTolerance_->value();

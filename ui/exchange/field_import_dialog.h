@@ -20,7 +20,8 @@ namespace furrow {
 class GisFeatureModel;
 
 /// Imports a field from a GIS vector file (Shapefile, GeoPackage, KML, GML, GeoJSON): lists
-/// the file's polygon features when it holds more than one, takes the simplify and convex
+/// the file's polygon features when it holds more than one (each part of a multipolygon a
+/// row of its own, imported alone: GisChoice::part), takes the simplify and convex
 /// tolerances, and shows what the import of the chosen feature gives (its warnings, or why
 /// it is refused) before the user accepts. The reading is core's (io/gis_import.h).
 ///

@@ -11,7 +11,7 @@ GisFeatureModel::GisFeatureModel(QObject *parent) : QAbstractTableModel(parent)
 {
     // Areas follow the unit chosen in the preferences.
     connect(DisplayUnits::instance(), &DisplayUnits::areaUnitChanged, this, [this] {
-        if (!features_.empty())
+        if (!rows_.empty())
             emit dataChanged(index(0, AreaColumn), index(rowCount() - 1, AreaColumn), {Qt::DisplayRole});
     });
 }
@@ -20,19 +20,38 @@ void GisFeatureModel::setContents(const GisContents &contents)
 {
     beginResetModel();
     features_.clear();
+    rows_.clear();
     for (const GisLayer &layer : contents.layers)
         features_.insert(features_.end(), layer.polygons.begin(), layer.polygons.end());
+    for (std::size_t f = 0; f < features_.size(); ++f) {
+        if (features_[f].partList.empty())
+            rows_.push_back(Row {f, std::nullopt});
+        for (const GisPart &part : features_[f].partList)
+            rows_.push_back(Row {f, part.partIndex});
+    }
     endResetModel();
 }
 
 const GisFeature *GisFeatureModel::feature(int row) const
 {
-    return row >= 0 && std::size_t(row) < features_.size() ? &features_[std::size_t(row)] : nullptr;
+    return row >= 0 && std::size_t(row) < rows_.size() ? &features_[rows_[std::size_t(row)].feature] : nullptr;
+}
+
+std::optional<int> GisFeatureModel::part(int row) const
+{
+    return row >= 0 && std::size_t(row) < rows_.size() ? rows_[std::size_t(row)].part : std::nullopt;
+}
+
+const GisPart *GisFeatureModel::partOf(int row) const
+{
+    const GisFeature *f = feature(row);
+    const std::optional<int> k = part(row);
+    return f != nullptr && k ? &f->partList.at(std::size_t(*k)) : nullptr;
 }
 
 int GisFeatureModel::rowCount(const QModelIndex &parent) const
 {
-    return parent.isValid() ? 0 : int(features_.size());
+    return parent.isValid() ? 0 : int(rows_.size());
 }
 
 int GisFeatureModel::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
@@ -48,17 +67,23 @@ QVariant GisFeatureModel::data(const QModelIndex &index, int role) const
     if (role != Qt::DisplayRole)
         return {};
     const QLocale locale;
+    const GisPart *part = partOf(index.row());
+    const std::optional<double> &area = part != nullptr ? part->area : f->area;
     switch (Column(index.column())) {
     case LayerColumn:
         return QString::fromStdString(f->layer);
     case FeatureColumn:
+        if (part != nullptr)
+            return tr("%1, part %2 of %3")
+                .arg(locale.toString(f->featureIndex + 1), locale.toString(part->partIndex + 1),
+                     locale.toString(f->parts));
         return locale.toString(f->featureIndex + 1);
     case NameColumn:
         return QString::fromStdString(f->name);
     case CornersColumn:
-        return locale.toString(qulonglong(f->corners));
+        return locale.toString(qulonglong(part != nullptr ? part->corners : f->corners));
     case AreaColumn:
-        return f->area ? areaText(*f->area, locale) : tr("unknown");
+        return area ? areaText(*area, locale) : tr("unknown");
     case ColumnCount:
         break;
     }

@@ -189,8 +189,12 @@ QString ProblemText::message(const Problem &p)
         return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
                   int(valueAt(p, 0)));
     case ProblemCode::GeoJsonMultiPolygon:
-        return tr("The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.",
+    case ProblemCode::GisMultiPolygon:
+        return tr("The feature is a multipolygon of %n separate parts; a plan covers one part: choose the part "
+                  "(1 to %n) to read as the field.",
                   nullptr, int(valueAt(p, 0)));
+    case ProblemCode::MultiPolygonPartNotFound:
+        return tr("There is no part %1: the feature has %n parts.", nullptr, int(valueAt(p, 0))).arg(p.index + 1);
     case ProblemCode::GeoJsonSeveralPolygons:
         return tr("The file holds %n polygons; the first one was taken as the field.", nullptr, int(valueAt(p, 0)));
     case ProblemCode::ProjectionFailed:
@@ -273,9 +277,6 @@ QString ProblemText::message(const Problem &p)
     case ProblemCode::GisFeatureNotPolygon:
         return tr("Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.")
             .arg(vertex(p.index), QString::fromStdString(p.subject), detail);
-    case ProblemCode::GisMultiPolygon:
-        return tr("The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.",
-                  nullptr, int(valueAt(p, 0)));
     case ProblemCode::GisPolygonHoles:
         return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
                   int(valueAt(p, 0)));

@@ -3,13 +3,16 @@
 // GeoPackage made by ogr2ogr; the chosen feature becomes a project that loads, has the area
 // core's import gives and plans (furrow-cli plan); several polygons without a choice, a
 // polygon with a hole, a missing file, a bad option and an unwritable output exit 2 with the
-// reason, the file and the feature.
+// reason, the file and the feature. A multipolygon of two parcels is listed part by part;
+// --part 2 writes a project of that part alone (its area core's import of the part), without
+// --part it exits 2 saying how to choose, and a part it lacks or --part 0 exit 2 naming --part.
 #include "io/gis_import.h"
 #include "io/project_file.h"
 #include "planning/planner.h"
 
 #include <QTest>
 
+#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -23,6 +26,7 @@ const QString kCli = QStringLiteral(FURROW_CLI_PATH);
 const QString kOgr2ogr = QStringLiteral(FURROW_OGR2OGR);
 const QString kTwoFields = QStringLiteral(FURROW_FIXTURES_DIR "/gis/two_fields.geojson");
 const QString kHoled = QStringLiteral(FURROW_FIXTURES_DIR "/gis/holed_field.geojson");
+const QString kTwoParts = QStringLiteral(FURROW_FIXTURES_DIR "/gis/two_part_field.geojson");
 constexpr int kProcessTimeout = 120000; // [ms]
 
 struct Run {
@@ -53,6 +57,7 @@ private slots:
     void writesProjectThatPlans();
     void holesBecomeObstacles();
     void onlyPolygonByDefault();
+    void multipolygonPart();
     void refusals_data();
     void refusals();
 
@@ -152,6 +157,60 @@ void TestImportCommand::onlyPolygonByDefault()
     const furrow::Loaded<furrow::Project> project = furrow::loadProject(out.toStdString());
     QVERIFY(project.ok());
     QCOMPARE(project.value->field.boundary.size(), std::size_t(4));
+}
+
+void TestImportCommand::multipolygonPart()
+{
+    // Listed: the feature, then each of its parts with its own area.
+    const Run listed = cli({kTwoParts, QStringLiteral("--list")});
+    QCOMPARE(listed.exitCode, 0);
+    const QStringList lines = listed.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 4); // the layer, the feature, its two parts
+    QVERIFY2(lines[1].contains(QStringLiteral("feature 1: “Polder plots”")), qPrintable(lines[1]));
+    const furrow::Loaded<furrow::GisContents> contents = furrow::listGisFile(kTwoParts.toStdString());
+    QVERIFY(contents.ok());
+    const furrow::GisFeature &feature = contents.value->layers.at(0).polygons.at(0);
+    for (int k = 0; k < 2; ++k) {
+        const QString line = lines[2 + k];
+        QVERIFY2(line.contains(QStringLiteral("part %1 of 2: %2 corners").arg(k + 1).arg(k == 0 ? 4 : 5)), qPrintable(line));
+        const double area = *feature.partList.at(std::size_t(k)).area;
+        QVERIFY2(line.contains(QLocale().toString(area / 10'000.0, 'f', 2) + QStringLiteral(" ha")), qPrintable(line));
+    }
+
+    // --part 2: the second parcel alone.
+    const QString out = path(QStringLiteral("part2.furrow"));
+    const Run r = cli({kTwoParts, QStringLiteral("--part"), QStringLiteral("2"), QStringLiteral("-o"), out});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("feature 1, part 2 of 2 (“Polder plots”)")), qPrintable(r.out));
+    const furrow::Loaded<furrow::Project> project = furrow::loadProject(out.toStdString());
+    QVERIFY(project.ok());
+    furrow::GisChoice second;
+    second.part = 1;
+    const furrow::GisImport direct = furrow::importGisField(kTwoParts.toStdString(), second);
+    QVERIFY(direct.ok());
+    QCOMPARE(project.value->field.boundary, direct.field->boundary);
+    const double expected = *feature.partList.at(1).area;
+    QVERIFY2(std::abs(project.value->field.area() - expected) < 0.005 * expected,
+             qPrintable(QString::number(project.value->field.area())));
+    QVERIFY(std::abs(project.value->field.area() - *feature.partList.at(0).area) > 1000.0); // not the first
+
+    // No part: refused, saying how many and how to choose; nothing written.
+    const QString none = path(QStringLiteral("none.furrow"));
+    const Run refused = cli({kTwoParts, QStringLiteral("-o"), none});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains(QStringLiteral("multipolygon of 2 separate parts")), qPrintable(refused.err));
+    QVERIFY2(refused.err.contains(QStringLiteral("--part N, from 1 to 2")), qPrintable(refused.err));
+    QVERIFY(!QFile::exists(none));
+
+    // A part it lacks, and a part counted from 0.
+    const Run third = cli({kTwoParts, QStringLiteral("--part"), QStringLiteral("3"), QStringLiteral("-o"), none});
+    QCOMPARE(third.exitCode, 2);
+    QVERIFY2(third.err.contains(QStringLiteral("There is no part 3: the feature has 2 parts.")), qPrintable(third.err));
+    QVERIFY2(third.err.contains(QStringLiteral("--part expects a part from 1 to 2")), qPrintable(third.err));
+    const Run zero = cli({kTwoParts, QStringLiteral("--part"), QStringLiteral("0"), QStringLiteral("-o"), none});
+    QCOMPARE(zero.exitCode, 2);
+    QVERIFY2(zero.err.contains(QStringLiteral("--part counts from 1, not 0")), qPrintable(zero.err));
+    QVERIFY(!QFile::exists(none));
 }
 
 void TestImportCommand::refusals_data()

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // furrow-cli plan as a user runs it: the summary parses as JSON with every key, the path CSV
 // parses back and is dense enough, the report's CSVs parse back to the plan's figures, and bad
-// input (also an output file that cannot be written) exits 2 with a reason.
+// input (also an output file that cannot be written) exits 2 with a reason. --field with
+// --part plans that part of a multipolygon, with --partfield that ISOXML partfield (their
+// areas core's import of them); bad values of either exit 2 naming the option.
 #include "process_run.h"
 #include "csv_reader.h"
+#include "io/field_import.h"
 #include "io/project_file.h"
 #include "planning/planner.h"
 
@@ -18,6 +21,8 @@ namespace {
 
 const QString kCli = QStringLiteral(FURROW_CLI_PATH);
 const QString kExample = QStringLiteral(FURROW_EXAMPLES_DIR "/shieh1993-hexagon.furrow");
+const QString kTwoParts = QStringLiteral(FURROW_FIXTURES_DIR "/gis/two_part_field.geojson");
+const QString kTwoPartfields = QStringLiteral(FURROW_FIXTURES_DIR "/isoxml/two-partfields.xml");
 
 using Run = furrow::testing::ProcessRun;
 
@@ -34,6 +39,8 @@ private slots:
     void pathCsv();
     void fieldFileAndOptions();
     void reportCsvFiles();
+    void fieldPartAndPartfield_data();
+    void fieldPartAndPartfield();
     void badInput_data();
     void badInput();
 };
@@ -249,6 +256,50 @@ void TestPlanCommand::reportCsvFiles()
     QCOMPARE(passEndTurns, json.value(QLatin1String("turns")).toObject().value(QLatin1String("u")).toInt());
 }
 
+void TestPlanCommand::fieldPartAndPartfield_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("option");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<int>("part");      // 0-based, what core is asked for
+    QTest::addColumn<bool>("partfield"); // else a part of a multipolygon
+    QTest::newRow("part 1") << kTwoParts << "--part" << "1" << 0 << false;
+    QTest::newRow("part 2") << kTwoParts << "--part" << "2" << 1 << false;
+    QTest::newRow("partfield 2") << kTwoPartfields << "--partfield" << "2" << 1 << true;
+    QTest::newRow("partfield by name") << kTwoPartfields << "--partfield" << "Long Acre" << 1 << true;
+    QTest::newRow("partfield 1") << kTwoPartfields << "--partfield" << "1" << 0 << true;
+}
+
+void TestPlanCommand::fieldPartAndPartfield()
+{
+    QFETCH(QString, file);
+    QFETCH(QString, option);
+    QFETCH(QString, value);
+    QFETCH(int, part);
+    QFETCH(bool, partfield);
+    const Run r = run({QStringLiteral("plan"), QStringLiteral("--field"), file, option, value});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(!r.err.contains("partfields; the first"), r.err.constData()); // chosen: no warning of several
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    furrow::FieldFileChoice choice;
+    if (partfield)
+        choice.partfieldIndex = std::size_t(part);
+    else
+        choice.part = part;
+    const furrow::Loaded<furrow::Field> direct = furrow::loadField(file.toStdString(), choice);
+    QVERIFY(direct.ok());
+    QVERIFY2(std::abs(o.value(QLatin1String("field_area_m2")).toDouble() - direct.value->area()) < 1.0,
+             r.out.constData());
+    // The other part or partfield is another field, of another size.
+    if (partfield)
+        choice.partfieldIndex = std::size_t(1 - part);
+    else
+        choice.part = 1 - part;
+    const furrow::Loaded<furrow::Field> other = furrow::loadField(file.toStdString(), choice);
+    QVERIFY(other.ok());
+    QVERIFY(std::abs(other.value->area() - direct.value->area()) > 1000.0);
+}
+
 void TestPlanCommand::badInput_data()
 {
     QTest::addColumn<QStringList>("arguments");
@@ -274,6 +325,25 @@ void TestPlanCommand::badInput_data()
                                        << "leaves nothing of the field";
     QTest::newRow("bad summary") << QStringList {"plan", example, "--summary", "xml"} << "--summary expects json";
     QTest::newRow("two projects") << QStringList {"plan", example, example} << "one project file";
+    const QString parts = kTwoParts;
+    const QString partfields = kTwoPartfields;
+    QTest::newRow("multipolygon without --part") << QStringList {"plan", "--field", parts}
+                                                 << "choose the part to plan with --part N, from 1 to 2";
+    QTest::newRow("part 3 of 2") << QStringList {"plan", "--field", parts, "--part", "3"}
+                                 << "--part expects a part from 1 to 2";
+    QTest::newRow("part 0") << QStringList {"plan", "--field", parts, "--part", "0"} << "--part counts from 1, not 0";
+    QTest::newRow("part not a number") << QStringList {"plan", "--field", parts, "--part", "second"}
+                                       << "--part expects a whole number";
+    QTest::newRow("part without field") << QStringList {"plan", example, "--part", "1"}
+                                        << "--part chooses within the --field file";
+    QTest::newRow("partfield 3 of 2") << QStringList {"plan", "--field", partfields, "--partfield", "3"}
+                                      << "--partfield expects a position from 1 to 2";
+    QTest::newRow("partfield 0") << QStringList {"plan", "--field", partfields, "--partfield", "0"}
+                                 << "--partfield counts from 1, not 0";
+    QTest::newRow("partfield unknown name") << QStringList {"plan", "--field", partfields, "--partfield", "Far Acre"}
+                                            << "No partfield is called “Far Acre”";
+    QTest::newRow("partfield empty") << QStringList {"plan", "--field", partfields, "--partfield="}
+                                     << "--partfield expects a position from 1 or a partfield's designator";
     // Output files that cannot be written: the file named, exit 2.
     QTest::newRow("summary csv in a missing folder")
         << QStringList {"plan", example, "--summary-csv", "/nonexistent/folder/summary.csv"}

@@ -13,6 +13,8 @@ furrow_add_test(test_report_csv SOURCES test_report_csv.cpp)
 furrow_add_test(test_gis_export SOURCES test_gis_export.cpp LIBRARIES GDAL::GDAL)
 # Fields in through GDAL/OGR; the test writes its files with GDAL itself.
 furrow_add_test(test_gis_import SOURCES test_gis_import.cpp LIBRARIES furrow_text GDAL::GDAL)
+# Multipolygons: each part a field of its own (the fixture tests/fixtures/gis/two_part_field.geojson).
+furrow_add_test(test_gis_parts SOURCES test_gis_parts.cpp LIBRARIES furrow_text GDAL::GDAL)
 # ISOXML: the exported TASKDATA.XML is checked against the ISO 11783-10 schema by xmllint
 # (libxml2-utils), with the schema copied into the fixtures so a clean clone has it.
 find_program(FURROW_XMLLINT xmllint)

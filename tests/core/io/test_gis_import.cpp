@@ -643,7 +643,7 @@ void TestGisImport::badHolesRefused_data()
     QTest::newRow("holes overlap") << QString::fromStdString(
         wkt({outer, scaledHole({25.0020, 42.5025}, 0.2), scaledHole({25.0021, 42.5025}, 0.2)}))
                                    << int(ProblemCode::ObstaclesOverlap) << 0;
-    // Several parts are still refused: one plan per part is a later step of issue 11.
+    // Several parts without a part chosen are refused (test_gis_parts chooses them).
     QTest::newRow("multipolygon") << QString::fromStdString(multiWkt({outer, other}))
                                   << int(ProblemCode::GisMultiPolygon) << -1;
 }

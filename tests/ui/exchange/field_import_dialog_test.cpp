@@ -4,7 +4,8 @@
 // (the field is core's import of that feature); a feature with a hole is read with its hole
 // as an obstacle (the check box is on for a file with holes), and with the box off shows
 // why it is refused and cannot be accepted; a 2 m dent is refused until the convex tolerance typed in
-// allows it; a file of one polygon needs no choosing; a missing file says so; every control
+// allows it; each part of a multipolygon is a row of its own (its corners and area) and the
+// part picked imports alone; a file of one polygon needs no choosing; a missing file says so; every control
 // is named as its label and Tab goes through them in order.
 #include "exchange/field_import_dialog.h"
 #include "exchange/gis_feature_model.h"
@@ -24,6 +25,8 @@
 #include <QSettings>
 #include <QTableView>
 #include <QTemporaryDir>
+
+#include <cmath>
 
 using namespace furrow;
 
@@ -73,6 +76,7 @@ private slots:
     void holesReadAsObstacles();
     void refusalShown();
     void toleranceTypedIn();
+    void multipolygonPartsListed();
     void onePolygonNeedsNoChoice();
     void missingFile();
     void namesAndTabOrder();
@@ -118,6 +122,49 @@ void FieldImportDialogTest::listsThePolygons()
     QCOMPARE(model->index(1, GisFeatureModel::AreaColumn).data().toString(), areaText(*south.area, QLocale()));
     QCOMPARE(model->index(2, GisFeatureModel::LayerColumn).data().toString(), QStringLiteral("holed"));
     QCOMPARE(model->headerData(GisFeatureModel::CornersColumn, Qt::Horizontal).toString(), QStringLiteral("Corners"));
+}
+
+void FieldImportDialogTest::multipolygonPartsListed()
+{
+    const QString file = kFixtures + QStringLiteral("two_part_field.geojson");
+    FieldImportDialog dialog(file);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QVERIFY(!table->isHidden()); // one feature, two fields to choose from
+    QAbstractItemModel *model = table->model();
+    QCOMPARE(model->rowCount(), 2);
+    const Loaded<GisContents> contents = listGisFile(file.toStdString());
+    QVERIFY(contents.ok());
+    const GisFeature &feature = contents.value->layers.at(0).polygons.at(0);
+    QCOMPARE(feature.partList.size(), std::size_t(2));
+    for (int row = 0; row < 2; ++row) {
+        const GisPart &part = feature.partList[std::size_t(row)];
+        QCOMPARE(model->index(row, GisFeatureModel::FeatureColumn).data().toString(),
+                 QStringLiteral("1, part %1 of 2").arg(row + 1));
+        QCOMPARE(model->index(row, GisFeatureModel::NameColumn).data().toString(), QStringLiteral("Polder plots"));
+        QCOMPARE(model->index(row, GisFeatureModel::CornersColumn).data().toString(), QString::number(part.corners));
+        QCOMPARE(model->index(row, GisFeatureModel::AreaColumn).data().toString(), areaText(*part.area, QLocale()));
+    }
+    QTRY_VERIFY(table->hasFocus());
+    QCOMPARE(dialog.choice().part, std::optional<int>(0));
+    QVERIFY(dialog.field().has_value()); // the first part, not the refused multipolygon
+    QSignalSpy imported(&dialog, &FieldImportDialog::importChanged);
+    QTest::keyClick(table, Qt::Key_Down);
+    QCOMPARE(imported.count(), 1);
+    QCOMPARE(dialog.choice().part, std::optional<int>(1));
+    GisChoice second;
+    second.featureIndex = 0;
+    second.part = 1;
+    const GisImport direct = importGisField(file.toStdString(), second);
+    QVERIFY(direct.ok());
+    QVERIFY(dialog.field().has_value());
+    QCOMPARE(dialog.field()->boundary, direct.field->boundary);
+    QVERIFY(std::abs(dialog.field()->area() - *feature.partList[1].area) < 0.005 * *feature.partList[1].area);
+    QVERIFY2(resultText(dialog).contains(FieldPainter::areaSummary(*direct.field, QLocale())),
+             qPrintable(resultText(dialog)));
+    QTest::keyClick(table, Qt::Key_Return);
+    QTRY_COMPARE(dialog.result(), int(QDialog::Accepted));
 }
 
 void FieldImportDialogTest::keyboardPicksAndImports()
