@@ -226,6 +226,17 @@ std::string checkGisImportInput(const std::uint8_t *data, std::size_t size)
             if (!chosen.feature || chosen.feature->featureIndex != listed.featureIndex
                 || chosen.feature->geometryType != listed.geometryType || chosen.feature->corners != listed.corners)
                 return "a listed polygon, asked for by its layer and position, is not the feature read";
+            // And each part of a multipolygon, as the dialog lists them.
+            for (const GisPart &part : listed.partList) {
+                if (tried++ == kMostGisChoicesTried)
+                    return {};
+                choice.part = part.partIndex;
+                const GisImport partRead = importGisField(path, choice);
+                if (std::string failure = checkImport(partRead); !failure.empty())
+                    return "importGisField by part: " + failure;
+                if (partRead.ok() && partRead.part != part.partIndex)
+                    return "a listed part, asked for, is not the part read";
+            }
         }
     }
     return {};
