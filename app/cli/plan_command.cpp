@@ -227,6 +227,13 @@ int runPlan(const std::vector<std::string> &argv)
             throw UsageError {utf8(FurrowCli::tr("%1 chooses within the --field file; give --field FILE")
                                        .arg(QString::fromLatin1(option)))};
     if (fieldFile) {
+        // Each option chooses within one kind of file; given for another, it would be ignored.
+        const bool isoxml = fileExtension(*fieldFile) == ".xml";
+        if (isoxml && args.value("--part"))
+            throw UsageError {utf8(FurrowCli::tr("--part chooses a part of a multipolygon in a GeoJSON or GIS file; "
+                                                 "an ISOXML file's partfield is chosen with --partfield"))};
+        if (!isoxml && args.value("--partfield"))
+            throw UsageError {utf8(FurrowCli::tr("--partfield chooses a partfield of an ISOXML file (.xml)"))};
         const Loaded<Field> loaded = loadField(*fieldFile, fieldFileChoice(args));
         if (printProblems(loaded.problems, *fieldFile) || !loaded.ok()) {
             printPartHint(loaded.problems);

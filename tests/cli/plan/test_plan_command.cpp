@@ -342,6 +342,10 @@ void TestPlanCommand::badInput_data()
                                  << "--partfield counts from 1, not 0";
     QTest::newRow("partfield unknown name") << QStringList {"plan", "--field", partfields, "--partfield", "Far Acre"}
                                             << "No partfield is called “Far Acre”";
+    QTest::newRow("part of an ISOXML file") << QStringList {"plan", "--field", partfields, "--part", "2"}
+                                            << "--part chooses a part of a multipolygon in a GeoJSON or GIS file";
+    QTest::newRow("partfield of a GeoJSON file") << QStringList {"plan", "--field", parts, "--partfield", "2"}
+                                                 << "--partfield chooses a partfield of an ISOXML file";
     QTest::newRow("partfield empty") << QStringList {"plan", "--field", partfields, "--partfield="}
                                      << "--partfield expects a position from 1 or a partfield's designator";
     // Output files that cannot be written: the file named, exit 2.
