@@ -532,63 +532,20 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <translation>--holes очаква obstacles или refuse, а не „%1“</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
-
-Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
-записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
-който не посочва координатната си референтна система, не се приема. Граница,
-записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
-изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ;
-по-дълбоките вдлъбнатини са част от самата нива и се запазват (нива, която не е
-изпъкнала, се планира на изпъкнали клетки). Дупките в полигона стават
-препятствия на нивата; мултиполигони не се приемат, като се посочва причината.
-
-  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
-                         се записва
-  --layer ИМЕ            слоят, който съдържа нивата
-  --feature N            обектът в този слой, номериран от 1, както го показва
-                         --list (по подразбиране: единственият полигон в слоя или
-                         във файла)
-  --simplify M           опростяване на границата с допуск M метра (по
-                         подразбиране 0.1; 0 запазва всички ъгли)
-  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
-                         дълбочина до M метра (по подразбиране 0.5; 0 запазва
-                         всички вдлъбнатини)
-  --holes obstacles|refuse  дупките в полигона стават препятствия на нивата, които
-                         планът заобикаля (по подразбиране), или обектът не се
-                         приема
-  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
-  --help                 показване на тази помощ
-
-Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
-</translation>
+        <source>--part counts from 1, not %1</source>
+        <translation>--part брои от 1, не %1</translation>
+    </message>
+    <message>
+        <source>furrow-cli: --partfield expects a position from 1 to %1 or a partfield&apos;s designator</source>
+        <translation>furrow-cli: --partfield очаква място от 1 до %1 или обозначение на парцел</translation>
+    </message>
+    <message>
+        <source>furrow-cli: choose the part to plan with --part N, from 1 to %1</source>
+        <translation>furrow-cli: изберете частта за планиране с --part N, от 1 до %1</translation>
+    </message>
+    <message>
+        <source>furrow-cli: --part expects a part from 1 to %1</source>
+        <translation>furrow-cli: --part очаква част от 1 до %1</translation>
     </message>
     <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
@@ -602,7 +559,11 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
   --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
                              or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
@@ -679,7 +640,11 @@ cannot be written, or no plan possible.
   --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
                              полигон (.shp .gpkg .kml .gml; при няколко използвайте
                              furrow-cli import) или ISOXML TASKDATA.XML (първият
-                             парцел в него)
+                             парцел в него или този, който посочва --partfield)
+  --part N                   частта на мултиполигон във файла на нивата, от 1: всяка
+                             част е отделна нива и се планира сама
+  --partfield N|ИМЕ          парцелът от ISOXML за планиране: мястото му във файла,
+                             от 1, или обозначението му
   --holes obstacles|refuse   дупките във файла на нивата стават нейни препятствия
                              (по подразбиране), или файлът не се приема
   --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
@@ -760,6 +725,99 @@ cannot be written, or no plan possible.
 Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
 изходен файл, който не може да бъде записан, или когато план не е възможен.
 </translation>
+    </message>
+    <message>
+        <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
+        <translation>--partfield очаква място от 1 или обозначение на парцел</translation>
+    </message>
+    <message>
+        <source>--partfield counts from 1, not %1</source>
+        <translation>--partfield брои от 1, не %1</translation>
+    </message>
+    <message>
+        <source>%1 chooses within the --field file; give --field FILE</source>
+        <translation>%1 избира във файла от --field; задайте --field ФАЙЛ</translation>
+    </message>
+    <message>
+        <source>--part chooses a part of a multipolygon in a GeoJSON or GIS file; an ISOXML file&apos;s partfield is chosen with --partfield</source>
+        <translation>--part избира част от мултиполигон в GeoJSON или ГИС файл; парцелът на ISOXML файл се избира с --partfield</translation>
+    </message>
+    <message>
+        <source>--partfield chooses a partfield of an ISOXML file (.xml)</source>
+        <translation>--partfield избира парцел от ISOXML файл (.xml)</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles. Each part of a multipolygon is a field of its own: choose one
+with --part (without it, a multipolygon of several parts is refused).
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --part N               the part of a multipolygon feature, counted from 1 as
+                         --list shows
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>Употреба: furrow-cli import ФАЙЛ [ОПЦИИ] -o НИВА.furrow
+
+Чете нива от векторен ГИС файл чрез GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML или GeoJSON, в произволна координатна референтна система, и я
+записва като проект с агрегата и плана по подразбиране (шаблона Shieh 1993). Слой,
+който не посочва координатната си референтна система, не се приема. Граница,
+записана с GPS, се опростява; когато вдлъбнатините ѝ са в рамките на допуска за
+изпъкналост, се планира изпъкналата ѝ обвивка и се съобщава добавената площ;
+по-дълбоките вдлъбнатини са част от самата нива и се запазват (нива, която не е
+изпъкнала, се планира на изпъкнали клетки). Дупките в полигона стават
+препятствия на нивата. Всяка част на мултиполигон е отделна нива: изберете я
+с --part (без него мултиполигон от няколко части не се приема).
+
+  --list                 извеждане на слоевете и обектите полигони в тях; нищо не
+                         се записва
+  --layer ИМЕ            слоят, който съдържа нивата
+  --feature N            обектът в този слой, номериран от 1, както го показва
+                         --list (по подразбиране: единственият полигон в слоя или
+                         във файла)
+  --part N               частта на обект мултиполигон, номерирана от 1, както я
+                         показва --list
+  --simplify M           опростяване на границата с допуск M метра (по
+                         подразбиране 0.1; 0 запазва всички ъгли)
+  --convex-tolerance M   планиране на изпъкналата обвивка при вдлъбнатини с
+                         дълбочина до M метра (по подразбиране 0.5; 0 запазва
+                         всички вдлъбнатини)
+  --holes obstacles|refuse  дупките в полигона стават препятствия на нивата, които
+                         планът заобикаля (по подразбиране), или обектът не се
+                         приема
+  -o, --output ФАЙЛ      проектът, който да се запише (записва се атомарно)
+  --help                 показване на тази помощ
+
+Код на изход: 0 успех, 2, когато файлът, обектът или някоя опция не се приемат.
+</translation>
+    </message>
+    <message>
+        <source>    part %1 of %2: %3 corners, %4</source>
+        <translation>    част %1 от %2: %3 ъгъла, %4</translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
+        <translation>%1: слой „%2“, обект %3, част %4 от %5 (%6): %7 ъгъла, %8 ха, записано в %9</translation>
     </message>
 </context>
 <context>
@@ -1475,13 +1533,6 @@ cannot be written, or no plan possible.
         <translation>Обект %1 от слоя „%2“ е %3, а не полигон; за нива е нужен полигон.</translation>
     </message>
     <message numerus="yes">
-        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
-        <translation>
-            <numerusform>Обектът е мултиполигон от %n отделна част; засега Furrow планира само ниви от една част.</numerusform>
-            <numerusform>Обектът е мултиполигон от %n отделни части; засега Furrow планира само ниви от една част.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
         <translation>
             <numerusform>Полигонът има %n дупка; засега Furrow планира само ниви без дупки.</numerusform>
@@ -1625,6 +1676,20 @@ cannot be written, or no plan possible.
     <message>
         <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
         <translation>Клетка %1 на нивата (%2 м²) е твърде малка или твърде тясна за какъвто и да е план с този агрегат; тя остава необработена.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; a plan covers one part: choose the part (1 to %n) to read as the field.</source>
+        <translation>
+            <numerusform>Обектът е мултиполигон от %n отделна част; планът обхваща една част: изберете частта (от 1 до %n), която да се прочете като нива.</numerusform>
+            <numerusform>Обектът е мултиполигон от %n отделни части; планът обхваща една част: изберете частта (от 1 до %n), която да се прочете като нива.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no part %1: the feature has %n parts.</source>
+        <translation>
+            <numerusform>Няма част %1: обектът има %n част.</numerusform>
+            <numerusform>Няма част %1: обектът има %n части.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2991,6 +3056,10 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Area</source>
         <translation>Площ</translation>
+    </message>
+    <message>
+        <source>%1, part %2 of %3</source>
+        <translation>%1, част %2 от %3</translation>
     </message>
 </context>
 <context>

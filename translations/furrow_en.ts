@@ -427,32 +427,19 @@ written) or the CSV or a report cannot be written.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
+        <source>--part counts from 1, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: --partfield expects a position from 1 to %1 or a partfield&apos;s designator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: choose the part to plan with --part N, from 1 to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: --part expects a part from 1 to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -467,7 +454,11 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
   --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
                              or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
@@ -533,6 +524,66 @@ Without a project, the machine and plan come from --preset (default shieh1993).
 Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
 cannot be written, or no plan possible.
 </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--partfield counts from 1, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 chooses within the --field file; give --field FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--part chooses a part of a multipolygon in a GeoJSON or GIS file; an ISOXML file&apos;s partfield is chosen with --partfield</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--partfield chooses a partfield of an ISOXML file (.xml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles. Each part of a multipolygon is a field of its own: choose one
+with --part (without it, a multipolygon of several parts is refused).
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --part N               the part of a multipolygon feature, counted from 1 as
+                         --list shows
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>    part %1 of %2: %3 corners, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1248,13 +1299,6 @@ cannot be written, or no plan possible.
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
-        <translation>
-            <numerusform>The feature is a multipolygon of %n separate part; Furrow plans a field of one part only, for now.</numerusform>
-            <numerusform>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
         <translation>
             <numerusform>The polygon has %n hole; Furrow plans fields without holes only, for now.</numerusform>
@@ -1398,6 +1442,20 @@ cannot be written, or no plan possible.
     <message>
         <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; a plan covers one part: choose the part (1 to %n) to read as the field.</source>
+        <translation>
+            <numerusform>The feature is a multipolygon of %n separate part; a plan covers one part: choose the part (1 to %n) to read as the field.</numerusform>
+            <numerusform>The feature is a multipolygon of %n separate parts; a plan covers one part: choose the part (1 to %n) to read as the field.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no part %1: the feature has %n parts.</source>
+        <translation>
+            <numerusform>There is no part %1: the feature has %n part.</numerusform>
+            <numerusform>There is no part %1: the feature has %n parts.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2762,6 +2820,10 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>Area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, part %2 of %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

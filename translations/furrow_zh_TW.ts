@@ -510,56 +510,20 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <translation>--holes 需要 obstacles 或 refuse，而非「%1」</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
-(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
-a project with the default machine and plan (the Shieh 1993 preset). A layer that
-does not say its coordinate reference system is refused. A boundary recorded by GPS
-is simplified; when its dents are within the convex tolerance, its convex hull is
-planned and the area that adds is reported; deeper dents are the field&apos;s own and
-kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
-are its obstacles; multipolygons are refused with the reason.
-
-  --list                 print the layers and their polygon features; write nothing
-  --layer NAME           the layer holding the field
-  --feature N            the feature in that layer, counted from 1 as --list shows
-                         (default: the only polygon of the layer or the file)
-  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
-                         every corner)
-  --convex-tolerance M   plan the convex hull over dents up to M metres deep
-                         (default 0.5; 0 keeps every dent)
-  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
-                         around (default), or refuse the feature
-  -o, --output FILE      the project to write (written atomically)
-  --help                 show this help
-
-Exit status: 0 success, 2 when the file, the feature or an option is refused.
-</source>
-        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
-
-透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
-KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具與規劃（Shieh 1993
-預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS 記錄的邊界會經過
-簡化；凹陷在凸包容許值以內時，改為規劃其凸包，並回報因此增加的面積；更深的
-凹陷則視為田區本身的形狀而保留（非凸的田區會分成多個凸區塊規劃）。多邊形的
-孔洞即為其障礙物；多重多邊形會被拒絕並說明原因。
-
-  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
-  --layer NAME           含有該田區的圖層
-  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
-                         （預設：該圖層或檔案中唯一的多邊形）
-  --simplify M           在 M 公尺的容許誤差內簡化邊界（預設 0.1；0 保留
-                         所有節點）
-  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
-                         （預設 0.5；0 保留所有凹陷）
-  --holes obstacles|refuse  多邊形的孔洞成為田區的障礙物，規劃時繞過（預設），
-                         或拒絕該圖徵
-  -o, --output FILE      要寫入的專案（以原子方式寫入）
-  --help                 顯示此說明
-
-結束狀態：0 成功；檔案、圖徵或選項被拒絕時為 2。
-</translation>
+        <source>--part counts from 1, not %1</source>
+        <translation>--part 從 1 起算，不是 %1</translation>
+    </message>
+    <message>
+        <source>furrow-cli: --partfield expects a position from 1 to %1 or a partfield&apos;s designator</source>
+        <translation>furrow-cli：--partfield 需要 1 到 %1 的位置或田塊代號</translation>
+    </message>
+    <message>
+        <source>furrow-cli: choose the part to plan with --part N, from 1 to %1</source>
+        <translation>furrow-cli：請以 --part N 選擇要規劃的部分，從 1 到 %1</translation>
+    </message>
+    <message>
+        <source>furrow-cli: --part expects a part from 1 to %1</source>
+        <translation>furrow-cli：--part 需要 1 到 %1 的部分</translation>
     </message>
     <message>
         <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
@@ -573,7 +537,11 @@ Without a project, the machine and plan come from --preset (default shieh1993).
   --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
                              with one polygon (.shp .gpkg .kml .gml; several: use
                              furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield)
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
   --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
                              or refuse the file
   --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
@@ -649,7 +617,11 @@ cannot be written, or no plan possible.
   --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
                              多邊形的 GIS 檔案（.shp .gpkg .kml .gml；多個時請用
                              furrow-cli import）或 ISOXML TASKDATA.XML（取其第一個
-                             田塊）
+                             田塊，或 --partfield 指定的田塊）
+  --part N                   田區檔案中多重多邊形的部分，從 1 起算：每個部分
+                             都是獨立的田區，單獨規劃
+  --partfield N|NAME         要規劃的 ISOXML 田塊：在檔案中的位置（從 1 起算）
+                             或其代號
   --holes obstacles|refuse   田區檔案中的孔洞成為其障礙物（預設），或拒絕該檔案
   --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
   --method continuous|return
@@ -712,6 +684,91 @@ cannot be written, or no plan possible.
 結束狀態：0 已規劃；2 田區、機具、選項或檔案無效，輸出檔案無法寫入，或無法
 進行任何規劃。
 </translation>
+    </message>
+    <message>
+        <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
+        <translation>--partfield 需要從 1 起算的位置或田塊代號</translation>
+    </message>
+    <message>
+        <source>--partfield counts from 1, not %1</source>
+        <translation>--partfield 從 1 起算，不是 %1</translation>
+    </message>
+    <message>
+        <source>%1 chooses within the --field file; give --field FILE</source>
+        <translation>%1 是在 --field 檔案中選擇；請指定 --field FILE</translation>
+    </message>
+    <message>
+        <source>--part chooses a part of a multipolygon in a GeoJSON or GIS file; an ISOXML file&apos;s partfield is chosen with --partfield</source>
+        <translation>--part 選擇 GeoJSON 或 GIS 檔案中多重多邊形的部分；ISOXML 檔案的田塊以 --partfield 選擇</translation>
+    </message>
+    <message>
+        <source>--partfield chooses a partfield of an ISOXML file (.xml)</source>
+        <translation>--partfield 選擇 ISOXML 檔案（.xml）中的田塊</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+Reads a field from a GIS vector file through GDAL/OGR: Shapefile (.shp), GeoPackage
+(.gpkg), KML, GML or GeoJSON, in any coordinate reference system, and writes it as
+a project with the default machine and plan (the Shieh 1993 preset). A layer that
+does not say its coordinate reference system is refused. A boundary recorded by GPS
+is simplified; when its dents are within the convex tolerance, its convex hull is
+planned and the area that adds is reported; deeper dents are the field&apos;s own and
+kept (a field that is not convex is planned on convex cells). A polygon&apos;s holes
+are its obstacles. Each part of a multipolygon is a field of its own: choose one
+with --part (without it, a multipolygon of several parts is refused).
+
+  --list                 print the layers and their polygon features; write nothing
+  --layer NAME           the layer holding the field
+  --feature N            the feature in that layer, counted from 1 as --list shows
+                         (default: the only polygon of the layer or the file)
+  --part N               the part of a multipolygon feature, counted from 1 as
+                         --list shows
+  --simplify M           simplify the boundary within M metres (default 0.1; 0 keeps
+                         every corner)
+  --convex-tolerance M   plan the convex hull over dents up to M metres deep
+                         (default 0.5; 0 keeps every dent)
+  --holes obstacles|refuse  a polygon&apos;s holes become the field&apos;s obstacles, planned
+                         around (default), or refuse the feature
+  -o, --output FILE      the project to write (written atomically)
+  --help                 show this help
+
+Exit status: 0 success, 2 when the file, the feature or an option is refused.
+</source>
+        <translation>用法：furrow-cli import FILE [OPTIONS] -o FIELD.furrow
+
+透過 GDAL/OGR 從 GIS 向量檔讀取田區：Shapefile（.shp）、GeoPackage（.gpkg）、
+KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具與規劃（Shieh 1993
+預設集）寫成專案。未註明座標參考系統的圖層會被拒絕。以 GPS 記錄的邊界會經過
+簡化；凹陷在凸包容許值以內時，改為規劃其凸包，並回報因此增加的面積；更深的
+凹陷則視為田區本身的形狀而保留（非凸的田區會分成多個凸區塊規劃）。多邊形的
+孔洞即為其障礙物。多重多邊形的每個部分都是獨立的田區：以 --part 選擇
+其一（未指定時，含多個部分的多重多邊形會被拒絕）。
+
+  --list                 列出各圖層及其多邊形圖徵；不寫出任何檔案
+  --layer NAME           含有該田區的圖層
+  --feature N            該圖層中的圖徵，依 --list 所示從 1 起算
+                         （預設：該圖層或檔案中唯一的多邊形）
+  --part N               多重多邊形圖徵的部分，依 --list 所示從 1 起算
+  --simplify M           在 M 公尺的容許誤差內簡化邊界（預設 0.1；0 保留
+                         所有節點）
+  --convex-tolerance M   凹陷深度不超過 M 公尺時規劃凸包
+                         （預設 0.5；0 保留所有凹陷）
+  --holes obstacles|refuse  多邊形的孔洞成為田區的障礙物，規劃時繞過（預設），
+                         或拒絕該圖徵
+  -o, --output FILE      要寫入的專案（以原子方式寫入）
+  --help                 顯示此說明
+
+結束狀態：0 成功；檔案、圖徵或選項被拒絕時為 2。
+</translation>
+    </message>
+    <message>
+        <source>    part %1 of %2: %3 corners, %4</source>
+        <translation>    第 %1 部分（共 %2 個）：%3 個節點，%4</translation>
+    </message>
+    <message>
+        <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
+        <translation>%1：圖層「%2」，圖徵 %3，第 %4 部分（共 %5 個）（%6）：%7 個節點，%8 公頃，已寫入 %9</translation>
     </message>
 </context>
 <context>
@@ -1411,12 +1468,6 @@ cannot be written, or no plan possible.
         <translation>圖層「%2」的圖徵 %1 是 %3，不是多邊形；田區需要多邊形。</translation>
     </message>
     <message numerus="yes">
-        <source>The feature is a multipolygon of %n separate parts; Furrow plans a field of one part only, for now.</source>
-        <translation>
-            <numerusform>此圖徵是由 %n 個分開部分組成的多重多邊形；Furrow 目前只能規劃由單一部分構成的田區。</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
         <translation>
             <numerusform>多邊形含有 %n 個孔洞；Furrow 目前只能規劃沒有孔洞的田區。</numerusform>
@@ -1557,6 +1608,18 @@ cannot be written, or no plan possible.
     <message>
         <source>Cell %1 of the field (%2 m²) is too small or too narrow for any plan of this machine; it is left unworked.</source>
         <translation>田區的區塊 %1（%2 平方公尺）太小或太窄，此機具無法進行任何規劃；該區塊不作業。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The feature is a multipolygon of %n separate parts; a plan covers one part: choose the part (1 to %n) to read as the field.</source>
+        <translation>
+            <numerusform>此圖徵是由 %n 個分離部分組成的多重多邊形；一個計畫只涵蓋一個部分：請選擇要讀作田區的部分（1 到 %n）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no part %1: the feature has %n parts.</source>
+        <translation>
+            <numerusform>沒有第 %1 部分：此圖徵只有 %n 個部分。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2917,6 +2980,10 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>Area</source>
         <translation>面積</translation>
+    </message>
+    <message>
+        <source>%1, part %2 of %3</source>
+        <translation>%1，第 %2 部分（共 %3 個）</translation>
     </message>
 </context>
 <context>

@@ -40,8 +40,6 @@ using Line = bg::model::linestring<Point>;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A cell smaller than the implement's width squared this many times is not planned. [B^2]
 constexpr double kSmallestCellInWidths = 4.0;
-// Points of a transit are checked inside the field this far apart. [m]
-constexpr double kTransitCheckStep = 0.5;
 // The transits' corners keep this share of the machine's half width from the field's edge
 // and the obstacles' margins; the lines between them at least a quarter of the implement. [-]
 constexpr double kSightInset = 0.25; // [implement widths]
@@ -153,6 +151,28 @@ public:
     // Whether a transit may pass p: in the field and clear of the grown obstacles.
     bool inside(const Vec2 &p) const { return bg::covered_by(Point(p.x(), p.y()), region_); }
 
+    // Whether a piece's path lies in the field and clear of the grown obstacles: a straight
+    // whole, an arc by chords within a centimetre of it (a path that grazes the boundary is
+    // not missed between samples).
+    bool inside(const PathPiece &piece) const
+    {
+        constexpr double kChordError = 0.01; // [m]
+        if (piece.length <= 0.0)
+            return inside(piece.start);
+        int steps = 1;
+        if (piece.isArc()) {
+            const double radius = 1.0 / std::abs(piece.curvature);
+            const double step = 2.0 * std::acos(std::max(0.0, 1.0 - kChordError / radius));
+            steps = std::max(1, int(std::ceil(std::abs(piece.sweep()) / std::max(step, 1e-3))));
+        }
+        Line line;
+        for (int k = 0; k <= steps; ++k) {
+            const Vec2 p = piece.pointAt(piece.length * k / steps);
+            line.emplace_back(p.x(), p.y());
+        }
+        return bg::covered_by(line, region_);
+    }
+
     // The corners the nodes each end sees, with their distance.
     std::vector<std::pair<int, double>> seenFrom(const Vec2 &p) const
     {
@@ -261,13 +281,9 @@ std::optional<std::vector<PathPiece>> driveWay(const TransitRule &rule, const st
     // weighed with the pieces before it, where a trailed implement still swings in.
     std::vector<PathPiece> before;
     const auto keepsInside = [&](const std::vector<PathPiece> &pieces) {
-        for (const PathPiece &piece : pieces) {
-            const int steps = std::max(1, int(std::ceil(piece.length / kTransitCheckStep)));
-            for (int k = 0; k <= steps; ++k)
-                if (!graph.inside(piece.pointAt(piece.length * k / steps))) {
-                    return false;
-                }
-        }
+        for (const PathPiece &piece : pieces)
+            if (!graph.inside(piece))
+                return false;
         std::vector<PathPiece> all = before;
         all.insert(all.end(), pieces.begin(), pieces.end());
         const BoundaryClearance nearObstacle = rule.obstacles(all, true);

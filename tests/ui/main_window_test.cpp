@@ -2,6 +2,7 @@
 // MainWindow: starts on the paper's example field drawn whole and to scale; a file that
 // cannot be opened is explained (the exact problem, where it is) and the current project
 // stays; the status bar shows the cursor in metres; the window remembers its size.
+#include "exchange/field_import_dialog.h"
 #include "io/field_import.h"
 #include "io/gis_import.h"
 #include "io/isoxml.h"
@@ -33,6 +34,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QAbstractItemModel>
+#include <QAbstractItemView>
 #include <QDockWidget>
 #include <QProcess>
 #include <QPushButton>
@@ -43,6 +45,7 @@
 #include <QXmlStreamReader>
 
 #include <cmath>
+#include <functional>
 
 using namespace furrow;
 
@@ -88,6 +91,7 @@ private slots:
     void badFileAtStartHasNoProjectToKeep();
     void opensFieldFile();
     void opensHolesAsObstaclesAndPlansOnCells();
+    void importsOnePartOfAMultipolygon();
     void warningsAreShownButFileOpens();
     void statusBarShowsCursorInMetres();
     void remembersGeometry();
@@ -280,6 +284,43 @@ void MainWindowTest::opensFieldFile()
 
 // Issue 11 from the window: a GeoJSON polygon with a hole opens with the hole as an obstacle,
 // an L-shaped field too, and both are planned on convex cells; obstacle mode is in the Edit menu.
+void MainWindowTest::importsOnePartOfAMultipolygon()
+{
+    // A GeoJSON multipolygon of two parcels: the import dialog lists each part; the second,
+    // chosen with the keyboard, becomes the field, as core imports that part.
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString path = QStringLiteral(FURROW_FIXTURES_DIR "/gis/two_part_field.geojson");
+    FieldFileChoice second;
+    second.holesAsObstacles = true;
+    second.part = 1;
+    const Loaded<Field> expected = loadField(QFile::encodeName(path).toStdString(), second);
+    QVERIFY(expected.ok());
+    bool shown = false;
+    QTimer::singleShot(0, qApp, [&shown] {
+        const std::function<void()> answer = [&shown, &answer] {
+            auto *dialog = qobject_cast<FieldImportDialog *>(QApplication::activeModalWidget());
+            if (!dialog) {
+                QTimer::singleShot(10, qApp, answer);
+                return;
+            }
+            shown = true;
+            auto *view = dialog->findChild<QAbstractItemView *>();
+            QVERIFY(view);
+            view->setFocus();
+            QTest::keyClick(view, Qt::Key_Down);
+            dialog->accept();
+        };
+        answer();
+    });
+    QVERIFY(window.importField(path));
+    QVERIFY(shown);
+    QCOMPARE(window.document()->field().boundary.size(), expected.value->boundary.size());
+    QVERIFY(std::abs(window.document()->field().area() - expected.value->area()) < 1e-6 * expected.value->area());
+}
+
 void MainWindowTest::opensHolesAsObstaclesAndPlansOnCells()
 {
     MainWindow window;

@@ -789,9 +789,9 @@ void MainWindow::chooseAndImportField()
 bool MainWindow::importField(const QString &path)
 {
     const QString undoText = tr("Import field “%1”").arg(QFileInfo(path).fileName());
-    if (isGisExtension(fileExtension(QFile::encodeName(path).toStdString()))) {
-        // A GIS file may hold many polygons, and a recorded boundary needs its tolerances:
-        // the user chooses and sees what the import makes of it before it replaces the field.
+    // A GIS file may hold many polygons, and a recorded boundary needs its tolerances: the
+    // user chooses and sees what the import makes of it before it replaces the field.
+    const auto chooseInDialog = [&] {
         FieldImportDialog dialog(path, this);
         if (dialog.exec() != QDialog::Accepted || !dialog.field())
             return false;
@@ -800,8 +800,17 @@ bool MainWindow::importField(const QString &path)
         if (const Problems shown = worthShowing(dialog.problems()); !shown.empty())
             showProblems(path, shown, true);
         return true;
-    }
+    };
+    if (isGisExtension(fileExtension(QFile::encodeName(path).toStdString())))
+        return chooseInDialog();
     const Loaded<Field> loaded = loadField(QFile::encodeName(path).toStdString(), kFieldFileChoice);
+    // A GeoJSON multipolygon: each part is a field of its own, chosen in the same dialog
+    // (GDAL reads GeoJSON too).
+    const bool severalParts = std::any_of(loaded.problems.begin(), loaded.problems.end(), [](const Problem &p) {
+        return p.code == ProblemCode::GeoJsonMultiPolygon;
+    });
+    if (!loaded.ok() && severalParts)
+        return chooseInDialog();
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
         return false;
