@@ -430,7 +430,10 @@ void TestCellPlanner::randomParcels()
         }
         QVERIFY2(continuity(p.pieces).maxPositionGap < 1e-6, qPrintable(label));
         leastCoverage = std::min(leastCoverage, p.statistics.coverageRatio);
-        unexplained += p.statistics.unworkedArea - p.statistics.unworkedExplained;
+        // The places without a reason (the field's area less the worked differs from the sum of
+        // the gaps by the overlays' rounding, more with clang's floating point).
+        for (const UnworkedArea &gap : p.unworked)
+            unexplained += gap.reason == UnworkedArea::Reason::Unexplained ? gap.area : 0.0;
         area += p.statistics.fieldArea;
     }
     qInfo("%d parcels: %d planned, %d refused; least coverage %.4f; unexplained %.3f%% of the land (%d places of 1 m2 "
@@ -440,9 +443,9 @@ void TestCellPlanner::randomParcels()
     QCOMPARE(refused, 0);
     QCOMPARE(plansOutside, 0);
     // Every unworked place has its reason but a few strips beside a pass running nearly along
-    // a cell's side (17 December: 3 places of 1 m2 or more in 500 parcels, 0.004 % of the land
-    // with gcc, 0.014 % with clang's floating point; it was 0.69 %, 66 places).
-    QVERIFY2(unexplained < 5e-4 * area, qPrintable(QString::number(unexplained / area)));
+    // a cell's side (17 December: 3 places of 1 m2 or more in 500 parcels, 0.004 % of the land;
+    // it was 0.69 %, 66 places).
+    QVERIFY2(unexplained < 1e-4 * area, qPrintable(QString::number(unexplained / area)));
     QVERIFY2(unexplainedPlaces <= std::max(5, count / 50), qPrintable(QString::number(unexplainedPlaces)));
 }
 
