@@ -222,6 +222,18 @@ bool isConvexRing(const std::vector<Vec2> &ring)
     return sense != 0;
 }
 
+double distanceToRing(const std::vector<Vec2> &ring, const Vec2 &p)
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 &a = ring[i];
+        const Vec2 ab = ring[(i + 1) % ring.size()] - a;
+        const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+        least = std::min(least, (p - (a + t * ab)).norm());
+    }
+    return least;
+}
+
 bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p)
 {
     bool inside = false;

@@ -26,6 +26,9 @@ std::vector<Vec2> grownObstacle(const Obstacle &obstacle);
 /// even-odd, so a point on the ring may count either way).
 bool insideRing(const std::vector<Vec2> &ring, const Vec2 &p);
 
+/// The least distance from p to the ring's edges (implicitly closed). [m]
+double distanceToRing(const std::vector<Vec2> &ring, const Vec2 &p);
+
 /// The land the machine may work: inside the boundary, outside every grown obstacle
 /// (Boost.Geometry's difference). Several parts where obstacles and their margins cut the
 /// field in two. For a field that validate() accepts.

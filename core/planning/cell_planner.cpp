@@ -230,6 +230,17 @@ private:
     std::vector<std::vector<int>> next_;
 };
 
+// The least clearance [m] of the machine at rest at a pose from the rings.
+double poseClearance(const RingsClearance &rings, const Vec2 &at, double heading)
+{
+    PathPiece rest;
+    rest.start = at;
+    rest.heading = heading;
+    rest.kind = PieceKind::Transit;
+    const BoundaryClearance c = rings({rest}, true);
+    return c.piece >= 0 ? c.clearance : kInfinity;
+}
+
 // What a transit must keep: its reference point in the field and clear of the grown obstacles
 // (the graph's region), and the machine's whole outline inside the field and outside every
 // obstacle's margin, each at least as well as the poses it joins already keep it (a cell's
@@ -240,27 +251,10 @@ struct TransitRule {
     const RingsClearance &fieldRing; ///< the field's boundary
     const RingsClearance &obstacles; ///< the obstacles' rings with their margins (none: empty)
     const Machine &machine;
+    double fieldAtEnds {0.0};     // [m] the least of 0 and the poses' clearance from the field's edge
+    double obstaclesAtEnds {0.0}; // [m] the same from the obstacles' margins
     bool fieldSoft {false};
     double slack {0.0}; // [m] how far the outline may get past what it must keep (a last resort, warned)
-
-    // The least clearance of the machine at rest at a pose. [m]
-    static double poseClearance(const RingsClearance &rings, const Vec2 &at, double heading)
-    {
-        PathPiece rest;
-        rest.start = at;
-        rest.heading = heading;
-        rest.kind = PieceKind::Transit;
-        const BoundaryClearance c = rings({rest}, true);
-        return c.piece >= 0 ? c.clearance : kInfinity;
-    }
-
-    // What the outline must keep from these rings over a transit between two poses. [m]
-    double least(const RingsClearance &rings, const Vec2 &from, double fromHeading, const Vec2 &to, double toHeading) const
-    {
-        constexpr double kClearanceTolerance = 1e-3; // [m]
-        return std::min({0.0, poseClearance(rings, from, fromHeading), poseClearance(rings, to, toHeading)})
-            - kClearanceTolerance - slack;
-    }
 };
 
 // A transit along the way's corners: the shortest forward Dubins path from each corner to the
@@ -275,8 +269,9 @@ std::optional<std::vector<PathPiece>> driveWay(const TransitRule &rule, const st
 {
     const TransitGraph &graph = rule.graph;
     const double radius = rule.machine.turningRadius;
-    const double leastFromField = rule.least(rule.fieldRing, way.front(), fromHeading, way.back(), toHeading);
-    const double leastFromObstacles = rule.least(rule.obstacles, way.front(), fromHeading, way.back(), toHeading);
+    constexpr double kClearanceTolerance = 1e-3; // [m]
+    const double leastFromField = rule.fieldAtEnds - kClearanceTolerance - rule.slack;
+    const double leastFromObstacles = rule.obstaclesAtEnds - kClearanceTolerance - rule.slack;
     // The reference points first (cheap), then the outline over the pieces so far: a step is
     // weighed with the pieces before it, where a trailed implement still swings in.
     std::vector<PathPiece> before;
@@ -434,13 +429,8 @@ bool besideObstacle(const std::vector<Vec2> &cell, const std::vector<std::vector
     constexpr double kOnRing = 1e-3; // [m] Boost's difference puts the region's corners this near
     for (const std::vector<Vec2> &ring : grown)
         for (const Vec2 &corner : cell)
-            for (std::size_t i = 0; i < ring.size(); ++i) {
-                const Vec2 &a = ring[i];
-                const Vec2 ab = ring[(i + 1) % ring.size()] - a;
-                const double t = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-                if ((corner - (a + t * ab)).norm() < kOnRing)
-                    return true;
-            }
+            if (distanceToRing(ring, corner) < kOnRing)
+                return true;
     return false;
 }
 
@@ -634,11 +624,17 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
             // gets the outline least far past what it must keep, its reference point still
             // inside (warned; the plan's clearance says how far).
             const bool soft = settings.boundary == BoundaryKind::Soft;
+            // What the poses it joins already keep, measured once for every way tried.
+            const double fieldAtEnds = std::min({0.0, poseClearance(fieldRing, from, fromHeading),
+                                                 poseClearance(fieldRing, first.start, first.heading)});
+            const double obstaclesAtEnds = std::min({0.0, poseClearance(obstacleRings, from, fromHeading),
+                                                     poseClearance(obstacleRings, first.start, first.heading)});
             const auto drive = [&](bool fieldSoft, double slack) -> std::optional<std::vector<PathPiece>> {
                 for (const TransitGraph *g : {&graph, &narrowGraph})
                     if (const auto way = g->way(from, first.start))
-                        if (auto found = driveWay(TransitRule {*g, fieldRing, obstacleRings, machine, fieldSoft, slack}, *way,
-                                                  fromHeading, first.heading))
+                        if (auto found = driveWay(TransitRule {*g, fieldRing, obstacleRings, machine, fieldAtEnds,
+                                                               obstaclesAtEnds, fieldSoft, slack},
+                                                  *way, fromHeading, first.heading))
                             return found;
                 return std::nullopt;
             };

@@ -94,15 +94,8 @@ bool atCellCorner(const Plan &plan, const Gap &gap)
         rings.push_back(&margin);
     for (const std::vector<Vec2> *corners : rings)
         for (const Vec2 &corner : *corners) {
-            if (insideRing(ring, corner))
+            if (insideRing(ring, corner) || distanceToRing(ring, corner) < kAtCorner)
                 return true;
-            for (std::size_t i = 0; i < ring.size(); ++i) {
-                const Vec2 &a = ring[i];
-                const Vec2 ab = ring[(i + 1) % ring.size()] - a;
-                const double t = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-                if ((corner - (a + t * ab)).norm() < kAtCorner)
-                    return true;
-            }
         }
     return false;
 }
