@@ -9,28 +9,65 @@ namespace furrow {
 namespace {
 
 // A trailed unit is sampled at least this many times per kinematic length: the doc's
-// "steps <= 0.1 l_a" (../shared/docs/trailed-kinematics.md).
+// "steps <= 0.1 l_a" (../shared/docs/trailed-kinematics.md), where the implement's heading
+// still swings after a change of curvature...
 constexpr double kStepsPerKinematicLength = 10.0;
+// ...but never finer than this: the hitch angle is integrated exactly, so the step only sets
+// where the implement is drawn, and a unit whose implement runs within a few centimetres of
+// the hitch (l_a = 1 mm is valid) follows the tractor's yaw within l_a / R. Sampled at l_a / 10,
+// its track had ten thousand samples a metre and one fuzzed plan took two minutes. [m]
+constexpr double kLeastTrailedStep = 0.1;
 // Arcs are sampled so that the chord of the working width's outer edge stays this close to
 // the arc (coverage flattens the footprint with the same error). [m]
 constexpr double kChordError = 0.01;
 // Without a step limit of the caller's, a straight is sampled finely only while the
 // implement's centre is more than this off the tractor's line. [m]
 constexpr double kAlignedOffset = 1e-4;
-// Runge-Kutta substeps per sample on an arc: the ODE's scale is l_a, a sample is <= l_a / 10.
-constexpr int kSubsteps = 2;
 
-// dphi/ds on a forward arc of curvature kappa (no side slip at the implement's wheels).
-double hitchRate(double phi, double kappa, double la) { return kappa - std::sin(phi) / la; }
-
-// One RK4 step of length h on a forward arc.
+// The exact hitch angle after h metres forward on an arc of curvature kappa, from phi.
+// dphi/ds = kappa - sin(phi) / l_a becomes, in t = tan(phi / 2), the Riccati equation
+// dt/ds = a t^2 - t / l_a + a with a = kappa / 2, which has closed forms:
+// - |kappa| l_a < 1: the implement settles where t is the stable root r = kappa / (1/l_a + sqrt(D)),
+//   D = 1/l_a^2 - kappa^2, and d = t - r decays as d E / (1 - a d (1 - E) / sqrt(D)),
+//   E = e^(-sqrt(D) h);
+// - |kappa| l_a = 1: the double root r = sign(kappa), d h-> d / (1 - a d h);
+// - |kappa| l_a > 1: no rest short of the drawbar's stop; t = m + (w / a) tan(theta0 + w h)
+//   with m = 1 / (kappa l_a), w = sqrt(kappa^2 - 1/l_a^2) / 2, until t passes the stop.
+// Exact for any h, so a coarse step never makes it unstable as Runge-Kutta was past h ~ 2.8 l_a.
 double arcStep(double phi, double kappa, double la, double h)
 {
-    const double k1 = hitchRate(phi, kappa, la);
-    const double k2 = hitchRate(phi + 0.5 * h * k1, kappa, la);
-    const double k3 = hitchRate(phi + 0.5 * h * k2, kappa, la);
-    const double k4 = hitchRate(phi + h * k3, kappa, la);
-    return phi + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    const double limit = std::tan(0.5 * kMaximumHitchAngle);
+    const double t0 = std::tan(0.5 * std::clamp(phi, -kMaximumHitchAngle, kMaximumHitchAngle));
+    const double a = 0.5 * kappa;
+    const double inverse = 1.0 / la;
+    const double D = inverse * inverse - kappa * kappa;
+    double t = t0;
+    if (std::abs(kappa) * la < 1.0 - 1e-9) {
+        const double root = std::sqrt(D);
+        const double rest = kappa / (inverse + root);
+        const double d = t0 - rest;
+        const double E = std::exp(-root * h);
+        t = rest + d * E / (1.0 - a * d * (1.0 - E) / root);
+    } else if (std::abs(kappa) * la <= 1.0 + 1e-9) {
+        const double rest = kappa > 0.0 ? 1.0 : -1.0;
+        const double d = t0 - rest;
+        const double denominator = 1.0 - a * d * h;
+        t = denominator > 0.0 ? rest + d / denominator : rest;
+    } else {
+        const double m = inverse / kappa;
+        const double w = 0.5 * std::sqrt(-D);
+        // t grows (kappa > 0) or falls (kappa < 0) monotonically towards the stop.
+        const double theta = std::atan((t0 - m) * a / w) + w * h;
+        t = theta >= 0.5 * kPi ? (kappa > 0.0 ? limit : -limit) : m + w / a * std::tan(theta);
+    }
+    if (!std::isfinite(t))
+        t = kappa > 0.0 ? limit : -limit;
+    // At the stop exactly, so that the caller sees it held.
+    if (t >= limit)
+        return kMaximumHitchAngle;
+    if (t <= -limit)
+        return -kMaximumHitchAngle;
+    return 2.0 * std::atan(t);
 }
 
 // The exact decay on a straight: tan(phi/2) shrinks by e^(-h/l_a).
@@ -43,7 +80,7 @@ int stepsFor(const PathPiece &piece, const Machine &machine, bool trailed, doubl
 {
     double step = std::isfinite(maxStep) && maxStep > 0.0 ? maxStep : piece.length;
     if (trailed)
-        step = std::min(step, machine.kinematicLength / kStepsPerKinematicLength);
+        step = std::min(step, std::max(kLeastTrailedStep, machine.kinematicLength / kStepsPerKinematicLength));
     if (piece.isArc()) {
         const double radius = 1.0 / std::abs(piece.curvature);
         const double outer = radius + 0.5 * machine.implementWidth;
@@ -125,8 +162,7 @@ std::vector<ImplementPose> implementTrack(const std::vector<PathPiece> &pieces, 
                 if (!piece.isArc()) {
                     phi = straightStep(phi, la, h);
                 } else {
-                    for (int j = 0; j < kSubsteps; ++j)
-                        phi = arcStep(phi, piece.curvature, la, h / kSubsteps);
+                    phi = arcStep(phi, piece.curvature, la, h);
                 }
                 held = std::abs(phi) >= kMaximumHitchAngle;
                 phi = std::clamp(phi, -kMaximumHitchAngle, kMaximumHitchAngle);

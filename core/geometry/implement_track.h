@@ -43,19 +43,20 @@ struct ImplementPose {
 ///
 /// Every piece gives its start and its end and samples in between (so a sample at a piece
 /// boundary appears twice, once for each piece), no further apart than `maxStep` metres of
-/// the path, nor than a tenth of the kinematic length of a trailed unit, nor than an arc's
-/// angle whose chord leaves the outer edge of the working width 1 cm off the arc. Without a
-/// step limit (`maxStep` <= 0 or infinite), the rest of a straight is not sampled once a
-/// trailed implement's centre is within 0.1 mm of the tractor's line (coverage needs no
-/// more; the envelope passes its own limit and gets uniform samples).
+/// the path, nor than a tenth of the kinematic length of a trailed unit (but 0.1 m at least),
+/// nor than an arc's angle whose chord leaves the outer edge of the working width 1 cm off
+/// the arc. Without a step limit (`maxStep` <= 0 or infinite), the rest of a straight is not
+/// sampled once a trailed implement's centre is within 0.1 mm of the tractor's line (coverage
+/// needs no more; the envelope passes its own limit and gets uniform samples).
 ///
 /// Trailed units follow the no-slip law dtheta_i/ds = sin(theta - theta_i) / l_a moving
-/// forward: exactly on straights (phi(s) = 2 atan(tan(phi0/2) e^(-s/l_a))), by fourth-order
-/// Runge-Kutta on arcs (dphi/ds = kappa - sin(phi) / l_a). On an arc of radius R > l_a the
-/// implement settles on the radius sqrt(R^2 - l_a^2); at R = l_a on the arc's centre; a
-/// tighter arc drives the hitch angle to the drawbar's stop, where it is held and the
-/// samples are flagged `jackKnifed` (never NaN). Reversing is not modelled by that law: on
-/// reverse pieces the implement is held straight behind (phi = 0).
+/// forward, solved exactly whatever the step: on straights phi(s) = 2 atan(tan(phi0/2)
+/// e^(-s/l_a)), on arcs the closed forms of dphi/ds = kappa - sin(phi) / l_a (a Riccati
+/// equation in tan(phi/2)). On an arc of radius R > l_a the implement settles on the radius
+/// sqrt(R^2 - l_a^2); at R = l_a on the arc's centre; a tighter arc drives the hitch angle to
+/// the drawbar's stop, where it is held and the samples are flagged `jackKnifed` (never NaN).
+/// Reversing is not modelled by that law: on reverse pieces the implement is held straight
+/// behind (phi = 0).
 std::vector<ImplementPose> implementTrack(const std::vector<PathPiece> &pieces, const Machine &machine,
                                           double maxStep);
 

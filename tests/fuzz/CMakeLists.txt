@@ -21,4 +21,7 @@ endif()
 if(FURROW_BUILD_TESTS)
     furrow_add_test(fuzz_replay_test SOURCES fuzz_replay_test.cpp LIBRARIES furrow_fuzz_inputs)
     furrow_test_paths(fuzz_replay_test FURROW_FUZZ_DIR ${FURROW_FUZZ_DIR})
+    # A planner input as a .furrow project, to plan a finding with furrow-cli (README.md there).
+    add_executable(fuzz_decode fuzz_decode.cpp)
+    target_link_libraries(fuzz_decode PRIVATE furrow_fuzz_inputs)
 endif()

@@ -171,15 +171,26 @@ std::string checkGeoJsonInput(const std::uint8_t *data, std::size_t size)
     return checkLoaded(fieldFromGeoJson(asText(data, size), kFileName));
 }
 
-std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
+namespace {
+
+struct PlannerInput {
+    Field field;
+    Machine machine;
+    PlanSettings settings;
+    PlanOptions options;
+};
+
+PlannerInput decodePlannerInput(const std::uint8_t *data, std::size_t size)
 {
     ByteReader reader(data, size);
-    const Field field = decodeField(reader);
-    const Machine machine = decodeMachine(reader, field.extent());
-    PlanSettings settings = decodeSettings(reader, field);
-    PlanOptions options;
-    options.coverage = reader.flag();
-    options.explain = reader.flag();
+    PlannerInput input;
+    Field &field = input.field;
+    field = decodeField(reader);
+    input.machine = decodeMachine(reader, field.extent());
+    PlanSettings &settings = input.settings;
+    settings = decodeSettings(reader, field);
+    input.options.coverage = reader.flag();
+    input.options.explain = reader.flag();
     // The boundary last, so that the inputs found before it decode as they did (past the end
     // of an input every read is 0: a soft boundary without a margin).
     // A hard boundary with --direction auto is not tried: the search then plans every
@@ -193,6 +204,29 @@ std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
     // cell is the convex planner's auto in every cell, so not with a hard boundary either.
     if (reader.flag() && settings.boundary != BoundaryKind::Hard)
         settings.cellDirections = CellDirections::PerCell;
+    return input;
+}
+
+} // namespace
+
+std::string plannerInputAsProject(const std::uint8_t *data, std::size_t size)
+{
+    const PlannerInput input = decodePlannerInput(data, size);
+    Project project;
+    project.name = "fuzz_planner input";
+    project.field = input.field;
+    project.machine = input.machine;
+    project.settings = input.settings;
+    return projectToJson(project);
+}
+
+std::string checkPlannerInput(const std::uint8_t *data, std::size_t size)
+{
+    const PlannerInput input = decodePlannerInput(data, size);
+    const Field &field = input.field;
+    const Machine &machine = input.machine;
+    const PlanSettings &settings = input.settings;
+    const PlanOptions &options = input.options;
     // As the application does: plan only what validates.
     if (hasErrors(validate(field)) || hasErrors(validate(machine)) || hasErrors(validate(settings, &field)))
         return {};

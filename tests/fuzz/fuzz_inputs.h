@@ -19,6 +19,9 @@ std::string checkGeoJsonInput(const std::uint8_t *data, std::size_t size);
 /// Decodes a field, a machine, settings and options from the bytes, validates them as the
 /// application does, and plans only what is valid.
 std::string checkPlannerInput(const std::uint8_t *data, std::size_t size);
+/// The field, machine and settings that checkPlannerInput decodes from the bytes, as a .furrow
+/// project (JSON), so that a finding opens in furrow-cli and the window (fuzz_decode).
+std::string plannerInputAsProject(const std::uint8_t *data, std::size_t size);
 /// The bytes as a TASKDATA.XML: its partfields listed, and each (the first few) read.
 std::string checkIsoxmlInput(const std::uint8_t *data, std::size_t size);
 /// The first byte picks a GIS format (kGisFormats in fuzz_exchange_inputs.cpp), the rest is

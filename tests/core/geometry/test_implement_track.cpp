@@ -74,6 +74,9 @@ private slots:
     void drawbarKeepsItsLengthAndNoSideSlip();
     void matchesPursuitIntegration();
     void stepsAreFineEnough();
+    void arcHitchAngleIsExactWhateverTheStep_data();
+    void arcHitchAngleIsExactWhateverTheStep();
+    void shortDrawbarTakesFewSamples();
     void mountedIsRigid();
     void reverseHoldsImplementStraight();
 };
@@ -236,6 +239,68 @@ void TestImplementTrack::stepsAreFineEnough()
     QVERIFY(onStraight > 20 && onStraight < 200); // about 10 l_a of swinging in, then the end
     QVERIFY(lastGap > 50.0);
     QVERIFY(std::abs(swinging.back().hitchAngle()) < 1e-4 / kKinematicLength);
+}
+
+void TestImplementTrack::arcHitchAngleIsExactWhateverTheStep_data()
+{
+    QTest::addColumn<double>("radius");
+    QTest::addColumn<double>("sign");
+    QTest::addColumn<double>("kinematicLength");
+    // R > l_a settles, R = l_a creeps towards 90 degrees, R < l_a reaches the stop.
+    QTest::newRow("R 5 l_a 3 left") << 5.0 << 1.0 << 3.0;
+    QTest::newRow("R 5 l_a 3 right") << 5.0 << -1.0 << 3.0;
+    QTest::newRow("R 3 l_a 3") << 3.0 << 1.0 << 3.0;
+    QTest::newRow("R 4 l_a 6 right") << 4.0 << -1.0 << 6.0;
+    QTest::newRow("R 2 l_a 0.05") << 2.0 << 1.0 << 0.05;
+}
+
+void TestImplementTrack::arcHitchAngleIsExactWhateverTheStep()
+{
+    QFETCH(double, radius);
+    QFETCH(double, sign);
+    QFETCH(double, kinematicLength);
+    // The arc starts with the implement 40 degrees off (the path's heading steps there), the
+    // other way from the turn, so that the hitch angle crosses zero on its way.
+    const double start = -sign * radians(40.0);
+    const PathPiece arc = arcPiece({6, 0}, start, radius, sign * kPi / 3);
+    const std::vector<PathPiece> path {straightPiece({0, 0}, 0.0, 6.0), arc};
+    const Machine m = trailedMachine(kinematicLength);
+    // Against the pursuit, an integration of its own, at steps of l_a / 500.
+    const Vec2 reference = pursue(path, kinematicLength, kinematicLength / 500.0);
+    const auto fine = implementTrack(path, m, 0.0);
+    QVERIFY2((fine.back().centre - reference).norm() < 1e-3 * kinematicLength,
+             qPrintable(QString("%1 m from the pursuit").arg((fine.back().centre - reference).norm())));
+    // Each sample's hitch angle is the exact solution from the one before, so the angle at the
+    // arc's end does not depend on how many samples lie between.
+    const auto uniform = implementTrack(path, m, 0.01);
+    QVERIFY(uniform.size() > 2 * fine.size());
+    QVERIFY2(std::abs(fine.back().hitchAngle() - uniform.back().hitchAngle()) < 1e-9,
+             qPrintable(QString("%1 against %2").arg(fine.back().hitchAngle()).arg(uniform.back().hitchAngle())));
+    for (const ImplementPose &pose : uniform) {
+        QVERIFY(finite(pose));
+        QVERIFY(std::abs(pose.hitchAngle()) <= kMaximumHitchAngle + 1e-12);
+    }
+}
+
+void TestImplementTrack::shortDrawbarTakesFewSamples()
+{
+    // A drawbar of 1 mm (valid, if odd): the implement follows the tractor's yaw within
+    // l_a / R, so it is sampled as finely as the arcs' chords and 0.1 m need, not every
+    // tenth of a millimetre (two million samples here).
+    const double la = 1e-3;
+    PathBuilder b({0, 0}, 0.0);
+    b.straight(100.0, Gear::Forward, PieceKind::Work, SpeedClass::Working);
+    b.arc(10.0, kPi / 2, Gear::Forward, PieceKind::Turn, SpeedClass::Curve);
+    b.straight(100.0, Gear::Forward, PieceKind::Work, SpeedClass::Working);
+    const auto track = implementTrack(b.pieces(), trailedMachine(la), 0.0);
+    QVERIFY2(track.size() < 300, qPrintable(QString("%1 samples").arg(track.size())));
+    for (const ImplementPose &pose : track) {
+        QVERIFY(finite(pose));
+        if (pose.piece == 1 && pose.s > 100.5)
+            QVERIFY(std::abs(pose.hitchAngle() - std::asin(la / 10.0)) < 1e-9);
+    }
+    QVERIFY(std::abs(track.back().hitchAngle()) < 1e-9);
+    QVERIFY((track.back().centre - (b.pieces().back().end() - la * Vec2(0, 1))).norm() < 1e-9);
 }
 
 void TestImplementTrack::mountedIsRigid()
