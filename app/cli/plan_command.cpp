@@ -83,7 +83,12 @@ void printHelp()
         "                             --summary json, the turn counts as turns_<name>\n"
         "  --pass-csv FILE            write one row per pass: its length, and at each end\n"
         "                             the headland angle and the turn with its length, time\n"
-        "                             and reason (CSV files: RFC 4180, CRLF, C locale)\n"
+        "                             and reason; on cells, the pass's cell\n"
+        "  --cells-csv FILE           write one row per convex cell of a field planned on\n"
+        "                             cells: its order, method, headland, area, passes, turns,\n"
+        "                             loops, length, time, the transit to it and its direction\n"
+        "                             (a field planned whole: the header only)\n"
+        "                             (CSV files: RFC 4180, CRLF, C locale)\n"
         "  --report-pdf FILE          write the plan's report as a PDF: map, inputs, figures,\n"
         "                             the per-pass table and the charts (--paper a4|letter)\n"
         "  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor\n"
@@ -191,7 +196,7 @@ int runPlan(const std::vector<std::string> &argv)
     std::set<std::string> options = machineOptions();
     for (const char *o : {"--field", "--method", "--headland", "--zones", "--start-node", "--continuous-turns",
                           "--return-turns", "--policy", "--direction", "--summary", "--path-csv", "--summary-csv",
-                          "--pass-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
+                          "--pass-csv", "--cells-csv", "--cover-remainder", "--report-pdf", "--paper", "--isoxml", "--reference",
                           "--kml", "--geojson", "--shapefile", "--gpkg", "--boundary", "--boundary-margin", "--holes",
                           "--cell-directions", "--part", "--partfield"})
         options.insert(o);
@@ -316,6 +321,19 @@ int runPlan(const std::vector<std::string> &argv)
     }
     if (const auto file = args.value("--pass-csv"); file && !writeOutput(*file, passTableCsv(plan.value())))
         return kExitBadInput;
+    if (const auto file = args.value("--cells-csv")) {
+        if (!writeOutput(*file, cellTableCsv(plan.value())))
+            return kExitBadInput;
+        // Not an error: the file is what the plan has, but a user who asked for cells hears why
+        // there are none.
+        if (plan.value().cells.empty())
+            std::fprintf(stderr, "%s\n",
+                         FurrowCli::tr("furrow-cli: %1: the field is convex and has no obstacles, so it is planned "
+                                       "whole, without cells: the file holds the header only")
+                             .arg(QString::fromStdString(*file))
+                             .toUtf8()
+                             .constData());
+    }
     if (const auto directory = args.value("--isoxml")) {
         IsoxmlExportOptions isoxml;
         isoxml.referencePoint = reference;
@@ -336,7 +354,7 @@ int runPlan(const std::vector<std::string> &argv)
                                 args.value("--paper").value_or("a4")))
         return kExitBadInput;
     const bool writesFiles = args.value("--path-csv") || args.value("--summary-csv") || args.value("--pass-csv")
-                          || args.value("--report-pdf")
+                          || args.value("--cells-csv") || args.value("--report-pdf")
                           || args.value("--isoxml") || args.value("--kml") || args.value("--geojson")
                           || args.value("--shapefile") || args.value("--gpkg");
     if (args.value("--summary") || !writesFiles)
