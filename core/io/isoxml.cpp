@@ -406,7 +406,13 @@ Loaded<std::vector<IsoxmlPartfield>> isoxmlPartfields(std::string_view text, con
             partfield.name = pfd.attribute("C").value();
             partfield.id = pfd.attribute("A").value();
             partfield.area = decimal(pfd.attribute("D").value()).value_or(0.0);
-            partfield.hasBoundary = !TaskDataReader::boundaries(pfd).empty();
+            const std::vector<pugi::xml_node> outlines = TaskDataReader::boundaries(pfd);
+            partfield.hasBoundary = !outlines.empty();
+            for (pugi::xml_node outline : outlines)
+                for (pugi::xml_node lsg : outline.children("LSG"))
+                    partfield.holes += std::string_view(lsg.attribute("A").value()) == kLineInterior ? 1 : 0;
+            for (pugi::xml_node pln : pfd.children("PLN"))
+                partfield.obstacles += std::string_view(pln.attribute("A").value()) == kPolygonObstacle ? 1 : 0;
             list.push_back(std::move(partfield));
         }
         result.value = std::move(list);

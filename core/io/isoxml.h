@@ -11,6 +11,7 @@
 #include "planning/plan.h"
 #include "util/expected.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,8 @@ struct IsoxmlPartfield {
     std::string id;          ///< PFD id (A), e.g. "PFD1"
     double area {0.0};       // [m2] as the file states it (PFD D)
     bool hasBoundary {false};///< it holds a PLN of type 1
+    std::size_t holes {0};     ///< line strings of type 2 in its PLNs of type 1
+    std::size_t obstacles {0}; ///< its PLNs of type 6
 };
 
 /// The partfields of a TASKDATA.XML in file order; problems if it cannot be read as one.

@@ -2,6 +2,8 @@
 #include "exchange/field_import_dialog.h"
 
 #include "exchange/gis_feature_model.h"
+#include "exchange/isoxml_partfield_model.h"
+#include "io/file_access.h"
 #include "text/problem_text.h"
 #include "widgets/field_painter.h"
 
@@ -9,6 +11,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHeaderView>
@@ -27,6 +30,8 @@ constexpr double kLargestSimplifyTolerance = 10.0; // [m] more would change the 
 constexpr double kLargestConvexTolerance = 50.0;   // [m]
 constexpr int kToleranceDecimals = 2;              // [cm]
 constexpr double kToleranceStep = 0.05;            // [m]
+// The extension loadField (io/field_import.h) reads as an ISOXML TASKDATA.XML.
+constexpr const char *kTaskDataExtension = ".xml";
 
 QDoubleSpinBox *toleranceBox(double value, double maximum, const char *objectName, QWidget *parent)
 {
@@ -47,9 +52,8 @@ QDoubleSpinBox *toleranceBox(double value, double maximum, const char *objectNam
 FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     : QDialog(parent),
       path_(path),
-      model_(new GisFeatureModel(this)),
       fileLabel_(new QLabel(this)),
-      featuresLabel_(new QLabel(tr("&Polygons in the file:"), this)),
+      featuresLabel_(new QLabel(this)),
       table_(new QTableView(this)),
       simplify_(toleranceBox(kDefaultSimplifyTolerance, kLargestSimplifyTolerance, "simplifyBox", this)),
       convexTolerance_(toleranceBox(kDefaultConvexTolerance, kLargestConvexTolerance, "convexToleranceBox", this)),
@@ -64,8 +68,17 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     fileLabel_->setText(tr("File: %1").arg(QDir::toNativeSeparators(QFileInfo(path).fileName())));
     fileLabel_->setToolTip(QDir::toNativeSeparators(path));
 
+    // An ISOXML file is listed by partfield, anything else by GIS feature.
+    const bool taskData = fileExtension(QFile::encodeName(path).toStdString()) == kTaskDataExtension;
     table_->setObjectName(QStringLiteral("featureTable"));
-    table_->setModel(model_);
+    if (taskData) {
+        partfieldModel_ = new IsoxmlPartfieldModel(this);
+        table_->setModel(partfieldModel_);
+    } else {
+        model_ = new GisFeatureModel(this);
+        table_->setModel(model_);
+    }
+    featuresLabel_->setText(taskData ? tr("&Partfields in the file:") : tr("&Polygons in the file:"));
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -100,10 +113,20 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
                                     "a deeper dent is refused."));
 
     holesAsObstacles_->setObjectName(QStringLiteral("holesAsObstaclesBox"));
+    if (taskData) {
+        holesAsObstacles_->setText(tr("Read &holes and obstacles"));
+        holesAsObstacles_->setToolTip(tr("The boundary's holes (ponds, buildings) and the partfield's obstacles "
+                                         "become the field's obstacles, which the machine keeps out of; unchecked, a "
+                                         "boundary with holes is not imported and obstacles are not read."));
+    } else {
+        holesAsObstacles_->setToolTip(tr("A polygon's holes (ponds, buildings) become the field's obstacles, which "
+                                         "the machine keeps out of; unchecked, a polygon with holes is not imported."));
+    }
     holesAsObstacles_->setAccessibleName(QString(holesAsObstacles_->text()).remove(QLatin1Char('&')));
-    holesAsObstacles_->setToolTip(tr("A polygon's holes (ponds, buildings) become the field's obstacles, which the "
-                                     "machine keeps out of; unchecked, a polygon with holes is not imported."));
     form->addRow(holesAsObstacles_);
+    // ISOXML boundaries are imported as the file states them: no cleaning to choose.
+    form->setRowVisible(simplify_, !taskData);
+    form->setRowVisible(convexTolerance_, !taskData);
 
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(fileLabel_);
@@ -118,23 +141,15 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     setTabOrder(convexTolerance_, holesAsObstacles_);
     setTabOrder(holesAsObstacles_, buttons_);
 
-    const Loaded<GisContents> contents = listGisFile(path.toStdString());
-    if (contents.ok())
-        model_->setContents(*contents.value);
-    else if (!contents.problems.empty())
-        listingProblem_ = contents.problems.front();
+    if (taskData)
+        listPartfields();
+    else
+        listFeatures();
     // One polygon needs no choosing: the table shows only when there is a choice.
-    const bool choosing = model_->rowCount() > 1;
+    const bool choosing = table_->model()->rowCount() > 1;
     featuresLabel_->setVisible(choosing);
     table_->setVisible(choosing);
-    // Holes are read as obstacles when the file has any: what it says is kept.
-    bool holes = false;
-    if (contents.ok())
-        for (const GisLayer &layer : contents.value->layers)
-            for (const GisFeature &feature : layer.polygons)
-                holes = holes || feature.holes > 0;
-    holesAsObstacles_->setChecked(holes);
-    if (model_->rowCount() > 0)
+    if (table_->model()->rowCount() > 0)
         table_->selectRow(0);
     table_->resizeColumnsToContents();
 
@@ -153,6 +168,8 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
     if (choosing)
         table_->setFocus();
+    else if (taskData)
+        holesAsObstacles_->setFocus();
     else
         simplify_->setFocus();
     reimport();
@@ -160,11 +177,50 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
 
 FieldImportDialog::~FieldImportDialog() = default;
 
+void FieldImportDialog::listFeatures()
+{
+    const Loaded<GisContents> contents = listGisFile(path_.toStdString());
+    if (contents.ok())
+        model_->setContents(*contents.value);
+    else if (!contents.problems.empty())
+        listingProblem_ = contents.problems.front();
+    // Holes are read as obstacles when the file has any: what it says is kept.
+    bool holes = false;
+    if (contents.ok())
+        for (const GisLayer &layer : contents.value->layers)
+            for (const GisFeature &feature : layer.polygons)
+                holes = holes || feature.holes > 0;
+    holesAsObstacles_->setChecked(holes);
+}
+
+void FieldImportDialog::listPartfields()
+{
+    const std::string fileName = QFile::encodeName(path_).toStdString();
+    Expected<std::string, Problem> text = readFileContents(fileName);
+    if (!text) {
+        listingProblem_ = text.error();
+        return;
+    }
+    taskData_ = std::move(text.value());
+    Loaded<std::vector<IsoxmlPartfield>> partfields = isoxmlPartfields(taskData_, fileName);
+    if (!partfields.ok()) {
+        if (!partfields.problems.empty())
+            listingProblem_ = partfields.problems.front();
+        return;
+    }
+    // Holes and obstacles are read when the file has any: what it says is kept.
+    bool obstacles = false;
+    for (const IsoxmlPartfield &partfield : *partfields.value)
+        obstacles = obstacles || partfield.holes > 0 || partfield.obstacles > 0;
+    holesAsObstacles_->setChecked(obstacles);
+    partfieldModel_->setPartfields(std::move(*partfields.value));
+}
+
 GisChoice FieldImportDialog::choice() const
 {
     GisChoice chosen;
     const int row = table_->currentIndex().row();
-    if (const GisFeature *feature = model_->feature(row)) {
+    if (const GisFeature *feature = model_ != nullptr ? model_->feature(row) : nullptr) {
         chosen.layer = feature->layer;
         chosen.featureIndex = feature->featureIndex;
         chosen.part = model_->part(row);
@@ -175,13 +231,28 @@ GisChoice FieldImportDialog::choice() const
     return chosen;
 }
 
+IsoxmlChoice FieldImportDialog::partfieldChoice() const
+{
+    IsoxmlChoice chosen;
+    if (const int row = table_->currentIndex().row(); row >= 0)
+        chosen.index = std::size_t(row);
+    chosen.obstacles = holesAsObstacles_->isChecked();
+    return chosen;
+}
+
 void FieldImportDialog::reimport()
 {
     if (listingProblem_) {
-        import_ = GisImport {};
-        import_.problems = {*listingProblem_};
+        field_.reset();
+        problems_ = {*listingProblem_};
+    } else if (listsPartfields()) {
+        Loaded<Field> loaded = fieldFromIsoxml(taskData_, QFile::encodeName(path_).toStdString(), partfieldChoice());
+        field_ = std::move(loaded.value);
+        problems_ = std::move(loaded.problems);
     } else {
-        import_ = importGisField(path_.toStdString(), choice());
+        GisImport imported = importGisField(path_.toStdString(), choice());
+        field_ = std::move(imported.field);
+        problems_ = std::move(imported.problems);
     }
     showResult();
     emit importChanged();
@@ -190,20 +261,22 @@ void FieldImportDialog::reimport()
 void FieldImportDialog::showResult()
 {
     QStringList lines;
-    if (import_.ok()) {
-        const Field &field = *import_.field;
+    if (field_) {
+        const Field &field = *field_;
         const QString name = field.name.empty() ? tr("The field") : tr("“%1”").arg(QString::fromStdString(field.name));
         lines << tr("%1: %n corners, %2.", nullptr, int(field.boundary.size()))
                      .arg(name, FieldPainter::areaSummary(field, QLocale()));
     } else if (listingProblem_) {
         lines << tr("Nothing can be imported from this file:");
+    } else if (listsPartfields()) {
+        lines << tr("This partfield cannot be imported:");
     } else {
         lines << tr("This feature cannot be imported:");
     }
-    for (const Problem &problem : import_.problems)
+    for (const Problem &problem : problems_)
         lines << (problem.isError() ? tr("Error: %1") : tr("Warning: %1")).arg(ProblemText::message(problem));
     result_->setText(lines.join(QLatin1Char('\n')));
-    buttons_->button(QDialogButtonBox::Ok)->setEnabled(import_.ok());
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(field_.has_value());
 }
 
 } // namespace furrow

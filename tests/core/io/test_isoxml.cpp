@@ -179,6 +179,7 @@ private slots:
     void namesFitTheSchema();
     void otherProgramsTaskData();
     void choosePartfield();
+    void partfieldsListTheirHolesAndObstacles();
     void openFileMakesProject();
     void decimalsAsTheSchemaAllows();
     void refused_data();
@@ -196,8 +197,10 @@ void TestIsoxml::initTestCase()
     QVERIFY2(QFile::exists(kSchema), qPrintable(kSchema));
     // The hand-written fixture is what another program could write: it must be valid too,
     // or the import test would prove less than it says.
-    const Xmllint check = validateAgainstSchema(kIsoxmlFixtures + QStringLiteral("/two-partfields.xml"));
-    QVERIFY2(check.exitCode == 0, qPrintable(check.output));
+    for (const char *name : {"/two-partfields.xml", "/three-partfields.xml"}) {
+        const Xmllint check = validateAgainstSchema(kIsoxmlFixtures + QLatin1String(name));
+        QVERIFY2(check.exitCode == 0, qPrintable(check.output));
+    }
 }
 
 void TestIsoxml::exportValidatesAndReimports_data()
@@ -444,6 +447,54 @@ void TestIsoxml::choosePartfield()
     QCOMPARE(beyond.problems.front().code, ProblemCode::IsoxmlPartfieldNotFound);
     QCOMPARE(beyond.problems.front().values.at(0), 3.0);
     QVERIFY(ProblemText::message(beyond.problems.front()).contains(QLatin1String("3")));
+}
+
+void TestIsoxml::partfieldsListTheirHolesAndObstacles()
+{
+    // What the import dialog shows of each partfield before one is read (issue 11).
+    const Expected<std::string, Problem> text = readFileContents(fixture("three-partfields.xml"));
+    QVERIFY(text.ok());
+    const Loaded<std::vector<IsoxmlPartfield>> list = isoxmlPartfields(text.value(), "three-partfields.xml");
+    QVERIFY(list.ok());
+    QVERIFY(list.problems.empty());
+    QCOMPARE(list.value->size(), std::size_t(3));
+    const IsoxmlPartfield &plain = list.value->at(0);
+    const IsoxmlPartfield &pond = list.value->at(1);
+    const IsoxmlPartfield &orchard = list.value->at(2);
+    QCOMPARE(plain.name, std::string("Upper Terrace"));
+    QVERIFY(plain.hasBoundary);
+    QCOMPARE(plain.holes, std::size_t(0));
+    QCOMPARE(plain.obstacles, std::size_t(0));
+    QCOMPARE(pond.id, std::string("PFD-12"));
+    QCOMPARE(pond.area, 17986.0);
+    QVERIFY(pond.hasBoundary);
+    QCOMPARE(pond.holes, std::size_t(1));
+    QCOMPARE(pond.obstacles, std::size_t(1));
+    QCOMPARE(orchard.name, std::string("Orchard Corner"));
+    QVERIFY(!orchard.hasBoundary); // a headland polygon is no boundary
+    QCOMPARE(orchard.holes, std::size_t(0));
+
+    // The counts are what the reader makes obstacles of: the pond and the pylon.
+    IsoxmlChoice second;
+    second.index = 1;
+    second.obstacles = true;
+    const Loaded<Field> read = fieldFromIsoxml(text.value(), "three-partfields.xml", second);
+    QVERIFY(read.ok());
+    QCOMPARE(read.value->obstacles.size(), pond.holes + pond.obstacles);
+    IsoxmlChoice third;
+    third.index = 2;
+    const Loaded<Field> none = fieldFromIsoxml(text.value(), "three-partfields.xml", third);
+    QVERIFY(!none.ok());
+    QCOMPARE(none.problems.front().code, ProblemCode::IsoxmlNoBoundary);
+
+    // obstacles.xml: one hole of the boundary and two PLNs of type 6.
+    const Expected<std::string, Problem> obstacles = readFileContents(fixture("obstacles.xml"));
+    QVERIFY(obstacles.ok());
+    const Loaded<std::vector<IsoxmlPartfield>> one = isoxmlPartfields(obstacles.value(), "obstacles.xml");
+    QVERIFY(one.ok());
+    QCOMPARE(one.value->size(), std::size_t(1));
+    QCOMPARE(one.value->front().holes, std::size_t(1));
+    QCOMPARE(one.value->front().obstacles, std::size_t(2));
 }
 
 void TestIsoxml::openFileMakesProject()

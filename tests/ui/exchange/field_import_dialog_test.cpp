@@ -6,9 +6,14 @@
 // why it is refused and cannot be accepted; a 2 m dent is refused until the convex tolerance typed in
 // allows it; each part of a multipolygon is a row of its own (its corners and area) and the
 // part picked imports alone; a file of one polygon needs no choosing; a missing file says so; every control
-// is named as its label and Tab goes through them in order.
+// is named as its label and Tab goes through them in order. An ISOXML file of several
+// partfields is listed by partfield (designator, id, stated area, boundary, holes and
+// obstacles, as core lists them); the second, picked by keyboard, imports as core reads it;
+// one without a boundary says why and cannot be accepted; the holes box is Alt+H there too.
 #include "exchange/field_import_dialog.h"
 #include "exchange/gis_feature_model.h"
+#include "exchange/isoxml_partfield_model.h"
+#include "io/file_access.h"
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
 #include "widgets/field_painter.h"
@@ -19,6 +24,7 @@
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
@@ -34,6 +40,8 @@ namespace {
 
 const QString kOgr2ogr = QStringLiteral(FURROW_OGR2OGR);
 const QString kFixtures = QStringLiteral(FURROW_FIXTURES_DIR "/gis/");
+// Upper Terrace; Pond Field (a hole and an obstacle); Orchard Corner (no boundary).
+const QString kThreePartfields = QStringLiteral(FURROW_FIXTURES_DIR "/isoxml/three-partfields.xml");
 constexpr int kProcessTimeout = 120000; // [ms]
 
 QString ogr2ogr(const QStringList &arguments)
@@ -64,6 +72,21 @@ const Problem *find(const Problems &problems, ProblemCode code)
     return nullptr;
 }
 
+std::string taskData(const QString &path)
+{
+    const Expected<std::string, Problem> text = readFileContents(QFile::encodeName(path).toStdString());
+    return text ? text.value() : std::string();
+}
+
+// What core reads of the partfield at `index`, as the dialog asks for it.
+Loaded<Field> partfieldRead(const QString &path, std::size_t index, bool obstacles)
+{
+    IsoxmlChoice choice;
+    choice.index = index;
+    choice.obstacles = obstacles;
+    return fieldFromIsoxml(taskData(path), QFile::encodeName(path).toStdString(), choice);
+}
+
 } // namespace
 
 class FieldImportDialogTest : public QObject {
@@ -80,6 +103,11 @@ private slots:
     void onePolygonNeedsNoChoice();
     void missingFile();
     void namesAndTabOrder();
+    void listsThePartfields();
+    void keyboardPicksAPartfield();
+    void partfieldWithoutBoundaryRefused();
+    void partfieldHolesRefusedWhenNotRead();
+    void partfieldNamesAndTabOrder();
 
 private:
     QTemporaryDir m_dir;
@@ -299,6 +327,14 @@ void FieldImportDialogTest::missingFile()
     QVERIFY(!importButton(dialog)->isEnabled());
     QVERIFY(dialog.findChild<QLabel *>(QStringLiteral("fileLabel"))->text().contains(QStringLiteral("nowhere.shp")));
     QVERIFY(resultText(dialog).contains(ProblemText::message(dialog.problems().front())));
+
+    // A task data file the same.
+    FieldImportDialog taskData(m_dir.filePath(QStringLiteral("TASKDATA.XML")));
+    QVERIFY(taskData.listsPartfields());
+    QVERIFY(!taskData.field().has_value());
+    QVERIFY(find(taskData.problems(), ProblemCode::FileUnreadable));
+    QVERIFY(!importButton(taskData)->isEnabled());
+    QVERIFY(resultText(taskData).contains(ProblemText::message(taskData.problems().front())));
 }
 
 void FieldImportDialogTest::namesAndTabOrder()
@@ -330,6 +366,171 @@ void FieldImportDialogTest::namesAndTabOrder()
     // Alt+P goes back to the table of polygons.
     QTest::keyClick(&dialog, Qt::Key_P, Qt::AltModifier);
     QTRY_VERIFY(table->hasFocus());
+}
+
+void FieldImportDialogTest::listsThePartfields()
+{
+    FieldImportDialog dialog(kThreePartfields);
+    QVERIFY(dialog.listsPartfields());
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QVERIFY(!table->isHidden());
+    QCOMPARE(dialog.findChild<QLabel *>(QStringLiteral("featuresLabel"))->text(), QStringLiteral("&Partfields in the file:"));
+    const Loaded<std::vector<IsoxmlPartfield>> listed =
+        isoxmlPartfields(taskData(kThreePartfields), kThreePartfields.toStdString());
+    QVERIFY(listed.ok());
+    QAbstractItemModel *model = table->model();
+    QCOMPARE(model->rowCount(), 3);
+    QCOMPARE(std::size_t(model->rowCount()), listed.value->size());
+    const QStringList names {QStringLiteral("Upper Terrace"), QStringLiteral("Pond Field"), QStringLiteral("Orchard Corner")};
+    const QStringList ids {QStringLiteral("PFD-11"), QStringLiteral("PFD-12"), QStringLiteral("PFD-13")};
+    const QStringList boundaries {QStringLiteral("yes"), QStringLiteral("yes"), QStringLiteral("none")};
+    const QStringList holes {QStringLiteral("0"), QStringLiteral("1"), QStringLiteral("0")};
+    const QStringList obstacles {QStringLiteral("0"), QStringLiteral("1"), QStringLiteral("0")};
+    for (int row = 0; row < 3; ++row) {
+        const IsoxmlPartfield &partfield = listed.value->at(std::size_t(row));
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::NameColumn).data().toString(), names[row]);
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::IdColumn).data().toString(), ids[row]);
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::AreaColumn).data().toString(), areaText(partfield.area, QLocale()));
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::BoundaryColumn).data().toString(), boundaries[row]);
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::HolesColumn).data().toString(), holes[row]);
+        QCOMPARE(model->index(row, IsoxmlPartfieldModel::ObstaclesColumn).data().toString(), obstacles[row]);
+    }
+    // The areas as the file states them, in the unit of the preferences (hectares here).
+    QCOMPARE(model->index(1, IsoxmlPartfieldModel::AreaColumn).data().toString(), areaText(17986.0, QLocale()));
+    QCOMPARE(model->headerData(IsoxmlPartfieldModel::AreaColumn, Qt::Horizontal).toString(), QStringLiteral("Stated area"));
+    QVERIFY(model->index(2, IsoxmlPartfieldModel::NameColumn).data(Qt::ToolTipRole).toString().contains(
+        QStringLiteral("no boundary")));
+    QVERIFY(!model->index(0, IsoxmlPartfieldModel::NameColumn).data(Qt::ToolTipRole).isValid());
+    // ISOXML boundaries are not cleaned: the tolerances are not offered.
+    QVERIFY(dialog.findChild<QDoubleSpinBox *>(QStringLiteral("simplifyBox"))->isHidden());
+    QVERIFY(dialog.findChild<QDoubleSpinBox *>(QStringLiteral("convexToleranceBox"))->isHidden());
+    // The file has holes and obstacles: they are read.
+    QVERIFY(dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"))->isChecked());
+    // The first partfield is chosen and imported as core reads it.
+    QCOMPARE(dialog.partfieldChoice().index, std::optional<std::size_t>(0));
+    const Loaded<Field> first = partfieldRead(kThreePartfields, 0, true);
+    QVERIFY(first.ok());
+    QVERIFY(dialog.field().has_value());
+    QCOMPARE(*dialog.field(), *first.value);
+
+    // A file of two partfields without holes leaves the box off.
+    FieldImportDialog plain(QStringLiteral(FURROW_FIXTURES_DIR "/isoxml/two-partfields.xml"));
+    QCOMPARE(plain.findChild<QTableView *>(QStringLiteral("featureTable"))->model()->rowCount(), 2);
+    QVERIFY(!plain.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"))->isChecked());
+}
+
+void FieldImportDialogTest::keyboardPicksAPartfield()
+{
+    FieldImportDialog dialog(kThreePartfields);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTRY_VERIFY(table->hasFocus());
+    QSignalSpy imported(&dialog, &FieldImportDialog::importChanged);
+    QTest::keyClick(table, Qt::Key_Down);
+    QCOMPARE(imported.count(), 1);
+    QCOMPARE(dialog.partfieldChoice().index, std::optional<std::size_t>(1));
+    QVERIFY(dialog.partfieldChoice().obstacles);
+    const Loaded<Field> direct = partfieldRead(kThreePartfields, 1, true);
+    QVERIFY(direct.ok());
+    QVERIFY(dialog.field().has_value());
+    QCOMPARE(*dialog.field(), *direct.value);
+    QCOMPARE(dialog.field()->name, std::string("Pond Field"));
+    QCOMPARE(dialog.field()->boundary.size(), std::size_t(4));
+    QCOMPARE(dialog.field()->obstacles.size(), std::size_t(2)); // the pond and the pylon
+    // What the user reads before accepting: the name, its corners, the net area and obstacles.
+    const QString result = resultText(dialog);
+    QVERIFY2(result.contains(QStringLiteral("“Pond Field”: 4 corners")), qPrintable(result));
+    QVERIFY2(result.contains(FieldPainter::areaSummary(*direct.value, QLocale())), qPrintable(result));
+    QVERIFY(importButton(dialog)->isEnabled());
+    QTest::keyClick(table, Qt::Key_Return);
+    QTRY_COMPARE(dialog.result(), int(QDialog::Accepted));
+    QCOMPARE(*dialog.field(), *direct.value);
+}
+
+void FieldImportDialogTest::partfieldWithoutBoundaryRefused()
+{
+    FieldImportDialog dialog(kThreePartfields);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTRY_VERIFY(table->hasFocus());
+    QTest::keyClick(table, Qt::Key_End, Qt::ControlModifier); // the last row
+    QCOMPARE(table->currentIndex().row(), 2);
+    QCOMPARE(dialog.partfieldChoice().index, std::optional<std::size_t>(2));
+    QVERIFY(!dialog.field().has_value());
+    const Problem *none = find(dialog.problems(), ProblemCode::IsoxmlNoBoundary);
+    QVERIFY(none);
+    QCOMPARE(none->subject, std::string("Orchard Corner"));
+    const QString result = resultText(dialog);
+    QVERIFY2(result.contains(QStringLiteral("This partfield cannot be imported")), qPrintable(result));
+    QVERIFY2(result.contains(ProblemText::message(*none)), qPrintable(result));
+    QVERIFY(!importButton(dialog)->isEnabled());
+    // Neither Return nor the Import button accepts it.
+    QTest::keyClick(table, Qt::Key_Return);
+    QVERIFY(dialog.isVisible());
+    QTest::mouseClick(importButton(dialog), Qt::LeftButton);
+    QVERIFY(dialog.isVisible());
+    QCOMPARE(dialog.result(), int(QDialog::Rejected));
+    // Back to one with a boundary: it can be accepted again.
+    QTest::keyClick(table, Qt::Key_Home, Qt::ControlModifier);
+    QVERIFY(dialog.field().has_value());
+    QVERIFY(importButton(dialog)->isEnabled());
+}
+
+void FieldImportDialogTest::partfieldHolesRefusedWhenNotRead()
+{
+    FieldImportDialog dialog(kThreePartfields);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    QTRY_VERIFY(table->hasFocus());
+    QTest::keyClick(table, Qt::Key_Down);
+    QVERIFY(dialog.field().has_value());
+    QSignalSpy imported(&dialog, &FieldImportDialog::importChanged);
+    QTest::keyClick(&dialog, Qt::Key_H, Qt::AltModifier);
+    QTRY_COMPARE(imported.count(), 1);
+    QVERIFY(!dialog.partfieldChoice().obstacles);
+    QVERIFY(!dialog.field().has_value());
+    const Loaded<Field> direct = partfieldRead(kThreePartfields, 1, false);
+    QVERIFY(!direct.ok());
+    const Problem *hole = find(dialog.problems(), ProblemCode::IsoxmlHoles);
+    QVERIFY(hole);
+    QCOMPARE(dialog.problems().size(), direct.problems.size());
+    QVERIFY2(resultText(dialog).contains(ProblemText::message(*hole)), qPrintable(resultText(dialog)));
+    QVERIFY(!importButton(dialog)->isEnabled());
+    // The plain rectangle needs no obstacles.
+    QTest::keyClick(table, Qt::Key_Up);
+    QVERIFY(dialog.field().has_value());
+    QVERIFY(dialog.field()->obstacles.empty());
+}
+
+void FieldImportDialogTest::partfieldNamesAndTabOrder()
+{
+    FieldImportDialog dialog(kThreePartfields);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
+    auto *holes = dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"));
+    auto *label = dialog.findChild<QLabel *>(QStringLiteral("featuresLabel"));
+    QCOMPARE(label->buddy(), table);
+    QCOMPARE(table->accessibleName(), QStringLiteral("Partfields in the file:"));
+    QCOMPARE(holes->text(), QStringLiteral("Read &holes and obstacles"));
+    QCOMPARE(holes->accessibleName(), QStringLiteral("Read holes and obstacles"));
+    QVERIFY(!dialog.findChild<QLabel *>(QStringLiteral("resultLabel"))->accessibleName().isEmpty());
+    // The hidden tolerances are skipped: the table, the box, then the buttons.
+    QTRY_VERIFY(table->hasFocus());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QTRY_VERIFY(holes->hasFocus());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QTRY_VERIFY(dialog.findChild<QDialogButtonBox *>(QStringLiteral("buttons"))->isAncestorOf(QApplication::focusWidget()));
+    // Alt+P goes back to the table of partfields.
+    QTest::keyClick(&dialog, Qt::Key_P, Qt::AltModifier);
+    QTRY_VERIFY(table->hasFocus());
+    // Escape cancels.
+    QTest::keyClick(table, Qt::Key_Escape);
+    QTRY_COMPARE(dialog.result(), int(QDialog::Rejected));
+    QVERIFY(!dialog.isVisible());
 }
 
 QTEST_MAIN(FieldImportDialogTest)
