@@ -35,6 +35,7 @@
 #include <QTest>
 #include <QAbstractItemModel>
 #include <QAbstractItemView>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QProcess>
 #include <QPushButton>
@@ -76,6 +77,18 @@ bool sameBoundary(const Field &a, const Field &b)
 
 QMessageBox *problemBox(QWidget *window) { return window->findChild<QMessageBox *>(QStringLiteral("problemMessageBox")); }
 
+// Runs `act` on the field import dialog once it is the active modal window (its exec()).
+void whenImportDialogShows(const std::function<void(FieldImportDialog &)> &act)
+{
+    constexpr int kPollInterval = 10; // [ms]
+    QTimer::singleShot(kPollInterval, qApp, [act] {
+        if (auto *dialog = qobject_cast<FieldImportDialog *>(QApplication::activeModalWidget()))
+            act(*dialog);
+        else
+            whenImportDialogShows(act);
+    });
+}
+
 } // namespace
 
 class MainWindowTest : public QObject {
@@ -92,6 +105,7 @@ private slots:
     void opensFieldFile();
     void opensHolesAsObstaclesAndPlansOnCells();
     void importsOnePartOfAMultipolygon();
+    void choosesAPartfieldOfAnIsoxmlFile();
     void warningsAreShownButFileOpens();
     void statusBarShowsCursorInMetres();
     void remembersGeometry();
@@ -319,6 +333,77 @@ void MainWindowTest::importsOnePartOfAMultipolygon()
     QVERIFY(shown);
     QCOMPARE(window.document()->field().boundary.size(), expected.value->boundary.size());
     QVERIFY(std::abs(window.document()->field().area() - expected.value->area()) < 1e-6 * expected.value->area());
+}
+
+void MainWindowTest::choosesAPartfieldOfAnIsoxmlFile()
+{
+    // An ISOXML file of three partfields: Import Field lists them; Cancel keeps the field, the
+    // third (no boundary) cannot be imported, the second chosen by keyboard becomes the field as
+    // core reads it, undo brings the old one back; Open makes a project of the one chosen.
+    MainWindow window;
+    window.openExample();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString path = QStringLiteral(FURROW_FIXTURES_DIR "/isoxml/three-partfields.xml");
+    FieldFileChoice second;
+    second.holesAsObstacles = true;
+    second.partfieldIndex = 1;
+    const Loaded<Field> expected = loadField(QFile::encodeName(path).toStdString(), second);
+    QVERIFY(expected.ok());
+    QCOMPARE(expected.value->obstacles.size(), std::size_t(2));
+    const Field before = window.document()->field();
+    const int steps = window.document()->undoStack()->count();
+
+    // Answers the dialog once it is up: `keys` on its table, then Return.
+    int shown = 0;
+    int rows = 0;
+    bool thirdRefused = false;
+    const auto answer = [&](const QList<Qt::Key> &keys) {
+        whenImportDialogShows([&, keys](FieldImportDialog &dialog) {
+            ++shown;
+            auto *view = dialog.findChild<QAbstractItemView *>();
+            QVERIFY(view);
+            rows = view->model()->rowCount();
+            QPushButton *ok = dialog.findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok);
+            view->setFocus();
+            QTest::keyClick(view, Qt::Key_End, Qt::ControlModifier); // the last row
+            thirdRefused = !ok->isEnabled() && !dialog.field();
+            QTest::keyClick(view, Qt::Key_Home, Qt::ControlModifier);
+            for (Qt::Key key : keys)
+                QTest::keyClick(view, key);
+            if (dialog.isVisible())
+                QTest::keyClick(view, Qt::Key_Return);
+        });
+    };
+
+    answer({Qt::Key_Escape});
+    QVERIFY(!window.importField(path));
+    QCOMPARE(shown, 1);
+    QCOMPARE(rows, 3);
+    QVERIFY(thirdRefused);
+    QVERIFY(window.document()->field() == before);
+    QCOMPARE(window.document()->undoStack()->count(), steps);
+
+    answer({Qt::Key_Down});
+    QVERIFY(window.importField(path));
+    QCOMPARE(shown, 2);
+    QVERIFY(window.document()->field() == *expected.value);
+    QCOMPARE(window.document()->field().name, std::string("Pond Field"));
+    QCOMPARE(window.document()->undoStack()->count(), steps + 1);
+    QVERIFY(!problemBox(&window)); // chosen, nothing to warn about
+    window.document()->undoStack()->undo();
+    QVERIFY(window.document()->field() == before);
+
+    // Project ▸ Open: the same choice, a new project of that partfield.
+    answer({Qt::Key_Down});
+    QVERIFY(window.openFile(path));
+    QCOMPARE(shown, 3);
+    QVERIFY(window.document()->field() == *expected.value);
+    QVERIFY(!problemBox(&window));
+    answer({Qt::Key_Escape});
+    QVERIFY(!window.openFile(path)); // cancelled: the project stays
+    QCOMPARE(shown, 4);
+    QVERIFY(window.document()->field() == *expected.value);
 }
 
 void MainWindowTest::opensHolesAsObstaclesAndPlansOnCells()

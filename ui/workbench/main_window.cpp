@@ -77,6 +77,14 @@ Problems worthShowing(const Problems &problems)
     });
     return shown;
 }
+
+// An ISOXML file of several partfields: core took the first and says so; the window lets the
+// user choose one in the import dialog instead (issue 11).
+bool holdsSeveralPartfields(const Problems &problems)
+{
+    return std::any_of(problems.begin(), problems.end(),
+                       [](const Problem &p) { return p.code == ProblemCode::IsoxmlSeveralPartfields; });
+}
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
 constexpr int kSetupDockWidth = 500;        // [px] first width: the setup panel's widest form
 constexpr double kChartsDockShare = 0.3;    // first height of the charts, of the window's
@@ -692,7 +700,17 @@ void MainWindow::chooseAndOpen()
 
 bool MainWindow::openFile(const QString &path)
 {
-    const Loaded<Project> loaded = furrow::openFile(QFile::encodeName(path).toStdString(), kFieldFileChoice);
+    Loaded<Project> loaded = furrow::openFile(QFile::encodeName(path).toStdString(), kFieldFileChoice);
+    if (holdsSeveralPartfields(loaded.problems)) {
+        // The partfield chosen as Import Field offers it; core makes the project of it.
+        FieldImportDialog dialog(path, this);
+        if (dialog.exec() != QDialog::Accepted || !dialog.field())
+            return false;
+        FieldFileChoice chosen = kFieldFileChoice;
+        chosen.partfieldIndex = dialog.partfieldChoice().index;
+        chosen.holesAsObstacles = dialog.partfieldChoice().obstacles;
+        loaded = furrow::openFile(QFile::encodeName(path).toStdString(), chosen);
+    }
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
         return false;
@@ -809,7 +827,8 @@ bool MainWindow::importField(const QString &path)
     const bool severalParts = std::any_of(loaded.problems.begin(), loaded.problems.end(), [](const Problem &p) {
         return p.code == ProblemCode::GeoJsonMultiPolygon;
     });
-    if (!loaded.ok() && severalParts)
+    // An ISOXML file of several partfields: the user chooses one there too.
+    if ((!loaded.ok() && severalParts) || holdsSeveralPartfields(loaded.problems))
         return chooseInDialog();
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
