@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scenarios/scenario_runner.h"
 
+#include "io/plan_export.h"
 #include "planning/planner.h"
 
 #include <QPromise>
@@ -28,6 +29,9 @@ ScenarioResult planScenario(const Field &field, const Scenario &scenario, int in
             result.statistics = plan.value().statistics;
             result.headlandWidth = plan.value().headlandWidth;
             result.direction = plan.value().direction;
+            const PlanFigures figures = planFigures(plan.value());
+            result.cells = figures.cells;
+            result.cellsPlanned = figures.cellsPlanned;
             result.problems = plan.value().warnings;
         } else {
             result.problems = plan.error();

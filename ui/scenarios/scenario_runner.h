@@ -21,6 +21,8 @@ struct ScenarioResult {
     std::optional<PlanStatistics> statistics; ///< nullopt: not plannable, see problems
     double headlandWidth {0.0};               // [m] the plan's headland (or band), auto resolved
     double direction {0.0};                   // [rad] the plan's pass direction, auto resolved
+    int cells {0};                            ///< convex cells planned on (Plan::cells), 0: planned whole
+    int cellsPlanned {0};                     ///< of them, those the plan works
     Problems problems;                        ///< errors when not plannable, else the plan's warnings
 };
 

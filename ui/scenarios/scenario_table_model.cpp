@@ -238,6 +238,8 @@ QByteArray ScenarioTableModel::toCsv(const std::vector<int> &rows) const
             line.figures = PlanFigures {*result.statistics, result.direction, result.headlandWidth,
                                        result.scenario.settings.boundary, result.scenario.settings.boundaryMargin};
             line.figures->cellDirections = result.scenario.settings.cellDirections;
+            line.figures->cells = result.cells;
+            line.figures->cellsPlanned = result.cellsPlanned;
         } else {
             line.problem = problemsText(result.problems).toStdString();
         }

@@ -2,6 +2,7 @@
 // ScenarioRunner: every result is exactly core's planField() of the scenario, announced in
 // order off the GUI thread with progress; a scenario that cannot be planned says why; cancel()
 // stops at the next scenario and nothing is announced after it.
+#include "cell_fields.h"
 #include "model/presets.h"
 #include "planning/planner.h"
 #include "planning/scenarios.h"
@@ -11,6 +12,8 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QThreadPool>
+
+#include <algorithm>
 
 using namespace furrow;
 
@@ -37,6 +40,7 @@ private slots:
     void initTestCase();
     void resultsArePlanFieldsOwn();
     void cancelStopsAtTheNextScenario();
+    void countsTheCellsOfAFieldPlannedOnCells();
 };
 
 void ScenarioRunnerTest::initTestCase()
@@ -118,6 +122,33 @@ void ScenarioRunnerTest::cancelStopsAtTheNextScenario()
     QVERIFY(finished.wait(kPlanTimeout));
     QCOMPARE(finished.back().front().toBool(), false);
     QCOMPARE(runner.done(), 3);
+}
+
+void ScenarioRunnerTest::countsTheCellsOfAFieldPlannedOnCells()
+{
+    // An L is cut into convex cells; each result says how many, and how many were worked, as
+    // the plan itself does (the comparison's CSV writes them).
+    const Field field = test::lShapedField();
+    const auto made = scenarios(test::cellMachine(), test::cellSettings(),
+                                ScenarioAxis {ScenarioParameter::Method, {Method::Return, Method::Continuous}});
+    QVERIFY(made.ok());
+    ScenarioRunner runner;
+    QSignalSpy results(&runner, &ScenarioRunner::resultReady);
+    QSignalSpy finished(&runner, &ScenarioRunner::finished);
+    runner.run(field, made.value());
+    QVERIFY(finished.wait(kPlanTimeout));
+    QCOMPARE(results.size(), qsizetype(made.value().size()));
+    for (const QList<QVariant> &announced : results) {
+        const auto result = announced.front().value<ScenarioResult>();
+        const auto direct = planField(field, result.scenario.machine, result.scenario.settings);
+        QVERIFY(direct.ok());
+        const std::vector<PlanCell> &cells = direct.value().cells;
+        QVERIFY(cells.size() >= 2);
+        QCOMPARE(result.cells, int(cells.size()));
+        QCOMPARE(result.cellsPlanned,
+                 int(std::count_if(cells.begin(), cells.end(), [](const PlanCell &cell) { return cell.order >= 0; })));
+        QVERIFY(result.cellsPlanned >= 1);
+    }
 }
 
 QTEST_GUILESS_MAIN(ScenarioRunnerTest)

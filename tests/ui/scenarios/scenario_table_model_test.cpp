@@ -2,17 +2,22 @@
 // ScenarioTableModel: the figures of each result as the statistics panel words them, numbers
 // for sorting, failed scenarios last in either order, and CSV (RFC 4180, C locale, header
 // row) that reads back to the same numbers whatever the user's locale.
+#include "cell_fields.h"
 #include "csv_reader.h"
 #include "model/presets.h"
 #include "planning/planner.h"
 #include "planning/scenarios.h"
 #include "planning/shieh_tables.h"
+#include "scenarios/scenario_runner.h"
 #include "scenarios/scenario_table_model.h"
 #include "scenarios/scenario_text.h"
 #include "widgets/statistics_panel.h"
 
 #include <QLocale>
+#include <QSignalSpy>
 #include <QTest>
+
+#include <algorithm>
 
 using namespace furrow;
 
@@ -61,6 +66,7 @@ private slots:
     void figuresAsThePanelWordsThem();
     void failuresStayLast();
     void csvReadsBack();
+    void csvCountsTheCells();
 
 private:
     std::vector<ScenarioResult> results_;
@@ -184,6 +190,48 @@ void ScenarioTableModelTest::csvReadsBack()
     QVERIFY(reordered);
     QCOMPARE(reordered->size(), 3);
     QCOMPARE(reordered->at(1).front(), ScenarioText::scenarioName(results_[3].scenario, QLocale()));
+}
+
+void ScenarioTableModelTest::csvCountsTheCells()
+{
+    // Scenarios of an L-shaped field, planned on convex cells, as the panel runs them: each
+    // row's cells and cells_planned are its plan's; the rectangle's rows (planned whole) 0.
+    const Field field = test::lShapedField();
+    const auto made = scenarios(test::cellMachine(), test::cellSettings(),
+                                ScenarioAxis {ScenarioParameter::Direction, {0.0, 30.0}});
+    QVERIFY(made.ok());
+    ScenarioRunner runner;
+    QSignalSpy results(&runner, &ScenarioRunner::resultReady);
+    QSignalSpy finished(&runner, &ScenarioRunner::finished);
+    runner.run(field, made.value());
+    constexpr int kPlanTimeout = 120'000; // [ms] a slow, shared machine
+    QVERIFY(finished.wait(kPlanTimeout));
+    QCOMPARE(results.size(), qsizetype(made.value().size()));
+    ScenarioTableModel model;
+    for (const QList<QVariant> &announced : results)
+        model.addResult(announced.front().value<ScenarioResult>());
+    model.addResult(results_[1]); // the rectangle, planned whole
+    const auto records = test::readCsv(QString::fromUtf8(model.toCsv()));
+    QVERIFY(records);
+    QCOMPARE(records->size(), qsizetype(made.value().size()) + 2);
+    const QStringList &header = records->front();
+    const qsizetype cellsColumn = header.indexOf(QLatin1String("cells"));
+    const qsizetype plannedColumn = header.indexOf(QLatin1String("cells_planned"));
+    QVERIFY(cellsColumn > 0 && plannedColumn > 0);
+    for (std::size_t i = 0; i < made.value().size(); ++i) {
+        const Scenario &scenario = made.value()[i];
+        const auto plan = planField(field, scenario.machine, scenario.settings);
+        QVERIFY(plan.ok());
+        const std::vector<PlanCell> &cells = plan.value().cells;
+        QVERIFY(cells.size() >= 2);
+        const QStringList &record = records->at(qsizetype(i) + 1);
+        QCOMPARE(record.front(), ScenarioText::scenarioName(scenario, QLocale()));
+        QCOMPARE(record.at(cellsColumn).toInt(), int(cells.size()));
+        QCOMPARE(record.at(plannedColumn).toInt(),
+                 int(std::count_if(cells.begin(), cells.end(), [](const PlanCell &cell) { return cell.order >= 0; })));
+    }
+    QCOMPARE(records->back().at(cellsColumn), QStringLiteral("0"));
+    QCOMPARE(records->back().at(plannedColumn), QStringLiteral("0"));
 }
 
 QTEST_MAIN(ScenarioTableModelTest)
