@@ -19,8 +19,11 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QTableView>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace furrow {
 
@@ -30,6 +33,7 @@ constexpr double kLargestSimplifyTolerance = 10.0; // [m] more would change the 
 constexpr double kLargestConvexTolerance = 50.0;   // [m]
 constexpr int kToleranceDecimals = 2;              // [cm]
 constexpr double kToleranceStep = 0.05;            // [m]
+constexpr int kWidestTable = 900; // [px] the table's first width at most
 // The extension loadField (io/field_import.h) reads as an ISOXML TASKDATA.XML.
 constexpr const char *kTaskDataExtension = ".xml";
 
@@ -152,6 +156,14 @@ FieldImportDialog::FieldImportDialog(const QString &path, QWidget *parent)
     if (table_->model()->rowCount() > 0)
         table_->selectRow(0);
     table_->resizeColumnsToContents();
+    // Wide enough to show every column at first, within reason for a long name.
+    // The stretched last section keeps at least the header's default size.
+    const int lastColumn = table_->model()->columnCount() - 1;
+    int columnsWidth = 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width()
+                     + std::max(table_->columnWidth(lastColumn), table_->horizontalHeader()->defaultSectionSize());
+    for (int column = 0; column < lastColumn; ++column)
+        columnsWidth += table_->columnWidth(column);
+    table_->setMinimumWidth(std::min(columnsWidth, kWidestTable));
 
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &FieldImportDialog::reimport);
     connect(table_, &QTableView::activated, this, [this] {

@@ -10,6 +10,7 @@
 // partfields is listed by partfield (designator, id, stated area, boundary, holes and
 // obstacles, as core lists them); the second, picked by keyboard, imports as core reads it;
 // one without a boundary says why and cannot be accepted; the holes box is Alt+H there too.
+// Both tables are wide enough to show every column when the dialog opens.
 #include "exchange/field_import_dialog.h"
 #include "exchange/gis_feature_model.h"
 #include "exchange/isoxml_partfield_model.h"
@@ -28,6 +29,7 @@
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -160,6 +162,7 @@ void FieldImportDialogTest::multipolygonPartsListed()
     QVERIFY(QTest::qWaitForWindowExposed(&dialog));
     auto *table = dialog.findChild<QTableView *>(QStringLiteral("featureTable"));
     QVERIFY(!table->isHidden()); // one feature, two fields to choose from
+    QVERIFY(!table->horizontalScrollBar()->isVisible()); // every column shows at first
     QAbstractItemModel *model = table->model();
     QCOMPARE(model->rowCount(), 2);
     const Loaded<GisContents> contents = listGisFile(file.toStdString());
@@ -514,6 +517,7 @@ void FieldImportDialogTest::partfieldNamesAndTabOrder()
     auto *holes = dialog.findChild<QCheckBox *>(QStringLiteral("holesAsObstaclesBox"));
     auto *label = dialog.findChild<QLabel *>(QStringLiteral("featuresLabel"));
     QCOMPARE(label->buddy(), table);
+    QVERIFY(!table->horizontalScrollBar()->isVisible()); // every column shows at first
     QCOMPARE(table->accessibleName(), QStringLiteral("Partfields in the file:"));
     QCOMPARE(holes->text(), QStringLiteral("Read &holes and obstacles"));
     QCOMPARE(holes->accessibleName(), QStringLiteral("Read holes and obstacles"));
