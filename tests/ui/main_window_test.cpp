@@ -2,6 +2,8 @@
 // MainWindow: starts on the paper's example field drawn whole and to scale; a file that
 // cannot be opened is explained (the exact problem, where it is) and the current project
 // stays; the status bar shows the cursor in metres; the window remembers its size.
+#include "cell_fields.h"
+#include "csv_reader.h"
 #include "exchange/field_import_dialog.h"
 #include "io/field_import.h"
 #include "io/gis_import.h"
@@ -23,12 +25,16 @@
 #include "workbench/recovery.h"
 
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QPrintPreviewDialog>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -126,6 +132,7 @@ private slots:
     void offersTheLeastHeadlandThatFits();
     void offersTheLeastWidthThatHoldsTheMachine();
     void exportsReportCsv();
+    void exportsCellsCsv();
     void exportsTheReportAndExchangeFormats();
     void restoresEditsAfterTheProcessIsKilled();
     void normalCloseLeavesNothingToRecover();
@@ -1033,6 +1040,83 @@ void MainWindowTest::offersTheLeastWidthThatHoldsTheMachine()
     QVERIFY(window.document()->plan());
     QVERIFY(window.document()->plan()->statistics.boundaryExcursion <= 1e-3);
     QVERIFY(button->isHidden());
+}
+
+void MainWindowTest::exportsCellsCsv()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.openExample();
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    Exporter *exporter = window.exporter();
+    QAction *action = exporter->action(Exporter::Format::CellsCsv);
+    QCOMPARE(action->objectName(), QStringLiteral("actionExportCellsCsv"));
+    // In File ▸ Export, right after the passes table.
+    auto *menu = window.findChild<QMenu *>(QStringLiteral("menuExport"));
+    QVERIFY(menu);
+    const QList<QAction *> entries = menu->actions();
+    const qsizetype passes = entries.indexOf(exporter->action(Exporter::Format::PassesCsv));
+    QVERIFY(passes >= 0);
+    QCOMPARE(entries.indexOf(action), passes + 1);
+
+    // The paper's hexagon is planned whole: nothing to save, and the entry says why.
+    QVERIFY(window.document()->plan()->cells.empty());
+    QVERIFY(!action->isEnabled());
+    QVERIFY2(action->statusTip().contains(QStringLiteral("planned whole")), qPrintable(action->statusTip()));
+    QSignalSpy messages(exporter, &Exporter::message);
+    QVERIFY(!exporter->exportTo(Exporter::Format::CellsCsv, dir.filePath(QStringLiteral("none.csv"))));
+    QCOMPARE(messages.size(), 1);
+    QVERIFY(messages.first().first().toString().contains(QStringLiteral("planned whole")));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("none.csv"))));
+
+    // An L-shaped field is planned on convex cells: the entry is offered with what it saves.
+    window.document()->editMachineAndSettings(test::cellMachine(), test::cellSettings(), QStringLiteral("Cell machine"));
+    window.document()->editField(test::lShapedField(), QStringLiteral("L field"));
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    const std::shared_ptr<const Plan> plan = window.document()->plan();
+    QVERIFY(plan->cells.size() >= 2);
+    QVERIFY(action->isEnabled());
+    QVERIFY2(action->statusTip().startsWith(QStringLiteral("Save one row per convex cell")), qPrintable(action->statusTip()));
+
+    // Chosen in the menu: the save dialog suggests "<project>-cells.csv"; the user's name is
+    // written, with ".csv" added.
+    QString suggested;
+    QString filter;
+    QTimer::singleShot(0, &window, [&] {
+        auto *dialog = window.findChild<QFileDialog *>(QStringLiteral("exportFileDialog"));
+        if (!dialog)
+            return;
+        suggested = QFileInfo(dialog->selectedFiles().value(0)).fileName();
+        filter = dialog->nameFilters().join(QLatin1Char(';'));
+        dialog->selectFile(dir.filePath(QStringLiteral("parcel cells")));
+        static_cast<QDialog *>(dialog)->accept(); // QFileDialog's own is protected; it checks the name
+    });
+    QSignalSpy exported(exporter, &Exporter::exported);
+    action->trigger();
+    QCOMPARE(suggested, window.document()->displayName() + QStringLiteral("-cells.csv"));
+    QVERIFY2(filter.contains(QStringLiteral("*.csv")), qPrintable(filter));
+    QCOMPARE(exported.size(), 1);
+    const QString written = dir.filePath(QStringLiteral("parcel cells.csv"));
+    QCOMPARE(exported.first().first().toString(), written);
+    QFile file(written);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray text = file.readAll();
+    // What furrow-cli plan --cells-csv writes for the same plan, and one row per cell under
+    // core's header.
+    QCOMPARE(text, QByteArray::fromStdString(cellTableCsv(*plan)));
+    const auto records = test::readCsv(QString::fromUtf8(text));
+    QVERIFY(records);
+    QCOMPARE(records->size(), qsizetype(plan->cells.size()) + 1);
+    QStringList header;
+    for (const std::string &column : cellTableColumns())
+        header << QString::fromStdString(column);
+    QCOMPARE(records->front(), header);
+
+    // Back to a convex field: the entry is withdrawn again.
+    window.document()->undoStack()->undo();
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(window.document()->plan()->cells.empty());
+    QVERIFY(!action->isEnabled());
 }
 
 void MainWindowTest::exportsTheReportAndExchangeFormats()

@@ -74,6 +74,9 @@ const FormatSpec kFormats[] = {
     {Exporter::Format::PassesCsv, "actionExportPassCsv", QT_TRANSLATE_NOOP("furrow::Exporter", "P&asses and Turns as CSV…"),
      QT_TRANSLATE_NOOP("furrow::Exporter", "Save one row per pass: its length, and at each end α and the turn"),
      QT_TRANSLATE_NOOP("furrow::Exporter", "CSV files (*.csv)"), "csv", "-passes", true},
+    {Exporter::Format::CellsCsv, "actionExportCellsCsv", QT_TRANSLATE_NOOP("furrow::Exporter", "&Cells as CSV…"),
+     QT_TRANSLATE_NOOP("furrow::Exporter", "Save one row per convex cell: its order, area, passes, turns and time, the transit to it and its direction"),
+     QT_TRANSLATE_NOOP("furrow::Exporter", "CSV files (*.csv)"), "csv", "-cells", true},
     {Exporter::Format::PathCsv, "actionExportPathCsv", QT_TRANSLATE_NOOP("furrow::Exporter", "Pa&th as CSV…"),
      QT_TRANSLATE_NOOP("furrow::Exporter", "Save the path sampled along its length: position, heading, kind and gear"),
      QT_TRANSLATE_NOOP("furrow::Exporter", "CSV files (*.csv)"), "csv", "-path", true},
@@ -96,6 +99,10 @@ const FormatSpec kFormats[] = {
      QT_TRANSLATE_NOOP("furrow::Exporter", "Save the boundary, headland, passes, turns and path as GeoPackage tables"),
      QT_TRANSLATE_NOOP("furrow::Exporter", "GeoPackage files (*.gpkg)"), "gpkg", "", true},
 };
+
+// The status tip of Cells as CSV while the plan has none, instead of what it would save.
+const char *const kNoCellsTip = QT_TRANSLATE_NOOP(
+    "furrow::Exporter", "No cells to save: a convex field without obstacles is planned whole, not on cells");
 
 // Where a local field is placed when the user has never said: nowhere in particular, so the
 // dialog asks rather than guesses. [deg]
@@ -243,11 +250,18 @@ QString Exporter::withSuffix(const QString &path, const QString &suffix)
 
 void Exporter::updateActions()
 {
-    const bool planned = document_->plan() && document_->isPlanCurrent();
+    const std::shared_ptr<const Plan> plan = document_->plan();
+    const bool planned = plan && document_->isPlanCurrent();
     for (const FormatSpec &spec : kFormats)
         if (spec.needsPlan)
             actions_.at(spec.format)->setEnabled(planned);
     printAction_->setEnabled(planned);
+    // A plan made whole has no cells table; the tip says so rather than leave a grey entry
+    // unexplained.
+    const bool noCells = planned && plan->cells.empty();
+    QAction *cells = actions_.at(Format::CellsCsv);
+    cells->setEnabled(planned && !noCells);
+    cells->setStatusTip(translated(noCells ? kNoCellsTip : specOf(Format::CellsCsv).statusTip));
 }
 
 void Exporter::choose(Format format)
@@ -293,6 +307,10 @@ bool Exporter::exportTo(Format format, const QString &path)
         emit message(tr("There is no plan of the current project to export yet."));
         return false;
     }
+    if (format == Format::CellsCsv && plan->cells.empty()) {
+        emit message(translated(kNoCellsTip));
+        return false;
+    }
     Problems problems;
     const std::string file = localPath(target);
     switch (format) {
@@ -313,6 +331,9 @@ bool Exporter::exportTo(Format format, const QString &path)
     }
     case Format::PassesCsv:
         problems = runWithProgress(target, [plan, file] { return writeFileAtomically(file, passTableCsv(*plan)); });
+        break;
+    case Format::CellsCsv:
+        problems = runWithProgress(target, [plan, file] { return writeFileAtomically(file, cellTableCsv(*plan)); });
         break;
     case Format::PathCsv:
         problems = runWithProgress(target, [plan, file] { return writeFileAtomically(file, pathCsv(*plan)); });

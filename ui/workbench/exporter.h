@@ -35,6 +35,7 @@ public:
         ViewSvg,    ///< the view as shown, vector
         SummaryCsv, ///< the plan's figures, one row (core summaryCsv)
         PassesCsv,  ///< one row per pass (core passTableCsv)
+        CellsCsv,   ///< one row per convex cell (core cellTableCsv); only for a plan on cells
         PathCsv,    ///< the sampled path (core pathCsv), as furrow-cli plan --path-csv
         PdfReport,  ///< the report (ui/report), as furrow-cli plan --report-pdf
         IsoXml,     ///< a TASKDATA.XML in a folder (core writeIsoxml), for the tractor's terminal
@@ -63,8 +64,9 @@ public:
     /// The action of File ▸ Export that exports `format` (object name "actionExport…").
     QAction *action(Format format) const;
     /// Writes `format` to `path` (its extension added when missing) and waits for it. False
-    /// when there is no current plan to export or the write failed (then failed() was emitted
-    /// and nothing of the project was touched).
+    /// when there is no current plan to export (for CellsCsv: no plan on cells; message()
+    /// says why) or the write failed (then failed() was emitted and nothing of the project
+    /// was touched).
     bool exportTo(Format format, const QString &path);
     /// Asks for the file, then exportTo().
     void choose(Format format);

@@ -419,6 +419,7 @@ void MainWindow::createMenus()
     exportMenu_->addSeparator();
     exportMenu_->addAction(exporter_->action(Exporter::Format::SummaryCsv));
     exportMenu_->addAction(exporter_->action(Exporter::Format::PassesCsv));
+    exportMenu_->addAction(exporter_->action(Exporter::Format::CellsCsv));
     exportMenu_->addAction(exporter_->action(Exporter::Format::PathCsv));
     exportMenu_->addSeparator();
     exportMenu_->addAction(exporter_->action(Exporter::Format::PdfReport));
