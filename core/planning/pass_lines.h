@@ -22,6 +22,13 @@ struct PassLine {
 /// Where the line y crosses the polygon, and which edges it crosses at each end.
 bool crossing(const ConvexPolygon &polygon, double y, double &lo, double &hi, int &edgeLo, int &edgeHi);
 
+/// The pass lines at `ys` (increasing; none otherwise) of swaths `width` wide: where each
+/// swath leaves `central` (ConvexPolygon::extentBetween), its ends widened to the innermost
+/// loop's span (rule 5), where the line crosses `central` (crossing()). A line whose swath
+/// misses the region is left out. O(lines + vertices).
+std::vector<PassLine> passLinesAt(const std::vector<double> &ys, double width, const ConvexPolygon &central,
+                                  const ConvexPolygon &innermostLoop);
+
 /// The passes of the central region, from the guiding edge's side, with their ends on the
 /// innermost headland loop (rule 5) and where their swaths leave the region.
 std::vector<PassLine> passLines(const Context &ctx, const ConvexPolygon &central, const ConvexPolygon &innermostLoop);

@@ -3,7 +3,9 @@
 // (0,0) (1000,0) (1140,590) (500,1090) (-140,590), 3 m implement and spacing, R 5 m, return
 // method, 12 m headland.
 #include "pentagon.h"
+#include "geometry/convex_polygon.h"
 #include "planning/direction_search.h"
+#include "planning/pass_lines.h"
 #include "planning/planner.h"
 
 #include <benchmark/benchmark.h>
@@ -255,6 +257,63 @@ void BM_PentagonWithObstacles(benchmark::State &state)
     state.counters["ha"] = field.netArea() / 1e4;
 }
 BENCHMARK(BM_PentagonWithObstacles)->Unit(benchmark::kMillisecond);
+
+// The pass lines of a 1 km wide region on a 3 m spacing (333 lines), its boundary a regular
+// polygon of state.range(0) corners (a field's dozen; a recorded boundary's hull, thousands):
+// read by sweeping the polygon once (passLinesAt, what the planner and the direction
+// search's bounds call per direction) against each line read over every edge (as before).
+ConvexPolygon regularPolygon(int corners, double radius)
+{
+    std::vector<Vec2> points;
+    for (int i = 0; i < corners; ++i) {
+        const double t = 2.0 * kPi * (i + 0.3) / corners;
+        points.push_back({radius * std::cos(t), radius * std::sin(t)});
+    }
+    return makeConvexPolygon(points);
+}
+
+std::vector<double> lineYs(const ConvexPolygon &polygon, double spacing)
+{
+    std::vector<double> ys;
+    for (double y = polygon.minY() + 0.5 * spacing; y < polygon.maxY(); y += spacing)
+        ys.push_back(y);
+    return ys;
+}
+
+void BM_PassLinesSwept(benchmark::State &state)
+{
+    const ConvexPolygon loop = regularPolygon(int(state.range(0)), 500.0);
+    const ConvexPolygon central = offsetInward(loop, 1.5);
+    const std::vector<double> ys = lineYs(central, 3.0);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(planning::passLinesAt(ys, 3.0, central, loop));
+    state.counters["lines"] = double(ys.size());
+}
+BENCHMARK(BM_PassLinesSwept)->ArgName("corners")->Arg(12)->Arg(2000)->Unit(benchmark::kMicrosecond);
+
+void BM_PassLinesScanned(benchmark::State &state)
+{
+    const ConvexPolygon loop = regularPolygon(int(state.range(0)), 500.0);
+    const ConvexPolygon central = offsetInward(loop, 1.5);
+    const std::vector<double> ys = lineYs(central, 3.0);
+    for (auto _ : state) {
+        std::vector<planning::PassLine> lines;
+        for (double y : ys) {
+            planning::PassLine line;
+            const auto cover = central.extentBetween(y - 1.5, y + 1.5);
+            const auto span = loop.spanAtY(y);
+            line.crosses = planning::crossing(central, y, line.crossLo, line.crossHi, line.edgeLo, line.edgeHi);
+            if (cover && span) {
+                line.workLo = std::min(cover->first, span->first);
+                line.workHi = std::max(cover->second, span->second);
+            }
+            lines.push_back(line);
+        }
+        benchmark::DoNotOptimize(lines);
+    }
+    state.counters["lines"] = double(ys.size());
+}
+BENCHMARK(BM_PassLinesScanned)->ArgName("corners")->Arg(12)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 
