@@ -548,185 +548,6 @@ turns_&lt;име&gt; и последна колона problem с причина�
         <translation>furrow-cli: --part очаква част от 1 до %1</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a field: headland loops, passes and every turn
-(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
-field that is not convex or holds obstacles is planned on convex cells joined by
-transits.
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield, or the one --partfield names)
-  --part N                   the part of a multipolygon in the field file, from 1:
-                             each part is a field of its own, planned alone
-  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
-                             from 1, or its designator
-  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
-                             or refuse the file
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cell-directions field|per_cell
-                             on a field planned on convex cells (not convex, or with
-                             obstacles): every cell&apos;s passes in the plan&apos;s direction
-                             (default), or each cell&apos;s in the direction that plans it
-                             best; no effect on a convex field without obstacles
-                             (summary: cell_directions)
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
-                             implement, inside (a warning says where none can); soft
-                             (default): a passable edge (a farm road), only the path
-                             is kept inside and turns may cross it
-  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
-                             (summary: boundary, boundary_margin_m, and
-                             boundary_excursion_m, how far the machine gets past it)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed,
-    --setup-time S (coming back to set up at one unworked place, default 60)
-  The automatic choices (--direction auto, an automatic headland) minimise the total
-  time plus the time to work the unworked land afterwards: its area / (implement
-  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
-  objective_s). The automatic headland weighs the least k x width that fits and the next
-  two; --direction auto every direction its search plans in full.
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
-
-Планира пътя на трактора в нива: обиколките в ивицата за завиване, ходовете и
-всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov 2018 при
-собствения ъгъл на всеки край на ход). Нива, която не е изпъкнала или съдържа
-препятствия, се планира на изпъкнали клетки, свързани с преходи.
-Без проект агрегатът и планът се вземат от --preset (по подразбиране shieh1993).
-
-  --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
-                             полигон (.shp .gpkg .kml .gml; при няколко използвайте
-                             furrow-cli import) или ISOXML TASKDATA.XML (първият
-                             парцел в него или този, който посочва --partfield)
-  --part N                   частта на мултиполигон във файла на нивата, от 1: всяка
-                             част е отделна нива и се планира сама
-  --partfield N|ИМЕ          парцелът от ISOXML за планиране: мястото му във файла,
-                             от 1, или обозначението му
-  --holes obstacles|refuse   дупките във файла на нивата стават нейни препятствия
-                             (по подразбиране), или файлът не се приема
-  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
-                             на плана
-  --method continuous|return
-  --headland M|auto          при return: ширината на ивицата за завиване; auto =
-                             най-малкото k·B, в което се побира всеки избран завой;
-                             при continuous: лентата от обиколки около централната
-                             част, обработвана совалково (auto: само обиколки)
-  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
-  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
-  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
-                             ъгъл
-  --cell-directions field|per_cell
-                             на нива, планирана на изпъкнали клетки (неизпъкнала или
-                             с препятствия): ходовете на всяка клетка в посоката на
-                             плана (по подразбиране) или във всяка клетка в посоката,
-                             която я планира най-добре; без ефект върху изпъкнала нива
-                             без препятствия (обобщение: cell_directions)
-  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
-                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
-                             както в таблица 1)
-  --boundary hard|soft       hard: при завоите целият агрегат, трактор и машина,
-                             остава вътре (предупреждение посочва къде това е
-                             невъзможно); soft (по подразбиране): проходим край
-                             (полски път), вътре се запазва само пътят и завоите
-                             може да го пресичат
-  --boundary-margin M        ивицата покрай границата, в която агрегатът не
-                             навлиза, в метри (по подразбиране 0) (обобщение:
-                             boundary, boundary_margin_m и boundary_excursion_m –
-                             колко агрегатът излиза извън нея)
-  --summary json             извеждане на показателите на плана като един JSON обект
-  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv ФАЙЛ         записване на обобщението като CSV: колона с име,
-                             ключовете на --summary json, броят на завоите като
-                             turns_&lt;име&gt;
-  --pass-csv ФАЙЛ            записване на по един ред за всеки ход: дължината му и
-                             за всеки край ъгълът спрямо ивицата за завиване и
-                             завоят с дължината, времето и причината (CSV файлове:
-                             RFC 4180, CRLF, локал C)
-  --report-pdf ФАЙЛ          записване на отчета за плана като PDF: карта, входни
-                             данни, показатели, таблицата по ходове и диаграмите
-                             (--paper a4|letter)
-  --isoxml ПАПКА             записване на ПАПКА/TASKDATA.XML (ISO 11783-10 v4.3) за
-                             терминала на трактора: граница, ивица за завиване и по
-                             една линия за насочване за всеки ход
-  --kml ФАЙЛ                 записване на границата, ивицата за завиване, ходовете,
-                             завоите и пътя като оформени отметки за Google Earth
-                             (за нива в местни метри е нужен --reference)
-  --geojson ФАЙЛ             същото като GeoJSON FeatureCollection със свойства
-                             (kind, pass, turn, length_m, time_s; в WGS 84 или в
-                             собствените метри на нивата при местна координатна
-                             система)
-  --shapefile ПАПКА|ФАЙЛ.shp същото като по един Shapefile за всеки слой:
-                             ПАПКА/boundary.shp, headland, passes, turns, path; или
-                             ФАЙЛ_boundary.shp, ...
-  --gpkg ФАЙЛ                същото като GeoPackage, по един слой за всеки вид
-  --reference ДЪЛЖ,ШИР       къде на Земята се намира нива, начертана в местни метри:
-                             градусите в WGS 84 на нейната точка (0,0), за експорт,
-                             който изисква географска дължина и ширина (пренебрегва
-                             се за нива с географска привръзка)
-  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed,
-    --setup-time S (връщане и подготовка на едно необработено място, по
-    подразбиране 60)
-  Автоматичният избор (--direction auto, автоматична ивица за завиване) свежда до
-  минимум общото време плюс времето за последваща обработка на необработената
-  площ: площта ѝ / (работна ширина x работна скорост) + времето за подготовка на
-  всяко необработено място (обобщение: cleanup_time_s, objective_s).
-  Автоматичната ивица за завиване сравнява най-малкото k x ширина, което става, и
-  следващите две; --direction auto – всяка посока, която търсенето планира изцяло.
-
-Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
-изходен файл, който не може да бъде записан, или когато план не е възможен.
-</translation>
-    </message>
-    <message>
         <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
         <translation>--partfield очаква място от 1 или обозначение на парцел</translation>
     </message>
@@ -818,6 +639,200 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     <message>
         <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
         <translation>%1: слой „%2“, обект %3, част %4 от %5 (%6): %7 ъгъла, %8 ха, записано в %9</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason; on cells, the pass&apos;s cell
+  --cells-csv FILE           write one row per convex cell of a field planned on
+                             cells: its order, method, headland, area, passes, turns,
+                             loops, length, time, the transit to it and its direction
+                             (a field planned whole: the header only)
+                             (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>Употреба: furrow-cli plan [ПРОЕКТ.furrow] [ОПЦИИ]
+
+Планира пътя на трактора в нива: обиколките в ивицата за завиване, ходовете и
+всеки завой (Shieh 1993; завоите за прикачни агрегати от Trendafilov 2018 при
+собствения ъгъл на всеки край на ход). Нива, която не е изпъкнала или съдържа
+препятствия, се планира на изпъкнали клетки, свързани с преходи.
+Без проект агрегатът и планът се вземат от --preset (по подразбиране shieh1993).
+
+  --field ФАЙЛ               нивата: .csv (x,y в метри), .geojson, ГИС файл с един
+                             полигон (.shp .gpkg .kml .gml; при няколко използвайте
+                             furrow-cli import) или ISOXML TASKDATA.XML (първият
+                             парцел в него или този, който посочва --partfield)
+  --part N                   частта на мултиполигон във файла на нивата, от 1: всяка
+                             част е отделна нива и се планира сама
+  --partfield N|ИМЕ          парцелът от ISOXML за планиране: мястото му във файла,
+                             от 1, или обозначението му
+  --holes obstacles|refuse   дупките във файла на нивата стават нейни препятствия
+                             (по подразбиране), или файлът не се приема
+  --preset ИМЕ               shieh1993 или trendafilov2018: агрегатът и настройките
+                             на плана
+  --method continuous|return
+  --headland M|auto          при return: ширината на ивицата за завиване; auto =
+                             най-малкото k·B, в което се побира всеки избран завой;
+                             при continuous: лентата от обиколки около централната
+                             част, обработвана совалково (auto: само обиколки)
+  --zones СПИСЪК             по един метод за всяка зона: gathering,casting,sequencing
+  --start-node N             ъгълът, от който започва обикалянето (номериран от 1)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     правилата на Shieh или най-бързият завой, който се побира
+  --direction edge|auto|DEG  ходове по страната от ъгъл 1→2, най-бързата посока или
+                             ъгъл
+  --cell-directions field|per_cell
+                             на нива, планирана на изпъкнали клетки (неизпъкнала или
+                             с препятствия): ходовете на всяка клетка в посоката на
+                             плана (по подразбиране) или във всяка клетка в посоката,
+                             която я планира най-добре; без ефект върху изпъкнала нива
+                             без препятствия (обобщение: cell_directions)
+  --cover-remainder yes|no   обработване с още един ход на ивицата, която правило 7 на
+                             Shieh оставя (по подразбиране yes; шаблонът shieh1993: no,
+                             както в таблица 1)
+  --boundary hard|soft       hard: при завоите целият агрегат, трактор и машина,
+                             остава вътре (предупреждение посочва къде това е
+                             невъзможно); soft (по подразбиране): проходим край
+                             (полски път), вътре се запазва само пътят и завоите
+                             може да го пресичат
+  --boundary-margin M        ивицата покрай границата, в която агрегатът не
+                             навлиза, в метри (по подразбиране 0) (обобщение:
+                             boundary, boundary_margin_m и boundary_excursion_m –
+                             колко агрегатът излиза извън нея)
+  --summary json             извеждане на показателите на плана като един JSON обект
+  --path-csv ФАЙЛ            записване на пътя: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv ФАЙЛ         записване на обобщението като CSV: колона с име,
+                             ключовете на --summary json, броят на завоите като
+                             turns_&lt;име&gt;
+  --pass-csv ФАЙЛ            записване на по един ред за всеки ход: дължината му и
+                             за всеки край ъгълът спрямо ивицата за завиване и
+                             завоят с дължината, времето и причината; при клетки
+                             и клетката на хода
+  --cells-csv ФАЙЛ           записване на по един ред за всяка изпъкнала клетка на
+                             нива, планирана на клетки: редът, методът, ивицата за
+                             завиване, площта, ходовете, завоите, обиколките,
+                             дължината, времето, преходът до нея и посоката ѝ
+                             (нива, планирана цяла: само заглавният ред)
+                             (CSV файлове: RFC 4180, CRLF, локал C)
+  --report-pdf ФАЙЛ          записване на отчета за плана като PDF: карта, входни
+                             данни, показатели, таблицата по ходове и диаграмите
+                             (--paper a4|letter)
+  --isoxml ПАПКА             записване на ПАПКА/TASKDATA.XML (ISO 11783-10 v4.3) за
+                             терминала на трактора: граница, ивица за завиване и по
+                             една линия за насочване за всеки ход
+  --kml ФАЙЛ                 записване на границата, ивицата за завиване, ходовете,
+                             завоите и пътя като оформени отметки за Google Earth
+                             (за нива в местни метри е нужен --reference)
+  --geojson ФАЙЛ             същото като GeoJSON FeatureCollection със свойства
+                             (kind, pass, turn, length_m, time_s; в WGS 84 или в
+                             собствените метри на нивата при местна координатна
+                             система)
+  --shapefile ПАПКА|ФАЙЛ.shp същото като по един Shapefile за всеки слой:
+                             ПАПКА/boundary.shp, headland, passes, turns, path; или
+                             ФАЙЛ_boundary.shp, ...
+  --gpkg ФАЙЛ                същото като GeoPackage, по един слой за всеки вид
+  --reference ДЪЛЖ,ШИР       къде на Земята се намира нива, начертана в местни метри:
+                             градусите в WGS 84 на нейната точка (0,0), за експорт,
+                             който изисква географска дължина и ширина (пренебрегва
+                             се за нива с географска привръзка)
+  агрегат: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (връщане и подготовка на едно необработено място, по
+    подразбиране 60)
+  Автоматичният избор (--direction auto, автоматична ивица за завиване) свежда до
+  минимум общото време плюс времето за последваща обработка на необработената
+  площ: площта ѝ / (работна ширина x работна скорост) + времето за подготовка на
+  всяко необработено място (обобщение: cleanup_time_s, objective_s).
+  Автоматичната ивица за завиване сравнява най-малкото k x ширина, което става, и
+  следващите две; --direction auto – всяка посока, която търсенето планира изцяло.
+
+Код на изход: 0 при съставен план, 2 при невалидна нива, агрегат, опция или файл, при
+изходен файл, който не може да бъде записан, или когато план не е възможен.
+</translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: the field is convex and has no obstacles, so it is planned whole, without cells: the file holds the header only</source>
+        <translation>furrow-cli: %1: нивата е изпъкнала и няма препятствия, затова се планира цяла, без клетки: файлът съдържа само заглавния ред</translation>
     </message>
 </context>
 <context>
@@ -1469,10 +1484,6 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         </translation>
     </message>
     <message>
-        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
-        <translation>Границата на парцела има дупка (полилиния от тип 2); засега Furrow планира само ниви без дупки.</translation>
-    </message>
-    <message>
         <source>The attribute %1 is missing.</source>
         <translation>Атрибутът %1 липсва.</translation>
     </message>
@@ -1531,13 +1542,6 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     <message>
         <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
         <translation>Обект %1 от слоя „%2“ е %3, а не полигон; за нива е нужен полигон.</translation>
-    </message>
-    <message numerus="yes">
-        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
-        <translation>
-            <numerusform>Полигонът има %n дупка; засега Furrow планира само ниви без дупки.</numerusform>
-            <numerusform>Полигонът има %n дупки; засега Furrow планира само ниви без дупки.</numerusform>
-        </translation>
     </message>
     <message>
         <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
@@ -1690,6 +1694,17 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
             <numerusform>Няма част %1: обектът има %n част.</numerusform>
             <numerusform>Няма част %1: обектът има %n части.</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.</source>
+        <translation>
+            <numerusform>Полигонът има %n дупка, която не беше прочетена: прочетете дупките като препятствия, за да се планира около тях.</numerusform>
+            <numerusform>Полигонът има %n дупки, които не бяха прочетени: прочетете дупките като препятствия, за да се планира около тях.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2), which was not to be read: read holes and obstacles to plan around it as an obstacle.</source>
+        <translation>Границата на парцела има дупка (линия от тип 2), която не беше прочетена: прочетете дупките и препятствията, за да се планира около нея като препятствие.</translation>
     </message>
 </context>
 <context>
@@ -2756,6 +2771,18 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         <source>Exporting</source>
         <translation>Изнасяне</translation>
     </message>
+    <message>
+        <source>&amp;Cells as CSV…</source>
+        <translation>&amp;Клетки като CSV…</translation>
+    </message>
+    <message>
+        <source>Save one row per convex cell: its order, area, passes, turns and time, the transit to it and its direction</source>
+        <translation>Запазване на по един ред за всяка изпъкнала клетка: редът ѝ, площта, ходовете, завоите и времето, преходът до нея и посоката ѝ</translation>
+    </message>
+    <message>
+        <source>No cells to save: a convex field without obstacles is planned whole, not on cells</source>
+        <translation>Няма клетки за запазване: изпъкнала нива без препятствия се планира цяла, а не на клетки</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldEditing</name>
@@ -3009,6 +3036,22 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
         <translation>Дупките в полигона (езерца, сгради) стават препятствия на нивата, в които агрегатът не навлиза; ако не е отметнато, полигон с дупки не се внася.</translation>
     </message>
+    <message>
+        <source>&amp;Partfields in the file:</source>
+        <translation>&amp;Парцели във файла:</translation>
+    </message>
+    <message>
+        <source>Read &amp;holes and obstacles</source>
+        <translation>Четене на &amp;дупки и препятствия</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s holes (ponds, buildings) and the partfield&apos;s obstacles become the field&apos;s obstacles, which the machine keeps out of; unchecked, a boundary with holes is not imported and obstacles are not read.</source>
+        <translation>Дупките в границата (езера, сгради) и препятствията на парцела стават препятствия на нивата, които машината заобикаля; без отметка граница с дупки не се внася, а препятствията не се четат.</translation>
+    </message>
+    <message>
+        <source>This partfield cannot be imported:</source>
+        <translation>Този парцел не може да бъде внесен:</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -3060,6 +3103,49 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>%1, part %2 of %3</source>
         <translation>%1, част %2 от %3</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::IsoxmlPartfieldModel</name>
+    <message>
+        <source>This partfield has no boundary (a polygon of type 1): it cannot be imported.</source>
+        <translation>Този парцел няма граница (полигон от тип 1): не може да бъде внесен.</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>не е посочена</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>няма</translation>
+    </message>
+    <message>
+        <source>Partfield</source>
+        <translation>Парцел</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Идентификатор</translation>
+    </message>
+    <message>
+        <source>Stated area</source>
+        <translation>Посочена площ</translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation>Граница</translation>
+    </message>
+    <message>
+        <source>Holes</source>
+        <translation>Дупки</translation>
+    </message>
+    <message>
+        <source>Obstacles</source>
+        <translation>Препятствия</translation>
     </message>
 </context>
 <context>

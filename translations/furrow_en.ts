@@ -443,90 +443,6 @@ written) or the CSV or a report cannot be written.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a field: headland loops, passes and every turn
-(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
-field that is not convex or holds obstacles is planned on convex cells joined by
-transits.
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield, or the one --partfield names)
-  --part N                   the part of a multipolygon in the field file, from 1:
-                             each part is a field of its own, planned alone
-  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
-                             from 1, or its designator
-  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
-                             or refuse the file
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cell-directions field|per_cell
-                             on a field planned on convex cells (not convex, or with
-                             obstacles): every cell&apos;s passes in the plan&apos;s direction
-                             (default), or each cell&apos;s in the direction that plans it
-                             best; no effect on a convex field without obstacles
-                             (summary: cell_directions)
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
-                             implement, inside (a warning says where none can); soft
-                             (default): a passable edge (a farm road), only the path
-                             is kept inside and turns may cross it
-  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
-                             (summary: boundary, boundary_margin_m, and
-                             boundary_excursion_m, how far the machine gets past it)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed,
-    --setup-time S (coming back to set up at one unworked place, default 60)
-  The automatic choices (--direction auto, an automatic headland) minimise the total
-  time plus the time to work the unworked land afterwards: its area / (implement
-  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
-  objective_s). The automatic headland weighs the least k x width that fits and the next
-  two; --direction auto every direction its search plans in full.
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
         <translation type="unfinished"></translation>
     </message>
@@ -584,6 +500,99 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     </message>
     <message>
         <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason; on cells, the pass&apos;s cell
+  --cells-csv FILE           write one row per convex cell of a field planned on
+                             cells: its order, method, headland, area, passes, turns,
+                             loops, length, time, the transit to it and its direction
+                             (a field planned whole: the header only)
+                             (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: the field is convex and has no obstacles, so it is planned whole, without cells: the file holds the header only</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1235,10 +1244,6 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         </translation>
     </message>
     <message>
-        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The attribute %1 is missing.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1297,13 +1302,6 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
     <message>
         <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
         <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
-        <translation>
-            <numerusform>The polygon has %n hole; Furrow plans fields without holes only, for now.</numerusform>
-            <numerusform>The polygon has %n holes; Furrow plans fields without holes only, for now.</numerusform>
-        </translation>
     </message>
     <message>
         <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
@@ -1456,6 +1454,17 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
             <numerusform>There is no part %1: the feature has %n part.</numerusform>
             <numerusform>There is no part %1: the feature has %n parts.</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.</source>
+        <translation>
+            <numerusform>The polygon has %n hole, which was not to be read: read holes as obstacles to plan around it.</numerusform>
+            <numerusform>The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2), which was not to be read: read holes and obstacles to plan around it as an obstacle.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2522,6 +2531,18 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         <source>Exporting</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Cells as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save one row per convex cell: its order, area, passes, turns and time, the transit to it and its direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No cells to save: a convex field without obstacles is planned whole, not on cells</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldEditing</name>
@@ -2775,6 +2796,22 @@ Exit status: 0 success, 2 when the file, the feature or an option is refused.
         <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Partfields in the file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read &amp;holes and obstacles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s holes (ponds, buildings) and the partfield&apos;s obstacles become the field&apos;s obstacles, which the machine keeps out of; unchecked, a boundary with holes is not imported and obstacles are not read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This partfield cannot be imported:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -2824,6 +2861,49 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     </message>
     <message>
         <source>%1, part %2 of %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>furrow::IsoxmlPartfieldModel</name>
+    <message>
+        <source>This partfield has no boundary (a polygon of type 1): it cannot be imported.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Partfield</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stated area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Holes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Obstacles</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -526,166 +526,6 @@ problem，說明該輸入未能規劃的原因。無法讀取或規劃的輸入�
         <translation>furrow-cli：--part 需要 1 到 %1 的部分</translation>
     </message>
     <message>
-        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-Plans the tractor&apos;s path over a field: headland loops, passes and every turn
-(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
-field that is not convex or holds obstacles is planned on convex cells joined by
-transits.
-Without a project, the machine and plan come from --preset (default shieh1993).
-
-  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
-                             with one polygon (.shp .gpkg .kml .gml; several: use
-                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
-                             partfield, or the one --partfield names)
-  --part N                   the part of a multipolygon in the field file, from 1:
-                             each part is a field of its own, planned alone
-  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
-                             from 1, or its designator
-  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
-                             or refuse the file
-  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
-  --method continuous|return
-  --headland M|auto          return method: headland width; auto = the least k·B
-                             every chosen turn fits; continuous: the band of loops
-                             around a central return-plowed region (auto: loops only)
-  --zones LIST               one method per zone: gathering,casting,sequencing
-  --start-node N             the node where the rotation starts (1-based)
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
-  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
-  --cell-directions field|per_cell
-                             on a field planned on convex cells (not convex, or with
-                             obstacles): every cell&apos;s passes in the plan&apos;s direction
-                             (default), or each cell&apos;s in the direction that plans it
-                             best; no effect on a convex field without obstacles
-                             (summary: cell_directions)
-  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
-                             (default yes; the shieh1993 preset: no, as Table 1)
-  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
-                             implement, inside (a warning says where none can); soft
-                             (default): a passable edge (a farm road), only the path
-                             is kept inside and turns may cross it
-  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
-                             (summary: boundary, boundary_margin_m, and
-                             boundary_excursion_m, how far the machine gets past it)
-  --summary json             print the plan&apos;s figures as one JSON object
-  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         write the summary as CSV: a name column, the keys of
-                             --summary json, the turn counts as turns_&lt;name&gt;
-  --pass-csv FILE            write one row per pass: its length, and at each end
-                             the headland angle and the turn with its length, time
-                             and reason (CSV files: RFC 4180, CRLF, C locale)
-  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
-                             the per-pass table and the charts (--paper a4|letter)
-  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
-                             terminal: boundary, headland, one guidance line per pass
-  --kml FILE                 write the boundary, headland, passes, turns and path as
-                             styled placemarks for Google Earth (a field in local
-                             metres needs --reference)
-  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
-                             (kind, pass, turn, length_m, time_s; WGS 84, or the
-                             field&apos;s own metres under a local CRS)
-  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
-                             headland, passes, turns, path; or FILE_boundary.shp, ...
-  --gpkg FILE                the same as a GeoPackage, one layer per kind
-  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
-                             the WGS 84 degrees of its (0,0), for exports that need
-                             longitude and latitude (ignored for a geo-referenced field)
-  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
-    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
-    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
-    --implement-offset M, --hitch mounted|trailed,
-    --setup-time S (coming back to set up at one unworked place, default 60)
-  The automatic choices (--direction auto, an automatic headland) minimise the total
-  time plus the time to work the unworked land afterwards: its area / (implement
-  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
-  objective_s). The automatic headland weighs the least k x width that fits and the next
-  two; --direction auto every direction its search plans in full.
-
-Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
-cannot be written, or no plan possible.
-</source>
-        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
-
-規劃曳引機在田區上的路徑：頭地繞圈、迴路與每一次轉彎
-（Shieh 1993；Trendafilov 2018 的拖曳式轉彎依各迴路末端自身的夾角）。
-非凸或含障礙物的田區，會分成多個凸區塊規劃，並以區塊間移動相連。
-未指定專案時，機具與規劃取自 --preset（預設為 shieh1993）。
-
-  --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
-                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；多個時請用
-                             furrow-cli import）或 ISOXML TASKDATA.XML（取其第一個
-                             田塊，或 --partfield 指定的田塊）
-  --part N                   田區檔案中多重多邊形的部分，從 1 起算：每個部分
-                             都是獨立的田區，單獨規劃
-  --partfield N|NAME         要規劃的 ISOXML 田塊：在檔案中的位置（從 1 起算）
-                             或其代號
-  --holes obstacles|refuse   田區檔案中的孔洞成為其障礙物（預設），或拒絕該檔案
-  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
-  --method continuous|return
-  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有選定轉彎的最小
-                             k·B；連續耕法：環繞中央來回耕區域的繞圈帶寬度
-                             （auto：只繞圈）
-  --zones LIST               每個區塊一種耕法：gathering,casting,sequencing
-  --start-node N             繞行起始的節點（從 1 起算）
-  --continuous-turns any|l|delta|alpha
-  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
-  --policy paper|fastest     Shieh 的規則，或可容納的最快轉彎
-  --direction edge|auto|DEG  迴路沿節點 1→2、最快的方向，或指定角度
-  --cell-directions field|per_cell
-                             在切成凸區塊規劃的田區（非凸或有障礙物）：每個區塊的
-                             作業行程都沿計畫的方向（預設），或各區塊沿最適合它的
-                             方向；對沒有障礙物的凸田區沒有影響
-                             （摘要：cell_directions）
-  --cover-remainder yes|no   以多一條迴路作業 Shieh 規則 7 留下的條帶
-                             （預設 yes；shieh1993 預設集：no，同表 1）
-  --boundary hard|soft       hard：轉彎時整部機具（曳引機與作業機）都留在田區內
-                             （無法做到時會以警告指出位置）；soft（預設）：
-                             可通行的邊界（如農路），只有路徑保持在田區內，
-                             轉彎時可越過邊界
-  --boundary-margin M        沿邊界保持淨空的條帶寬度，公尺（預設 0）
-                             （摘要：boundary、boundary_margin_m，以及
-                             boundary_excursion_m，即機具超出邊界的距離）
-  --summary json             將規劃數據輸出為一個 JSON 物件
-  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
-  --summary-csv FILE         將摘要寫成 CSV：一個 name 欄、--summary json 的各鍵，
-                             以及轉彎次數 turns_&lt;name&gt;
-  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角、轉彎
-                             與其長度、時間及原因（CSV 檔案：RFC 4180、CRLF、
-                             C 地區設定）
-  --report-pdf FILE          將規劃報表寫成 PDF：地圖、輸入參數、數據、各迴路
-                             表格與圖表（--paper a4|letter）
-  --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
-                             終端使用：邊界、頭地，每條迴路一條導引線
-  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成具樣式的地標，
-                             供 Google Earth 使用（以局部公尺座標繪製的田區需要
-                             --reference）
-  --geojson FILE             同上，寫成含屬性的 GeoJSON FeatureCollection
-                             （kind、pass、turn、length_m、time_s；WGS 84，或在
-                             局部 CRS 下使用田區本身的公尺座標）
-  --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
-                             headland、passes、turns、path；或 FILE_boundary.shp、...
-  --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
-  --reference LON,LAT        以局部公尺座標繪製的田區在地球上的位置：其 (0,0)
-                             的 WGS 84 度數，供需要經緯度的匯出使用
-                             （具地理參考的田區會忽略此選項）
-  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
-    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
-    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
-    --implement-offset M、--hitch mounted|trailed、
-    --setup-time S（返回一處未作業區並準備作業的時間，預設 60）
-  自動選擇（--direction auto、自動頭地）會最小化總時間加上事後補作未作業土地的
-  時間：其面積 / （作業機寬度 x 前進速度）+ 每處未作業區的準備時間（摘要：
-  cleanup_time_s、objective_s）。自動頭地會比較可行的最小 k x 寬度及其後兩個；
-  --direction auto 則完整規劃其搜尋的每個方向。
-
-結束狀態：0 已規劃；2 田區、機具、選項或檔案無效，輸出檔案無法寫入，或無法
-進行任何規劃。
-</translation>
-    </message>
-    <message>
         <source>--partfield expects a position from 1 or a partfield&apos;s designator</source>
         <translation>--partfield 需要從 1 起算的位置或田塊代號</translation>
     </message>
@@ -769,6 +609,178 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
     <message>
         <source>%1: layer “%2”, feature %3, part %4 of %5 (%6): %7 corners, %8 ha written to %9</source>
         <translation>%1：圖層「%2」，圖徵 %3，第 %4 部分（共 %5 個）（%6）：%7 個節點，%8 公頃，已寫入 %9</translation>
+    </message>
+    <message>
+        <source>Usage: furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+Plans the tractor&apos;s path over a field: headland loops, passes and every turn
+(Shieh 1993; trailed turns of Trendafilov 2018 at each pass end&apos;s own angle). A
+field that is not convex or holds obstacles is planned on convex cells joined by
+transits.
+Without a project, the machine and plan come from --preset (default shieh1993).
+
+  --field FILE               the field: .csv (x,y in metres), .geojson, a GIS file
+                             with one polygon (.shp .gpkg .kml .gml; several: use
+                             furrow-cli import) or an ISOXML TASKDATA.XML (its first
+                             partfield, or the one --partfield names)
+  --part N                   the part of a multipolygon in the field file, from 1:
+                             each part is a field of its own, planned alone
+  --partfield N|NAME         the ISOXML partfield to plan: its position in the file,
+                             from 1, or its designator
+  --holes obstacles|refuse   the field file&apos;s holes become its obstacles (default)
+                             or refuse the file
+  --preset NAME              shieh1993 or trendafilov2018: machine and plan settings
+  --method continuous|return
+  --headland M|auto          return method: headland width; auto = the least k·B
+                             every chosen turn fits; continuous: the band of loops
+                             around a central return-plowed region (auto: loops only)
+  --zones LIST               one method per zone: gathering,casting,sequencing
+  --start-node N             the node where the rotation starts (1-based)
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh&apos;s rules, or the quickest turn that fits
+  --direction edge|auto|DEG  passes along node 1→2, the quickest direction, or an angle
+  --cell-directions field|per_cell
+                             on a field planned on convex cells (not convex, or with
+                             obstacles): every cell&apos;s passes in the plan&apos;s direction
+                             (default), or each cell&apos;s in the direction that plans it
+                             best; no effect on a convex field without obstacles
+                             (summary: cell_directions)
+  --cover-remainder yes|no   work the strip Shieh&apos;s rule 7 leaves with one more pass
+                             (default yes; the shieh1993 preset: no, as Table 1)
+  --boundary hard|soft       hard: the turns keep the whole machine, tractor and
+                             implement, inside (a warning says where none can); soft
+                             (default): a passable edge (a farm road), only the path
+                             is kept inside and turns may cross it
+  --boundary-margin M        the strip along the boundary kept clear, metres (default 0)
+                             (summary: boundary, boundary_margin_m, and
+                             boundary_excursion_m, how far the machine gets past it)
+  --summary json             print the plan&apos;s figures as one JSON object
+  --path-csv FILE            write the path: x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         write the summary as CSV: a name column, the keys of
+                             --summary json, the turn counts as turns_&lt;name&gt;
+  --pass-csv FILE            write one row per pass: its length, and at each end
+                             the headland angle and the turn with its length, time
+                             and reason; on cells, the pass&apos;s cell
+  --cells-csv FILE           write one row per convex cell of a field planned on
+                             cells: its order, method, headland, area, passes, turns,
+                             loops, length, time, the transit to it and its direction
+                             (a field planned whole: the header only)
+                             (CSV files: RFC 4180, CRLF, C locale)
+  --report-pdf FILE          write the plan&apos;s report as a PDF: map, inputs, figures,
+                             the per-pass table and the charts (--paper a4|letter)
+  --isoxml DIR               write DIR/TASKDATA.XML (ISO 11783-10 v4.3) for a tractor
+                             terminal: boundary, headland, one guidance line per pass
+  --kml FILE                 write the boundary, headland, passes, turns and path as
+                             styled placemarks for Google Earth (a field in local
+                             metres needs --reference)
+  --geojson FILE             the same as a GeoJSON FeatureCollection with properties
+                             (kind, pass, turn, length_m, time_s; WGS 84, or the
+                             field&apos;s own metres under a local CRS)
+  --shapefile DIR|FILE.shp   the same as one Shapefile per layer: DIR/boundary.shp,
+                             headland, passes, turns, path; or FILE_boundary.shp, ...
+  --gpkg FILE                the same as a GeoPackage, one layer per kind
+  --reference LON,LAT        where a field drawn in local metres lies on the Earth:
+                             the WGS 84 degrees of its (0,0), for exports that need
+                             longitude and latitude (ignored for a geo-referenced field)
+  machine: --implement-width M, --kinematic-length M, --radius M, --spacing M,
+    --curve-speed KMH, --straight-speed KMH, --reverse-speed KMH, --shift-time S,
+    --tractor-length M, --tractor-width M, --forward-speed KMH, --turn-speed KMH,
+    --implement-offset M, --hitch mounted|trailed,
+    --setup-time S (coming back to set up at one unworked place, default 60)
+  The automatic choices (--direction auto, an automatic headland) minimise the total
+  time plus the time to work the unworked land afterwards: its area / (implement
+  width x forward speed) + the set-up time per unworked place (summary: cleanup_time_s,
+  objective_s). The automatic headland weighs the least k x width that fits and the next
+  two; --direction auto every direction its search plans in full.
+
+Exit status: 0 planned, 2 invalid field, machine, option or file, an output file that
+cannot be written, or no plan possible.
+</source>
+        <translation>用法：furrow-cli plan [PROJECT.furrow] [OPTIONS]
+
+規劃曳引機在田區上的路徑：頭地繞圈、迴路與每一次轉彎
+（Shieh 1993；Trendafilov 2018 的拖曳式轉彎依各迴路末端自身的夾角）。
+非凸或含障礙物的田區，會分成多個凸區塊規劃，並以區塊間移動相連。
+未指定專案時，機具與規劃取自 --preset（預設為 shieh1993）。
+
+  --field FILE               田區：.csv（x,y 以公尺為單位）、.geojson、含一個
+                             多邊形的 GIS 檔案（.shp .gpkg .kml .gml；多個時請用
+                             furrow-cli import）或 ISOXML TASKDATA.XML（取其第一個
+                             田塊，或 --partfield 指定的田塊）
+  --part N                   田區檔案中多重多邊形的部分，從 1 起算：每個部分
+                             都是獨立的田區，單獨規劃
+  --partfield N|NAME         要規劃的 ISOXML 田塊：在檔案中的位置（從 1 起算）
+                             或其代號
+  --holes obstacles|refuse   田區檔案中的孔洞成為其障礙物（預設），或拒絕該檔案
+  --preset NAME              shieh1993 或 trendafilov2018：機具與規劃設定
+  --method continuous|return
+  --headland M|auto          來回耕法：頭地寬度；auto = 能容納所有選定轉彎的最小
+                             k·B；連續耕法：環繞中央來回耕區域的繞圈帶寬度
+                             （auto：只繞圈）
+  --zones LIST               每個區塊一種耕法：gathering,casting,sequencing
+  --start-node N             繞行起始的節點（從 1 起算）
+  --continuous-turns any|l|delta|alpha
+  --return-turns any|u|reverse|figure8|omega|oblong_pear|shortened_pear|eight
+  --policy paper|fastest     Shieh 的規則，或可容納的最快轉彎
+  --direction edge|auto|DEG  迴路沿節點 1→2、最快的方向，或指定角度
+  --cell-directions field|per_cell
+                             在切成凸區塊規劃的田區（非凸或有障礙物）：每個區塊的
+                             作業行程都沿計畫的方向（預設），或各區塊沿最適合它的
+                             方向；對沒有障礙物的凸田區沒有影響
+                             （摘要：cell_directions）
+  --cover-remainder yes|no   以多一條迴路作業 Shieh 規則 7 留下的條帶
+                             （預設 yes；shieh1993 預設集：no，同表 1）
+  --boundary hard|soft       hard：轉彎時整部機具（曳引機與作業機）都留在田區內
+                             （無法做到時會以警告指出位置）；soft（預設）：
+                             可通行的邊界（如農路），只有路徑保持在田區內，
+                             轉彎時可越過邊界
+  --boundary-margin M        沿邊界保持淨空的條帶寬度，公尺（預設 0）
+                             （摘要：boundary、boundary_margin_m，以及
+                             boundary_excursion_m，即機具超出邊界的距離）
+  --summary json             將規劃數據輸出為一個 JSON 物件
+  --path-csv FILE            寫出路徑：x_m,y_m,heading_deg,kind,gear,piece
+  --summary-csv FILE         將摘要寫成 CSV：一個 name 欄、--summary json 的各鍵，
+                             以及轉彎次數 turns_&lt;name&gt;
+  --pass-csv FILE            每條迴路寫出一列：長度，以及兩端的頭地夾角、轉彎
+                             與其長度、時間及原因；分區塊規劃時另含迴路所屬區塊
+  --cells-csv FILE           分區塊規劃的田區，每個凸區塊寫出一列：順序、方法、
+                             頭地、面積、迴路、轉彎、環繞圈、長度、時間、通往
+                             它的區塊間移動及其方向（整塊規劃的田區：只有標題列）
+                             （CSV 檔案：RFC 4180、CRLF、C 地區設定）
+  --report-pdf FILE          將規劃報表寫成 PDF：地圖、輸入參數、數據、各迴路
+                             表格與圖表（--paper a4|letter）
+  --isoxml DIR               寫出 DIR/TASKDATA.XML（ISO 11783-10 v4.3）供曳引機
+                             終端使用：邊界、頭地，每條迴路一條導引線
+  --kml FILE                 將邊界、頭地、迴路、轉彎與路徑寫成具樣式的地標，
+                             供 Google Earth 使用（以局部公尺座標繪製的田區需要
+                             --reference）
+  --geojson FILE             同上，寫成含屬性的 GeoJSON FeatureCollection
+                             （kind、pass、turn、length_m、time_s；WGS 84，或在
+                             局部 CRS 下使用田區本身的公尺座標）
+  --shapefile DIR|FILE.shp   同上，每個圖層一個 Shapefile：DIR/boundary.shp、
+                             headland、passes、turns、path；或 FILE_boundary.shp、...
+  --gpkg FILE                同上，寫成 GeoPackage，每種類型一個圖層
+  --reference LON,LAT        以局部公尺座標繪製的田區在地球上的位置：其 (0,0)
+                             的 WGS 84 度數，供需要經緯度的匯出使用
+                             （具地理參考的田區會忽略此選項）
+  機具：--implement-width M、--kinematic-length M、--radius M、--spacing M、
+    --curve-speed KMH、--straight-speed KMH、--reverse-speed KMH、--shift-time S、
+    --tractor-length M、--tractor-width M、--forward-speed KMH、--turn-speed KMH、
+    --implement-offset M、--hitch mounted|trailed、
+    --setup-time S（返回一處未作業區並準備作業的時間，預設 60）
+  自動選擇（--direction auto、自動頭地）會最小化總時間加上事後補作未作業土地的
+  時間：其面積 / （作業機寬度 x 前進速度）+ 每處未作業區的準備時間（摘要：
+  cleanup_time_s、objective_s）。自動頭地會比較可行的最小 k x 寬度及其後兩個；
+  --direction auto 則完整規劃其搜尋的每個方向。
+
+結束狀態：0 已規劃；2 田區、機具、選項或檔案無效，輸出檔案無法寫入，或無法
+進行任何規劃。
+</translation>
+    </message>
+    <message>
+        <source>furrow-cli: %1: the field is convex and has no obstacles, so it is planned whole, without cells: the file holds the header only</source>
+        <translation>furrow-cli：%1：田區為凸形且沒有障礙物，因此整塊規劃，不切分區塊：檔案只有標題列</translation>
     </message>
 </context>
 <context>
@@ -1408,10 +1420,6 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
         </translation>
     </message>
     <message>
-        <source>The partfield&apos;s boundary has a hole (a line string of type 2); Furrow plans fields without holes only, for now.</source>
-        <translation>田塊的邊界含有孔洞（類型 2 的線串）；Furrow 目前只能規劃沒有孔洞的田區。</translation>
-    </message>
-    <message>
         <source>The attribute %1 is missing.</source>
         <translation>缺少屬性 %1。</translation>
     </message>
@@ -1466,12 +1474,6 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
     <message>
         <source>Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.</source>
         <translation>圖層「%2」的圖徵 %1 是 %3，不是多邊形；田區需要多邊形。</translation>
-    </message>
-    <message numerus="yes">
-        <source>The polygon has %n holes; Furrow plans fields without holes only, for now.</source>
-        <translation>
-            <numerusform>多邊形含有 %n 個孔洞；Furrow 目前只能規劃沒有孔洞的田區。</numerusform>
-        </translation>
     </message>
     <message>
         <source>The layer “%1” does not say which coordinate reference system it is in (a Shapefile&apos;s .prj may be missing), so its size and place are unknown; give it one, or import the field as a CSV in metres.</source>
@@ -1620,6 +1622,16 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
         <translation>
             <numerusform>沒有第 %1 部分：此圖徵只有 %n 個部分。</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.</source>
+        <translation>
+            <numerusform>多邊形有 %n 個孔洞，未被讀取：將孔洞讀為障礙物，即可繞過它們規劃。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The partfield&apos;s boundary has a hole (a line string of type 2), which was not to be read: read holes and obstacles to plan around it as an obstacle.</source>
+        <translation>田塊邊界有一個孔洞（類型 2 的線串），未被讀取：讀取孔洞與障礙物，即可將其當作障礙物繞過規劃。</translation>
     </message>
 </context>
 <context>
@@ -2685,6 +2697,18 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
         <source>Exporting</source>
         <translation>匯出中</translation>
     </message>
+    <message>
+        <source>&amp;Cells as CSV…</source>
+        <translation>區塊存為 CSV(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Save one row per convex cell: its order, area, passes, turns and time, the transit to it and its direction</source>
+        <translation>每個凸區塊存為一列：順序、面積、迴路、轉彎與時間、通往它的區塊間移動及其方向</translation>
+    </message>
+    <message>
+        <source>No cells to save: a convex field without obstacles is planned whole, not on cells</source>
+        <translation>沒有可儲存的區塊：沒有障礙物的凸田區整塊規劃，不切分區塊</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldEditing</name>
@@ -2933,6 +2957,22 @@ KML、GML 或 GeoJSON，可為任何座標參考系統，並以預設的機具�
         <source>A polygon&apos;s holes (ponds, buildings) become the field&apos;s obstacles, which the machine keeps out of; unchecked, a polygon with holes is not imported.</source>
         <translation>多邊形的孔洞（池塘、建築物）會成為田區的障礙物，機具不會進入；若不勾選，含孔洞的多邊形將不會匯入。</translation>
     </message>
+    <message>
+        <source>&amp;Partfields in the file:</source>
+        <translation>檔案中的田塊(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Read &amp;holes and obstacles</source>
+        <translation>讀取孔洞與障礙物(&amp;H)</translation>
+    </message>
+    <message>
+        <source>The boundary&apos;s holes (ponds, buildings) and the partfield&apos;s obstacles become the field&apos;s obstacles, which the machine keeps out of; unchecked, a boundary with holes is not imported and obstacles are not read.</source>
+        <translation>邊界的孔洞（池塘、建物）與田塊的障礙物會成為田區的障礙物，機具會避開；不勾選時，有孔洞的邊界不會匯入，障礙物也不會讀取。</translation>
+    </message>
+    <message>
+        <source>This partfield cannot be imported:</source>
+        <translation>此田塊無法匯入：</translation>
+    </message>
 </context>
 <context>
     <name>furrow::FieldView</name>
@@ -2984,6 +3024,49 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
     <message>
         <source>%1, part %2 of %3</source>
         <translation>%1，第 %2 部分（共 %3 個）</translation>
+    </message>
+</context>
+<context>
+    <name>furrow::IsoxmlPartfieldModel</name>
+    <message>
+        <source>This partfield has no boundary (a polygon of type 1): it cannot be imported.</source>
+        <translation>此田塊沒有邊界（類型 1 的多邊形）：無法匯入。</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>未註明</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <source>Partfield</source>
+        <translation>田塊</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>識別碼</translation>
+    </message>
+    <message>
+        <source>Stated area</source>
+        <translation>註明面積</translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation>邊界</translation>
+    </message>
+    <message>
+        <source>Holes</source>
+        <translation>孔洞</translation>
+    </message>
+    <message>
+        <source>Obstacles</source>
+        <translation>障礙物</translation>
     </message>
 </context>
 <context>

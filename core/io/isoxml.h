@@ -68,7 +68,7 @@ struct IsoxmlChoice {
     /// The boundary's holes (LSG type 2 in its PLN type 1) and the partfield's obstacles (PLN
     /// type 6, their exterior LSG) become the field's obstacles, margin 0, named by the PLN's
     /// designator (B); otherwise a hole is refused (IsoxmlHoles) and obstacles are not read.
-    /// Off until the window shows obstacles and the planner plans around them (issue 11).
+    /// The window and furrow-cli read them (FieldFileChoice); off here, the file as it was.
     bool obstacles {false};
 };
 

@@ -186,7 +186,7 @@ QString ProblemText::message(const Problem &p)
             .arg(plain.toString(valueAt(p, 0), 'g', 10), plain.toString(valueAt(p, 1), 'g', 10));
     }
     case ProblemCode::GeoJsonHoles:
-        return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
+        return tr("The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.", nullptr,
                   int(valueAt(p, 0)));
     case ProblemCode::GeoJsonMultiPolygon:
     case ProblemCode::GisMultiPolygon:
@@ -244,8 +244,8 @@ QString ProblemText::message(const Problem &p)
         return tr("The partfield's boundary has %n separate parts; Furrow plans a field of one part only.", nullptr,
                   int(valueAt(p, 0)));
     case ProblemCode::IsoxmlHoles:
-        return tr("The partfield's boundary has a hole (a line string of type 2); Furrow plans fields without holes "
-                  "only, for now.");
+        return tr("The partfield's boundary has a hole (a line string of type 2), which was not to be read: read "
+                  "holes and obstacles to plan around it as an obstacle.");
     case ProblemCode::IsoxmlBadAttribute:
         if (detail.isEmpty())
             return tr("The attribute %1 is missing.").arg(QString::fromStdString(p.subject));
@@ -278,7 +278,7 @@ QString ProblemText::message(const Problem &p)
         return tr("Feature %1 of the layer “%2” is a %3, not a polygon; a field needs a polygon.")
             .arg(vertex(p.index), QString::fromStdString(p.subject), detail);
     case ProblemCode::GisPolygonHoles:
-        return tr("The polygon has %n holes; Furrow plans fields without holes only, for now.", nullptr,
+        return tr("The polygon has %n holes, which were not to be read: read holes as obstacles to plan around them.", nullptr,
                   int(valueAt(p, 0)));
     case ProblemCode::GisNoReference:
         return tr("The layer “%1” does not say which coordinate reference system it is in (a Shapefile's .prj may be "
