@@ -11,6 +11,7 @@
 #include "geometry/decomposition.h"
 #include "geometry/dubins.h"
 #include "model/timing.h"
+#include "planning/direction_search.h"
 #include "stats/objective.h"
 #include "stats/statistics.h"
 
@@ -43,10 +44,17 @@ constexpr double kSmallestCellInWidths = 4.0;
 // The transits' corners keep this share of the machine's half width from the field's edge
 // and the obstacles' margins; the lines between them at least a quarter of the implement. [-]
 constexpr double kSightInset = 0.25; // [implement widths]
-// `auto` weighs the directions of this many of the boundary's longest edges.
+// `auto` weighs the directions of this many of the boundary's longest edges (besides its sweep).
 constexpr std::size_t kDirectionsWeighed = 6;
 // Directions closer than this are one. [rad]
 constexpr double kSameDirection = kPi / 180.0;
+// The field direction's search (searchFieldDirection): the sweep's step [rad], how many times
+// it then refines around the best, and how near a direction weighed already is that one [rad].
+constexpr double kSweepStep = 15.0 * kPi / 180.0;
+constexpr int kRefinements = 3; // steps of 7.5, 3.75 and 1.875 degrees
+constexpr double kSameCandidate = 1e-6;
+// The share of a lower bound given up for the rounding of sums added in another order. [-]
+constexpr double kBoundRounding = 1e-12;
 // A transit that keeps the machine's outline clear is searched first; else one that gets it
 // at most this much further past (warned). [m]
 constexpr double kTransitSlack[] = {0.25, 0.5, 1.0, 2.0};
@@ -434,16 +442,112 @@ bool besideObstacle(const std::vector<Vec2> &cell, const std::vector<std::vector
     return false;
 }
 
-// One plan of the field's cells at one direction [rad, field's plane].
-Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &machine, const PlanSettings &settings,
-                                         const PlanOptions &options, double direction)
+// The settings planAtDirection gives every cell at the field's direction: the user's, the
+// direction fixed, the guiding edge the cell's first.
+PlanSettings cellSettingsAt(const PlanSettings &settings, double direction)
 {
-    const std::vector<RegionPart> region = workableRegion(field);
-    const std::vector<std::vector<Vec2>> polygons = convexCells(region, direction);
     PlanSettings cellSettings = settings;
     cellSettings.direction.mode = DrivingDirection::Mode::Angle;
     cellSettings.direction.angle = direction;
     cellSettings.startNode = 1;
+    return cellSettings;
+}
+
+// A cell's polygon as the convex planner gets it: corners closer than validate() tells apart
+// are one (slivers of the cuts).
+Field cellFieldOf(const std::vector<Vec2> &polygon, const std::string &name)
+{
+    Field cellField;
+    cellField.name = name;
+    for (const Vec2 &p : polygon)
+        if (cellField.boundary.empty() || (p - cellField.boundary.back()).norm() >= 2.0 * kVertexTolerance)
+            cellField.boundary.push_back(p);
+    while (cellField.boundary.size() > 1 && (cellField.boundary.back() - cellField.boundary.front()).norm() < 2.0 * kVertexTolerance)
+        cellField.boundary.pop_back();
+    return cellField;
+}
+
+// Whether a cell is planned at all: well formed, convex to validate()'s tolerance (never
+// planned on cells again) and no smaller than kSmallestCellInWidths.
+bool plannableCell(const Field &cellField, const Machine &machine)
+{
+    const double smallest = kSmallestCellInWidths * machine.implementWidth * machine.implementWidth; // [m2]
+    const Problems shape = validate(cellField);
+    const bool convex = std::none_of(shape.begin(), shape.end(), [](const Problem &p) { return p.code == ProblemCode::FieldNotConvex; });
+    return !hasErrors(shape) && convex && cellField.area() >= smallest;
+}
+
+// The directions a cell is weighed in: the field's, and with one direction per cell also the
+// directions of the cell's longest edges.
+std::vector<double> cellDirectionsOf(const Field &cellField, const PlanSettings &settings, double direction)
+{
+    std::vector<double> directions {direction};
+    if (settings.cellDirections == CellDirections::PerCell)
+        for (double d : longestEdgeDirections(cellField.boundary))
+            if (!sameDirection(d, direction))
+                directions.push_back(d);
+    return directions;
+}
+
+// The settings a cell is planned with at a direction, in the order tried, the first that
+// plans taken: beside an obstacle with a hard edge (an obstacle is no passable edge, so the
+// margin holds), then as the user chose; a fixed headland or band too wide for the cell its
+// automatic one (PlanCell::headlandWidth); a return-plowed strip too narrow for its pass-end
+// turns the continuous method's loops all the way in (rule 6), which need no room for
+// pass-end turns (PlanCell::method). When none plans, the refusal of the last of the first
+// `reported` is the cell's.
+struct CellAttempts {
+    std::vector<PlanSettings> tries;
+    std::size_t reported {1};
+};
+
+CellAttempts cellAttempts(const PlanSettings &cellSettings, const PlanSettings &settings, bool nearObstacle, double at)
+{
+    CellAttempts out;
+    PlanSettings base = cellSettings;
+    base.direction.angle = at;
+    PlanSettings own = base;
+    if (nearObstacle)
+        own.boundary = BoundaryKind::Hard;
+    out.tries.push_back(own);
+    if (own.boundary != settings.boundary) {
+        out.tries.push_back(base);
+        out.reported = 2;
+    }
+    const bool fixedWidth = settings.method == Method::Return ? settings.headlandWidth.has_value()
+                                                               : settings.bandWidth.has_value();
+    if (fixedWidth) {
+        PlanSettings automatic = base;
+        automatic.headlandWidth.reset();
+        automatic.bandWidth.reset();
+        out.tries.push_back(automatic);
+    }
+    if (settings.method == Method::Return) {
+        PlanSettings loops = base;
+        loops.method = Method::Continuous;
+        loops.bandWidth.reset();
+        loops.headlandWidth.reset();
+        out.tries.push_back(loops);
+    }
+    return out;
+}
+
+// A direction's cells, each planned by the convex planner: the plan at that direction but
+// for the transits between them and their order (planAtDirection = joinCells of planCells).
+struct CellsAtDirection {
+    std::vector<RegionPart> region; ///< the field less the grown obstacles (workableRegion)
+    std::vector<CellPlan> cells;
+    Problems firstRefusal; ///< the first refusal of a cell no plan fits
+};
+
+// The cells cut at a direction [rad, field's plane], each planned.
+CellsAtDirection planCells(const Field &field, const Machine &machine, const PlanSettings &settings,
+                           const PlanOptions &options, double direction)
+{
+    CellsAtDirection out;
+    out.region = workableRegion(field);
+    const std::vector<std::vector<Vec2>> polygons = convexCells(out.region, direction);
+    const PlanSettings cellSettings = cellSettingsAt(settings, direction);
     PlanOptions cellOptions;
     cellOptions.coverage = false;
     cellOptions.clearance = false;
@@ -456,69 +560,31 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     std::vector<std::vector<Vec2>> grown;
     for (const Obstacle &obstacle : field.obstacles)
         grown.push_back(grownObstacle(obstacle));
-    std::vector<CellPlan> cells;
-    Problems firstRefusal;
-    const double smallest = kSmallestCellInWidths * machine.implementWidth * machine.implementWidth; // [m2]
-    // A cell planned at a direction: beside an obstacle with a hard edge (an obstacle is no
-    // passable edge, so the margin holds) where it plans so, else as the user chose; a fixed
-    // headland or band too wide for the cell its automatic one (PlanCell::headlandWidth); a
-    // return-plowed strip too narrow for its pass-end turns the continuous method's loops all
-    // the way in (rule 6), which need no room for pass-end turns (PlanCell::method).
+    std::vector<CellPlan> &cells = out.cells;
+    Problems &firstRefusal = out.firstRefusal;
+    // A cell planned at a direction by the first of cellAttempts that plans.
     const auto planCell = [&](const Field &cellField, bool nearObstacle, double at, const PlanOptions &with) {
-        PlanSettings base = cellSettings;
-        base.direction.angle = at;
-        PlanSettings ownSettings = base;
-        if (nearObstacle)
-            ownSettings.boundary = BoundaryKind::Hard;
-        auto planned = planField(cellField, machine, ownSettings, with);
-        if (!planned.ok() && ownSettings.boundary != settings.boundary)
-            planned = planField(cellField, machine, base, with);
-        const bool fixedWidth = settings.method == Method::Return ? settings.headlandWidth.has_value()
-                                                                   : settings.bandWidth.has_value();
-        if (!planned.ok() && fixedWidth) {
-            PlanSettings automatic = base;
-            automatic.headlandWidth.reset();
-            automatic.bandWidth.reset();
-            auto retried = planField(cellField, machine, automatic, with);
-            if (retried.ok())
-                planned = std::move(retried);
+        const CellAttempts attempts = cellAttempts(cellSettings, settings, nearObstacle, at);
+        std::optional<Expected<Plan, Problems>> refused;
+        for (std::size_t k = 0; k < attempts.tries.size(); ++k) {
+            auto planned = planField(cellField, machine, attempts.tries[k], with);
+            if (planned.ok())
+                return planned;
+            if (k < attempts.reported)
+                refused = std::move(planned);
         }
-        if (!planned.ok() && settings.method == Method::Return) {
-            PlanSettings loops = base;
-            loops.method = Method::Continuous;
-            loops.bandWidth.reset();
-            loops.headlandWidth.reset();
-            auto retried = planField(cellField, machine, loops, with);
-            if (retried.ok())
-                planned = std::move(retried);
-        }
-        return planned;
+        return std::move(*refused);
     };
     for (std::size_t c = 0; c < polygons.size(); ++c) {
         CellPlan cell;
         cell.polygon = polygons[c];
-        Field cellField;
-        cellField.name = field.name;
-        // Corners closer than validate() tells apart are one (slivers of the cuts).
-        for (const Vec2 &p : polygons[c])
-            if (cellField.boundary.empty() || (p - cellField.boundary.back()).norm() >= 2.0 * kVertexTolerance)
-                cellField.boundary.push_back(p);
-        while (cellField.boundary.size() > 1 && (cellField.boundary.back() - cellField.boundary.front()).norm() < 2.0 * kVertexTolerance)
-            cellField.boundary.pop_back();
-        // A cell the convex planner takes: well formed and convex to validate()'s tolerance
-        // (never planned on cells again).
-        const Problems shape = validate(cellField);
-        const bool convex = std::none_of(shape.begin(), shape.end(), [](const Problem &p) { return p.code == ProblemCode::FieldNotConvex; });
-        if (!hasErrors(shape) && convex && cellField.area() >= smallest) {
+        const Field cellField = cellFieldOf(polygons[c], field.name);
+        if (plannableCell(cellField, machine)) {
             // One direction per cell: the directions of the cell's longest edges and the
             // field's, each planned without explanations; the least time and time to work
             // what it expects to leave wins (an `auto` of its own would search each cell as a
             // whole field is searched, and a cell with a hard edge exhaustively).
-            std::vector<double> directions {direction};
-            if (settings.cellDirections == CellDirections::PerCell)
-                for (double d : longestEdgeDirections(cellField.boundary))
-                    if (!sameDirection(d, direction))
-                        directions.push_back(d);
+            const std::vector<double> directions = cellDirectionsOf(cellField, settings, direction);
             const bool nearObstacle = besideObstacle(cellField.boundary, grown);
             PlanOptions quick = cellOptions;
             quick.explain = false;
@@ -552,6 +618,67 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
             firstRefusal = cell.problems;
         cells.push_back(std::move(cell));
     }
+    return out;
+}
+
+// [s] A lower bound of cellPlanObjective of the plan joinCells makes of these cells: their own
+// plans' times (the plan drives every piece of them, and its timeline only adds gear shifts
+// at the joins), the clean-up time of those left unplanned, and the transits' least time: in
+// any order every cell but the first is reached from another's end, every cell but the last
+// left for another's start, no shorter than the straight line at the machine's top speed.
+// (Where a cell's return plan fails it is planned with loops all the way in, whose time the
+// convex planner's planTimeLowerBound does not bound, 0 without a band: so the cells are
+// planned, the transits not.)
+double cellsBound(const CellsAtDirection &at, const Machine &machine)
+{
+    double time = 0.0; // [s]
+    double left = 0.0; // [m2]
+    int places = 0;
+    std::vector<Vec2> starts, ends;
+    for (const CellPlan &cell : at.cells) {
+        if (cell.plan) {
+            time += cell.plan->statistics.totalTime;
+            starts.push_back(cell.plan->pieces.front().start);
+            ends.push_back(cell.plan->pieces.back().end());
+            continue;
+        }
+        Field unplanned;
+        unplanned.boundary = cell.polygon;
+        left += unplanned.area();
+        ++places;
+    }
+    const std::size_t n = starts.size();
+    double into = 0.0, out = 0.0;             // [m] the least ways in to each cell, out of each
+    double longestInto = 0.0, longestOut = 0.0; // [m] the first cell needs none in, the last none out
+    for (std::size_t j = 0; j < n && n > 1; ++j) {
+        double in = kInfinity, from = kInfinity;
+        for (std::size_t i = 0; i < n; ++i)
+            if (i != j) {
+                in = std::min(in, (ends[i] - starts[j]).norm());
+                from = std::min(from, (ends[j] - starts[i]).norm());
+            }
+        into += in;
+        out += from;
+        longestInto = std::max(longestInto, in);
+        longestOut = std::max(longestOut, from);
+    }
+    const double fastest = std::max({speedOf(SpeedClass::Working, machine), speedOf(SpeedClass::Curve, machine),
+                                     speedOf(SpeedClass::Straight, machine), speedOf(SpeedClass::Turning, machine),
+                                     speedOf(SpeedClass::Reverse, machine)}); // [m/s]
+    const double transits = std::max(into - longestInto, out - longestOut) / fastest; // [s]
+    const double total = time + transits + cleanupTime(left, places, machine);
+    // The plan adds the same times in another order.
+    return total - kBoundRounding * total;
+}
+
+// The plan of a direction's planned cells [rad, field's plane]: joined by transits in the
+// order that drives the least between them.
+Expected<Plan, Problems> joinCells(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                   const PlanOptions &options, double direction, const CellsAtDirection &at)
+{
+    const std::vector<RegionPart> &region = at.region;
+    const std::vector<CellPlan> &cells = at.cells;
+    Problems firstRefusal = at.firstRefusal;
     std::vector<int> planned;
     for (std::size_t c = 0; c < cells.size(); ++c)
         if (cells[c].plan)
@@ -720,7 +847,155 @@ Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &mach
     return out;
 }
 
+
+// [rad, in [0, pi)] a direction taken modulo pi.
+double halfTurn(double direction)
+{
+    const double d = std::fmod(direction, kPi);
+    return d < 0.0 ? d + kPi : d;
+}
+
+// One plan of the field's cells at one direction [rad, field's plane].
+Expected<Plan, Problems> planAtDirection(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                         const PlanOptions &options, double direction)
+{
+    return joinCells(field, machine, settings, options, direction, planCells(field, machine, settings, options, direction));
+}
+
+// `auto` with one direction for the whole field: the least cellPlanObjective over
+//  1. the directions of the boundary's longest edges (farmers drive along edges; the pass
+//     count is least along some edge of a convex shape) and every kSweepStep over half a turn
+//     (a field cut into cells, or with obstacles, may do best along none of the boundary's
+//     edges), a sweep direction within kSameDirection of an edge's left out;
+//  2. kRefinements stages of the best so far +- a step, the step halved each stage from half
+//     the sweep's.
+// In each stage every direction's cells are planned (planCells, quickly: no coverage,
+// explanations or clearance), which gives its lower bound (cellsBound); then the transits are
+// added (joinCells) in the order of the bound until a bound exceeds the best objective found:
+// that direction and the rest cannot do better. Ties go to the direction generated first, so
+// that it finds what planning every direction finds (PlanOptions::exhaustiveDirectionSearch).
+// The winner is planned once more with the caller's options.
+Expected<Plan, Problems> searchFieldDirection(const Field &field, const Machine &machine, const PlanSettings &settings,
+                                              const PlanOptions &options)
+{
+    const bool exhaustive = options.exhaustiveDirectionSearch;
+    PlanOptions quick;
+    quick.coverage = false;
+    quick.explain = false;
+    quick.clearance = false;
+    DirectionSearchStats stats;
+    struct Candidate {
+        double direction {0.0}; // [rad, in [0, pi)]
+        double bound {0.0};     // [s] cellsBound
+        int index {0};          ///< in the order generated
+        CellsAtDirection cells;
+    };
+    struct Best {
+        double direction {0.0}; // [rad, in [0, pi)]
+        double objective {kInfinity}; // [s]
+        int index {0};
+        Plan plan;
+    };
+    std::optional<Best> best;
+    Problems firstProblems;
+    std::vector<double> weighed; // every direction weighed so far [rad, in [0, pi)]
+    bool done = false;           // anyDirection: a plan was found
+    const auto weigh = [&](const std::vector<double> &stage) {
+        std::vector<Candidate> candidates;
+        for (double d : stage) {
+            Candidate candidate;
+            candidate.direction = halfTurn(d);
+            const bool seen = std::any_of(weighed.begin(), weighed.end(), [&](double o) {
+                const double apart = std::abs(o - candidate.direction);
+                return std::min(apart, kPi - apart) < kSameCandidate;
+            });
+            if (seen)
+                continue;
+            weighed.push_back(candidate.direction);
+            candidate.index = stats.directions++;
+            candidate.cells = planCells(field, machine, settings, quick, candidate.direction);
+            candidate.bound = cellsBound(candidate.cells, machine);
+            ++stats.bounds;
+            candidates.push_back(std::move(candidate));
+        }
+        if (!exhaustive)
+            std::stable_sort(candidates.begin(), candidates.end(),
+                             [](const Candidate &a, const Candidate &b) { return a.bound < b.bound; });
+        for (const Candidate &candidate : candidates) {
+            if (done || (!exhaustive && best && candidate.bound > best->objective))
+                break;
+            auto plan = joinCells(field, machine, settings, quick, candidate.direction, candidate.cells);
+            ++stats.fullPlans;
+            stats.planned.push_back(candidate.direction);
+            if (!plan.ok()) {
+                if (firstProblems.empty())
+                    firstProblems = plan.error();
+                continue;
+            }
+            stats.quickestTime = std::min(stats.quickestTime, plan.value().statistics.totalTime);
+            const double objective = cellPlanObjective(plan.value());
+            if (!best || objective < best->objective || (objective == best->objective && candidate.index < best->index))
+                best = Best {candidate.direction, objective, candidate.index, std::move(plan).value()};
+            done = options.anyDirection;
+        }
+    };
+
+    std::vector<double> first = longestEdgeDirections(field.boundary);
+    const std::size_t edges = first.size();
+    const int sweep = int(std::lround(kPi / kSweepStep));
+    for (int k = 0; k < sweep; ++k) {
+        const double d = k * kSweepStep;
+        if (std::none_of(first.begin(), first.begin() + std::ptrdiff_t(edges), [d](double o) { return sameDirection(d, o); }))
+            first.push_back(d);
+    }
+    weigh(first);
+    double step = 0.5 * kSweepStep;
+    for (int stage = 0; stage < kRefinements && best && !done; ++stage, step *= 0.5) {
+        const double centre = best->direction;
+        weigh({centre - step, centre + step});
+    }
+
+    if (options.directionStats) {
+        DirectionSearchStats &out = *options.directionStats;
+        out.directions += stats.directions;
+        out.bounds += stats.bounds;
+        out.quickestTime = std::min(out.quickestTime, stats.quickestTime);
+        out.planned.insert(out.planned.end(), stats.planned.begin(), stats.planned.end());
+        out.fullPlans += stats.fullPlans;
+    }
+    if (!best)
+        return firstProblems;
+    // The plan the search kept is the caller's where it asks for nothing more.
+    if (!options.coverage && !options.explain && !options.clearance)
+        return std::move(best->plan);
+    if (options.directionStats)
+        ++options.directionStats->fullPlans;
+    return planAtDirection(field, machine, settings, options, best->direction);
+}
 } // namespace
+
+double cellPlanObjective(const Plan &plan)
+{
+    double left = 0.0; // [m2]
+    int places = 0;
+    for (const PlanCell &cell : plan.cells)
+        if (cell.order < 0) {
+            Field unplanned;
+            unplanned.boundary = cell.polygon;
+            left += unplanned.area();
+            ++places;
+        }
+    return plan.statistics.totalTime + cleanupTime(left, places, plan.machine);
+}
+
+double cellPlanLowerBound(const Field &field, const Machine &machine, const PlanSettings &settings, double direction)
+{
+    PlanOptions quick;
+    quick.coverage = false;
+    quick.explain = false;
+    quick.clearance = false;
+    return cellsBound(planCells(field, machine, settings, quick, direction), machine);
+}
 
 double orderCost(const std::vector<int> &order, const std::vector<std::vector<double>> &cost)
 {
@@ -829,40 +1104,7 @@ Expected<Plan, Problems> planOnCells(const Field &field, const Machine &machine,
     case DrivingDirection::Mode::Auto:
         break;
     }
-    // `auto`: the directions of the longest edges, each planned without coverage; the least
-    // total time and time to work the cells left unplanned afterwards wins.
-    const std::vector<double> directions = longestEdgeDirections(ring);
-    PlanOptions quick;
-    quick.coverage = false;
-    quick.explain = false;
-    quick.clearance = false;
-    std::optional<double> bestDirection;
-    double bestObjective = kInfinity;
-    Problems lastProblems;
-    for (double d : directions) {
-        auto plan = planAtDirection(field, machine, settings, quick, d);
-        if (!plan.ok()) {
-            lastProblems = plan.error();
-            continue;
-        }
-        double left = 0.0;
-        int places = 0;
-        for (const UnworkedArea &area : plan.value().unworked)
-            if (area.reason == UnworkedArea::Reason::CellNotPlanned) {
-                Field cell;
-                cell.boundary = area.polygon;
-                left += cell.area();
-                ++places;
-            }
-        const double objective = plan.value().statistics.totalTime + cleanupTime(left, places, machine);
-        if (objective < bestObjective) {
-            bestObjective = objective;
-            bestDirection = d;
-        }
-    }
-    if (!bestDirection)
-        return lastProblems;
-    return planAtDirection(field, machine, settings, options, *bestDirection);
+    return searchFieldDirection(field, machine, settings, options);
 }
 
 } // namespace furrow::planning
