@@ -33,6 +33,7 @@ if(EXISTS ${FURROW_EXAMPLE_PROJECT})
         PREFIX "/"
         FILES examples/shieh1993-hexagon.furrow
               examples/shieh1993-rectangle.furrow
+              examples/notched-parcel-with-pond.furrow
     )
 else()
     message(STATUS "resources/examples/shieh1993-hexagon.furrow not found: furrow will build its example")

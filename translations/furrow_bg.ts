@@ -3644,6 +3644,26 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
         <translation>Очертаване на изпъкналите клетки, на които се планира нива, която не е изпъкнала или съдържа препятствия, с реда на движение по тях</translation>
     </message>
+    <message>
+        <source>Shieh (1993): the &amp;hexagon</source>
+        <translation>Shieh (1993): &amp;шестоъгълникът</translation>
+    </message>
+    <message>
+        <source>Shieh (1993): the &amp;rectangle</source>
+        <translation>Shieh (1993): &amp;правоъгълникът</translation>
+    </message>
+    <message>
+        <source>Open the rectangular field of Shieh (1993), Table 1</source>
+        <translation>Отваряне на правоъгълната нива от Shieh (1993), таблица 1</translation>
+    </message>
+    <message>
+        <source>A &amp;parcel with a notch and a pond</source>
+        <translation>&amp;Парцел с вдлъбнатина и езеро</translation>
+    </message>
+    <message>
+        <source>Open a field that is not convex and holds a pond: planned on convex cells joined by transits</source>
+        <translation>Отваряне на неизпъкнала нива с езеро: планира се на изпъкнали клетки, свързани с преходи</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

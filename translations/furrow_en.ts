@@ -3403,6 +3403,26 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Shieh (1993): the &amp;hexagon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shieh (1993): the &amp;rectangle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the rectangular field of Shieh (1993), Table 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A &amp;parcel with a notch and a pond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a field that is not convex and holds a pond: planned on convex cells joined by transits</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -3564,6 +3564,26 @@ Open a field (.csv, .geojson) or a project (.furrow) with File ▸ Open.</source
         <source>Outline the convex cells a field that is not convex or holds obstacles is planned on, with their driving order</source>
         <translation>描出非凸或含障礙物的田區據以規劃的凸區塊，並標示其行駛順序</translation>
     </message>
+    <message>
+        <source>Shieh (1993): the &amp;hexagon</source>
+        <translation>謝志誠（1993）：六邊形(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Shieh (1993): the &amp;rectangle</source>
+        <translation>謝志誠（1993）：矩形(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open the rectangular field of Shieh (1993), Table 1</source>
+        <translation>開啟謝志誠（1993）表 1 的矩形田區</translation>
+    </message>
+    <message>
+        <source>A &amp;parcel with a notch and a pond</source>
+        <translation>有缺口與池塘的田區(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Open a field that is not convex and holds a pond: planned on convex cells joined by transits</source>
+        <translation>開啟非凸形且有池塘的田區：分成以區塊間移動相連的凸區塊規劃</translation>
+    </message>
 </context>
 <context>
     <name>furrow::PlaybackBar</name>

@@ -133,6 +133,7 @@ private slots:
     void offersTheLeastWidthThatHoldsTheMachine();
     void exportsReportCsv();
     void exportsCellsCsv();
+    void opensEveryBundledExample();
     void exportsTheReportAndExchangeFormats();
     void restoresEditsAfterTheProcessIsKilled();
     void normalCloseLeavesNothingToRecover();
@@ -1040,6 +1041,43 @@ void MainWindowTest::offersTheLeastWidthThatHoldsTheMachine()
     QVERIFY(window.document()->plan());
     QVERIFY(window.document()->plan()->statistics.boundaryExcursion <= 1e-3);
     QVERIFY(button->isHidden());
+}
+
+void MainWindowTest::opensEveryBundledExample()
+{
+    MainWindow window;
+    window.openExample();
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    // File > Open Example lists every bundled project, the hexagon first.
+    auto *menu = window.findChild<QMenu *>(QStringLiteral("menuExamples"));
+    QVERIFY(menu);
+    const QList<QAction *> entries = menu->actions();
+    const QStringList resources = MainWindow::exampleResourcePaths();
+    QCOMPARE(entries.size(), resources.size());
+    QCOMPARE(entries.first()->objectName(), QStringLiteral("actionOpenExample"));
+    int onCells = 0;
+    for (qsizetype i = entries.size() - 1; i >= 0; --i) {
+        QAction *entry = entries[i];
+        QVERIFY2(!entry->statusTip().isEmpty(), qPrintable(entry->objectName()));
+        QVERIFY(entry->text().contains(QLatin1Char('&'))); // a keyboard accelerator
+        entry->trigger();
+        // The project is the resource as core reads it, unmodified and without a file.
+        QFile file(resources[i]);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray text = file.readAll();
+        const Loaded<Project> expected = projectFromJson(std::string_view(text.constData(), std::size_t(text.size())), "example");
+        QVERIFY(expected.ok());
+        QVERIFY2(window.document()->project() == *expected.value, qPrintable(resources[i]));
+        QVERIFY(!window.document()->isModified());
+        QVERIFY(window.document()->fileName().isEmpty());
+        QTRY_VERIFY(window.document()->isPlanCurrent());
+        const std::shared_ptr<const Plan> plan = window.document()->plan();
+        QVERIFY2(plan && !plan->pieces.empty(), qPrintable(resources[i]));
+        onCells += plan->cells.empty() ? 0 : 1;
+    }
+    // The parcel with a notch and a pond is planned on convex cells around the pond.
+    QCOMPARE(onCells, 1);
+    QCOMPARE(window.document()->project().field.obstacles.size(), std::size_t(0)); // the hexagon, last opened
 }
 
 void MainWindowTest::exportsCellsCsv()

@@ -50,6 +50,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <array>
 #include <iterator>
 #include <cmath>
 
@@ -191,6 +192,12 @@ MainWindow::~MainWindow() = default;
 
 QString MainWindow::exampleResourcePath() { return QStringLiteral(":/examples/shieh1993-hexagon.furrow"); }
 
+QStringList MainWindow::exampleResourcePaths()
+{
+    return {exampleResourcePath(), QStringLiteral(":/examples/shieh1993-rectangle.furrow"),
+            QStringLiteral(":/examples/notched-parcel-with-pond.furrow")};
+}
+
 QString MainWindow::openFilter()
 {
     return tr("Projects and fields (*.furrow *.csv *.geojson *.json *.shp *.gpkg *.kml *.gml *.xml);;"
@@ -220,13 +227,30 @@ void MainWindow::createActions()
     openAction_->setStatusTip(tr("Open a project (.furrow) or a field (.csv, .geojson)"));
     connect(openAction_, &QAction::triggered, this, &MainWindow::chooseAndOpen);
 
-    openExampleAction_ = new QAction(tr("Open &Example"), this);
+    openExampleAction_ = new QAction(tr("Shieh (1993): the &hexagon"), this);
     openExampleAction_->setObjectName(QStringLiteral("actionOpenExample"));
     openExampleAction_->setStatusTip(tr("Open the hexagonal field of Shieh (1993), Table 1"));
     connect(openExampleAction_, &QAction::triggered, this, [this] {
         if (maybeSave())
             openExample();
     });
+    const QStringList examples = exampleResourcePaths();
+    const std::array<std::pair<QString, QString>, 2> others {{
+        {tr("Shieh (1993): the &rectangle"), tr("Open the rectangular field of Shieh (1993), Table 1")},
+        {tr("A &parcel with a notch and a pond"),
+         tr("Open a field that is not convex and holds a pond: planned on convex cells joined by transits")},
+    }};
+    for (std::size_t i = 0; i < others.size(); ++i) {
+        const QString resource = examples[qsizetype(i) + 1];
+        auto *action = new QAction(others[i].first, this);
+        action->setObjectName(QStringLiteral("actionOpenExample%1").arg(i + 2));
+        action->setStatusTip(others[i].second);
+        connect(action, &QAction::triggered, this, [this, resource] {
+            if (maybeSave())
+                openExample(resource);
+        });
+        otherExampleActions_.append(action);
+    }
 
     importFieldAction_ = new QAction(tr("&Import Field…"), this);
     importFieldAction_->setObjectName(QStringLiteral("actionImportField"));
@@ -404,7 +428,10 @@ void MainWindow::createMenus()
     file->addAction(openAction_);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName(QStringLiteral("menuRecent"));
-    file->addAction(openExampleAction_);
+    QMenu *examples = file->addMenu(tr("Open &Example"));
+    examples->setObjectName(QStringLiteral("menuExamples"));
+    examples->addAction(openExampleAction_);
+    examples->addActions(otherExampleActions_);
     file->addSeparator();
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
@@ -905,14 +932,16 @@ void MainWindow::updateFileActions()
     revertAction_->setEnabled(!document_->fileName().isEmpty() && document_->isModified());
 }
 
-void MainWindow::openExample()
+void MainWindow::openExample() { openExample(exampleResourcePath()); }
+
+void MainWindow::openExample(const QString &resourcePath)
 {
-    QFile file(exampleResourcePath());
+    QFile file(resourcePath);
     if (file.open(QIODevice::ReadOnly)) {
         const QByteArray text = file.readAll();
         const Loaded<Project> loaded =
             projectFromJson(std::string_view(text.constData(), std::size_t(text.size())),
-                            QFileInfo(exampleResourcePath()).fileName().toStdString());
+                            QFileInfo(resourcePath).fileName().toStdString());
         if (loaded.ok() && !hasErrors(loaded.problems)) {
             document_->setProject(*loaded.value, QString());
             return;

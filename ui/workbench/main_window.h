@@ -66,6 +66,9 @@ public:
     bool openFile(const QString &path);
     /// The bundled example project: the hexagon of Shieh (1993), Table 1.
     void openExample();
+    /// A bundled example project by its resource path (one of exampleResourcePaths()); the
+    /// hexagon, or the project core builds, if it cannot be read.
+    void openExample(const QString &resourcePath);
     /// A new project: the current machine and settings, an empty field, the view drawing.
     void newProject();
     /// Saves to the project's file, or asks for one (Save As) when it has none. Returns
@@ -86,6 +89,9 @@ public:
 
     /// Where the example is bundled (a Qt resource).
     static QString exampleResourcePath();
+    /// Every bundled example, as File > Open Example lists them: Shieh's hexagon and
+    /// rectangle (Table 1), and a parcel with a notch and a pond, planned on convex cells.
+    static QStringList exampleResourcePaths();
     /// The file dialog's filter for everything openFile() reads.
     static QString openFilter();
     /// The filter for the field files importField() reads.
@@ -168,7 +174,8 @@ private:
 
     QAction *newAction_ {nullptr};
     QAction *openAction_ {nullptr};
-    QAction *openExampleAction_ {nullptr};
+    QAction *openExampleAction_ {nullptr};      ///< the hexagon
+    QList<QAction *> otherExampleActions_;     ///< the other examples of the same menu
     QAction *importFieldAction_ {nullptr};
     QAction *saveAction_ {nullptr};
     QAction *saveAsAction_ {nullptr};
