@@ -1104,7 +1104,22 @@ Expected<Plan, Problems> planOnCells(const Field &field, const Machine &machine,
     case DrivingDirection::Mode::Auto:
         break;
     }
-    return searchFieldDirection(field, machine, settings, options);
+    if (settings.cellDirections == CellDirections::Field)
+        return searchFieldDirection(field, machine, settings, options);
+    // One direction per cell: the cells are cut along the direction searched for one direction
+    // over the whole field (its quick plans: each cell then weighs its own directions there,
+    // which costs several plans' time a direction), and planned there.
+    PlanSettings one = settings;
+    one.cellDirections = CellDirections::Field;
+    PlanOptions quick = options;
+    quick.coverage = false;
+    quick.explain = false;
+    quick.clearance = false;
+    const auto cut = searchFieldDirection(field, machine, one, quick);
+    const double direction = cut.ok() ? cut.value().direction : longestEdgeDirections(ring).front();
+    if (options.directionStats)
+        ++options.directionStats->fullPlans;
+    return planAtDirection(field, machine, settings, options, direction);
 }
 
 } // namespace furrow::planning

@@ -45,7 +45,8 @@ double cellPlanLowerBound(const Field &field, const Machine &machine, const Plan
 /// boundary's longest edges' and a sweep over half a turn, refined around the best; the
 /// directions planned in the order of cellPlanLowerBound until it exceeds the best found
 /// (all of them with PlanOptions::exhaustiveDirectionSearch; PlanOptions::directionStats
-/// counts them).
+/// counts them). With CellDirections::PerCell and `auto` the cells are cut along the
+/// direction that search finds and each cell weighs its own directions there.
 Expected<Plan, Problems> planOnCells(const Field &field, const Machine &machine, const PlanSettings &settings,
                                      const PlanOptions &options);
 

@@ -165,6 +165,7 @@ private slots:
     void sameAsExhaustive();
     void sweepFindsDirectionAlongNoEdge();
     void obstaclesPentagonWithinBudget();
+    void perCellCutAlongTheSearchedDirection();
 };
 
 void TestCellDirectionSearch::boundBelowPlans()
@@ -304,6 +305,33 @@ void TestCellDirectionSearch::obstaclesPentagonWithinBudget()
           planning::cellPlanObjective(plan.value()));
     QVERIFY2(stats.fullPlans <= kMostPlans, QByteArray::number(stats.fullPlans).constData());
     QCOMPARE(stats.bounds, stats.directions);
+}
+
+void TestCellDirectionSearch::perCellCutAlongTheSearchedDirection()
+{
+    // One direction per cell with `auto`: the cells are cut along the direction searched for
+    // one direction over the field, and each weighs its own there (as at a fixed direction),
+    // one plan more than that search.
+    const Field field = ditchedField();
+    const Machine machine = test::cellMachine();
+    PlanSettings settings = test::cellSettings();
+    settings.direction.mode = DrivingDirection::Mode::Auto;
+    planning::DirectionSearchStats fieldStats, perCellStats;
+    PlanOptions options = quickOptions();
+    options.directionStats = &fieldStats;
+    const auto one = planField(field, machine, settings, options);
+    settings.cellDirections = CellDirections::PerCell;
+    options.directionStats = &perCellStats;
+    const auto perCell = planField(field, machine, settings, options);
+    QVERIFY(one.ok() && perCell.ok());
+    QCOMPARE(perCell.value().direction, one.value().direction);
+    const auto atCut = planField(field, machine, angleSettings(settings, one.value().direction), quickOptions());
+    QVERIFY(atCut.ok());
+    QCOMPARE(perCell.value().cells.size(), atCut.value().cells.size());
+    for (std::size_t c = 0; c < atCut.value().cells.size(); ++c)
+        QCOMPARE(perCell.value().cells[c].direction, atCut.value().cells[c].direction);
+    QCOMPARE(perCellStats.fullPlans, fieldStats.fullPlans + 1);
+    QCOMPARE(perCellStats.directions, fieldStats.directions);
 }
 
 QTEST_GUILESS_MAIN(TestCellDirectionSearch)
