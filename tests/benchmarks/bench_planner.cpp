@@ -237,6 +237,32 @@ void BM_PentagonWithObstaclesSearched(benchmark::State &state)
 }
 BENCHMARK(BM_PentagonWithObstaclesSearched)->ArgName("per_cell")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// `auto` with one direction per cell: the cut searched as for one direction over the field
+// (planning/cell_planner.h), each cell weighing its own there. Counters: the directions the
+// search weighed and the plans it joined (the final one included).
+void BM_PentagonWithObstaclesAutoPerCell(benchmark::State &state)
+{
+    const Field field = pentagonWithObstacles();
+    PlanSettings s = bench::pentagonSettings(DrivingDirection::Mode::Auto);
+    s.cellDirections = CellDirections::PerCell;
+    const Machine m = bench::pentagonMachine();
+    planning::DirectionSearchStats stats;
+    for (auto _ : state) {
+        stats = {};
+        PlanOptions options {false};
+        options.directionStats = &stats;
+        auto plan = planField(field, m, s, options);
+        if (!plan.ok()) {
+            state.SkipWithError("planning failed");
+            return;
+        }
+        benchmark::DoNotOptimize(plan);
+    }
+    state.counters["directions"] = stats.directions;
+    state.counters["full_plans"] = stats.fullPlans;
+}
+BENCHMARK(BM_PentagonWithObstaclesAutoPerCell)->Unit(benchmark::kMillisecond);
+
 void BM_PentagonWithObstacles(benchmark::State &state)
 {
     const Field field = pentagonWithObstacles();
