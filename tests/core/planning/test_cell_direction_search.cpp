@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace furrow;
@@ -213,11 +214,12 @@ void TestCellDirectionSearch::boundBelowPlans()
 void TestCellDirectionSearch::sameAsExhaustive()
 {
     // Pruned by the bound, the search finds the direction and the objective that planning
-    // every direction of its stages finds, with fewer plans.
+    // every direction of its stages finds, with fewer plans, and never does worse than the
+    // directions of the boundary's longest edges.
     std::mt19937 random(kSeed + 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int count = testing::scaledCount(12, 4);
-    int pruned = 0, every = 0;
+    int pruned = 0, every = 0, better = 0;
     for (int k = 0; k < count; ++k) {
         const auto shape = testing::ParcelShape(k % 4);
         const Field field = testing::randomParcel(shape, random, 150.0 + 200.0 * unit(random), 40.0, 2);
@@ -241,9 +243,22 @@ void TestCellDirectionSearch::sameAsExhaustive()
         if (!plan.ok())
             continue;
         QCOMPARE(plan.value().direction, all.value().direction);
-        QCOMPARE(planning::cellPlanObjective(plan.value()), planning::cellPlanObjective(all.value()));
+        const double found = planning::cellPlanObjective(plan.value());
+        QCOMPARE(found, planning::cellPlanObjective(all.value()));
+        // Never worse than the boundary's longest edges alone (the search before the sweep),
+        // which it weighs first.
+        double edges = std::numeric_limits<double>::infinity();
+        for (double direction : longestEdgeDirections(field.boundary)) {
+            const auto atEdge = planField(field, machine, angleSettings(settings, direction), quickOptions());
+            if (atEdge.ok())
+                edges = std::min(edges, planning::cellPlanObjective(atEdge.value()));
+        }
+        QVERIFY2(found <= edges, label.constData());
+        if (found < edges)
+            ++better;
     }
-    qInfo("%d parcels: %d plans pruned, %d exhaustive", count, pruned, every);
+    qInfo("%d parcels: %d plans pruned, %d exhaustive; %d better than the longest edges' directions", count, pruned,
+          every, better);
     QVERIFY(pruned < every);
 }
 
