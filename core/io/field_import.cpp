@@ -630,16 +630,20 @@ Loaded<Project> openFile(const std::string &path, const FieldFileChoice &choice)
     Loaded<Field> field = loadField(path, choice);
     Loaded<Project> result;
     result.problems = std::move(field.problems);
-    if (field.ok()) {
-        const Preset preset = shiehPreset();
-        Project project;
-        project.name = field.value->name;
-        project.field = std::move(*field.value);
-        project.machine = preset.machine;
-        project.settings = preset.settings;
-        result.value = std::move(project);
-    }
+    if (field.ok())
+        result.value = projectOfField(std::move(*field.value));
     return result;
+}
+
+Project projectOfField(Field field)
+{
+    const Preset preset = shiehPreset();
+    Project project;
+    project.name = field.name;
+    project.field = std::move(field);
+    project.machine = preset.machine;
+    project.settings = preset.settings;
+    return project;
 }
 
 } // namespace furrow

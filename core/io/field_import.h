@@ -46,4 +46,8 @@ Loaded<Field> loadField(const std::string &path, const FieldFileChoice &choice =
 /// default machine and settings (the Shieh 1993 preset).
 Loaded<Project> openFile(const std::string &path, const FieldFileChoice &choice = {});
 
+/// The project a field read from a field file opens as (openFile): named after the field,
+/// with the default machine and settings (the Shieh 1993 preset).
+Project projectOfField(Field field);
+
 } // namespace furrow

@@ -341,6 +341,38 @@ void MainWindowTest::importsOnePartOfAMultipolygon()
     QVERIFY(shown);
     QCOMPARE(window.document()->field().boundary.size(), expected.value->boundary.size());
     QVERIFY(std::abs(window.document()->field().area() - expected.value->area()) < 1e-6 * expected.value->area());
+
+    // Project ▸ Open of the same file: the same dialog, and the part chosen opens as a new
+    // project of its own (no file name: Save asks where), as a field file opens; Escape keeps
+    // the project open before.
+    const Field imported = window.document()->field();
+    window.document()->markSaved();
+    int opened = 0;
+    const auto openChoosing = [&](Qt::Key key) {
+        whenImportDialogShows([&, key](FieldImportDialog &dialog) {
+            ++opened;
+            auto *view = dialog.findChild<QAbstractItemView *>();
+            QVERIFY(view);
+            QCOMPARE(view->model()->rowCount(), 2);
+            view->setFocus();
+            QTest::keyClick(view, Qt::Key_Home, Qt::ControlModifier);
+            QTest::keyClick(view, key);
+            if (dialog.isVisible())
+                QTest::keyClick(view, Qt::Key_Return);
+        });
+    };
+    openChoosing(Qt::Key_Down);
+    QVERIFY(window.openFile(path));
+    QCOMPARE(opened, 1);
+    QVERIFY(window.document()->project() == projectOfField(imported));
+    QVERIFY(window.document()->fileName().isEmpty());
+    QVERIFY(!problemBox(&window));
+    QTRY_VERIFY(window.document()->isPlanCurrent());
+    QVERIFY(window.document()->plan() && !window.document()->plan()->pieces.empty());
+    openChoosing(Qt::Key_Escape);
+    QVERIFY(!window.openFile(path));
+    QCOMPARE(opened, 2);
+    QVERIFY(window.document()->field() == imported);
 }
 
 void MainWindowTest::choosesAPartfieldOfAnIsoxmlFile()

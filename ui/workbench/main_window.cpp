@@ -86,6 +86,16 @@ bool holdsSeveralPartfields(const Problems &problems)
     return std::any_of(problems.begin(), problems.end(),
                        [](const Problem &p) { return p.code == ProblemCode::IsoxmlSeveralPartfields; });
 }
+
+// A field file refused because it holds several polygons (a multipolygon's parts, a GIS
+// layer's features): the user chooses one in the import dialog (issue 11).
+bool holdsSeveralPolygons(const Problems &problems)
+{
+    return std::any_of(problems.begin(), problems.end(), [](const Problem &p) {
+        return p.code == ProblemCode::GeoJsonMultiPolygon || p.code == ProblemCode::GisMultiPolygon
+            || p.code == ProblemCode::GisSeveralPolygons;
+    });
+}
 constexpr int kStatisticsDockWidth = 400;   // [px] first width, room for a label and its figure
 constexpr int kSetupDockWidth = 500;        // [px] first width: the setup panel's widest form
 constexpr double kChartsDockShare = 0.3;    // first height of the charts, of the window's
@@ -738,6 +748,13 @@ bool MainWindow::openFile(const QString &path)
         chosen.partfieldIndex = dialog.partfieldChoice().index;
         chosen.holesAsObstacles = dialog.partfieldChoice().obstacles;
         loaded = furrow::openFile(QFile::encodeName(path).toStdString(), chosen);
+    } else if (!loaded.ok() && holdsSeveralPolygons(loaded.problems)) {
+        // The part or feature chosen as Import Field offers it, with its tolerances, becomes
+        // a new project as a field file opens.
+        FieldImportDialog dialog(path, this);
+        if (dialog.exec() != QDialog::Accepted || !dialog.field())
+            return false;
+        loaded = Loaded<Project> {projectOfField(*dialog.field()), dialog.problems()};
     }
     if (!loaded.ok()) {
         showProblems(path, loaded.problems, false);
