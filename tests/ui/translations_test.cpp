@@ -22,6 +22,19 @@ namespace {
 
 QString qmFile(const QString &language) { return QStringLiteral(FURROW_QM_DIR "/furrow_%1.qm").arg(language); }
 
+// Every entry of a menu and of its submenus (File ▸ Open Example, Export, Edit ▸ Snap to
+// Grid, …), each submenu's title before its entries.
+void addMenuTexts(const QMenu &menu, QStringList &texts)
+{
+    for (QAction *action : menu.actions()) {
+        if (action->isSeparator())
+            continue;
+        texts << action->text();
+        if (QMenu *submenu = action->menu())
+            addMenuTexts(*submenu, texts);
+    }
+}
+
 // Every entry of every menu of the window, with the menu titles.
 QStringList menuTexts(const MainWindow &window)
 {
@@ -29,9 +42,7 @@ QStringList menuTexts(const MainWindow &window)
     for (QAction *menuAction : window.menuBar()->actions()) {
         texts << menuAction->text();
         if (QMenu *menu = menuAction->menu())
-            for (QAction *action : menu->actions())
-                if (!action->isSeparator())
-                    texts << action->text();
+            addMenuTexts(*menu, texts);
     }
     return texts;
 }
@@ -100,8 +111,16 @@ void TranslationsTest::translatesWindowAndMessages()
     QCOMPARE(menus.first(), fileMenu);
     // Every menu entry is translated: none is left in English.
     QCOMPARE(menus.size(), englishMenus_.size());
-    for (qsizetype i = 0; i < menus.size(); ++i)
+    // A file format's name alone (File ▸ Export ▸ GeoJSON…) may read the same.
+    const QStringList formatNames {QStringLiteral("GeoJSON"), QStringLiteral("KML"), QStringLiteral("ISOXML"),
+                                   QStringLiteral("CSV"), QStringLiteral("PDF")};
+    for (qsizetype i = 0; i < menus.size(); ++i) {
+        QString bare = englishMenus_[i];
+        bare.remove(QLatin1Char('&')).remove(QChar(0x2026));
+        if (formatNames.contains(bare))
+            continue;
         QVERIFY2(menus[i] != englishMenus_[i], qPrintable(englishMenus_[i]));
+    }
 
     QCOMPARE(ProblemText::message(notConvexAt(3)), notConvex);
     QCOMPARE(FieldPainter::tr("%n corner(s)", nullptr, 6), corners);
