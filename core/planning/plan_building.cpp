@@ -95,6 +95,27 @@ std::vector<PathPiece> trailedOutlinePoints(const Context &ctx, const std::vecto
     return points;
 }
 
+// Whether every corner of a trailed implement's outline along its track stays `least` inside
+// the field: trailedOutlinePoints' corners taken as they come, without a piece each (the
+// corner search asks this of every candidate corner turn).
+bool trailedOutlineInside(const Context &ctx, const std::vector<PathPiece> &driven, double least)
+{
+    struct Line {
+        Vec2 a, normal;
+    };
+    std::vector<Line> lines;
+    lines.reserve(ctx.field.size());
+    for (std::size_t i = 0; i < ctx.field.size(); ++i)
+        lines.push_back({ctx.field.vertex(i), leftNormal((ctx.field.vertex(i + 1) - ctx.field.vertex(i)).normalized())});
+    for (const ImplementPose &pose : trailedImplementTrack(ctx.machine, driven))
+        for (const Vec2 &corner :
+             machineOutline(ctx.shape, pose.hitch, pose.tractorHeading, pose.centre, pose.heading).implement)
+            for (const Line &line : lines)
+                if (line.normal.dot(corner - line.a) < least)
+                    return false;
+    return true;
+}
+
 } // namespace
 
 std::vector<PathPiece> outlineTracks(const Context &ctx, const std::vector<PathPiece> &path)
@@ -123,7 +144,7 @@ bool fitsInside(const Context &ctx, const std::vector<PathPiece> &pieces, double
         const std::vector<PathPiece> driven = drivenPath(ctx, pieces);
         const double least = ctx.boundaryMargin - kFitTolerance;
         return insideMargin(ctx.field, rigidOutlineTracks(ctx.shape, driven)) >= least
-            && (!ctx.trailed || insideMargin(ctx.field, trailedOutlinePoints(ctx, driven)) >= least);
+            && (!ctx.trailed || trailedOutlineInside(ctx, driven, least));
     }
     return insideMargin(ctx.field, pieces) >= margin + ctx.boundaryMargin - kFitTolerance;
 }

@@ -179,8 +179,8 @@ void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
 {
     plan.statistics = computeStatistics(plan, false);
     // The trailed implement's track only where it is wanted: the plan shown, or a hard
-    // boundary (the plans a search compares skip it).
-    if (clearance || coverage || plan.settings.boundary == BoundaryKind::Hard)
+    // boundary (the plans a search compares skip it, also where it weighs their coverage).
+    if (clearance || plan.settings.boundary == BoundaryKind::Hard)
         setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
     const std::vector<UnworkedArea> expected = std::move(plan.unworked);
     plan.unworked.clear();
