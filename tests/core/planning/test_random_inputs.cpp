@@ -9,7 +9,8 @@
 // for another sample): see README.md, "Hardening". FURROW_RANDOM_PART=k/n plans only the k-th
 // of every n inputs (the sample drawn is the same), so that n processes share one sample:
 // CTest runs the two halves of CI's side by side. FURROW_RANDOM_INPUT=k plans input k alone (to
-// reproduce or profile one that a run names).
+// reproduce or profile one that a run names). FURROW_RANDOM_SLOW_MS=t names every input slower
+// than t ms (5 000 by default) in the log, to find where a run spends its time.
 #include "geometry/convex_polygon.h"
 #include "planning/planner.h"
 #include "random_fields.h"
@@ -121,6 +122,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, invalidSettings = 0;
     double smallest = kLargestArea, largest = 0.0;
+    const qint64 slowInput = environmentNumber("FURROW_RANDOM_SLOW_MS", int(kSlowInput)); // [ms]
     qint64 slowest = 0; // [ms]
     int slowestInput = -1;
     for (int i = 0; i < inputs; ++i) {
@@ -150,7 +152,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
             slowest = elapsed;
             slowestInput = i;
         }
-        if (elapsed > kSlowInput)
+        if (elapsed > slowInput)
             qInfo("slow: %s took %lld ms (%s, %s direction, %s headland)", where.constData(), elapsed,
                   machine.hitch == Hitch::Trailed ? "trailed" : "mounted",
                   settings.direction.mode == DrivingDirection::Mode::Auto ? "automatic" : "given",
