@@ -11,6 +11,8 @@
 // CTest runs the two halves of CI's side by side. FURROW_RANDOM_INPUT=k plans input k alone (to
 // reproduce or profile one that a run names). FURROW_RANDOM_SLOW_MS=t names every input slower
 // than t ms (5 000 by default) in the log, to find where a run spends its time.
+// FURROW_RANDOM_LARGEST_HA=a draws the fields from 0.1 to a ha instead (the sanitizer run, where
+// a field of thousands of hectares takes minutes and drives the same code as one of hundreds).
 #include "geometry/convex_polygon.h"
 #include "planning/planner.h"
 #include "random_fields.h"
@@ -121,14 +123,15 @@ void TestRandomInputs::planOrRefuseWithAReason()
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int planned = 0, refused = 0, invalidSettings = 0;
-    double smallest = kLargestArea, largest = 0.0;
+    const double largestArea = environmentNumber("FURROW_RANDOM_LARGEST_HA", int(kLargestArea / 1e4)) * 1e4; // [m2]
+    double smallest = largestArea, largest = 0.0;
     const qint64 slowInput = environmentNumber("FURROW_RANDOM_SLOW_MS", int(kSlowInput)); // [ms]
     qint64 slowest = 0; // [ms]
     int slowestInput = -1;
     for (int i = 0; i < inputs; ++i) {
         // Areas spread evenly on a log scale; the random hull of an ellipse of semi-axis a
         // covers roughly a² (its other axis and the hull take about 1/π of the ellipse).
-        const double area = kSmallestArea * std::pow(kLargestArea / kSmallestArea, unit(random));
+        const double area = kSmallestArea * std::pow(largestArea / kSmallestArea, unit(random));
         const double semiAxis = std::sqrt(area);
         const Field field = testing::randomConvexField(random, semiAxis, semiAxis);
         const Machine machine = testing::randomMachine(random);
@@ -187,7 +190,7 @@ void TestRandomInputs::planOrRefuseWithAReason()
     qInfo("slowest: input %d, %lld ms", slowestInput, slowest);
     // The sample reaches both ends of the range (a sample of 100 or more; the sanitized suite
     // tries fewer), and most inputs are planned.
-    if (tried >= kSampleReachingBothEnds)
+    if (tried >= kSampleReachingBothEnds && largestArea == kLargestArea)
         QVERIFY(smallest < 0.5e4 && largest > 2000e4);
     QVERIFY(planned > tried / 2);
 }
