@@ -439,6 +439,12 @@ Coverage computeCoverage(const std::vector<Vec2> &fieldBoundary, const std::vect
     return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true, holes);
 }
 
+Coverage computeTrailedCoverage(const std::vector<Vec2> &fieldBoundary, const std::vector<std::vector<Vec2>> &holes,
+                                const std::vector<ImplementPose> &track, const Machine &machine)
+{
+    return coverageOf(fieldBoundary, track, footprints(track, machine.implementWidth), machine, true, holes);
+}
+
 std::vector<GapPart> splitGap(const Gap &gap, const std::vector<std::vector<Vec2>> &parts)
 {
     std::vector<GapPart> out;

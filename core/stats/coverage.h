@@ -57,6 +57,11 @@ Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<PathP
 /// boundary and outside every hole.
 Coverage computeCoverage(const std::vector<Vec2> &field, const std::vector<std::vector<Vec2>> &holes,
                          const std::vector<PathPiece> &pieces, const Machine &machine);
+/// computeCoverage (no holes: `holes` empty) of a trailed unit with its implement's track of
+/// `pieces` already computed (implementTrack(pieces, machine, 0.0), as boundaryClearance
+/// needs it too), so that a plan computes it once.
+Coverage computeTrailedCoverage(const std::vector<Vec2> &field, const std::vector<std::vector<Vec2>> &holes,
+                                const std::vector<ImplementPose> &track, const Machine &machine);
 
 /// The area two simple polygons share (Boost.Geometry's intersection; either orientation). [m2]
 double sharedArea(const std::vector<Vec2> &a, const std::vector<Vec2> &b);

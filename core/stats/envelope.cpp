@@ -227,6 +227,12 @@ std::vector<ImplementPose> trailedImplementTrack(const Machine &machine, const s
 BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
                                     const std::vector<PathPiece> &pieces)
 {
+    return boundaryClearance(boundary, machine, pieces, trailedImplementTrack(machine, pieces));
+}
+
+BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
+                                    const std::vector<PathPiece> &pieces, const std::vector<ImplementPose> &trailedTrack)
+{
     BoundaryClearance best = rigidBoundaryClearance(boundary, machine, pieces);
     if (boundary.empty())
         return best;
@@ -236,7 +242,7 @@ BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine
     double implementReach = 0.0;
     for (const Vec2 &p : shape.implement.corners())
         implementReach = std::max(implementReach, p.norm());
-    for (const ImplementPose &sample : trailedImplementTrack(machine, pieces)) {
+    for (const ImplementPose &sample : trailedTrack) {
         if (boundary.insideMargin(sample.centre) - implementReach >= best.clearance)
             continue; // no corner of it can be nearer than the nearest found
         for (const Vec2 &corner : placedCorners(shape.implement, sample.centre, sample.heading)) {

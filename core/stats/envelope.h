@@ -102,6 +102,10 @@ std::vector<ImplementPose> trailedImplementTrack(const Machine &machine, const s
 /// trailed implement's corners at the samples of its track.
 BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
                                     const std::vector<PathPiece> &pieces);
+/// The same with the trailed implement's track of `pieces` already computed
+/// (trailedImplementTrack), so that a plan whose coverage needs it too computes it once.
+BoundaryClearance boundaryClearance(const ConvexPolygon &boundary, const Machine &machine,
+                                    const std::vector<PathPiece> &pieces, const std::vector<ImplementPose> &trailedTrack);
 /// The same for the rigid parts alone (a trailed implement left out): cheap, for the
 /// plans a search only compares.
 BoundaryClearance rigidBoundaryClearance(const ConvexPolygon &boundary, const Machine &machine,

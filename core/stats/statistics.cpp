@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace furrow {
 
@@ -148,7 +149,11 @@ std::vector<KeptRing> keptRings(const Field &field)
     return rings;
 }
 
-void setBoundaryClearance(Plan &plan, bool trailedTrack)
+namespace {
+
+// setBoundaryClearance, with the trailed implement's track of the plan's path when the caller
+// has it (`track`; a plan on cells measures against its rings with its own).
+void setClearance(Plan &plan, bool trailedTrack, const std::vector<ImplementPose> *track)
 {
     const BoundaryClearance nearest = [&] {
         // A field planned on cells need not be convex and has obstacles: against every ring.
@@ -158,8 +163,10 @@ void setBoundaryClearance(Plan &plan, bool trailedTrack)
         if (plan.field.orientation() == Orientation::Clockwise)
             std::reverse(boundary.begin(), boundary.end());
         const ConvexPolygon field = makeConvexPolygon(boundary);
-        return trailedTrack ? boundaryClearance(field, plan.machine, plan.pieces)
-                            : rigidBoundaryClearance(field, plan.machine, plan.pieces);
+        if (!trailedTrack)
+            return rigidBoundaryClearance(field, plan.machine, plan.pieces);
+        return track ? boundaryClearance(field, plan.machine, plan.pieces, *track)
+                     : boundaryClearance(field, plan.machine, plan.pieces);
     }();
     PlanStatistics &stats = plan.statistics;
     stats.boundaryClearance = nearest.piece >= 0 ? nearest.clearance : 0.0;
@@ -175,13 +182,24 @@ void setBoundaryClearance(Plan &plan, bool trailedTrack)
     }
 }
 
+} // namespace
+
+void setBoundaryClearance(Plan &plan, bool trailedTrack) { setClearance(plan, trailedTrack, nullptr); }
+
 void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
 {
     plan.statistics = computeStatistics(plan, false);
+    // A trailed implement's track, where both the clearance and the coverage of a convex
+    // field's plan read it: computed once (it is most of a large trailed plan's time).
+    const bool trailed = plan.machine.hitch == Hitch::Trailed && plan.machine.kinematicLength > 0.0;
+    const bool measureClearance = clearance || plan.settings.boundary == BoundaryKind::Hard;
+    std::optional<std::vector<ImplementPose>> track;
+    if (trailed && coverage && measureClearance && plan.cells.empty())
+        track = trailedImplementTrack(plan.machine, plan.pieces);
     // The trailed implement's track only where it is wanted: the plan shown, or a hard
     // boundary (the plans a search compares skip it, also where it weighs their coverage).
-    if (clearance || plan.settings.boundary == BoundaryKind::Hard)
-        setBoundaryClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard);
+    if (measureClearance)
+        setClearance(plan, coverage || plan.settings.boundary == BoundaryKind::Hard, track ? &*track : nullptr);
     const std::vector<UnworkedArea> expected = std::move(plan.unworked);
     plan.unworked.clear();
     if (!coverage) {
@@ -196,8 +214,12 @@ void finishPlan(Plan &plan, bool coverage, bool clearance, bool keepExpected)
         holes.push_back(obstacle.ring);
         margins.push_back(grownObstacle(obstacle));
     }
-    const Coverage c = holes.empty() ? computeCoverage(plan.field.boundary, plan.pieces, m)
-                                     : computeCoverage(plan.field.boundary, holes, plan.pieces, m);
+    const Coverage c = [&] {
+        if (track)
+            return computeTrailedCoverage(plan.field.boundary, holes, *track, m);
+        return holes.empty() ? computeCoverage(plan.field.boundary, plan.pieces, m)
+                             : computeCoverage(plan.field.boundary, holes, plan.pieces, m);
+    }();
     PlanStatistics &stats = plan.statistics;
     stats.workedArea = c.workedArea;
     stats.doubleWorkedArea = c.doubleWorkedArea;
