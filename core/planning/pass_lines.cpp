@@ -11,6 +11,25 @@ namespace {
 
 constexpr double kRemainderTolerance = 1e-3; // [m] a strip narrower than this is not worth a pass
 
+// Where the line y crosses edge i from a to b, if it does, widening [lo, hi] and keeping the
+// edges of its ends. Counter-clockwise: edges going down are on the left (low x), going up on
+// the right.
+void takeCrossing(const Vec2 &a, const Vec2 &b, std::size_t i, double y, double &lo, double &hi, int &edgeLo,
+                  int &edgeHi)
+{
+    if (a.y() == b.y() || (a.y() - y) * (b.y() - y) > 0.0)
+        return;
+    const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+    if (b.y() < a.y() && x < lo) {
+        lo = x;
+        edgeLo = int(i);
+    }
+    if (b.y() > a.y() && x > hi) {
+        hi = x;
+        edgeHi = int(i);
+    }
+}
+
 } // namespace
 
 // Where the line y crosses the polygon, with the edges it crosses.
@@ -18,22 +37,8 @@ bool crossing(const ConvexPolygon &polygon, double y, double &lo, double &hi, in
 {
     lo = std::numeric_limits<double>::infinity();
     hi = -lo;
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
-        const Vec2 &a = polygon.vertex(i);
-        const Vec2 &b = polygon.vertex(i + 1);
-        if (a.y() == b.y() || (a.y() - y) * (b.y() - y) > 0.0)
-            continue;
-        const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-        // Counter-clockwise: edges going down are on the left (low x), going up on the right.
-        if (b.y() < a.y() && x < lo) {
-            lo = x;
-            edgeLo = int(i);
-        }
-        if (b.y() > a.y() && x > hi) {
-            hi = x;
-            edgeHi = int(i);
-        }
-    }
+    for (std::size_t i = 0; i < polygon.size(); ++i)
+        takeCrossing(polygon.vertex(i), polygon.vertex(i + 1), i, y, lo, hi, edgeLo, edgeHi);
     return lo <= hi && edgeLo >= 0 && edgeHi >= 0;
 }
 
@@ -90,21 +95,8 @@ public:
     {
         lo = std::numeric_limits<double>::infinity();
         hi = -lo;
-        for (std::size_t i : edgesAt(y, centre_)) {
-            const Vec2 &a = points_[i];
-            const Vec2 &b = points_[i + 1];
-            if (a.y() == b.y() || (a.y() - y) * (b.y() - y) > 0.0)
-                continue;
-            const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-            if (b.y() < a.y() && x < lo) {
-                lo = x;
-                edgeLo = int(i);
-            }
-            if (b.y() > a.y() && x > hi) {
-                hi = x;
-                edgeHi = int(i);
-            }
-        }
+        for (std::size_t i : edgesAt(y, centre_))
+            takeCrossing(points_[i], points_[i + 1], i, y, lo, hi, edgeLo, edgeHi);
         return lo <= hi && edgeLo >= 0 && edgeHi >= 0;
     }
 

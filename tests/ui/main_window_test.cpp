@@ -320,37 +320,11 @@ void MainWindowTest::importsOnePartOfAMultipolygon()
     second.part = 1;
     const Loaded<Field> expected = loadField(QFile::encodeName(path).toStdString(), second);
     QVERIFY(expected.ok());
-    bool shown = false;
-    QTimer::singleShot(0, qApp, [&shown] {
-        const std::function<void()> answer = [&shown, &answer] {
-            auto *dialog = qobject_cast<FieldImportDialog *>(QApplication::activeModalWidget());
-            if (!dialog) {
-                QTimer::singleShot(10, qApp, answer);
-                return;
-            }
-            shown = true;
-            auto *view = dialog->findChild<QAbstractItemView *>();
-            QVERIFY(view);
-            view->setFocus();
-            QTest::keyClick(view, Qt::Key_Down);
-            dialog->accept();
-        };
-        answer();
-    });
-    QVERIFY(window.importField(path));
-    QVERIFY(shown);
-    QCOMPARE(window.document()->field().boundary.size(), expected.value->boundary.size());
-    QVERIFY(std::abs(window.document()->field().area() - expected.value->area()) < 1e-6 * expected.value->area());
-
-    // Project ▸ Open of the same file: the same dialog, and the part chosen opens as a new
-    // project of its own (no file name: Save asks where), as a field file opens; Escape keeps
-    // the project open before.
-    const Field imported = window.document()->field();
-    window.document()->markSaved();
-    int opened = 0;
-    const auto openChoosing = [&](Qt::Key key) {
+    // Answers the dialog once it is up: the first row, then `key` on its table, then Return.
+    int shown = 0;
+    const auto choose = [&](Qt::Key key) {
         whenImportDialogShows([&, key](FieldImportDialog &dialog) {
-            ++opened;
+            ++shown;
             auto *view = dialog.findChild<QAbstractItemView *>();
             QVERIFY(view);
             QCOMPARE(view->model()->rowCount(), 2);
@@ -361,17 +335,28 @@ void MainWindowTest::importsOnePartOfAMultipolygon()
                 QTest::keyClick(view, Qt::Key_Return);
         });
     };
-    openChoosing(Qt::Key_Down);
+    choose(Qt::Key_Down);
+    QVERIFY(window.importField(path));
+    QCOMPARE(shown, 1);
+    QCOMPARE(window.document()->field().boundary.size(), expected.value->boundary.size());
+    QVERIFY(std::abs(window.document()->field().area() - expected.value->area()) < 1e-6 * expected.value->area());
+
+    // Project ▸ Open of the same file: the same dialog, and the part chosen opens as a new
+    // project of its own (no file name: Save asks where), as a field file opens; Escape keeps
+    // the project open before.
+    const Field imported = window.document()->field();
+    window.document()->markSaved();
+    choose(Qt::Key_Down);
     QVERIFY(window.openFile(path));
-    QCOMPARE(opened, 1);
+    QCOMPARE(shown, 2);
     QVERIFY(window.document()->project() == projectOfField(imported));
     QVERIFY(window.document()->fileName().isEmpty());
     QVERIFY(!problemBox(&window));
     QTRY_VERIFY(window.document()->isPlanCurrent());
     QVERIFY(window.document()->plan() && !window.document()->plan()->pieces.empty());
-    openChoosing(Qt::Key_Escape);
+    choose(Qt::Key_Escape);
     QVERIFY(!window.openFile(path));
-    QCOMPARE(opened, 2);
+    QCOMPARE(shown, 3);
     QVERIFY(window.document()->field() == imported);
 }
 
