@@ -4902,6 +4902,25 @@ Warnings: %2</source>
         <source>Inside the boundary %1, less the obstacles</source>
         <translation>В границата %1, без препятствията</translation>
     </message>
+    <message>
+        <source>Cell %1</source>
+        <translation>Клетка %1</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>не е планирана</translation>
+    </message>
+    <message numerus="yes">
+        <source>Driven %1 of %2: %n pass(es) at %3°, %4, reached by a transit of %5</source>
+        <translation>
+            <numerusform>№ %1 от %2 по ред на движение: %n ход под %3°, %4, преход до нея %5</numerusform>
+            <numerusform>№ %1 от %2 по ред на движение: %n хода под %3°, %4, преход до нея %5</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not planned (%1): too small or too narrow for any plan of this machine</source>
+        <translation>Не е планирана (%1): твърде малка или тясна за какъвто и да е план с тази машина</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -4659,6 +4659,25 @@ Warnings: %2</source>
         <source>Inside the boundary %1, less the obstacles</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cell %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Driven %1 of %2: %n pass(es) at %3°, %4, reached by a transit of %5</source>
+        <translation>
+            <numerusform>Driven %1 of %2: %n pass at %3°, %4, reached by a transit of %5</numerusform>
+            <numerusform>Driven %1 of %2: %n passes at %3°, %4, reached by a transit of %5</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not planned (%1): too small or too narrow for any plan of this machine</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>

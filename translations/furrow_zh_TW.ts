@@ -4820,6 +4820,24 @@ Warnings: %2</source>
         <source>Inside the boundary %1, less the obstacles</source>
         <translation>邊界內 %1，扣除障礙物</translation>
     </message>
+    <message>
+        <source>Cell %1</source>
+        <translation>區塊 %1</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>未規劃</translation>
+    </message>
+    <message numerus="yes">
+        <source>Driven %1 of %2: %n pass(es) at %3°, %4, reached by a transit of %5</source>
+        <translation>
+            <numerusform>行駛順序第 %1 個（共 %2 個）：%n 條迴路，方向 %3°，%4，區塊間移動 %5</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not planned (%1): too small or too narrow for any plan of this machine</source>
+        <translation>未規劃（%1）：對此機具的任何規劃而言太小或太窄</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

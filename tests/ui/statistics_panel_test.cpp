@@ -4,6 +4,7 @@
 // planning it says so; a project that cannot be planned shows why, keeps the last figures
 // greyed, and the window stays usable.
 #include "cell_fields.h"
+#include "io/cell_table.h"
 #include "io/project_file.h"
 #include "model/presets.h"
 #include "planning/planner.h"
@@ -363,6 +364,25 @@ void StatisticsPanelTest::cellsAndTheirTransits()
              StatisticsPanel::durationText(plan.statistics.cellTransitTime, locale));
     // The rows of cells come before the areas.
     QVERIFY(keys.indexOf(QStringLiteral("cellTransitTime")) < keys.indexOf(QStringLiteral("fieldArea")));
+    // A row for each cell, in core's cellTable order (driving order, then those not planned),
+    // with the cell's own driving time.
+    const std::vector<CellRow> rows = cellTable(plan);
+    QCOMPARE(rows.size(), plan.cells.size());
+    qsizetype previous = -1;
+    double time = 0.0;
+    for (const CellRow &row : rows) {
+        const QString key = QStringLiteral("cells/%1").arg(row.cell + 1);
+        QVERIFY2(keys.contains(key), qPrintable(key));
+        QVERIFY2(keys.indexOf(key) > previous, qPrintable(key));
+        previous = keys.indexOf(key);
+        QCOMPARE(panel.labelText(key), QStringLiteral("Cell %1").arg(row.cell + 1));
+        QCOMPARE(panel.valueText(key),
+                 row.order >= 0 ? StatisticsPanel::durationText(row.time, locale) : QStringLiteral("not planned"));
+        time += row.time;
+    }
+    // Not vacuous: the cells' times are a real share of the plan's.
+    QVERIFY(time > 0.5 * (plan.statistics.totalTime - plan.statistics.cellTransitTime));
+    QVERIFY(time <= plan.statistics.totalTime + 1e-6);
 }
 
 QTEST_MAIN(StatisticsPanelTest)

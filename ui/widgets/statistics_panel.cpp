@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/statistics_panel.h"
 
+#include "io/cell_table.h"
 #include "text/problem_text.h"
 #include "widgets/display_units.h"
 #include "widgets/field_painter.h"
@@ -484,6 +485,23 @@ void StatisticsPanel::fill(const Plan &plan)
                lengthText(stats.cellTransitLength, locale));
         addRow(cells, QStringLiteral("cellTransitTime"), tr("Transit time (with gear shifts)"),
                durationText(stats.cellTransitTime, locale));
+        // Each cell in driving order, then those not planned (core's cellTable, as the report
+        // and the cells CSV list them): its own driving time, the rest in its tooltip.
+        for (const CellRow &row : cellTable(plan)) {
+            const bool isPlanned = row.order >= 0;
+            QTreeWidgetItem *item =
+                addRow(count, QStringLiteral("cells/%1").arg(row.cell + 1), tr("Cell %1").arg(locale.toString(row.cell + 1)),
+                       isPlanned ? durationText(row.time, locale) : tr("not planned"));
+            const QString area = FieldPainter::areaText(row.area, locale);
+            item->setToolTip(0, isPlanned ? tr("Driven %1 of %2: %n pass(es) at %3°, %4, reached by a transit of %5",
+                                               nullptr, row.passes)
+                                                .arg(locale.toString(row.order + 1), locale.toString(int(plan.cells.size())),
+                                                     locale.toString(degrees(row.direction), 'f', 1), area,
+                                                     lengthText(row.transitLength, locale))
+                                          : tr("Not planned (%1): too small or too narrow for any plan of this machine")
+                                                .arg(area));
+        }
+        count->setExpanded(true);
     }
 
     QTreeWidgetItem *area = addSection(tr("Area"));
