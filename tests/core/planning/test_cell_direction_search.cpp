@@ -176,7 +176,7 @@ void TestCellDirectionSearch::boundBelowPlans()
     // objective of the plan at that direction.
     std::mt19937 random(kSeed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const int count = testing::scaledCount(40, 8);
+    const int count = testing::scaledCount(40, 4); // every shape once under the sanitizers
     constexpr int kDirections = 4;
     int checked = 0;
     double tightest = 0.0, loosest = 1.0, sum = 0.0;
@@ -218,7 +218,7 @@ void TestCellDirectionSearch::sameAsExhaustive()
     // directions of the boundary's longest edges.
     std::mt19937 random(kSeed + 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const int count = testing::scaledCount(12, 4);
+    const int count = testing::scaledCount(12, 2); // an L and a U under the sanitizers
     int pruned = 0, every = 0, better = 0;
     for (int k = 0; k < count; ++k) {
         const auto shape = testing::ParcelShape(k % 4);

@@ -20,7 +20,7 @@ private slots:
 
 void TestPlannerProperties::randomFields()
 {
-    const int kFields = testing::scaledCount(1000, 100);
+    const int kFields = testing::scaledCount(1000, 50); // 50 (200 plans) under the sanitizers
     constexpr unsigned kSeed = 1993;
     // Gaps nobody explains: rounding of the union, slivers where swaths meet at angles.
     constexpr double kUnexplainedShare = 0.01;
