@@ -21,6 +21,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 Q_DECLARE_METATYPE(furrow::Project)
@@ -155,6 +156,12 @@ void TestPlanCellsCsv::rowsAreThePlansCells()
     const QStringList columns = records->front();
     QCOMPARE(columns, header(furrow::cellTableColumns()));
     const auto at = [&columns](const QStringList &row, const char *key) { return row.at(columns.indexOf(QLatin1String(key))); };
+    // A number of the row, NaN where the field is no number (so every comparison with it fails).
+    const auto number = [&at](const QStringList &row, const char *key) {
+        bool parsed = false;
+        const double value = at(row, key).toDouble(&parsed);
+        return parsed ? value : std::numeric_limits<double>::quiet_NaN();
+    };
 
     std::vector<int> seen(plan.cells.size(), 0);
     int lastOrder = 0;
@@ -165,11 +172,11 @@ void TestPlanCellsCsv::rowsAreThePlansCells()
         const QStringList &row = records->at(i);
         QCOMPARE(row.size(), columns.size());
         bool ok = false;
-        const int number = at(row, "cell").toInt(&ok);
-        QVERIFY(ok && number >= 1 && number <= int(plan.cells.size()));
-        ++seen[std::size_t(number - 1)];
-        const furrow::PlanCell &cell = plan.cells[std::size_t(number - 1)];
-        const QString context = QStringLiteral("cell %1").arg(number);
+        const int cellNumber = at(row, "cell").toInt(&ok);
+        QVERIFY(ok && cellNumber >= 1 && cellNumber <= int(plan.cells.size()));
+        ++seen[std::size_t(cellNumber - 1)];
+        const furrow::PlanCell &cell = plan.cells[std::size_t(cellNumber - 1)];
+        const QString context = QStringLiteral("cell %1").arg(cellNumber);
         // Driving order: the planned cells first, 1, 2, 3 …; a cell not planned has none.
         if (cell.order >= 0) {
             QCOMPARE(at(row, "order").toInt(), cell.order + 1);
@@ -178,22 +185,26 @@ void TestPlanCellsCsv::rowsAreThePlansCells()
             QVERIFY2(at(row, "order").isEmpty(), qPrintable(context));
         }
         QCOMPARE(at(row, "method"), QString::fromStdString(furrow::name(cell.method)));
-        QCOMPARE(at(row, "headland_m").toDouble(), cell.headlandWidth);
-        const double area = at(row, "area_m2").toDouble(&ok);
-        QVERIFY(ok);
+        QCOMPARE(number(row, "headland_m"), cell.headlandWidth);
+        const double area = number(row, "area_m2");
         QVERIFY2(near(area, shoelaceArea(cell.polygon), kAreaTolerance),
                  qPrintable(context + QStringLiteral(": %1 m2").arg(area)));
-        QCOMPARE(at(row, "passes").toInt(), cell.passCount);
-        QCOMPARE(at(row, "turns").toInt(), cell.turnCount);
-        QCOMPARE(at(row, "loops").toInt(), cell.loopCount);
-        const double direction = at(row, "direction_deg").toDouble(&ok);
-        QVERIFY(ok && direction >= 0.0 && direction < 180.0);
+        QCOMPARE(number(row, "passes"), double(cell.passCount));
+        QCOMPARE(number(row, "turns"), double(cell.turnCount));
+        QCOMPARE(number(row, "loops"), double(cell.loopCount));
+        const double direction = number(row, "direction_deg");
+        QVERIFY(direction >= 0.0 && direction < 180.0);
         QCOMPARE(direction, furrow::degrees(cell.direction));
-        if (cell.order == 0) // the first cell is not reached by a transit
-            QCOMPARE(at(row, "transit_length_m").toDouble(), 0.0);
-        transitLength += at(row, "transit_length_m").toDouble();
-        transitTime += at(row, "transit_time_s").toDouble();
-        passesOfCell[number] = at(row, "passes").toInt();
+        const double rowTransitLength = number(row, "transit_length_m");
+        const double rowTransitTime = number(row, "transit_time_s");
+        QVERIFY2(rowTransitLength >= 0.0 && rowTransitTime >= 0.0, qPrintable(context));
+        if (cell.order == 0) { // the first cell is not reached by a transit
+            QCOMPARE(rowTransitLength, 0.0);
+            QCOMPARE(rowTransitTime, 0.0);
+        }
+        transitLength += rowTransitLength;
+        transitTime += rowTransitTime;
+        passesOfCell[cellNumber] = cell.passCount; // as the row says, compared above
     }
     for (std::size_t c = 0; c < seen.size(); ++c)
         QVERIFY2(seen[c] == 1, qPrintable(QStringLiteral("cell %1 is in %2 rows").arg(c + 1).arg(seen[c])));
