@@ -8,7 +8,7 @@
 
 #include "cell_fields.h"
 #include "core/random_parcels.h"
-#include "model/presets.h"
+#include "pentagon.h"
 #include "planning/direction_search.h"
 #include "planning/planner.h"
 #include "test_scale.h"
@@ -110,24 +110,13 @@ Field ditchedField()
 // pentagon with a pond, a pylon and a copse.
 Field pentagonWithObstacles()
 {
-    Field field;
-    field.name = "pentagon";
-    field.boundary = {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}};
+    Field field = testing::pentagon();
     field.obstacles = {
         Obstacle {"pond", {{300, 300}, {380, 290}, {400, 360}, {320, 380}}, 3.0},
         Obstacle {"pylon", {{700, 500}, {710, 500}, {710, 510}, {700, 510}}, 2.0},
         Obstacle {"copse", {{450, 700}, {520, 680}, {560, 740}, {500, 790}, {440, 760}}, 4.0},
     };
     return field;
-}
-
-Machine pentagonMachine()
-{
-    Machine m = shiehPreset().machine;
-    m.implementWidth = 3.0;
-    m.passSpacing = 3.0;
-    m.turningRadius = 5.0;
-    return m;
 }
 
 // The directions of a ring's longest edges, as the search before the sweep weighed them: at
@@ -297,7 +286,7 @@ void TestCellDirectionSearch::obstaclesPentagonWithinBudget()
     // BM_PentagonWithObstaclesSearched's search (per_cell:0): its plans, the final one with
     // explanations included, within kMostPlans; and far fewer than the exhaustive search's.
     const Field field = pentagonWithObstacles();
-    const Machine machine = pentagonMachine();
+    const Machine machine = testing::pentagonMachine();
     PlanSettings settings;
     settings.method = Method::Return;
     settings.headlandWidth = 12.0;

@@ -5,9 +5,9 @@
 // plan's total time, and on the issue's pentagon it builds at most 20 plans. On a large
 // field of the return method (zones whose passes lie far apart, an automatic headland that
 // grows until their turns fit) it still finds the exhaustive search's plan with few plans.
-#include "model/presets.h"
 #include "planning/direction_search.h"
 #include "planning/planner.h"
+#include "pentagon.h"
 #include "random_fields.h"
 #include "test_scale.h"
 
@@ -25,23 +25,8 @@ constexpr int kMostPlansLarge = 30;         // issue 10's budget for a large fie
 constexpr double kLargeArea = 300.0;        // [ha] the large field: the pentagon scaled
 constexpr double kPentagonArea = 99.3;      // [ha]
 
-Field pentagon(double scale = 1.0)
-{
-    Field field;
-    field.name = "pentagon";
-    for (const Vec2 &p : std::vector<Vec2> {{0, 0}, {1000, 0}, {1140, 590}, {500, 1090}, {-140, 590}})
-        field.boundary.push_back(p * scale);
-    return field;
-}
-
-Machine pentagonMachine()
-{
-    Machine m = shiehPreset().machine;
-    m.implementWidth = 3.0;
-    m.passSpacing = 3.0;
-    m.turningRadius = 5.0;
-    return m;
-}
+using testing::pentagon;
+using testing::pentagonMachine;
 
 // The settings of one combination: 0 continuous without band, 1 continuous with a band,
 // 2 return with an automatic headland; odd policies fastest.
