@@ -95,6 +95,24 @@ void whenImportDialogShows(const std::function<void(FieldImportDialog &)> &act)
     });
 }
 
+// Answers the import dialog once it is up: its table focused, `look` sees it first, then the
+// table's first row, `keys`, and Return where the dialog is still open.
+void answerImportDialog(const QList<Qt::Key> &keys,
+                        const std::function<void(FieldImportDialog &, QAbstractItemView &)> &look)
+{
+    whenImportDialogShows([keys, look](FieldImportDialog &dialog) {
+        auto *view = dialog.findChild<QAbstractItemView *>();
+        QVERIFY(view);
+        view->setFocus();
+        look(dialog, *view);
+        QTest::keyClick(view, Qt::Key_Home, Qt::ControlModifier);
+        for (Qt::Key key : keys)
+            QTest::keyClick(view, key);
+        if (dialog.isVisible())
+            QTest::keyClick(view, Qt::Key_Return);
+    });
+}
+
 } // namespace
 
 class MainWindowTest : public QObject {
@@ -320,19 +338,12 @@ void MainWindowTest::importsOnePartOfAMultipolygon()
     second.part = 1;
     const Loaded<Field> expected = loadField(QFile::encodeName(path).toStdString(), second);
     QVERIFY(expected.ok());
-    // Answers the dialog once it is up: the first row, then `key` on its table, then Return.
+    // Answers the dialog once it is up: `key` on its table from the first row, then Return.
     int shown = 0;
     const auto choose = [&](Qt::Key key) {
-        whenImportDialogShows([&, key](FieldImportDialog &dialog) {
+        answerImportDialog({key}, [&](FieldImportDialog &, QAbstractItemView &view) {
             ++shown;
-            auto *view = dialog.findChild<QAbstractItemView *>();
-            QVERIFY(view);
-            QCOMPARE(view->model()->rowCount(), 2);
-            view->setFocus();
-            QTest::keyClick(view, Qt::Key_Home, Qt::ControlModifier);
-            QTest::keyClick(view, key);
-            if (dialog.isVisible())
-                QTest::keyClick(view, Qt::Key_Return);
+            QCOMPARE(view.model()->rowCount(), 2);
         });
     };
     choose(Qt::Key_Down);
@@ -384,20 +395,12 @@ void MainWindowTest::choosesAPartfieldOfAnIsoxmlFile()
     int rows = 0;
     bool thirdRefused = false;
     const auto answer = [&](const QList<Qt::Key> &keys) {
-        whenImportDialogShows([&, keys](FieldImportDialog &dialog) {
+        answerImportDialog(keys, [&](FieldImportDialog &dialog, QAbstractItemView &view) {
             ++shown;
-            auto *view = dialog.findChild<QAbstractItemView *>();
-            QVERIFY(view);
-            rows = view->model()->rowCount();
+            rows = view.model()->rowCount();
             QPushButton *ok = dialog.findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok);
-            view->setFocus();
-            QTest::keyClick(view, Qt::Key_End, Qt::ControlModifier); // the last row
+            QTest::keyClick(&view, Qt::Key_End, Qt::ControlModifier); // the last row
             thirdRefused = !ok->isEnabled() && !dialog.field();
-            QTest::keyClick(view, Qt::Key_Home, Qt::ControlModifier);
-            for (Qt::Key key : keys)
-                QTest::keyClick(view, key);
-            if (dialog.isVisible())
-                QTest::keyClick(view, Qt::Key_Return);
         });
     };
 
